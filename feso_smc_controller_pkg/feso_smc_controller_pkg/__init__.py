@@ -1,0 +1,1 @@
+"""feso_smc_controller_pkg."""
