@@ -1,0 +1,373 @@
+"""Validated gain/config objects and the YAML gain-file loader.
+
+Gain files are ROS 2 parameter files::
+
+    attitude_controller:
+      ros__parameters:
+        controller_type: feso_smc
+        attitude:
+          c: [108.0, 129.0, 95.0]
+          ...
+
+Nested sections are flattened to dotted names (``attitude.c``), which is how a ROS
+node declares them; dotted keys are accepted as well. See docs/control.md.
+"""
+
+import math
+from dataclasses import dataclass
+
+__all__ = ['CONTROLLER_TYPES', 'FuzzyConfig', 'ChannelGains', 'LoopGains',
+           'AttitudeConfig', 'PositionConfig', 'load_gains', 'flatten_params']
+
+CONTROLLER_TYPES = ('smc', 'eso_smc', 'feso_smc')
+INF = float('inf')
+
+
+def _num(name, v, positive=False, nonneg=False, allow_inf=False):
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise ValueError(f'{name}: expected a number, got {v!r}')
+    v = float(v)
+    if math.isnan(v) or (math.isinf(v) and not allow_inf):
+        raise ValueError(f'{name}: must be finite, got {v!r}')
+    if positive and not v > 0.0:
+        raise ValueError(f'{name}: must be > 0, got {v!r}')
+    if nonneg and not v >= 0.0:
+        raise ValueError(f'{name}: must be >= 0, got {v!r}')
+    return v
+
+
+@dataclass(frozen=True)
+class FuzzyConfig:
+    """Scaling of the fuzzy tuner for one channel (our choice; the paper gives none).
+
+    Parameters
+    ----------
+    e_scale : float
+        Physical |e| = |x̂1 − y| mapped to the universe edge 1 (channel unit).
+    de_scale : float
+        Physical |ė| mapped to 1 (channel unit / s).
+    delta_scale : tuple of 3 float
+        Gain step per control step for a normalised Δβ_j of 1 (eq. 16).
+    beta_lo_ratio, beta_hi_ratio : float
+        β_j is kept in [lo·β_j,nom, hi·β_j,nom]; 0 < lo <= 1 <= hi.
+    enabled : bool
+        False gives the plain ESO (controller type ``eso_smc``).
+    name : str
+        Channel name used in error messages.
+    """
+
+    e_scale: float
+    de_scale: float
+    delta_scale: tuple
+    beta_lo_ratio: float = 0.5
+    beta_hi_ratio: float = 2.0
+    enabled: bool = True
+    name: str = 'channel'
+
+    def __post_init__(self):
+        n = self.name
+        object.__setattr__(self, 'e_scale', _num(f'{n}.fuzzy.e_scale', self.e_scale, positive=True))
+        object.__setattr__(self, 'de_scale', _num(f'{n}.fuzzy.de_scale', self.de_scale, positive=True))
+        ds = tuple(self.delta_scale)
+        if len(ds) != 3:
+            raise ValueError(f'{n}.fuzzy.delta_scale: expected 3 values, got {self.delta_scale!r}')
+        object.__setattr__(self, 'delta_scale',
+                           tuple(_num(f'{n}.fuzzy.delta_beta{j + 1}_scale', d, nonneg=True)
+                                 for j, d in enumerate(ds)))
+        lo = _num(f'{n}.fuzzy.beta_lo_ratio', self.beta_lo_ratio, positive=True)
+        hi = _num(f'{n}.fuzzy.beta_hi_ratio', self.beta_hi_ratio, positive=True)
+        if lo > 1.0:
+            raise ValueError(f'{n}.fuzzy.beta_lo_ratio: must be <= 1, got {lo!r}')
+        if hi < 1.0:
+            raise ValueError(f'{n}.fuzzy.beta_hi_ratio: must be >= 1, got {hi!r}')
+        object.__setattr__(self, 'beta_lo_ratio', lo)
+        object.__setattr__(self, 'beta_hi_ratio', hi)
+        object.__setattr__(self, 'enabled', bool(self.enabled))
+
+
+@dataclass(frozen=True)
+class ChannelGains:
+    """Gains of one second-order channel (eq. 12/18, Tables 5/6).
+
+    Parameters
+    ----------
+    name : str
+        Channel name (e.g. ``attitude.roll``), used in error messages.
+    c, epsilon, k, b0 : float
+        Sliding surface slope c (eq. 5), reaching law ε, k (eq. 7), nominal control
+        gain b0 (eq. 2). All > 0.
+    d_lower, d_upper : float or None
+        Disturbance bounds dL <= dU of the SMC baseline (Tables 5/6).
+    beta1, beta2, beta3, zeta : float or None
+        Observer gains (eq. 13) and the fal linear-zone width ζ (the tables' ξ row).
+    lambda1, lambda2 : float
+        fal exponents (Han's 0.5 and 0.25; not in the paper).
+    u_min, u_max : float
+        Output saturation (channel unit); ±inf = none.
+    u_rate_max : float
+        Output rate limit (channel unit / s); inf = none.
+    boundary_layer : float
+        0 = sgn() as in the paper; > 0 = sat(s/φ) with φ = boundary_layer.
+    fuzzy : FuzzyConfig or None
+        Tuner scaling (FESO only).
+    """
+
+    name: str
+    c: float
+    epsilon: float
+    k: float
+    b0: float
+    d_lower: float = None
+    d_upper: float = None
+    beta1: float = None
+    beta2: float = None
+    beta3: float = None
+    zeta: float = None
+    lambda1: float = 0.5
+    lambda2: float = 0.25
+    u_min: float = -INF
+    u_max: float = INF
+    u_rate_max: float = INF
+    boundary_layer: float = 0.0
+    fuzzy: FuzzyConfig = None
+
+    def __post_init__(self):
+        n = self.name
+        for key in ('c', 'epsilon', 'k', 'b0'):
+            object.__setattr__(self, key, _num(f'{n}.{key}', getattr(self, key), positive=True))
+        for key in ('lambda1', 'lambda2'):
+            object.__setattr__(self, key, _num(f'{n}.{key}', getattr(self, key), positive=True))
+        for key in ('d_lower', 'd_upper', 'beta1', 'beta2', 'beta3', 'zeta'):
+            v = getattr(self, key)
+            if v is not None:
+                pos = key.startswith('beta') or key == 'zeta'
+                object.__setattr__(self, key, _num(f'{n}.{key}', v, positive=pos))
+        if (self.d_lower is None) != (self.d_upper is None):
+            raise ValueError(f'{n}: d_lower and d_upper must be given together')
+        if self.d_lower is not None and self.d_lower > self.d_upper:
+            raise ValueError(f'{n}.d_lower: {self.d_lower!r} is above d_upper {self.d_upper!r}')
+        obs = [getattr(self, k) for k in ('beta1', 'beta2', 'beta3', 'zeta')]
+        if any(v is None for v in obs) and not all(v is None for v in obs):
+            raise ValueError(f'{n}: beta1, beta2, beta3 and zeta must be given together')
+        umin = _num(f'{n}.u_min', self.u_min, allow_inf=True)
+        umax = _num(f'{n}.u_max', self.u_max, allow_inf=True)
+        if umin >= umax:
+            raise ValueError(f'{n}.u_min: {umin!r} must be below u_max {umax!r}')
+        object.__setattr__(self, 'u_min', umin)
+        object.__setattr__(self, 'u_max', umax)
+        object.__setattr__(self, 'u_rate_max',
+                           _num(f'{n}.u_rate_max', self.u_rate_max, positive=True, allow_inf=True))
+        object.__setattr__(self, 'boundary_layer',
+                           _num(f'{n}.boundary_layer', self.boundary_layer, nonneg=True))
+
+    @property
+    def has_bounds(self):
+        """True if dL, dU are set (needed by the SMC baseline)."""
+        return self.d_lower is not None
+
+    @property
+    def has_observer(self):
+        """True if β1..β3 and ζ are set (needed by ESO/FESO types)."""
+        return self.beta1 is not None
+
+    def require(self, controller_type):
+        """Raise ValueError if the gains do not suit ``controller_type``."""
+        if controller_type not in CONTROLLER_TYPES:
+            raise ValueError(f'{self.name}: controller_type must be one of {CONTROLLER_TYPES}, '
+                             f'got {controller_type!r}')
+        if controller_type == 'smc' and not self.has_bounds:
+            raise ValueError(f'{self.name}: controller_type smc needs d_lower and d_upper')
+        if controller_type != 'smc' and not self.has_observer:
+            raise ValueError(f'{self.name}: controller_type {controller_type} needs '
+                             'beta1, beta2, beta3, zeta')
+        if controller_type == 'feso_smc' and self.fuzzy is None:
+            raise ValueError(f'{self.name}: controller_type feso_smc needs fuzzy scaling')
+
+
+@dataclass(frozen=True)
+class LoopGains:
+    """One loop (3 channels) and its controller type."""
+
+    name: str
+    controller_type: str
+    channels: tuple
+
+    def __post_init__(self):
+        if self.controller_type not in CONTROLLER_TYPES:
+            raise ValueError(f'{self.name}.controller_type: must be one of {CONTROLLER_TYPES}, '
+                             f'got {self.controller_type!r}')
+        if len(self.channels) != 3:
+            raise ValueError(f'{self.name}: expected 3 channels, got {len(self.channels)}')
+        for ch in self.channels:
+            ch.require(self.controller_type)
+
+
+@dataclass(frozen=True)
+class AttitudeConfig:
+    """Attitude loop (roll, pitch, yaw) and its output-to-blade-pitch map.
+
+    ``δ = trim_rad + output_to_blade_pitch · u`` per channel, outputs in the order
+    (lat_cyclic, lon_cyclic, tail_collective) for (roll, pitch, yaw).
+    """
+
+    attitude: LoopGains
+    output_to_blade_pitch: tuple = (1.0, 1.0, 1.0)
+    trim_rad: tuple = (0.0, 0.0, 0.0)
+
+    def __post_init__(self):
+        for key in ('output_to_blade_pitch', 'trim_rad'):
+            v = tuple(getattr(self, key))
+            if len(v) != 3:
+                raise ValueError(f'attitude.{key}: expected 3 values, got {v!r}')
+            object.__setattr__(self, key, tuple(
+                _num(f'attitude.{key}[{i}]', x, positive=(key == 'output_to_blade_pitch'))
+                for i, x in enumerate(v)))
+
+
+@dataclass(frozen=True)
+class PositionConfig:
+    """Position and velocity loops (x north, y east, z up) and the collective map.
+
+    ``collective = collective_trim_rad + collective_per_u · u_z`` with u_z the
+    vertical velocity-loop output.
+    """
+
+    position: LoopGains
+    velocity: LoopGains
+    collective_trim_rad: float = 0.0
+    collective_per_u: float = 1.0
+
+    def __post_init__(self):
+        object.__setattr__(self, 'collective_trim_rad',
+                           _num('collective.trim_rad', self.collective_trim_rad))
+        object.__setattr__(self, 'collective_per_u',
+                           _num('collective.output_to_blade_pitch', self.collective_per_u,
+                                positive=True))
+
+
+def flatten_params(d, prefix=''):
+    """Flatten nested dicts to dotted names (ROS 2 parameter naming)."""
+    out = {}
+    for k, v in d.items():
+        key = f'{prefix}{k}'
+        if isinstance(v, dict):
+            out.update(flatten_params(v, key + '.'))
+        else:
+            out[key] = v
+    return out
+
+
+_CHANNEL_NAMES = {'attitude': ('roll', 'pitch', 'yaw'),
+                  'position': ('x', 'y', 'z'),
+                  'velocity': ('x', 'y', 'z')}
+
+
+def _list3(params, key, where, default=None):
+    if key not in params:
+        if default is not None:
+            return [default] * 3
+        raise ValueError(f'{where}: missing parameter {key!r}')
+    v = params[key]
+    if not isinstance(v, (list, tuple)) or len(v) != 3:
+        raise ValueError(f'{where}: parameter {key!r} must be a list of 3 numbers, got {v!r}')
+    return list(v)
+
+
+def loop_from_params(params, loop, controller_type, where='params'):
+    """Build a :class:`LoopGains` from flat dotted parameters.
+
+    Parameters
+    ----------
+    params : dict
+        Flat parameters (``attitude.c`` ...).
+    loop : {'attitude', 'position', 'velocity'}
+        Section name.
+    controller_type : {'smc', 'eso_smc', 'feso_smc'}
+        Type; ``eso_smc`` turns the tuner off.
+    where : str
+        Source description for error messages (e.g. the file path).
+
+    Returns
+    -------
+    LoopGains
+    """
+    if controller_type not in CONTROLLER_TYPES:
+        raise ValueError(f'{where}: controller_type must be one of {CONTROLLER_TYPES}, '
+                         f'got {controller_type!r}')
+    g = lambda key, default=None: _list3(params, f'{loop}.{key}', where, default)  # noqa: E731
+    opt = lambda key: (_list3(params, f'{loop}.{key}', where)  # noqa: E731
+                       if f'{loop}.{key}' in params else [None] * 3)
+    c, eps, k, b0 = g('c'), g('epsilon'), g('k'), g('b0')
+    dl, du = opt('d_lower'), opt('d_upper')
+    b1, b2, b3, zeta = opt('beta1'), opt('beta2'), opt('beta3'), opt('zeta')
+    l1, l2 = g('lambda1', 0.5), g('lambda2', 0.25)
+    umin, umax = g('u_min', -INF), g('u_max', INF)
+    urate, bl = g('u_rate_max', INF), g('boundary_layer', 0.0)
+    has_fuzzy = f'{loop}.fuzzy.e_scale' in params
+    if has_fuzzy:
+        fe, fde = g('fuzzy.e_scale'), g('fuzzy.de_scale')
+        fd = [g(f'fuzzy.delta_beta{j}_scale') for j in (1, 2, 3)]
+        flo, fhi = g('fuzzy.beta_lo_ratio', 0.5), g('fuzzy.beta_hi_ratio', 2.0)
+    channels = []
+    for i, chn in enumerate(_CHANNEL_NAMES[loop]):
+        name = f'{loop}.{chn}'
+        fz = None
+        if has_fuzzy:
+            fz = FuzzyConfig(fe[i], fde[i], (fd[0][i], fd[1][i], fd[2][i]), flo[i], fhi[i],
+                             enabled=(controller_type == 'feso_smc'), name=name)
+        channels.append(ChannelGains(
+            name=name, c=c[i], epsilon=eps[i], k=k[i], b0=b0[i], d_lower=dl[i], d_upper=du[i],
+            beta1=b1[i], beta2=b2[i], beta3=b3[i], zeta=zeta[i], lambda1=l1[i], lambda2=l2[i],
+            u_min=umin[i], u_max=umax[i], u_rate_max=urate[i], boundary_layer=bl[i], fuzzy=fz))
+    return LoopGains(loop, controller_type, tuple(channels))
+
+
+def load_gains(path, node_name, controller_type=None):
+    """Load and validate a gain file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        ROS 2 parameter YAML file.
+    node_name : {'attitude_controller', 'position_controller'}
+        Top-level key to read.
+    controller_type : {'smc', 'eso_smc', 'feso_smc'}, optional
+        Override of the file's ``controller_type`` (e.g. ``eso_smc`` on a
+        ``feso_smc`` file runs the same gains with the tuner off).
+
+    Returns
+    -------
+    AttitudeConfig or PositionConfig
+
+    Raises
+    ------
+    ValueError
+        Missing node or parameter, wrong list length, invalid value.
+    """
+    import yaml  # lazy: the core imports without PyYAML
+
+    with open(path, 'r', encoding='utf-8') as fh:
+        doc = yaml.safe_load(fh)
+    if not isinstance(doc, dict) or node_name not in doc:
+        raise ValueError(f'{path}: no top-level node {node_name!r}')
+    section = doc[node_name]
+    if not isinstance(section, dict) or 'ros__parameters' not in section:
+        raise ValueError(f'{path}: {node_name} has no ros__parameters')
+    params = flatten_params(section['ros__parameters'])
+    ctype = controller_type or params.get('controller_type')
+    if ctype is None:
+        raise ValueError(f'{path}: missing parameter controller_type')
+    where = f'{path} ({node_name})'
+    if node_name == 'attitude_controller':
+        return AttitudeConfig(
+            loop_from_params(params, 'attitude', ctype, where),
+            tuple(_list3(params, 'attitude.output_to_blade_pitch', where)),
+            tuple(_list3(params, 'attitude.trim_rad', where)))
+    if node_name == 'position_controller':
+        return PositionConfig(
+            loop_from_params(params, 'position', ctype, where),
+            loop_from_params(params, 'velocity', ctype, where),
+            params.get('collective.trim_rad', 0.0),
+            params.get('collective.output_to_blade_pitch', 1.0))
+    raise ValueError(f'{path}: node_name must be attitude_controller or position_controller, '
+                     f'got {node_name!r}')

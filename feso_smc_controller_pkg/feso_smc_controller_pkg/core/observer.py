@@ -1,0 +1,272 @@
+"""Extended state observer (eq. 13) and the fuzzy ESO (eq. 16-17).
+
+Discretisation: forward Euler with ``N`` equal sub-steps per call, holding the
+measurement ``y`` (the newest sample) and the input ``u`` (the one applied over the
+elapsed period). ``N = ceil(dt / h_max)`` where ``h_max`` is a safety fraction of the
+largest Euler step for which the observer, linearised in fal's linear zone (the
+zone with the largest effective gains), is stable for every corner of the β box.
+"""
+
+import itertools
+import math
+
+import numpy as np
+
+from .fuzzy import FuzzyGainTuner
+
+__all__ = ['eso_linear_matrix', 'euler_step_limit', 'euler_spectral_radius', 'ESO', 'FESO']
+
+
+def eso_linear_matrix(beta1, beta2, beta3, zeta, lambda1=0.5, lambda2=0.25):
+    """Error-dynamics matrix of eq. 13 inside fal's linear zone.
+
+    With fal(e, λ, ζ) = e·ζ^(λ−1) for |e| <= ζ the estimate error obeys
+    ``ė = A·e``, ``A = [[-β1, 1, 0], [-β2·ζ^(λ1−1), 0, 1], [-β3·ζ^(λ2−1), 0, 0]]``.
+
+    Parameters
+    ----------
+    beta1, beta2, beta3 : float
+        Observer gains.
+    zeta : float
+        fal linear-zone half-width.
+    lambda1, lambda2 : float
+        fal exponents.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+    """
+    l2 = beta2 * zeta ** (lambda1 - 1.0)
+    l3 = beta3 * zeta ** (lambda2 - 1.0)
+    return np.array([[-beta1, 1.0, 0.0], [-l2, 0.0, 1.0], [-l3, 0.0, 0.0]])
+
+
+def euler_step_limit(A):
+    """Largest forward-Euler step h with ρ(I + h·A) < 1 (open bound).
+
+    For an eigenvalue λ with Re λ < 0, |1 + hλ| < 1 iff h < −2·Re λ / |λ|².
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+        Continuous-time matrix, Hurwitz.
+
+    Returns
+    -------
+    float
+        The bound in seconds (0 if A is not Hurwitz).
+    """
+    lam = np.linalg.eigvals(np.asarray(A, dtype=float))
+    if np.any(lam.real >= 0.0):
+        return 0.0
+    return float(np.min(-2.0 * lam.real / np.abs(lam) ** 2))
+
+
+def euler_spectral_radius(A, dt, n_substeps=1):
+    """Spectral radius of the Euler sub-step map ``I + (dt/N)·A``.
+
+    The map over one control period is its N-th power, whose radius is this
+    value to the power N; both are < 1 together.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+    dt : float
+        Control period (s).
+    n_substeps : int
+        Sub-steps N per period.
+
+    Returns
+    -------
+    float
+    """
+    h = dt / n_substeps
+    M = np.eye(len(A)) + h * np.asarray(A, dtype=float)
+    return float(np.max(np.abs(np.linalg.eigvals(M))))
+
+
+class ESO:
+    """Third-order extended state observer (eq. 13) with Han's fal (eq. 14).
+
+    Parameters
+    ----------
+    b0 : float
+        Nominal control gain (> 0).
+    beta1, beta2, beta3 : float
+        Observer gains (> 0).
+    zeta : float
+        fal linear-zone half-width ζ (> 0).
+    lambda1, lambda2 : float
+        fal exponents (Han: 0.5, 0.25).
+    substep_safety : float
+        h_max = substep_safety · (stability limit of the Euler step); in (0, 1).
+    beta_box : sequence of 3 (lo, hi) pairs, optional
+        Range the gains may take (FESO); h_max covers all corners. Default: nominal.
+
+    Notes
+    -----
+    State starts at (y, 0, 0) on the first :meth:`update` (or at :meth:`reset`).
+    """
+
+    def __init__(self, b0, beta1, beta2, beta3, zeta, lambda1=0.5, lambda2=0.25,
+                 substep_safety=0.5, beta_box=None):
+        for name, v in (('b0', b0), ('beta1', beta1), ('beta2', beta2), ('beta3', beta3),
+                        ('zeta', zeta), ('lambda1', lambda1), ('lambda2', lambda2)):
+            if not (math.isfinite(v) and v > 0.0):
+                raise ValueError(f'ESO: {name} must be finite and > 0, got {v!r}')
+        if not 0.0 < substep_safety < 1.0:
+            raise ValueError(f'ESO: substep_safety must be in (0, 1), got {substep_safety!r}')
+        self.b0 = float(b0)
+        self.beta_nominal = (float(beta1), float(beta2), float(beta3))
+        self.beta = list(self.beta_nominal)
+        self.zeta = float(zeta)
+        self.lambda1 = float(lambda1)
+        self.lambda2 = float(lambda2)
+        self._lin1 = self.zeta ** (self.lambda1 - 1.0)
+        self._lin2 = self.zeta ** (self.lambda2 - 1.0)
+        if beta_box is None:
+            beta_box = [(b, b) for b in self.beta_nominal]
+        self.beta_box = tuple((float(lo), float(hi)) for lo, hi in beta_box)
+        limit = min(euler_step_limit(self.linear_matrix(c)) for c in self.corners())
+        if limit <= 0.0:
+            raise ValueError('ESO: linearised observer is not Hurwitz for the given gains')
+        self.euler_limit_s = limit
+        self.max_substep_s = substep_safety * limit
+        self.x_hat = [0.0, 0.0, 0.0]
+        self.initialised = False
+
+    def corners(self):
+        """All corners of the β box (tuples of β1, β2, β3)."""
+        return list(itertools.product(*[sorted(set(b)) for b in self.beta_box]))
+
+    def linear_matrix(self, betas=None):
+        """:func:`eso_linear_matrix` at ``betas`` (default: current gains)."""
+        b = self.beta if betas is None else betas
+        return eso_linear_matrix(b[0], b[1], b[2], self.zeta, self.lambda1, self.lambda2)
+
+    def substeps_for(self, dt):
+        """Number of Euler sub-steps used for a period ``dt`` (s)."""
+        return max(1, int(math.ceil(dt / self.max_substep_s - 1e-9)))
+
+    def spectral_radius(self, dt, betas=None):
+        """Spectral radius of the linearised sub-step map at period ``dt``."""
+        return euler_spectral_radius(self.linear_matrix(betas), dt, self.substeps_for(dt))
+
+    def reset(self, y=0.0, ydot=0.0):
+        """Set the estimates to (y, ydot, 0) and the gains to nominal."""
+        self.x_hat = [float(y), float(ydot), 0.0]
+        self.beta = list(self.beta_nominal)
+        self.initialised = True
+
+    def _integrate(self, y, u, dt):
+        x1, x2, x3 = self.x_hat
+        b1, b2, b3 = self.beta
+        z, l1, l2, a1, a2 = self.zeta, self._lin1, self._lin2, self.lambda1, self.lambda2
+        bu = self.b0 * u
+        n = self.substeps_for(dt)
+        h = dt / n
+        for _ in range(n):
+            e = x1 - y                                    # eq. 13
+            ae = abs(e)
+            if ae <= z:                                   # eq. 14
+                f1 = e * l1
+                f2 = e * l2
+            else:
+                f1 = math.copysign(ae ** a1, e)
+                f2 = math.copysign(ae ** a2, e)
+            d1 = x2 - b1 * e
+            d2 = x3 - b2 * f1 + bu
+            d3 = -b3 * f2
+            x1 += h * d1
+            x2 += h * d2
+            x3 += h * d3
+        self.x_hat = [x1, x2, x3]
+
+    def update(self, y, u, dt):
+        """Advance the observer over one period.
+
+        Parameters
+        ----------
+        y : float
+            Newest measurement of x1.
+        u : float
+            Control applied over the elapsed period (channel unit).
+        dt : float
+            Period (s), > 0.
+
+        Returns
+        -------
+        tuple of float
+            (x̂1, x̂2, x̂3).
+        """
+        if not self.initialised:
+            self.reset(y)
+        self._integrate(y, u, dt)
+        return tuple(self.x_hat)
+
+
+class FESO(ESO):
+    """ESO with fuzzy-tuned gains (eq. 16-17).
+
+    Parameters
+    ----------
+    b0, beta1, beta2, beta3, zeta, lambda1, lambda2, substep_safety
+        As :class:`ESO` (the β are the nominal values).
+    e_scale : float
+        |e| mapped to the universe edge (e = x̂1 − y, channel unit).
+    de_scale : float
+        |ė| mapped to the universe edge (channel unit / s).
+    delta_scale : sequence of 3 float
+        Gain step per update for a normalised Δβ_j = 1.
+    beta_lo_ratio, beta_hi_ratio : float
+        β_j stays in [lo·β_j,nom, hi·β_j,nom].
+    tuner : FuzzyGainTuner, optional
+        Default ``FuzzyGainTuner()`` (eq. 17 weighted average).
+    enabled : bool
+        False freezes the gains at nominal (plain ESO).
+
+    Notes
+    -----
+    At each update, before integrating: e = x̂1 − y (the innovation of the
+    prediction against the new sample), ė = (e − e_prev)/dt (0 on the first update),
+    Δβ = delta_scale · tuner(e/e_scale, ė/de_scale), β ← clip(β + Δβ) (eq. 16).
+    """
+
+    def __init__(self, b0, beta1, beta2, beta3, zeta, e_scale, de_scale, delta_scale,
+                 lambda1=0.5, lambda2=0.25, beta_lo_ratio=0.5, beta_hi_ratio=2.0,
+                 tuner=None, enabled=True, substep_safety=0.5):
+        box = [(beta_lo_ratio * b, beta_hi_ratio * b) for b in (beta1, beta2, beta3)]
+        super().__init__(b0, beta1, beta2, beta3, zeta, lambda1, lambda2, substep_safety,
+                         beta_box=box if enabled else None)
+        for name, v in (('e_scale', e_scale), ('de_scale', de_scale)):
+            if not (math.isfinite(v) and v > 0.0):
+                raise ValueError(f'FESO: {name} must be finite and > 0, got {v!r}')
+        if len(delta_scale) != 3 or any(not (math.isfinite(d) and d >= 0) for d in delta_scale):
+            raise ValueError(f'FESO: delta_scale must be 3 finite values >= 0, got {delta_scale!r}')
+        self.e_scale = float(e_scale)
+        self.de_scale = float(de_scale)
+        self.delta_scale = tuple(float(d) for d in delta_scale)
+        self.tuner = tuner or FuzzyGainTuner()
+        self.enabled = bool(enabled)
+        self._e_prev = None
+
+    def reset(self, y=0.0, ydot=0.0):
+        super().reset(y, ydot)
+        self._e_prev = None
+
+    def update(self, y, u, dt):
+        if not self.initialised:
+            self.reset(y)
+        if self.enabled:
+            e = self.x_hat[0] - y
+            de = 0.0 if self._e_prev is None else (e - self._e_prev) / dt
+            self._e_prev = e
+            en = max(-1.0, min(1.0, e / self.e_scale))
+            den = max(-1.0, min(1.0, de / self.de_scale))
+            d = self.tuner.evaluate(en, den)
+            for j in range(3):
+                lo, hi = self.beta_box[j]
+                b = self.beta[j] + self.delta_scale[j] * d[j]     # eq. 16
+                self.beta[j] = lo if b < lo else (hi if b > hi else b)
+        self._integrate(y, u, dt)
+        return tuple(self.x_hat)

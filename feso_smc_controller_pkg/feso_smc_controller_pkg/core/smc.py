@@ -1,0 +1,177 @@
+"""Sliding-mode channel controllers: SMC baseline, ESO-SMC, FESO-SMC (eq. 5-19)."""
+
+import math
+from dataclasses import dataclass
+
+from .gains import CONTROLLER_TYPES, ChannelGains
+from .observer import ESO, FESO
+
+__all__ = ['ChannelTelemetry', 'switching', 'OutputLimiter', 'ChannelController']
+
+
+@dataclass(frozen=True)
+class ChannelTelemetry:
+    """One channel's internals for logging.
+
+    For ``smc``: x1_hat, x2_hat are the measured y, ẏ, x3_hat is the switched
+    disturbance compensation d̂, and beta1..3 are 0. ``fault`` is '' when healthy.
+    """
+
+    x1_hat: float
+    x2_hat: float
+    x3_hat: float
+    beta1: float
+    beta2: float
+    beta3: float
+    s: float
+    u: float
+    fault: str = ''
+
+
+def switching(s, boundary_layer=0.0):
+    """sgn(s) (0 at 0), or sat(s/φ) if ``boundary_layer`` φ > 0."""
+    if boundary_layer > 0.0:
+        v = s / boundary_layer
+        return -1.0 if v < -1.0 else (1.0 if v > 1.0 else v)
+    return 1.0 if s > 0.0 else (-1.0 if s < 0.0 else 0.0)
+
+
+class OutputLimiter:
+    """Saturation to [u_min, u_max] after a rate limit |du/dt| <= rate_max.
+
+    Parameters
+    ----------
+    u_min, u_max : float
+        Bounds (±inf allowed).
+    rate_max : float
+        Rate bound per second (inf allowed).
+    """
+
+    def __init__(self, u_min=-math.inf, u_max=math.inf, rate_max=math.inf):
+        if not u_min < u_max:
+            raise ValueError(f'OutputLimiter: u_min {u_min!r} must be below u_max {u_max!r}')
+        if not rate_max > 0.0:
+            raise ValueError(f'OutputLimiter: rate_max must be > 0, got {rate_max!r}')
+        self.u_min, self.u_max, self.rate_max = float(u_min), float(u_max), float(rate_max)
+        self.last = None
+
+    def reset(self, u=None):
+        """Forget (or set) the last output."""
+        self.last = u
+
+    def apply(self, u, dt):
+        """Limit ``u`` given the period ``dt`` (s); returns the limited value."""
+        if self.last is not None and math.isfinite(self.rate_max):
+            step = self.rate_max * dt
+            u = min(max(u, self.last - step), self.last + step)
+        u = min(max(u, self.u_min), self.u_max)
+        self.last = u
+        return u
+
+
+class ChannelController:
+    """One second-order channel ẍ = x3 + b0·u (eq. 2) under a sliding-mode law.
+
+    Parameters
+    ----------
+    gains : ChannelGains
+        Validated gains.
+    controller_type : {'smc', 'eso_smc', 'feso_smc'}
+        ``smc``: baseline, measured y and ẏ, disturbance bounds dL, dU (see
+        docs/control.md for the law). ``eso_smc``: eq. 18-19 with the plain ESO.
+        ``feso_smc``: eq. 18-19 with the fuzzy ESO.
+    substep_safety : float
+        Passed to the observer.
+
+    Notes
+    -----
+    s = c·(x_g − x̂1) + (ẋ_g − x̂2)                                          (19)
+    u = (ε·sgn(s) + k·s + ẍ_g + c·(ẋ_g − x̂2) − x̂3) / b0                     (18)
+    SMC baseline: x̂1 = y, x̂2 = ẏ, x̂3 = d̂ = (dU+dL)/2 − (dU−dL)/2·sgn(s).
+    The limited u is what the observer sees at the next step.
+    """
+
+    def __init__(self, gains, controller_type, substep_safety=0.5):
+        if not isinstance(gains, ChannelGains):
+            raise ValueError(f'ChannelController: gains must be ChannelGains, got {type(gains)}')
+        gains.require(controller_type)
+        self.gains = gains
+        self.controller_type = controller_type
+        self.limiter = OutputLimiter(gains.u_min, gains.u_max, gains.u_rate_max)
+        g = gains
+        if controller_type == 'smc':
+            self.observer = None
+            self._dm = 0.5 * (g.d_upper + g.d_lower)
+            self._dr = 0.5 * (g.d_upper - g.d_lower)
+        elif controller_type == 'eso_smc':
+            self.observer = ESO(g.b0, g.beta1, g.beta2, g.beta3, g.zeta, g.lambda1, g.lambda2,
+                                substep_safety)
+        else:
+            f = g.fuzzy
+            self.observer = FESO(g.b0, g.beta1, g.beta2, g.beta3, g.zeta, f.e_scale, f.de_scale,
+                                 f.delta_scale, g.lambda1, g.lambda2, f.beta_lo_ratio,
+                                 f.beta_hi_ratio, enabled=True, substep_safety=substep_safety)
+        self.u = 0.0
+        self.telemetry = ChannelTelemetry(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+        self.fault_count = 0
+
+    def reset(self, y=None, ydot=0.0):
+        """Zero the output; re-initialise the observer at y (or on the next step)."""
+        self.u = 0.0
+        self.limiter.reset()
+        if self.observer is not None:
+            if y is None:
+                self.observer.initialised = False
+            else:
+                self.observer.reset(y, ydot)
+
+    def step(self, x_g, xd_g, xdd_g, y, ydot, dt):
+        """Compute the channel output.
+
+        Parameters
+        ----------
+        x_g, xd_g, xdd_g : float
+            Reference x_g and its first and second derivatives.
+        y : float
+            Measured x1.
+        ydot : float or None
+            Measured x2 (needed by ``smc``; ignored by the observer types).
+        dt : float
+            Time since the previous step (s), > 0.
+
+        Returns
+        -------
+        u : float
+            Limited output (channel unit); on bad input the last valid output.
+        telemetry : ChannelTelemetry
+            ``fault`` names the bad input, if any.
+        """
+        vals = (x_g, xd_g, xdd_g, y, dt) + ((ydot,) if self.observer is None else ())
+        bad = [n for n, v in zip(('x_g', 'xd_g', 'xdd_g', 'y', 'dt', 'ydot'), vals)
+               if v is None or not math.isfinite(v)]
+        if not bad and not dt > 0.0:
+            bad = ['dt']
+        if bad:
+            self.fault_count += 1
+            t = self.telemetry
+            self.telemetry = ChannelTelemetry(t.x1_hat, t.x2_hat, t.x3_hat, t.beta1, t.beta2,
+                                              t.beta3, t.s, self.u,
+                                              fault=f'{self.gains.name}: non-finite ' + ','.join(bad))
+            return self.u, self.telemetry
+        g = self.gains
+        if self.observer is None:
+            x1, x2 = y, ydot
+            s = g.c * (x_g - x1) + (xd_g - x2)                       # eq. 5
+            sw = switching(s, g.boundary_layer)
+            x3 = self._dm - self._dr * sw                            # d̂ from [dL, dU]
+            b = (0.0, 0.0, 0.0)
+        else:
+            x1, x2, x3 = self.observer.update(y, self.u, dt)        # eq. 13 / 16
+            s = g.c * (x_g - x1) + (xd_g - x2)                       # eq. 19
+            sw = switching(s, g.boundary_layer)
+            b = tuple(self.observer.beta)
+        u_raw = (g.epsilon * sw + g.k * s + xdd_g + g.c * (xd_g - x2) - x3) / g.b0  # eq. 12/18
+        u = self.limiter.apply(u_raw, dt)
+        self.u = u
+        self.telemetry = ChannelTelemetry(x1, x2, x3, b[0], b[1], b[2], s, u)
+        return u, self.telemetry
