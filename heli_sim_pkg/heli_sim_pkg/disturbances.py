@@ -677,9 +677,11 @@ def normalize_event_spec(spec: Mapping[str, Any], index: Optional[int] = None) -
                 raise DisturbanceSpecError('duration_s', 'give duration_s, or length_m with '
                                            'airspeed_m_s', index)
             out['duration_s'] = out['length_m'] / out['airspeed_m_s']
-        elif out['length_m'] is not None:
-            raise DisturbanceSpecError('length_m', 'give either duration_s or length_m, not both',
-                                       index)
+        elif out['length_m'] is not None and (
+                out['airspeed_m_s'] is None
+                or abs(out['length_m'] / out['airspeed_m_s'] - out['duration_s']) > 1e-9):
+            raise DisturbanceSpecError('length_m', 'give either duration_s or length_m with '
+                                       'airspeed_m_s, not both (unless they agree)', index)
         if out['shape'] not in ('full', 'ramp'):
             raise DisturbanceSpecError('shape', f"must be 'full' or 'ramp', got {out['shape']!r}",
                                        index)

@@ -1,0 +1,484 @@
+"""Scenario files: one YAML file per experiment, validated before any node starts.
+
+Pure core: PyYAML, numpy (through the disturbance and trajectory modules) and the standard
+library; no rclpy. ``ament_index_python`` is used only if importable, to find the installed
+scenario directory.
+
+The schema (every field, unit and default) is in docs/scenarios.md. In short::
+
+    name: paper_attitude_gust          # must equal the file's stem
+    description: one line
+    duration_s: 10.0
+    mode: attitude                     # or: trajectory
+    trajectory: {type: attitude_step, target_deg: [5, 5, 5]}
+    disturbances:
+      - {type: pulse, start_s: 5.0, width_s: 1.0, moment_nm: 10.0, axes: [x, y, z]}
+    initial_state: {position_ned: [0, 0, -10], yaw_deg: 0}
+    gains: table5
+    plant: {flapping_time_constant_s: 0.0}
+    rates: {physics_rate_hz: 1000}
+    seed: 0
+    windows: {disturbance: [5.0, 8.0]}   # plus 'evaluation', default [0, duration_s]
+
+Any error raises :class:`ScenarioError` whose message is ``<file>: <field path>: <reason>``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import re
+import types
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, List, Mapping, Optional, Tuple, Union
+
+import yaml
+
+from trajectory_pkg.trajectories import (TrajectorySpecError, make_trajectory,
+                                         normalize_trajectory_spec)
+
+from heli_sim_pkg.disturbances import (DisturbanceSchedule, DisturbanceSpecError, make_event,
+                                       normalize_event_spec)
+
+__all__ = ['Scenario', 'InitialState', 'PlantOverrides', 'Rates', 'ScenarioError',
+           'load_scenario', 'list_scenarios', 'scenario_dir', 'KNOWN_GAIN_SETS', 'MODES']
+
+KNOWN_GAIN_SETS = ('table5', 'table6')
+"""Gain-set names a scenario may ask for (paper Table 5: attitude tests; Table 6: cascade)."""
+
+MODES = ('trajectory', 'attitude')
+"""``trajectory``: full cascade; ``attitude``: attitude loop only, reference an attitude_step."""
+
+_TOP_FIELDS = ('name', 'description', 'duration_s', 'mode', 'trajectory', 'disturbances',
+               'initial_state', 'gains', 'plant', 'rates', 'seed', 'windows')
+_REQUIRED_TOP = ('name', 'description', 'duration_s', 'mode', 'trajectory', 'gains')
+_INITIAL_FIELDS = ('position_ned', 'yaw_deg')
+_PLANT_FIELDS = ('flapping_time_constant_s', 'aircraft')
+_RATE_FIELDS = ('state_rate_hz', 'attitude_rate_hz', 'position_rate_hz', 'physics_rate_hz')
+_NAME_RE = re.compile(r'^[a-z0-9][a-z0-9_]*$')
+
+
+class ScenarioError(ValueError):
+    """A scenario file is invalid.
+
+    Attributes
+    ----------
+    file : str
+        The file (or name) being loaded.
+    field : str
+        Field path, e.g. ``disturbances[1].width_s`` ('' for the file as a whole).
+    reason : str
+        What is wrong.
+    """
+
+    def __init__(self, file: str, field: str, reason: str):
+        self.file = str(file)
+        self.field = field
+        self.reason = reason
+        super().__init__(f'{file}: {field}: {reason}' if field else f'{file}: {reason}')
+
+
+@dataclass(frozen=True)
+class InitialState:
+    """Start state: hover trim at ``position_ned`` (m, NED) with yaw ``yaw_deg`` (deg)."""
+
+    position_ned: Tuple[float, float, float]
+    yaw_deg: float
+
+    @property
+    def yaw_rad(self) -> float:
+        """Initial yaw in rad."""
+        return math.radians(self.yaw_deg)
+
+
+@dataclass(frozen=True)
+class PlantOverrides:
+    """Optional plant overrides; None keeps the plant's default.
+
+    ``aircraft`` is an absolute path (a relative path in the file is resolved against the
+    scenario file's directory, and must exist).
+    """
+
+    flapping_time_constant_s: Optional[float] = None
+    aircraft: Optional[str] = None
+
+
+@dataclass(frozen=True)
+class Rates:
+    """Optional loop rates (Hz); None keeps the node's default."""
+
+    state_rate_hz: Optional[float] = None
+    attitude_rate_hz: Optional[float] = None
+    position_rate_hz: Optional[float] = None
+    physics_rate_hz: Optional[float] = None
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario (immutable: mappings are read-only, lists are tuples).
+
+    Attributes
+    ----------
+    name, description : str
+    duration_s : float
+    mode : str
+        ``trajectory`` or ``attitude``.
+    trajectory : Mapping
+        The normalised trajectory spec (all defaults filled; angles in ``_deg`` fields).
+    disturbances : tuple of Mapping
+        Normalised event specs (all defaults filled).
+    initial_state : InitialState
+    gains : str
+        Gain-set name (``table5`` or ``table6``); the controller type is chosen at run time.
+    plant : PlantOverrides
+    rates : Rates
+    seed : int
+    windows : Mapping[str, tuple(float, float)]
+        Named evaluation windows [start_s, end_s) including ``evaluation``.
+    source_path : str
+        The file it was loaded from.
+    """
+
+    name: str
+    description: str
+    duration_s: float
+    mode: str
+    trajectory: Mapping[str, Any]
+    disturbances: Tuple[Mapping[str, Any], ...]
+    initial_state: InitialState
+    gains: str
+    plant: PlantOverrides
+    rates: Rates
+    seed: int
+    windows: Mapping[str, Tuple[float, float]]
+    source_path: str
+
+    def make_trajectory(self):
+        """Build the reference object (``sample`` or, in attitude mode, ``sample_attitude``)."""
+        return make_trajectory(_thaw(self.trajectory), self.initial_state.position_ned,
+                               self.initial_state.yaw_deg)
+
+    def make_disturbance_schedule(self) -> DisturbanceSchedule:
+        """Build the :class:`DisturbanceSchedule` (seeded, horizon = duration_s)."""
+        events = [make_event(_thaw(ev), i) for i, ev in enumerate(self.disturbances)]
+        return DisturbanceSchedule(events, seed=self.seed, horizon_s=self.duration_s)
+
+    def to_dict(self) -> dict:
+        """Plain, JSON-serialisable dict of the resolved scenario."""
+        return {
+            'name': self.name, 'description': self.description, 'duration_s': self.duration_s,
+            'mode': self.mode, 'trajectory': _thaw(self.trajectory),
+            'disturbances': [_thaw(d) for d in self.disturbances],
+            'initial_state': {'position_ned': list(self.initial_state.position_ned),
+                              'yaw_deg': self.initial_state.yaw_deg},
+            'gains': self.gains,
+            'plant': {k: getattr(self.plant, k) for k in _PLANT_FIELDS},
+            'rates': {k: getattr(self.rates, k) for k in _RATE_FIELDS},
+            'seed': self.seed,
+            'windows': {k: list(v) for k, v in self.windows.items()},
+            'source_path': self.source_path,
+        }
+
+
+# --------------------------------------------------------------------------------------
+# helpers
+# --------------------------------------------------------------------------------------
+
+def _freeze(obj):
+    if isinstance(obj, Mapping):
+        return types.MappingProxyType({k: _freeze(v) for k, v in obj.items()})
+    if isinstance(obj, (list, tuple)):
+        return tuple(_freeze(v) for v in obj)
+    return obj
+
+
+def _thaw(obj):
+    if isinstance(obj, Mapping):
+        return {k: _thaw(v) for k, v in obj.items()}
+    if isinstance(obj, tuple):
+        return [_thaw(v) for v in obj]
+    return obj
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that refuses duplicate keys (a silent override is a classic YAML trap)."""
+
+
+def _construct_mapping(loader, node, deep=False):
+    seen = set()
+    for key_node, _ in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in seen:
+            raise yaml.constructor.ConstructorError(
+                None, None, f'duplicate key {key!r}', key_node.start_mark)
+        seen.add(key)
+    return yaml.SafeLoader.construct_mapping(loader, node, deep)
+
+
+_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def _is_num(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(float(v))
+
+
+def _hint(key: str, allowed) -> str:
+    close = difflib.get_close_matches(str(key), list(allowed), n=1, cutoff=0.6)
+    extra = f'; did you mean {close[0]!r}?' if close else ''
+    if str(key).endswith('_rad'):
+        extra += ' (angles in scenario files are in degrees: use a *_deg field)'
+    return f'unknown field (allowed: {", ".join(allowed)}){extra}'
+
+
+class _Ctx:
+    def __init__(self, file: str):
+        self.file = file
+
+    def err(self, field: str, reason: str) -> ScenarioError:
+        return ScenarioError(self.file, field, reason)
+
+    def mapping(self, obj, field: str, allowed) -> Mapping:
+        if not isinstance(obj, Mapping):
+            raise self.err(field, f'expected a mapping, got {obj!r}')
+        for key in obj:
+            if key not in allowed:
+                raise self.err(f'{field}.{key}' if field else str(key), _hint(key, allowed))
+        return obj
+
+    def number(self, v, field: str, minimum=None, strict=False) -> float:
+        if not _is_num(v):
+            raise self.err(field, f'expected a finite number (SI unit as in the field name), got {v!r}')
+        v = float(v)
+        if minimum is not None and (v <= minimum if strict else v < minimum):
+            raise self.err(field, f'must be {">" if strict else ">="} {minimum}, got {v!r}')
+        return v
+
+
+# --------------------------------------------------------------------------------------
+# public API
+# --------------------------------------------------------------------------------------
+
+def scenario_dir() -> Path:
+    """Directory of the named scenarios.
+
+    A source checkout's ``heli_sim_pkg/scenarios`` (next to the package directory) if it
+    exists, else the colcon install's ``share/heli_sim_pkg/scenarios`` found through
+    ``ament_index_python`` (if importable).
+
+    Raises
+    ------
+    FileNotFoundError
+        If neither exists.
+    """
+    src = Path(__file__).resolve().parent.parent / 'scenarios'
+    if src.is_dir():
+        return src
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        share = Path(get_package_share_directory('heli_sim_pkg')) / 'scenarios'
+        if share.is_dir():
+            return share
+    except Exception:  # ImportError, PackageNotFoundError: fall through to the error
+        pass
+    raise FileNotFoundError(f'no scenario directory: neither {src} exists nor an installed '
+                            'share/heli_sim_pkg/scenarios (via ament_index_python)')
+
+
+def _resolve(name_or_path: Union[str, Path]) -> Path:
+    s = str(name_or_path)
+    p = Path(s)
+    if p.suffix in ('.yaml', '.yml') or p.is_file() or '/' in s:
+        return p
+    return scenario_dir() / f'{s}.yaml'
+
+
+def list_scenarios() -> List[Tuple[str, str]]:
+    """(name, description) of every named scenario, sorted by name.
+
+    Files that do not load are listed with the description ``INVALID: <error>``.
+    """
+    out = []
+    for path in sorted(scenario_dir().glob('*.yaml')):
+        try:
+            sc = load_scenario(path)
+            out.append((sc.name, sc.description))
+        except ScenarioError as exc:
+            out.append((path.stem, f'INVALID: {exc}'))
+    return out
+
+
+def load_scenario(name_or_path: Union[str, Path]) -> Scenario:
+    """Load and validate a scenario.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A name (``paper_figure8`` -> ``scenario_dir()/paper_figure8.yaml``) or a file path.
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    ScenarioError
+        (a ValueError) ``<file>: <field path>: <reason>`` for any problem: missing file, YAML
+        syntax, unknown field, wrong type, negative duration/width, bad window, contradicting
+        events, events after the end, unknown trajectory/event type.
+    """
+    path = _resolve(name_or_path)
+    file = str(path)
+    if not path.is_file():
+        raise ScenarioError(file, '', 'no such scenario file' + (
+            f' (named scenarios: {", ".join(n for n, _ in _safe_names())})'
+            if '/' not in str(name_or_path) else ''))
+    try:
+        with open(path, 'r', encoding='utf-8') as fh:
+            raw = yaml.load(fh, Loader=_UniqueKeyLoader)  # noqa: S506 (safe loader subclass)
+    except yaml.YAMLError as exc:
+        raise ScenarioError(file, '', f'YAML error: {exc}') from None
+    return _parse(raw, file, path)
+
+
+def _safe_names():
+    try:
+        return [(p.stem, '') for p in sorted(scenario_dir().glob('*.yaml'))]
+    except FileNotFoundError:
+        return []
+
+
+def _parse(raw: Any, file: str, path: Path) -> Scenario:
+    c = _Ctx(file)
+    if not isinstance(raw, Mapping):
+        raise c.err('', f'the file must hold a mapping of fields, got {type(raw).__name__}')
+    c.mapping(raw, '', _TOP_FIELDS)
+    for key in _REQUIRED_TOP:
+        if key not in raw or raw[key] is None:
+            raise c.err(key, 'required field is missing')
+
+    name = raw['name']
+    if not isinstance(name, str) or not _NAME_RE.match(name):
+        raise c.err('name', f'expected a lower-case identifier (a-z, 0-9, _), got {name!r}')
+    if name != path.stem:
+        raise c.err('name', f'{name!r} must equal the file name without .yaml ({path.stem!r})')
+    desc = raw['description']
+    if not isinstance(desc, str) or not desc.strip() or '\n' in desc.strip():
+        raise c.err('description', f'expected a non-empty one-line string, got {desc!r}')
+    duration = c.number(raw['duration_s'], 'duration_s', 0.0, strict=True)
+    mode = raw['mode']
+    if mode not in MODES:
+        raise c.err('mode', f'expected one of {", ".join(MODES)}, got {mode!r}')
+    gains = raw['gains']
+    if gains not in KNOWN_GAIN_SETS:
+        raise c.err('gains', f'expected a gain-set name from {", ".join(KNOWN_GAIN_SETS)}, '
+                             f'got {gains!r}')
+    seed = raw.get('seed', 0)
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise c.err('seed', f'expected an integer >= 0, got {seed!r}')
+
+    # initial_state
+    ini = c.mapping(raw.get('initial_state') or {}, 'initial_state', _INITIAL_FIELDS)
+    pos = ini.get('position_ned', [0.0, 0.0, -10.0])
+    if not isinstance(pos, (list, tuple)) or len(pos) != 3 or not all(_is_num(v) for v in pos):
+        raise c.err('initial_state.position_ned', f'expected 3 finite numbers (m, NED), got {pos!r}')
+    pos = tuple(float(v) for v in pos)
+    yaw_deg = c.number(ini.get('yaw_deg', 0.0), 'initial_state.yaw_deg')
+    initial = InitialState(pos, yaw_deg)
+
+    # trajectory
+    traj_raw = raw['trajectory']
+    if not isinstance(traj_raw, Mapping):
+        raise c.err('trajectory', f'expected a mapping with a type, got {traj_raw!r}')
+    try:
+        traj = normalize_trajectory_spec(traj_raw, pos, yaw_deg)
+    except TrajectorySpecError as exc:
+        raise c.err(f'trajectory.{exc.field}' if exc.field else 'trajectory', exc.reason) from None
+    if mode == 'attitude' and traj['type'] != 'attitude_step':
+        raise c.err('trajectory.type', f"mode 'attitude' needs an attitude_step reference, "
+                                       f"got {traj['type']!r}")
+    if mode == 'trajectory' and traj['type'] == 'attitude_step':
+        raise c.err('trajectory.type', "attitude_step is only valid with mode 'attitude'")
+    for key, tkey in (('steps', 't_s'), ('waypoints', 't_s')):
+        for i, item in enumerate(traj.get(key, ())):
+            if item[tkey] > duration:
+                raise c.err(f'trajectory.{key}[{i}].{tkey}', f'{item[tkey]} s is after the end of '
+                                                            f'the run ({duration} s)')
+    if traj['type'] == 'attitude_step' and traj['step_time_s'] >= duration:
+        raise c.err('trajectory.step_time_s', f'{traj["step_time_s"]} s is not before the end of '
+                                              f'the run ({duration} s)')
+
+    # disturbances
+    dist_raw = raw.get('disturbances') or []
+    if not isinstance(dist_raw, list):
+        raise c.err('disturbances', f'expected a list of events, got {dist_raw!r}')
+    events_spec = []
+    try:
+        for i, ev in enumerate(dist_raw):
+            events_spec.append(normalize_event_spec(ev, i))
+        for i, ev in enumerate(events_spec):
+            end = ev.get('end_s')
+            if end is not None and end > duration:
+                raise DisturbanceSpecError('end_s', f'{end} s is after the end of the run '
+                                           f'({duration} s)', i)
+        DisturbanceSchedule([make_event(ev, i) for i, ev in enumerate(events_spec)],
+                            seed=seed, horizon_s=duration)
+    except DisturbanceSpecError as exc:
+        raise c.err(exc.path, exc.reason) from None
+
+    # plant
+    pl = c.mapping(raw.get('plant') or {}, 'plant', _PLANT_FIELDS)
+    tau = pl.get('flapping_time_constant_s')
+    if tau is not None:
+        tau = c.number(tau, 'plant.flapping_time_constant_s', 0.0)
+    aircraft = pl.get('aircraft')
+    if aircraft is not None:
+        if not isinstance(aircraft, str) or not aircraft:
+            raise c.err('plant.aircraft', f'expected a path to an aircraft YAML, got {aircraft!r}')
+        ap = Path(aircraft)
+        if not ap.is_absolute():
+            ap = (path.parent / ap).resolve()
+        if not ap.is_file():
+            raise c.err('plant.aircraft', f'file not found: {ap}')
+        aircraft = str(ap)
+    plant = PlantOverrides(tau, aircraft)
+
+    # rates
+    rt = c.mapping(raw.get('rates') or {}, 'rates', _RATE_FIELDS)
+    rates = Rates(**{k: (None if rt.get(k) is None else c.number(rt[k], f'rates.{k}', 0.0, True))
+                     for k in _RATE_FIELDS})
+    if rates.physics_rate_hz is not None:
+        for k in ('state_rate_hz', 'attitude_rate_hz', 'position_rate_hz'):
+            v = getattr(rates, k)
+            if v is not None and v > rates.physics_rate_hz:
+                raise c.err(f'rates.{k}', f'{v} Hz is faster than physics_rate_hz='
+                                          f'{rates.physics_rate_hz} Hz')
+
+    # windows
+    win_raw = raw.get('windows') or {}
+    if not isinstance(win_raw, Mapping):
+        raise c.err('windows', f'expected a mapping name: [start_s, end_s], got {win_raw!r}')
+    windows = {}
+    for wname, span in win_raw.items():
+        field = f'windows.{wname}'
+        if not isinstance(wname, str) or not _NAME_RE.match(wname):
+            raise c.err(field, 'window names must be lower-case identifiers')
+        if not isinstance(span, (list, tuple)) or len(span) != 2:
+            raise c.err(field, f'expected [start_s, end_s], got {span!r}')
+        vals = []
+        for j, v in enumerate(span):
+            if v == 'end':
+                v = duration
+            vals.append(c.number(v, f'{field}[{j}]'))
+        s, e = vals
+        if s < 0.0 or e > duration:
+            raise c.err(field, f'[{s}, {e}] lies outside the run [0, {duration}]')
+        if s >= e:
+            raise c.err(field, f'start {s} must be < end {e}')
+        windows[wname] = (s, e)
+    windows.setdefault('evaluation', (0.0, duration))
+
+    return Scenario(name=name, description=desc.strip(), duration_s=duration, mode=mode,
+                    trajectory=_freeze(traj), disturbances=tuple(_freeze(e) for e in events_spec),
+                    initial_state=initial, gains=gains, plant=plant, rates=rates, seed=seed,
+                    windows=types.MappingProxyType(windows), source_path=file)
