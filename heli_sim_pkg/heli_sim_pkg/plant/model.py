@@ -476,7 +476,9 @@ class HeliPlant:
             As in :meth:`derivative`.
         n_substeps : int, optional
             Number of sub-steps; default ``max(1, round(interval_s * physics_rate_hz))``
-            (200 Hz publication with 1000 Hz physics -> 5).
+            (200 Hz publication with 1000 Hz physics -> 5; with 500 Hz physics
+            ``round(2.5)`` -> 2 sub-steps of 2.5 ms: choose a physics rate that is a
+            multiple of the publication rate).
 
         Returns
         -------
