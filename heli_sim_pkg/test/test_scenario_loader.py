@@ -1,0 +1,172 @@
+"""Tests of heli_sim_pkg.scenario and scenario_cli: shipped files, every validation error, CLI."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from heli_sim_pkg.scenario import ScenarioError, list_scenarios, load_scenario, scenario_dir
+
+REPO = Path(__file__).resolve().parents[2]
+PAPER = ('paper_attitude_gust', 'paper_attitude_payload', 'paper_figure8')
+
+BASE = {
+    'name': 'case', 'description': 'a test case', 'duration_s': 10.0, 'mode': 'attitude',
+    'trajectory': {'type': 'attitude_step', 'target_deg': [5, 5, 5]},
+    'disturbances': [{'type': 'pulse', 'start_s': 5.0, 'width_s': 1.0, 'moment_nm': 10.0},
+                     {'type': 'payload_step', 'start_s': 6.0}],
+    'gains': 'table5', 'seed': 0, 'windows': {'disturbance': [5.0, 8.0]},
+}
+
+
+def _write(tmp_path, data, name='case'):
+    p = tmp_path / f'{name}.yaml'
+    p.write_text(yaml.safe_dump(data) if isinstance(data, dict) else data)
+    return p
+
+
+def _mod(**changes):
+    d = json.loads(json.dumps(BASE))
+    for k, v in changes.items():
+        d[k] = v
+    return d
+
+
+def test_all_shipped_scenarios_load_and_build():
+    names = [n for n, _ in list_scenarios()]
+    assert set(PAPER) | {'spray_dryden_hover', 'short_gust_test'} <= set(names)
+    for name in names:
+        sc = load_scenario(name)
+        assert sc.name == name and sc.description and '\n' not in sc.description
+        sched = sc.make_disturbance_schedule()
+        sched.sample(0.5 * sc.duration_s)
+        ref = sc.make_trajectory()
+        assert hasattr(ref, 'sample_attitude' if sc.mode == 'attitude' else 'sample')
+        assert sc.windows['evaluation'] == (0.0, sc.duration_s)
+
+
+def test_paper_scenarios_apply_what_the_paper_says():
+    g = load_scenario('paper_attitude_gust')
+    s = g.make_disturbance_schedule()
+    np.testing.assert_array_equal(s.sample(5.0).moment_body_nm, [10, 10, 10])
+    assert np.all(s.sample(6.0).moment_body_nm == 0) and g.gains == 'table5'
+    assert g.windows['disturbance'] == (5.0, 8.0) and g.duration_s == 10.0
+    att = g.make_trajectory().sample_attitude(0.0)
+    assert att.roll_rad == pytest.approx(np.radians(5)) and att.yaw_rad == pytest.approx(np.radians(5))
+    p = load_scenario('paper_attitude_payload').make_disturbance_schedule().sample(5.0)
+    assert p.mass_override_kg == 15.0
+    np.testing.assert_allclose(p.inertia_override_kg_m2, [0.42, 0.57, 0.91])
+    f8 = load_scenario('paper_figure8')
+    s = f8.make_disturbance_schedule()
+    assert f8.gains == 'table6' and f8.duration_s == 60.0 and f8.mode == 'trajectory'
+    np.testing.assert_array_equal(s.sample(14.99).moment_body_nm, [10, 10, 10])
+    assert np.all(s.sample(15.0).moment_body_nm == 0)
+    assert s.sample(19.99).mass_override_kg is None and s.sample(20.0).mass_override_kg == 15.0
+    assert f8.windows['disturbance'] == (5.0, 17.0) and f8.windows['payload'] == (20.0, 60.0)
+
+
+def test_scenario_is_frozen_and_dumps_to_json():
+    sc = load_scenario('paper_figure8')
+    with pytest.raises(Exception):
+        sc.duration_s = 5.0
+    with pytest.raises(TypeError):
+        sc.trajectory['period_s'] = 1.0
+    d = json.loads(json.dumps(sc.to_dict()))
+    assert d['trajectory']['type'] == 'figure8_climb' and d['windows']['payload'] == [20.0, 60.0]
+
+
+def test_scenario_dir_is_the_source_checkout():
+    assert scenario_dir() == REPO / 'heli_sim_pkg' / 'scenarios'
+
+
+def test_valid_base_case_loads(tmp_path):
+    sc = load_scenario(_write(tmp_path, BASE))
+    assert sc.disturbances[0]['axes'] == ('x', 'y', 'z')
+
+
+@pytest.mark.parametrize('data, field, reason', [
+    (_mod(colour='red'), 'colour', 'unknown field'),
+    (_mod(initial_state={'yaw_rad': 0.1}), 'initial_state.yaw_rad', 'degrees'),
+    (_mod(trajectory={'type': 'attitude_step', 'target': [5, 5, 5]}), 'trajectory.target',
+     'unknown field'),
+    (_mod(disturbances=[{'type': 'pulse', 'start_s': 5, 'width_s': 1, 'moment_nm': 1, 'gain': 2}]),
+     'disturbances[0].gain', 'unknown field'),
+    (_mod(duration_s='10 s'), 'duration_s', 'expected a finite number'),
+    (_mod(duration_s=True), 'duration_s', 'expected a finite number'),
+    (_mod(seed=1.5), 'seed', 'integer'),
+    (_mod(duration_s=-10.0), 'duration_s', 'must be >'),
+    (_mod(disturbances=[{'type': 'pulse', 'start_s': 5, 'width_s': -1, 'moment_nm': 10}]),
+     'disturbances[0].width_s', 'must be > 0'),
+    (_mod(disturbances=[{}, {'type': 'pulse', 'start_s': 5, 'width_s': 0, 'moment_nm': 10}]),
+     'disturbances[0].type', 'unknown event type'),
+    (_mod(disturbances=[{'type': 'pulse', 'start_s': 5, 'width_s': 1, 'moment_nm': 10},
+                        {'type': 'pulse', 'start_s': 5, 'width_s': -2, 'moment_nm': 10}]),
+     'disturbances[1].width_s', 'must be > 0'),
+    (_mod(windows={'late': [8.0, 12.0]}), 'windows.late', 'outside the run'),
+    (_mod(windows={'back': [6.0, 5.0]}), 'windows.back', 'must be < end'),
+    (_mod(windows={'neg': [-1.0, 5.0]}), 'windows.neg', 'outside the run'),
+    (_mod(disturbances=[{'type': 'payload_ramp', 'start_s': 2, 'flow_rate_kg_s': 1.0},
+                        {'type': 'payload_step', 'start_s': 6}]),
+     'disturbances[1].start_s', 'overlap'),
+    (_mod(disturbances=[{'type': 'pulse', 'start_s': 12, 'width_s': 1, 'moment_nm': 10}]),
+     'disturbances[0].start_s', 'after the end of the run'),
+    (_mod(disturbances=[{'type': 'steady_wind', 'wind_ned_m_s': [1, 0, 0], 'end_s': 11}]),
+     'disturbances[0].end_s', 'after the end of the run'),
+    (_mod(trajectory={'type': 'spiral'}), 'trajectory.type', 'unknown trajectory type'),
+    (_mod(disturbances=[{'type': 'tornado'}]), 'disturbances[0].type', 'unknown event type'),
+    (_mod(mode='trajectory'), 'trajectory.type', "only valid with mode 'attitude'"),
+    (_mod(mode='position'), 'mode', 'expected one of'),
+    (_mod(gains='table7'), 'gains', 'gain-set name'),
+    (_mod(name='other'), 'name', 'must equal the file name'),
+    (_mod(rates={'attitude_rate_hz': 2000, 'physics_rate_hz': 1000}), 'rates.attitude_rate_hz',
+     'faster than'),
+    (_mod(rates={'physics_rate_hz': -5}), 'rates.physics_rate_hz', 'must be >'),
+    (_mod(plant={'aircraft': 'nowhere.yaml'}), 'plant.aircraft', 'file not found'),
+    (_mod(plant={'flapping_time_constant_s': -0.01}), 'plant.flapping_time_constant_s', 'must be >='),
+    ({k: v for k, v in BASE.items() if k != 'gains'}, 'gains', 'required field is missing'),
+])
+def test_validation_errors_name_file_field_and_reason(tmp_path, data, field, reason):
+    path = _write(tmp_path, data)
+    with pytest.raises(ScenarioError) as info:
+        load_scenario(path)
+    err = info.value
+    assert err.file == str(path) and err.field == field, str(err)
+    assert reason in err.reason, str(err)
+    assert str(err).startswith(f'{path}: {field}: ')
+
+
+def test_yaml_syntax_and_duplicate_keys_are_refused(tmp_path):
+    with pytest.raises(ScenarioError, match='duplicate key'):
+        load_scenario(_write(tmp_path, 'name: case\nname: case\n'))
+    with pytest.raises(ScenarioError, match='YAML error'):
+        load_scenario(_write(tmp_path, 'name: [unclosed\n'))
+    with pytest.raises(ScenarioError, match='no such scenario file'):
+        load_scenario('does_not_exist')
+
+
+def _cli(*args):
+    env = dict(os.environ)
+    env['PYTHONPATH'] = os.pathsep.join(str(REPO / p) for p in
+                                        ('heli_sim_pkg', 'trajectory_pkg', 'feso_smc_controller_pkg'))
+    return subprocess.run([sys.executable, '-m', 'heli_sim_pkg.scenario_cli', *args],
+                          capture_output=True, text=True, env=env, timeout=60)
+
+
+def test_cli_list_validate_dump_exit_codes(tmp_path):
+    r = _cli('--list')
+    assert r.returncode == 0
+    lines = r.stdout.splitlines()
+    for name in PAPER:
+        assert any(line.startswith(name + ' ') for line in lines)
+    assert _cli('--validate', 'paper_figure8').returncode == 0
+    bad = _write(tmp_path, _mod(duration_s=-1.0))
+    r = _cli('--validate', str(bad))
+    assert r.returncode != 0 and 'duration_s' in r.stderr and str(bad) in r.stderr
+    r = _cli('--dump', 'paper_attitude_gust')
+    assert r.returncode == 0 and json.loads(r.stdout)['gains'] == 'table5'
+    assert _cli().returncode != 0  # usage error
