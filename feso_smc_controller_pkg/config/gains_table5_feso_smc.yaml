@@ -22,8 +22,8 @@ attitude_controller:
         delta_beta1_scale: [0.79, 0.49, 1.27]  # 0.01 beta1 per step
         delta_beta2_scale: [4.7, 0.71, 1.9]  # 0.01 beta2 per step
         delta_beta3_scale: [0.52, 0.41, 0.55]  # 0.01 beta3 per step
-        beta_lo_ratio: [0.5, 0.5, 0.5]
-        beta_hi_ratio: [2.0, 2.0, 2.0]
+        beta_lo_ratio: [0.7, 0.7, 0.7]  # keeps every corner of the beta box Hurwitz
+        beta_hi_ratio: [1.5, 1.5, 1.5]
       u_min: [-200.0, -200.0, -200.0]
       u_max: [200.0, 200.0, 200.0]
       u_rate_max: [100000.0, 100000.0, 100000.0]

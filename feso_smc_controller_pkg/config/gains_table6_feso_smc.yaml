@@ -22,8 +22,8 @@ attitude_controller:
         delta_beta1_scale: [0.74, 0.65, 1.45]  # 0.01 beta1 per step
         delta_beta2_scale: [5.05, 0.61, 2.08]  # 0.01 beta2 per step
         delta_beta3_scale: [0.64, 0.32, 0.51]  # 0.01 beta3 per step
-        beta_lo_ratio: [0.5, 0.5, 0.5]
-        beta_hi_ratio: [2.0, 2.0, 2.0]
+        beta_lo_ratio: [0.7, 0.7, 0.7]  # keeps every corner of the beta box Hurwitz
+        beta_hi_ratio: [1.5, 1.5, 1.5]
       u_min: [-200.0, -200.0, -200.0]
       u_max: [200.0, 200.0, 200.0]
       u_rate_max: [100000.0, 100000.0, 100000.0]
@@ -53,8 +53,8 @@ position_controller:
         delta_beta1_scale: [0.3, 0.45, 0.96]  # 0.01 beta1 per step
         delta_beta2_scale: [2.12, 0.79, 1.8]  # 0.01 beta2 per step
         delta_beta3_scale: [1.01, 0.97, 0.82]  # 0.01 beta3 per step
-        beta_lo_ratio: [0.5, 0.5, 0.5]
-        beta_hi_ratio: [2.0, 2.0, 2.0]
+        beta_lo_ratio: [0.7, 0.7, 0.7]  # keeps every corner of the beta box Hurwitz
+        beta_hi_ratio: [1.5, 1.5, 1.5]
       u_min: [-8.0, -8.0, -3.0]
       u_max: [8.0, 8.0, 3.0]
       u_rate_max: [1000.0, 1000.0, 1000.0]
@@ -76,8 +76,8 @@ position_controller:
         delta_beta1_scale: [4.12, 1.05, 0.27]  # 0.01 beta1 per step
         delta_beta2_scale: [1.24, 1.12, 0.53]  # 0.01 beta2 per step
         delta_beta3_scale: [0.42, 0.45, 0.72]  # 0.01 beta3 per step
-        beta_lo_ratio: [0.5, 0.5, 0.5]
-        beta_hi_ratio: [2.0, 2.0, 2.0]
+        beta_lo_ratio: [0.7, 0.7, 0.7]  # keeps every corner of the beta box Hurwitz
+        beta_hi_ratio: [1.5, 1.5, 1.5]
       u_min: [-0.35, -0.35, -20.0]
       u_max: [0.35, 0.35, 20.0]
       u_rate_max: [2.0, 2.0, 200.0]

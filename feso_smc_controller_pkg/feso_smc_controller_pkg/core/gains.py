@@ -59,8 +59,8 @@ class FuzzyConfig:
     e_scale: float
     de_scale: float
     delta_scale: tuple
-    beta_lo_ratio: float = 0.5
-    beta_hi_ratio: float = 2.0
+    beta_lo_ratio: float = 0.7
+    beta_hi_ratio: float = 1.5
     enabled: bool = True
     name: str = 'channel'
 
@@ -307,7 +307,7 @@ def loop_from_params(params, loop, controller_type, where='params'):
     if has_fuzzy:
         fe, fde = g('fuzzy.e_scale'), g('fuzzy.de_scale')
         fd = [g(f'fuzzy.delta_beta{j}_scale') for j in (1, 2, 3)]
-        flo, fhi = g('fuzzy.beta_lo_ratio', 0.5), g('fuzzy.beta_hi_ratio', 2.0)
+        flo, fhi = g('fuzzy.beta_lo_ratio', 0.7), g('fuzzy.beta_hi_ratio', 1.5)
     channels = []
     for i, chn in enumerate(_CHANNEL_NAMES[loop]):
         name = f'{loop}.{chn}'

@@ -127,9 +127,12 @@ class ESO:
         if beta_box is None:
             beta_box = [(b, b) for b in self.beta_nominal]
         self.beta_box = tuple((float(lo), float(hi)) for lo, hi in beta_box)
-        limit = min(euler_step_limit(self.linear_matrix(c)) for c in self.corners())
+        limits = [(euler_step_limit(self.linear_matrix(c)), c) for c in self.corners()]
+        limit, worst = min(limits)
         if limit <= 0.0:
-            raise ValueError('ESO: linearised observer is not Hurwitz for the given gains')
+            raise ValueError(f'ESO: linearised observer (fal linear zone) is not Hurwitz at '
+                             f'beta = {tuple(round(b, 6) for b in worst)} (zeta={zeta!r}); '
+                             'narrow the beta bounds (beta_lo_ratio/beta_hi_ratio)')
         self.euler_limit_s = limit
         self.max_substep_s = substep_safety * limit
         self.x_hat = [0.0, 0.0, 0.0]
@@ -233,7 +236,7 @@ class FESO(ESO):
     """
 
     def __init__(self, b0, beta1, beta2, beta3, zeta, e_scale, de_scale, delta_scale,
-                 lambda1=0.5, lambda2=0.25, beta_lo_ratio=0.5, beta_hi_ratio=2.0,
+                 lambda1=0.5, lambda2=0.25, beta_lo_ratio=0.7, beta_hi_ratio=1.5,
                  tuner=None, enabled=True, substep_safety=0.5):
         box = [(beta_lo_ratio * b, beta_hi_ratio * b) for b in (beta1, beta2, beta3)]
         super().__init__(b0, beta1, beta2, beta3, zeta, lambda1, lambda2, substep_safety,

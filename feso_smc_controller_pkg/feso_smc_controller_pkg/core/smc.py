@@ -112,13 +112,14 @@ class ChannelController:
                                  f.delta_scale, g.lambda1, g.lambda2, f.beta_lo_ratio,
                                  f.beta_hi_ratio, enabled=True, substep_safety=substep_safety)
         self.u = 0.0
+        self.limiter.reset(0.0)  # the output starts at 0: the rate limit applies from step 1
         self.telemetry = ChannelTelemetry(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         self.fault_count = 0
 
     def reset(self, y=None, ydot=0.0):
         """Zero the output; re-initialise the observer at y (or on the next step)."""
         self.u = 0.0
-        self.limiter.reset()
+        self.limiter.reset(0.0)
         if self.observer is not None:
             if y is None:
                 self.observer.initialised = False
