@@ -9,9 +9,15 @@
 
   <exec_depend>rclpy</exec_depend>
   <exec_depend>std_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>interfaces_pkg</exec_depend>
+  <exec_depend>trajectory_pkg</exec_depend>
+  <exec_depend>feso_smc_controller_pkg</exec_depend>
+  <exec_depend>ament_index_python</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <!-- rosbags (PyPI, no rosdep key): installed by scripts/setup.sh -->
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

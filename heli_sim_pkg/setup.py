@@ -23,6 +23,9 @@ setup(
     tests_require=['pytest'],
     entry_points={
         'console_scripts': [
+            'heli_sim = heli_sim_pkg.heli_sim_node:main',
+            'disturbance = heli_sim_pkg.disturbance_node:main',
+            'recorder = heli_sim_pkg.recorder_node:main',
         ],
     },
 )

@@ -105,7 +105,7 @@ inputs_hash() {
   (cd "$ROOT" && find interfaces_pkg heli_sim_pkg feso_smc_controller_pkg trajectory_pkg \
       -path '*/test' -prune -o -type f \
       \( -name package.xml -o -name CMakeLists.txt -o -name '*.msg' -o -name setup.py -o -name setup.cfg \
-         -o -path '*/resource/*' -o -path '*/config/*' -o -path '*/scenarios/*' -o -path '*/launch/*' \) -print \
+         -o -path '*/resource/*' -o -path '*/heli_graph/*.py' -o -path '*/config/*' -o -path '*/scenarios/*' -o -path '*/launch/*' \) -print \
     | LC_ALL=C sort | xargs sha256sum; echo "$want"; cat colcon.meta) | sha256sum | cut -d' ' -f1
 }
 want_build="$(inputs_hash)"

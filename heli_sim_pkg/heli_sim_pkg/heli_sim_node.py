@@ -1,0 +1,309 @@
+"""Node ``heli_sim``: the 6-DOF helicopter, stepped in lockstep with the controllers or in real time.
+
+A thin shell around :class:`heli_sim_pkg.simulator.Simulator` (docs/graph.md for the protocol):
+it turns parameters into a Simulator, RotorCommand/Disturbance messages into its intake calls, and
+its outputs into HeliState, Odometry and Clock messages.
+"""
+import json
+import math
+import os
+import signal
+import sys
+import time
+
+import rclpy
+from interfaces_pkg.msg import Disturbance, HeliState, RotorCommand
+from nav_msgs.msg import Odometry
+from rclpy.duration import Duration
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+from rosgraph_msgs.msg import Clock as ClockMsg
+from std_msgs.msg import String
+
+import heli_graph as graph
+
+from . import messages
+from .plant import DEFAULT_PARAMS_PATH, load_params
+from .simulator import SimulationDiverged, Simulator
+
+MODES = ('lockstep', 'realtime')
+
+
+def default_aircraft_file():
+    """The installed aircraft YAML (share/heli_sim_pkg/config), else the source one."""
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        path = os.path.join(get_package_share_directory('heli_sim_pkg'), 'config', 'align_e1_plus.yaml')
+        if os.path.exists(path):
+            return path
+    except Exception:
+        pass
+    return str(DEFAULT_PARAMS_PATH)
+
+
+class HeliSimNode(Node):
+    """See the module docstring and README (parameters, topics)."""
+
+    def __init__(self):
+        super().__init__('heli_sim')
+        d = lambda name, default, text, **kw: graph.declare(self, name, default, text, **kw)  # noqa: E731
+        self.mode = d('mode', 'lockstep', 'lockstep: wait for the command answering each state; '
+                      'realtime: step on the wall clock.', read_only=True, choices=MODES)
+        state_rate = d('state_rate_hz', 200.0, 'State publication (and lockstep step) rate, Hz.',
+                       read_only=True, float_range=(1.0, 2000.0))
+        physics_rate = d('physics_rate_hz', 1000.0, 'RK4 rate, Hz; a whole multiple of state_rate_hz.',
+                         read_only=True, float_range=(1.0, 20000.0))
+        aircraft = d('aircraft_file', '', 'Aircraft parameter YAML; empty = the installed '
+                     'config/align_e1_plus.yaml.', read_only=True)
+        tau = d('flapping_time_constant_s', -1.0, 'Override of the aircraft file\'s flapping time '
+                'constant, s; negative = keep the file\'s value.', read_only=True,
+                float_range=(-1.0, 1.0))
+        position = d('initial_position_ned', [0.0, 0.0, -10.0], 'Initial position (trimmed hover), NED, m.',
+                     read_only=True)
+        yaw_deg = d('initial_yaw_deg', 0.0, 'Initial heading, deg.', read_only=True,
+                    float_range=(-360.0, 360.0))
+        self.duration_s = d('duration_s', 0.0, 'Stop after this much sim time, s; 0 = run until stopped.',
+                            read_only=True, float_range=(0.0, 1e6))
+        self.command_timeout_s = d('command_timeout_s', 2.0, 'Lockstep: how long to wait for the '
+                                   'command answering a state before going on with the last one, s.',
+                                   float_range=(0.001, 600.0))
+        self.startup_timeout_s = d('startup_timeout_s', 60.0, 'Lockstep: how long to wait for the '
+                                   'first answers (discovery), s.', float_range=(0.1, 3600.0))
+        self.wait_for_disturbance = d('wait_for_disturbance', False, 'Lockstep: also wait for the '
+                                      'disturbance answering each state (set when a disturbance '
+                                      'node runs, so its effect is deterministic).', read_only=True)
+        self.min_state_subscribers = d('min_state_subscribers', 0, 'Startup gate: wait until '
+                                       '/heli/state has this many subscribers.', read_only=True,
+                                       int_range=(0, 100))
+        reject = d('command_reject_rad', 0.6, 'Commands with any |blade pitch| beyond this are '
+                   'rejected as corrupt, rad (valid ones beyond the physical limits are saturated).',
+                   read_only=True, float_range=(0.01, 3.2))
+        self.run_info = d('run_info', '', 'JSON describing the run (scenario, controller), published '
+                          'latched on /heli/run_info for the bag.', read_only=True)
+        self.status_period_s = d('status_period_s', 1.0, 'Wall-clock period of /heli/sim_status and '
+                                 'of the progress log line, s.', float_range=(0.05, 3600.0))
+
+        if len(position) != 3 or not all(math.isfinite(x) for x in position):
+            raise ValueError(f'parameter initial_position_ned = {list(position)} must be 3 finite numbers (m)')
+        params = load_params(aircraft or default_aircraft_file())
+        if tau >= 0.0:
+            params = params.replace(flapping_time_constant_s=tau)
+        self.sim = Simulator(params, state_rate, physics_rate, tuple(position),
+                             math.radians(yaw_deg), reject)
+        self.get_logger().info(
+            f'{self.mode} at {state_rate:g} Hz (physics {physics_rate:g} Hz), trim collective '
+            f'{self.sim.trim_inputs[0]:.5f} rad, roll {math.degrees(self.sim.trim.state[6]):.3f} deg, '
+            f'aircraft {aircraft or default_aircraft_file()}')
+
+        self.pub_state = graph.make_publisher(self, HeliState, graph.TOPIC_STATE)
+        self.pub_odom = graph.make_publisher(self, Odometry, graph.TOPIC_ODOM)
+        self.pub_clock = graph.make_publisher(self, ClockMsg, graph.TOPIC_CLOCK, graph.clock_qos())
+        self.pub_status = graph.make_publisher(self, String, graph.TOPIC_SIM_STATUS)
+        self.pub_info = graph.make_publisher(self, String, graph.TOPIC_RUN_INFO)
+        graph.make_subscription(self, RotorCommand, graph.TOPIC_ROTOR_CMD, self._on_command)
+        graph.make_subscription(self, Disturbance, graph.TOPIC_DISTURBANCE, self._on_disturbance)
+
+        self.commands = {}       # state_step -> RotorCommand (lockstep answers not yet used)
+        self.disturbances = {}   # state_step -> Disturbance
+        self.counters = {'missed_commands': 0, 'missed_disturbances': 0, 'late_commands': 0,
+                         'stale_messages': 0}
+        self.got_command = False
+        self.wall_start = None
+        self.last_status_wall = 0.0
+        self.error = None
+        self.finished = False
+
+    # ------------------------------------------------------------------ intake
+    def _on_command(self, msg):
+        k = msg.state_step
+        if self.mode == 'lockstep':
+            if k < self.sim.step:
+                self.counters['stale_messages'] += 1
+                return
+            self.commands[k] = msg
+        else:
+            if k < self.sim.step:  # answers an older state than the one last published
+                self.counters['late_commands'] += 1
+            self._take_command(msg)
+
+    def _on_disturbance(self, msg):
+        k = msg.state_step
+        if self.mode == 'lockstep':
+            if k < self.sim.step:
+                self.counters['stale_messages'] += 1
+                return
+            self.disturbances[k] = msg
+        else:
+            self._take_disturbance(msg)
+
+    def _take_command(self, msg):
+        reason = self.sim.apply_command(messages.rotor_inputs_tuple(msg.inputs))
+        if reason:
+            self.get_logger().warning(f'rejected /heli/rotor_cmd for step {msg.state_step}: {reason} '
+                                      f'(rejected so far: {self.sim.counters["rejected_commands"]}); '
+                                      'the last valid command holds', throttle_duration_sec=1.0)
+        else:
+            self.got_command = True
+
+    def _take_disturbance(self, msg):
+        reason = self.sim.apply_disturbance(**messages.disturbance_args(msg))
+        if reason:
+            self.get_logger().warning(f'rejected /heli/disturbance for step {msg.state_step}: {reason}',
+                                      throttle_duration_sec=1.0)
+
+    # ------------------------------------------------------------------ output
+    def publish_state(self):
+        out = self.sim.outputs()
+        self.pub_state.publish(messages.state_msg(out))
+        self.pub_odom.publish(messages.odometry_msg(out))
+        clock = ClockMsg()
+        graph.set_stamp(clock.clock, out['stamp_ns'])
+        self.pub_clock.publish(clock)
+
+    def status(self):
+        wall = time.monotonic() - self.wall_start if self.wall_start else 0.0
+        sim_s = self.sim.time_ns * 1e-9
+        data = {'node': 'heli_sim', 'mode': self.mode, 'step': self.sim.step, 'sim_time_s': sim_s,
+                'wall_time_s': wall, 'realtime_factor': (sim_s / wall) if wall > 0 else 0.0,
+                'finished': self.finished, 'error': self.error}
+        data.update(self.sim.counters)
+        data.update(self.counters)
+        return data
+
+    def publish_status(self, force=False):
+        now = time.monotonic()
+        if not force and now - self.last_status_wall < self.status_period_s:
+            return
+        self.last_status_wall = now
+        data = self.status()
+        self.pub_status.publish(graph.status_message(String, data))
+        self.get_logger().info(
+            f'progress: sim {data["sim_time_s"]:.2f} s, wall {data["wall_time_s"]:.2f} s, '
+            f'real-time factor {data["realtime_factor"]:.2f}, missed {data["missed_commands"]}, '
+            f'rejected {data["rejected_commands"]}, late {data["late_commands"]}')
+
+    def done(self):
+        return self.duration_s > 0 and self.sim.time_ns >= round(self.duration_s * 1e9)
+
+    # ------------------------------------------------------------------ lockstep
+    def wait_for(self, executor, predicate, timeout_s, stop):
+        deadline = time.monotonic() + timeout_s
+        while not predicate():
+            if stop() or not rclpy.ok():
+                return False
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return False
+            executor.spin_once(timeout_sec=min(remaining, 0.05))
+        return True
+
+    def run_lockstep(self, executor, stop):
+        gate = lambda: (self.count_subscribers(graph.TOPIC_STATE) >= self.min_state_subscribers  # noqa: E731
+                        and self.count_publishers(graph.TOPIC_ROTOR_CMD) >= 1)
+        self.get_logger().info(f'waiting for {self.min_state_subscribers} subscriber(s) of '
+                               f'{graph.TOPIC_STATE} and a publisher of {graph.TOPIC_ROTOR_CMD}')
+        if not self.wait_for(executor, gate, self.startup_timeout_s, stop):
+            if not stop():
+                self.error = (f'startup: no controller found within {self.startup_timeout_s} s '
+                              f'({self.count_subscribers(graph.TOPIC_STATE)} subscriber(s) of '
+                              f'{graph.TOPIC_STATE}, {self.count_publishers(graph.TOPIC_ROTOR_CMD)} '
+                              f'publisher(s) of {graph.TOPIC_ROTOR_CMD})')
+            return
+        self.wall_start = time.monotonic()
+        first = True
+        while not stop() and rclpy.ok():
+            k = self.sim.step
+            self.publish_state()
+            self.publish_status()
+            if self.done():
+                break
+            timeout = self.startup_timeout_s if first else self.command_timeout_s
+            need_dist = self.wait_for_disturbance
+            ready = lambda: k in self.commands and (not need_dist or k in self.disturbances)  # noqa: E731
+            if not self.wait_for(executor, ready, timeout, stop):
+                if stop():
+                    break
+                if k not in self.commands:
+                    self.counters['missed_commands'] += 1
+                    self.get_logger().warning(f'no rotor command answered step {k} within {timeout} s: '
+                                              'going on with the last command', throttle_duration_sec=1.0)
+                if need_dist and k not in self.disturbances:
+                    self.counters['missed_disturbances'] += 1
+                    self.get_logger().warning(f'no disturbance answered step {k} within {timeout} s',
+                                              throttle_duration_sec=1.0)
+            first = False
+            if k in self.disturbances:
+                self._take_disturbance(self.disturbances.pop(k))
+            if k in self.commands:
+                self._take_command(self.commands.pop(k))
+            self.sim.advance()
+
+    # ------------------------------------------------------------------ realtime
+    def run_realtime(self, executor, stop):
+        period = self.sim.dt_s
+        self.wall_start = time.monotonic()
+        next_tick = self.wall_start
+        self.publish_state()
+        while not stop() and rclpy.ok() and not self.done():
+            next_tick += period
+            while True:
+                remaining = next_tick - time.monotonic()
+                if remaining <= 0:
+                    break
+                executor.spin_once(timeout_sec=remaining)
+            self.sim.advance()
+            self.publish_state()
+            self.publish_status()
+
+    def run(self, stop):
+        executor = SingleThreadedExecutor()
+        executor.add_node(self)
+        if self.run_info:
+            self.pub_info.publish(String(data=self.run_info))
+        try:
+            if self.mode == 'lockstep':
+                self.run_lockstep(executor, stop)
+            else:
+                self.run_realtime(executor, stop)
+            self.finished = self.done()
+        except SimulationDiverged as exc:
+            self.error = str(exc)
+            last = exc.last_good
+            self.get_logger().error(
+                f'{exc}. Last good state: position NED {tuple(round(x, 3) for x in last["position_ned_m"])} m, '
+                f'attitude {tuple(round(math.degrees(x), 2) for x in last["euler_rad"])} deg, '
+                f'rates {tuple(round(x, 3) for x in last["body_rates_rad_s"])} rad/s')
+        self.publish_status(force=True)
+        for pub in (self.pub_state, self.pub_odom, self.pub_status, self.pub_info):
+            pub.wait_for_all_acked(Duration(seconds=2.0))
+        executor.remove_node(self)
+        if self.error:
+            self.get_logger().error(f'stopped: {self.error}')
+            return 1
+        self.get_logger().info(f'finished: {json.dumps(self.status(), sort_keys=True)}')
+        return 0
+
+
+def main(args=None):
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stopping = []
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stopping.append(True))
+    code = 0
+    node = None
+    try:
+        node = HeliSimNode()
+        code = node.run(lambda: bool(stopping))
+    except ValueError as exc:
+        print(f'heli_sim: {exc}', file=sys.stderr)
+        code = 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    sys.exit(code)
+
+
+if __name__ == '__main__':
+    main()

@@ -1,0 +1,121 @@
+"""Conversions between the simulator's quantities and the graph's messages.
+
+No rclpy: the node and the in-process runner build byte-identical messages with these.
+Frames: HeliState is NED/FRD (docs/conventions.md); nav_msgs/Odometry is converted to the
+ROS convention (REP 103: ENU world ``map``, FLU body ``base_link``) so RViz shows it upright.
+"""
+import math
+
+from geometry_msgs.msg import Vector3
+from interfaces_pkg.msg import Disturbance, HeliState, RotorInputs
+from nav_msgs.msg import Odometry
+
+FRAME_NED = 'ned'
+
+
+def _vec(v):
+    return Vector3(x=float(v[0]), y=float(v[1]), z=float(v[2]))
+
+
+def _set_stamp(stamp, t_ns):
+    stamp.sec, stamp.nanosec = divmod(int(t_ns), 1_000_000_000)
+
+
+def rotor_inputs_msg(inputs):
+    """(collective, lon, lat, tail) rad -> interfaces_pkg/RotorInputs."""
+    c, lo, la, t = (float(x) for x in inputs)
+    return RotorInputs(collective=c, lon_cyclic=lo, lat_cyclic=la, tail_collective=t)
+
+
+def rotor_inputs_tuple(msg):
+    """interfaces_pkg/RotorInputs -> (collective, lon, lat, tail) rad."""
+    return (msg.collective, msg.lon_cyclic, msg.lat_cyclic, msg.tail_collective)
+
+
+def state_msg(out):
+    """Simulator.outputs() -> interfaces_pkg/HeliState."""
+    msg = HeliState()
+    _set_stamp(msg.header.stamp, out['stamp_ns'])
+    msg.header.frame_id = FRAME_NED
+    msg.step = int(out['step'])
+    msg.position = _vec(out['position_ned_m'])
+    msg.velocity_body = _vec(out['velocity_body_m_s'])
+    msg.velocity_ground = _vec(out['velocity_ned_m_s'])
+    msg.roll, msg.pitch, msg.yaw = (float(x) for x in out['euler_rad'])
+    msg.angular_velocity = _vec(out['body_rates_rad_s'])
+    msg.flap_lon, msg.flap_lat = (float(x) for x in out['flapping_rad'])
+    msg.mass = float(out['mass_kg'])
+    msg.inertia = _vec(out['inertia_diag_kg_m2'])
+    msg.applied_inputs = rotor_inputs_msg(out['applied_inputs'])
+    return msg
+
+
+def _quat_zyx(roll, pitch, yaw):
+    """Quaternion (w, x, y, z) of R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return (cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy,
+            cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy)
+
+
+def odometry_msg(out, world_frame='map', body_frame='base_link'):
+    """Simulator.outputs() -> nav_msgs/Odometry in ENU (world) / FLU (body).
+
+    NED -> ENU swaps x and y and negates z; FRD -> FLU negates y and z. The ENU/FLU attitude
+    is therefore roll' = roll, pitch' = -pitch, yaw' = pi/2 - yaw.
+    """
+    msg = Odometry()
+    _set_stamp(msg.header.stamp, out['stamp_ns'])
+    msg.header.frame_id = world_frame
+    msg.child_frame_id = body_frame
+    n, e, d = out['position_ned_m']
+    msg.pose.pose.position.x, msg.pose.pose.position.y, msg.pose.pose.position.z = e, n, -d
+    roll, pitch, yaw = out['euler_rad']
+    w, x, y, z = _quat_zyx(roll, -pitch, math.pi / 2 - yaw)
+    q = msg.pose.pose.orientation
+    q.w, q.x, q.y, q.z = w, x, y, z
+    u, v, wb = out['velocity_body_m_s']
+    msg.twist.twist.linear = _vec((u, -v, -wb))
+    p, qr, r = out['body_rates_rad_s']
+    msg.twist.twist.angular = _vec((p, -qr, -r))
+    return msg
+
+
+def state_from_msg(msg):
+    """interfaces_pkg/HeliState -> dict of tuples (what the controllers and analysis read)."""
+    return {
+        'step': msg.step,
+        'stamp_ns': msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec,
+        'position_ned_m': (msg.position.x, msg.position.y, msg.position.z),
+        'velocity_body_m_s': (msg.velocity_body.x, msg.velocity_body.y, msg.velocity_body.z),
+        'velocity_ned_m_s': (msg.velocity_ground.x, msg.velocity_ground.y, msg.velocity_ground.z),
+        'euler_rad': (msg.roll, msg.pitch, msg.yaw),
+        'body_rates_rad_s': (msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z),
+        'mass_kg': msg.mass,
+        'inertia_diag_kg_m2': (msg.inertia.x, msg.inertia.y, msg.inertia.z),
+    }
+
+
+def disturbance_msg(sample):
+    """heli_sim_pkg.disturbances.DisturbanceSample -> interfaces_pkg/Disturbance (no stamp)."""
+    msg = Disturbance()
+    msg.force = _vec(sample.force_body_n)
+    msg.moment = _vec(sample.moment_body_nm)
+    msg.wind = _vec(sample.wind_ned_m_s)
+    if sample.mass_override_kg is not None:
+        msg.override_mass_properties = True
+        msg.mass = float(sample.mass_override_kg)
+        msg.inertia = _vec(sample.inertia_override_kg_m2)
+    return msg
+
+
+def disturbance_args(msg):
+    """interfaces_pkg/Disturbance -> keyword arguments of Simulator.apply_disturbance."""
+    args = {'force_body_n': (msg.force.x, msg.force.y, msg.force.z),
+            'moment_body_nm': (msg.moment.x, msg.moment.y, msg.moment.z),
+            'wind_ned_m_s': (msg.wind.x, msg.wind.y, msg.wind.z)}
+    if msg.override_mass_properties:
+        args['mass_kg'] = msg.mass
+        args['inertia_diag'] = (msg.inertia.x, msg.inertia.y, msg.inertia.z)
+    return args

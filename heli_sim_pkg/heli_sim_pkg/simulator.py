@@ -1,0 +1,174 @@
+"""The simulator's bookkeeping around the plant: steps, stamps, command and disturbance intake.
+
+Pure Python (no rclpy): the ``heli_sim`` node and the in-process runner both drive a
+:class:`Simulator`, so a lockstep graph run and an in-process run apply exactly the same rules.
+
+Rules (docs/graph.md, docs/plant.md):
+- Step ``k`` is at ``t_k = k * step_ns`` nanoseconds (integers: no drift).
+- The run starts from the hover trim at the given position and heading; until a valid command
+  arrives the trim inputs are held.
+- A command with a non-finite value, or a value beyond ``reject_limit_rad`` (no blade pitch of
+  this aircraft comes near it: it is a corrupted or mis-scaled message), is rejected and counted;
+  the last valid command holds. A valid command beyond the aircraft's physical limits is
+  saturated there by the plant (and counted as saturated).
+- A disturbance with a non-finite value or a non-positive mass/inertia override is rejected and
+  counted; the last valid one holds.
+- A state outside the sanity envelope (``plant.check_envelope``) stops the run with
+  :class:`SimulationDiverged`, which carries the last good state; it is never published.
+"""
+import math
+
+from .plant import HeliPlant, check_envelope, clip_inputs, plant_outputs, trim_hover
+
+ZERO3 = (0.0, 0.0, 0.0)
+
+
+class SimulationDiverged(RuntimeError):
+    """The state left the sanity envelope; ``last_good`` holds the step and outputs before it."""
+
+    def __init__(self, step, reason, last_good_step, last_good_outputs):
+        super().__init__(f'simulation diverged at step {step}: {reason}; '
+                         f'stopped at the last good state (step {last_good_step})')
+        self.step = step
+        self.reason = reason
+        self.last_good_step = last_good_step
+        self.last_good = last_good_outputs
+
+
+def _finite(values):
+    return all(math.isfinite(v) for v in values)
+
+
+class Simulator:
+    """Plant + step counter + command/disturbance intake.
+
+    Parameters
+    ----------
+    params : heli_sim_pkg.plant.HeliParams
+    state_rate_hz : float
+        Publication rate; one :meth:`advance` is ``1/state_rate_hz`` seconds. It must give a
+        whole number of nanoseconds per step (200 Hz -> 5,000,000 ns).
+    physics_rate_hz : float
+        RK4 rate; must be a whole multiple of ``state_rate_hz``.
+    position_ned : sequence of 3 float
+        Initial position, NED, m.
+    yaw_rad : float
+        Initial heading, rad.
+    reject_limit_rad : float
+        Commands with any |blade pitch| beyond this are rejected (default 0.6 rad = 34 deg).
+    """
+
+    def __init__(self, params, state_rate_hz=200.0, physics_rate_hz=1000.0,
+                 position_ned=ZERO3, yaw_rad=0.0, reject_limit_rad=0.6):
+        state_rate_hz = float(state_rate_hz)
+        physics_rate_hz = float(physics_rate_hz)
+        if not (math.isfinite(state_rate_hz) and state_rate_hz > 0):
+            raise ValueError(f'state_rate_hz = {state_rate_hz!r} must be > 0')
+        step_ns = 1e9 / state_rate_hz
+        if abs(step_ns - round(step_ns)) > 1e-6:
+            raise ValueError(f'state_rate_hz = {state_rate_hz!r} does not give a whole number of '
+                             f'nanoseconds per step ({step_ns!r} ns)')
+        ratio = physics_rate_hz / state_rate_hz
+        if not (math.isfinite(ratio) and ratio >= 1 and abs(ratio - round(ratio)) < 1e-9):
+            raise ValueError(f'physics_rate_hz = {physics_rate_hz!r} must be a whole multiple of '
+                             f'state_rate_hz = {state_rate_hz!r}')
+        if not (reject_limit_rad > 0):
+            raise ValueError(f'reject_limit_rad = {reject_limit_rad!r} must be > 0')
+        self.params = params
+        self.state_rate_hz = state_rate_hz
+        self.step_ns = int(round(step_ns))
+        self.dt_s = self.step_ns * 1e-9
+        self.substeps = int(round(ratio))
+        self.reject_limit_rad = float(reject_limit_rad)
+        trim = trim_hover(params, position_ned=tuple(float(x) for x in position_ned),
+                          yaw_rad=float(yaw_rad))
+        self.trim = trim
+        self.plant = HeliPlant(params, physics_rate_hz=physics_rate_hz, state=trim.state)
+        self.trim_inputs = tuple(trim.inputs)
+        self.inputs = self.trim_inputs          # held command (valid, before saturation)
+        self.applied_inputs = self.trim_inputs  # what the plant used over the last step
+        self.force_body_n = ZERO3
+        self.moment_body_nm = ZERO3
+        self.wind_ned_m_s = ZERO3
+        self.step = 0
+        self.counters = {'rejected_commands': 0, 'saturated_commands': 0,
+                         'rejected_disturbances': 0, 'commands': 0, 'disturbances': 0}
+        self.last_reject_reason = None
+
+    # ------------------------------------------------------------------ time
+    @property
+    def time_ns(self):
+        """Stamp of the current state, ns."""
+        return self.step * self.step_ns
+
+    # ------------------------------------------------------------------ intake
+    def apply_command(self, inputs):
+        """Take a rotor command (4 blade-pitch angles, rad). Returns None, or the rejection reason."""
+        values = tuple(float(x) for x in inputs)
+        if len(values) != 4 or not _finite(values):
+            return self._reject('rejected_commands', f'non-finite rotor command {values}')
+        worst = max(abs(v) for v in values)
+        if worst > self.reject_limit_rad:
+            return self._reject('rejected_commands',
+                                f'rotor command {values} has |blade pitch| {worst:.3f} rad beyond the '
+                                f'rejection limit {self.reject_limit_rad} rad')
+        if clip_inputs(self.params, values) != values:
+            self.counters['saturated_commands'] += 1
+        self.counters['commands'] += 1
+        self.inputs = values
+        return None
+
+    def apply_disturbance(self, force_body_n, moment_body_nm, wind_ned_m_s,
+                          mass_kg=None, inertia_diag=None):
+        """Take a disturbance (held from the next step on). Returns None, or the rejection reason."""
+        f = tuple(float(x) for x in force_body_n)
+        m = tuple(float(x) for x in moment_body_nm)
+        w = tuple(float(x) for x in wind_ned_m_s)
+        if not _finite(f + m + w):
+            return self._reject('rejected_disturbances', f'non-finite disturbance force={f} moment={m} wind={w}')
+        if mass_kg is not None:
+            inertia = tuple(float(x) for x in inertia_diag)
+            if not (math.isfinite(mass_kg) and mass_kg > 0 and _finite(inertia) and min(inertia) > 0):
+                return self._reject('rejected_disturbances',
+                                    f'mass override {mass_kg!r} kg / inertia {inertia} must be finite and > 0')
+            if (float(mass_kg), inertia) != (self.plant.mass_kg, tuple(self.plant.inertia_diag_kg_m2)):
+                self.plant.set_mass_properties(float(mass_kg), inertia)
+        self.force_body_n, self.moment_body_nm, self.wind_ned_m_s = f, m, w
+        self.counters['disturbances'] += 1
+        return None
+
+    def _reject(self, counter, reason):
+        self.counters[counter] += 1
+        self.last_reject_reason = reason
+        return reason
+
+    # ------------------------------------------------------------------ stepping
+    def advance(self):
+        """Integrate one state period with the held command and disturbance; step += 1.
+
+        Raises
+        ------
+        SimulationDiverged
+            If the new state is outside the sanity envelope (the plant keeps the last good state).
+        """
+        before = list(self.plant.state)
+        before_time = self.plant.time_s
+        applied = clip_inputs(self.params, self.inputs)
+        new = self.plant.advance(self.dt_s, applied, self.wind_ned_m_s, self.force_body_n,
+                                 self.moment_body_nm, n_substeps=self.substeps)
+        reason = check_envelope(new)
+        if reason is not None:
+            last_good = plant_outputs(before, self.plant.mass_kg, self.plant.inertia_diag_kg_m2)
+            self.plant.set_state(before, before_time)
+            raise SimulationDiverged(self.step + 1, reason, self.step, last_good)
+        self.applied_inputs = applied
+        self.step += 1
+        return new
+
+    def outputs(self):
+        """Message quantities of the current state (``plant_outputs`` + step, stamp, applied inputs)."""
+        out = plant_outputs(self.plant.state, self.plant.mass_kg, self.plant.inertia_diag_kg_m2)
+        out['step'] = self.step
+        out['stamp_ns'] = self.time_ns
+        out['applied_inputs'] = self.applied_inputs
+        return out

@@ -1,0 +1,216 @@
+"""heli_graph: what every node of the graph shares: topic names, QoS, stamps, QoS-event logging, parameters.
+
+This is the only module of the project's ROS side that more than one node imports; it holds the
+graph's conventions (docs/graph.md) in one place.  It imports rclpy, so the pure cores never
+import it.
+"""
+import json
+
+from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
+
+TOPIC_STATE = '/heli/state'
+TOPIC_ODOM = '/heli/odom'
+TOPIC_CLOCK = '/clock'
+TOPIC_ROTOR_CMD = '/heli/rotor_cmd'
+TOPIC_DISTURBANCE = '/heli/disturbance'
+TOPIC_REFERENCE = '/heli/reference'
+TOPIC_ATTITUDE_SETPOINT = '/heli/attitude_setpoint'
+TOPIC_OBSERVER_POSITION = '/heli/observer/position'
+TOPIC_OBSERVER_ATTITUDE = '/heli/observer/attitude'
+TOPIC_SIM_STATUS = '/heli/sim_status'
+TOPIC_RUN_INFO = '/heli/run_info'
+
+GRAPH_DEPTH = 1000
+
+
+def graph_qos():
+    """QoS of every data topic: reliable, transient_local, keep_last(1000) (docs/graph.md)."""
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=GRAPH_DEPTH,
+                      reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+def clock_qos():
+    """QoS of /clock: reliable, volatile, depth 10 (rclpy's TimeSource subscribes best-effort)."""
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,
+                      reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)
+
+
+def _policy_name(event):
+    try:
+        from rclpy.qos import qos_policy_name_from_kind
+        return qos_policy_name_from_kind(event.last_policy_kind)
+    except Exception:  # pragma: no cover - older/newer rclpy spellings
+        return str(getattr(event, 'last_policy_kind', '?'))
+
+
+def publisher_events(node, topic):
+    """Event callbacks that log an incompatible-QoS offer on ``topic`` (and count it)."""
+    def on_incompatible(event):
+        node.qos_incompatibilities = getattr(node, 'qos_incompatibilities', 0) + 1
+        node.get_logger().error(
+            f'incompatible QoS on {topic}: a subscriber requests a {_policy_name(event)} policy '
+            f'this publisher does not offer ({event.total_count} so far); it receives nothing. '
+            f'This graph offers reliable/transient_local (docs/graph.md).')
+    return PublisherEventCallbacks(incompatible_qos=on_incompatible)
+
+
+def subscription_events(node, topic):
+    """Event callbacks that log an incompatible-QoS request on ``topic`` (and count it)."""
+    def on_incompatible(event):
+        node.qos_incompatibilities = getattr(node, 'qos_incompatibilities', 0) + 1
+        node.get_logger().error(
+            f'incompatible QoS on {topic}: a publisher does not offer the {_policy_name(event)} '
+            f'policy this subscription requests ({event.total_count} so far); nothing arrives from it.')
+    return SubscriptionEventCallbacks(incompatible_qos=on_incompatible)
+
+
+def make_publisher(node, msg_type, topic, qos=None):
+    """Publisher with the graph QoS and incompatible-QoS logging."""
+    return node.create_publisher(msg_type, topic, qos or graph_qos(),
+                                 event_callbacks=publisher_events(node, topic))
+
+
+def make_subscription(node, msg_type, topic, callback, qos=None, raw=False):
+    """Subscription with the graph QoS and incompatible-QoS logging."""
+    return node.create_subscription(msg_type, topic, callback, qos or graph_qos(),
+                                    event_callbacks=subscription_events(node, topic), raw=raw)
+
+
+# ---------------------------------------------------------------------------- stamps
+def stamp_ns(stamp):
+    """builtin_interfaces/Time -> integer nanoseconds."""
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
+
+
+def set_stamp(stamp, t_ns):
+    """Write integer nanoseconds into a builtin_interfaces/Time (in place); returns it."""
+    stamp.sec, stamp.nanosec = divmod(int(t_ns), 1_000_000_000)
+    return stamp
+
+
+def copy_answer_fields(answer, state_msg):
+    """Stamp ``answer`` as the answer to ``state_msg`` (lockstep): header, state_stamp, state_step."""
+    answer.header.stamp = state_msg.header.stamp
+    answer.header.frame_id = state_msg.header.frame_id
+    answer.state_stamp = state_msg.header.stamp
+    answer.state_step = state_msg.step
+    return answer
+
+
+# ---------------------------------------------------------------------------- parameters
+def descriptor(description, read_only=False, float_range=None, int_range=None, choices=None):
+    """A ParameterDescriptor; ``float_range``/``int_range`` = (lo, hi); ``choices`` listed in text."""
+    text = description
+    if choices:
+        text += ' One of: ' + ', '.join(choices) + '.'
+    d = ParameterDescriptor(description=text, read_only=read_only)
+    if float_range is not None:
+        d.floating_point_range = [FloatingPointRange(from_value=float(float_range[0]),
+                                                     to_value=float(float_range[1]), step=0.0)]
+    if int_range is not None:
+        d.integer_range = [IntegerRange(from_value=int(int_range[0]), to_value=int(int_range[1]), step=1)]
+    return d
+
+
+def declare(node, name, default, description, **kw):
+    """Declare one parameter with a descriptor; returns its current value."""
+    return node.declare_parameter(name, default, descriptor(description, **kw)).value
+
+
+def choice_validator(choices_by_name):
+    """on_set_parameters callback refusing values outside ``{name: (choice, ...)}`` with a reason."""
+    def validate(params):
+        for p in params:
+            allowed = choices_by_name.get(p.name)
+            if allowed is not None and p.value not in allowed:
+                return SetParametersResult(
+                    successful=False,
+                    reason=f"parameter '{p.name}' = {p.value!r} is not one of {', '.join(allowed)}")
+        return SetParametersResult(successful=True)
+    return validate
+
+
+class StepJoin:
+    """Join the messages that answer one state step, from several inputs, in lockstep order.
+
+    ``inputs`` names the streams (e.g. ``('state', 'reference')``). :meth:`put` files a message
+    under its step; when every input holds step ``k``, ``on_complete(k, {name: msg})`` runs once
+    and its return value is cached as the answer to ``k``. A step at or below the last completed
+    one is not recomputed: a repeat of the last step returns the cached answer (idempotent
+    answers, docs/graph.md), an older one is counted as stale and dropped.
+    """
+
+    def __init__(self, inputs, on_complete):
+        self.inputs = tuple(inputs)
+        self.on_complete = on_complete
+        self.pending = {}
+        self.last_step = -1
+        self.last_answer = None
+        self.stale = 0
+
+    def put(self, name, step, msg):
+        """File ``msg`` as input ``name`` for ``step``; returns the answer if this completed a step."""
+        if step <= self.last_step:
+            if step == self.last_step:
+                return self.last_answer
+            self.stale += 1
+            return None
+        slot = self.pending.setdefault(step, {})
+        slot[name] = msg
+        if len(slot) < len(self.inputs):
+            return None
+        del self.pending[step]
+        for old in [k for k in self.pending if k < step]:  # inputs that never completed
+            del self.pending[old]
+            self.stale += 1
+        self.last_step = step
+        self.last_answer = self.on_complete(step, slot)
+        return self.last_answer
+
+
+def spin_node(factory, name, args=None):
+    """``main()`` of a node that answers messages: init, build, spin, clean shutdown.
+
+    A ``ValueError`` from the constructor (a bad parameter) is printed as ``name: reason`` and
+    the process exits with status 2; Ctrl-C and SIGTERM end it cleanly with status 0.
+    """
+    import signal
+    import sys
+
+    import rclpy
+    from rclpy.executors import ExternalShutdownException
+
+    rclpy.init(args=args)
+    signal.signal(signal.SIGTERM, lambda *_: rclpy.try_shutdown())
+    node = None
+    code = 0
+    try:
+        node = factory()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except ValueError as exc:
+        print(f'{name}: {exc}', file=sys.stderr)
+        code = 2
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    sys.exit(code)
+
+
+def status_message(msg_type, data):
+    """A std_msgs/String carrying ``data`` as JSON."""
+    msg = msg_type()
+    msg.data = json.dumps(data, sort_keys=True)
+    return msg
+
+
+__all__ = [n for n in dir() if n.isupper() or n in (
+    'graph_qos', 'clock_qos', 'make_publisher', 'make_subscription', 'stamp_ns', 'set_stamp',
+    'copy_answer_fields', 'StepJoin', 'spin_node', 'descriptor', 'declare', 'choice_validator', 'status_message', 'Parameter')]

@@ -1,0 +1,4 @@
+#!/usr/bin/env bash
+# Start the disturbance node in the foreground; extra arguments go to the node, e.g.
+#   scripts/start_disturbance.sh --ros-args -p name:=value    (parameters: see README.md)
+exec "$(dirname "${BASH_SOURCE[0]}")/node.sh" disturbance "$@"

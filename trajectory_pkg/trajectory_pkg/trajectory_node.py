@@ -1,0 +1,57 @@
+"""Node ``trajectory``: streams the reference on /heli/reference, answering each state.
+
+Thin shell: the trajectory is ``trajectory_pkg.trajectories.make_trajectory(spec)``; for each
+``/heli/state`` message (step k, stamp t_k) it publishes the reference at t_k, stamped as the
+answer to that state (docs/graph.md), in lockstep and in realtime alike, so references are a
+pure function of sim time.
+"""
+import json
+
+import heli_graph as graph
+from interfaces_pkg.msg import HeliState, TrajectoryReference
+from rclpy.node import Node
+
+from .messages import reference_at, reference_msg
+from .trajectories import make_trajectory
+
+
+class TrajectoryNode(Node):
+    def __init__(self):
+        super().__init__('trajectory')
+        spec = graph.declare(self, 'trajectory', '{"type": "hover_hold"}',
+                             'Trajectory spec as JSON: the `trajectory` section of a scenario '
+                             '(docs/scenarios.md), e.g. {"type": "figure8_climb", "size_x_m": 40}.',
+                             read_only=True)
+        position = graph.declare(self, 'initial_position_ned', [0.0, 0.0, -10.0],
+                                 'Default start position for specs that omit it, NED, m.', read_only=True)
+        yaw_deg = graph.declare(self, 'initial_yaw_deg', 0.0, 'Default yaw for specs that omit it, deg.',
+                                read_only=True, float_range=(-360.0, 360.0))
+        try:
+            spec_dict = json.loads(spec)
+        except json.JSONDecodeError as exc:
+            raise ValueError(f'parameter trajectory: not valid JSON ({exc}): {spec!r}') from None
+        if not isinstance(spec_dict, dict):
+            raise ValueError(f'parameter trajectory: expected a JSON object, got {spec!r}')
+        self.trajectory = make_trajectory(spec_dict, list(position), yaw_deg)
+        self.pub = graph.make_publisher(self, TrajectoryReference, graph.TOPIC_REFERENCE)
+        self.join = graph.StepJoin(('state',), self._answer)
+        graph.make_subscription(self, HeliState, graph.TOPIC_STATE,
+                                lambda m: self._publish(self.join.put('state', m.step, m)))
+        self.get_logger().info(f'trajectory {spec_dict.get("type")} ready')
+
+    def _answer(self, step, msgs):
+        state = msgs['state']
+        t_s = graph.stamp_ns(state.header.stamp) * 1e-9
+        return graph.copy_answer_fields(reference_msg(reference_at(self.trajectory, t_s)), state)
+
+    def _publish(self, answer):
+        if answer is not None:
+            self.pub.publish(answer)
+
+
+def main(args=None):
+    graph.spin_node(TrajectoryNode, 'trajectory', args)
+
+
+if __name__ == '__main__':
+    main()
