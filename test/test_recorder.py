@@ -1,0 +1,123 @@
+"""The recorder node with real processes and real DDS: every message, bytes identical, counts agree.
+
+A fake publisher (test/nodes/fake_graph_publisher.py) publishes N messages on every graph topic
+with the graph QoS and writes the serialized bytes it published; the recorder is stopped with
+SIGINT or SIGTERM and must exit 0 with a complete bag.
+"""
+import json
+import signal
+import pathlib
+import time
+
+import yaml
+from rosbags.highlevel import AnyReader
+
+from heli_sim_pkg.bag import GRAPH_TOPICS, header_stamp_ns, make_typestore
+
+WS = pathlib.Path(__file__).resolve().parents[1]
+
+N = 12
+
+
+def _wait_for(procs, proc, text, timeout=20.0):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if text in procs.output(proc):
+            return
+        if proc.poll() is not None:
+            break
+        time.sleep(0.05)
+    raise AssertionError(f'{proc.name} did not print {text!r}:\n{procs.output(proc)}')
+
+
+def _record(procs, ros_env, tmp_path, sig):
+    bag = tmp_path / 'bag'
+    rec = procs.python('recorder', ['-m', 'heli_sim_pkg.recorder_node', '--ros-args',
+                                    '-p', f'output:={bag}', '-p', 'split_duration_s:=0.5'],
+                       ros_env)
+    _wait_for(procs, rec, 'recorder ready')
+    expected_file = tmp_path / 'expected.json'
+    pub = procs.python('publisher', [WS / 'test' / 'nodes' / 'fake_graph_publisher.py',
+                                     expected_file, N, 7], ros_env)
+    assert pub.wait(40) == 0, procs.output(pub)
+    rc = procs.stop(rec, sig)  # closes the log file: read it from its path
+    log = rec.log_path.read_text(errors='replace')
+    assert rc == 0, log
+    assert 'stop signal: draining' in log and 'bag closed' in log, log
+    return bag, json.loads(expected_file.read_text())
+
+
+def _same_bytes_but_padding(store, typ, recorded, published):
+    """True when the two CDR buffers are equal except at alignment-padding bytes.
+
+    rclpy's serialize_message (Fast CDR) leaves the padding bytes uninitialised (seen: random
+    values), so the publisher's expected file and the wire can differ there and only there; and
+    the wire pads the whole payload to a multiple of 4 bytes with zeros.
+    The padding positions are those where rosbags' canonical serialization (zero padding) of
+    the same message holds 0 and the content bytes agree everywhere else.
+    """
+    extra = recorded[len(published):]
+    if extra:  # the wire rounds the payload up to 4 bytes with zeros (seen with Fast DDS)
+        if len(extra) > 3 or any(extra) or len(recorded) % 4:
+            return False
+        recorded = recorded[:len(published)]
+    if len(recorded) != len(published):
+        return False
+    canonical = bytes(store.serialize_cdr(store.deserialize_cdr(published, typ), typ))
+    if len(canonical) != len(published):
+        return False
+    diff = [i for i, (a, b) in enumerate(zip(recorded, published)) if a != b]
+    return all(canonical[i] == 0 for i in diff) and bytes(store.serialize_cdr(
+        store.deserialize_cdr(recorded, typ), typ)) == canonical
+
+
+def _check_bag(bag, expected):
+    got = {t: [] for t in GRAPH_TOPICS}
+    store = make_typestore()
+    with AnyReader([bag], default_typestore=store) as reader:
+        for conn, t_ns, raw in reader.messages():
+            got[conn.topic].append((t_ns, bytes(raw).hex()))
+        assert {c.topic: c.msgtype for c in reader.connections} == GRAPH_TOPICS
+    for topic, typ in GRAPH_TOPICS.items():
+        assert len(got[topic]) == N, topic
+        for (_, rec_hex), pub_hex in zip(got[topic], expected[topic]):  # order kept per topic
+            assert _same_bytes_but_padding(store, typ, bytes.fromhex(rec_hex),
+                                           bytes.fromhex(pub_hex)), topic
+    # timestamps are sim time from the header (0.1 s per message index)
+    stamps = sorted(t for t, _ in got['/heli/state'])
+    assert stamps == [k * 100_000_000 for k in range(N)]
+    assert [header_stamp_ns(bytes.fromhex(h)) for h in expected['/clock']] == stamps
+    meta = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    assert meta['message_count'] == N * len(GRAPH_TOPICS)
+    assert {e['topic_metadata']['name']: e['message_count']
+            for e in meta['topics_with_message_count']} == {t: N for t in GRAPH_TOPICS}
+    assert len(meta['relative_file_paths']) >= 2  # 1.2 s of sim time, split every 0.5 s
+    assert sum(f['message_count'] for f in meta['files']) == N * len(GRAPH_TOPICS)
+
+
+def test_recorder_sigint_records_every_message_bytes_identical(ros_env, procs, tmp_path):
+    bag, expected = _record(procs, ros_env, tmp_path, signal.SIGINT)
+    _check_bag(bag, expected)
+
+
+def test_recorder_sigterm_closes_the_bag_cleanly(ros_env, procs, tmp_path):
+    bag, expected = _record(procs, ros_env, tmp_path, signal.SIGTERM)
+    _check_bag(bag, expected)
+
+
+def test_recorder_refuses_an_existing_bag_dir(ros_env, procs, tmp_path):
+    bag = tmp_path / 'old'
+    bag.mkdir()
+    (bag / 'metadata.yaml').write_text('keep me')
+    rec = procs.python('recorder', ['-m', 'heli_sim_pkg.recorder_node', '--ros-args',
+                                    '-p', f'output:={bag}'], ros_env)
+    assert rec.wait(20) != 0
+    out = procs.output(rec)
+    assert str(bag) in out and 'refusing to overwrite' in out, out
+    assert (bag / 'metadata.yaml').read_text() == 'keep me'
+
+
+def test_recorder_requires_output(ros_env, procs):
+    rec = procs.python('recorder', ['-m', 'heli_sim_pkg.recorder_node'], ros_env)
+    assert rec.wait(20) != 0
+    assert 'output: the parameter is required' in procs.output(rec)
