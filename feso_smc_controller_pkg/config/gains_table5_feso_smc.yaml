@@ -24,10 +24,21 @@ attitude_controller:
         delta_beta3_scale: [0.52, 0.41, 0.55]  # 0.01 beta3 per step
         beta_lo_ratio: [0.7, 0.7, 0.7]  # keeps every corner of the beta box Hurwitz
         beta_hi_ratio: [1.5, 1.5, 1.5]
-      u_min: [-200.0, -200.0, -200.0]
-      u_max: [200.0, 200.0, 200.0]
+      u_min: [-40.756, -88.971, -130.89]  # = (blade-pitch limit - trim) / K: the plant's cyclic/tail limits
+      u_max: [35.115, 88.971, 47.106]  # (ours; the paper gives none)
       u_rate_max: [100000.0, 100000.0, 100000.0]
       boundary_layer: [0.0, 0.0, 0.0]  # 0 = sgn(), as in the paper
-      # PLACEHOLDER: K = b0 / b_real from heli_sim_pkg identification; the integrator sets these.
-      output_to_blade_pitch: [0.01, 0.01, 0.01]  # PLACEHOLDER (lat, lon, tail)
-      trim_rad: [0.0, 0.0, 0.0]                  # PLACEHOLDER hover trim (lat, lon, tail)
+      # K = b0 / b_real (quasi-steady, hover trim 30 kg, heli_sim_pkg.plant.control_effectiveness:
+      # b_real roll 417.29, pitch 308.43, yaw 175.45 (rad/s^2)/rad); checked by
+      # test/test_closed_loop_mapping.py. Trim = trim_hover at 30 kg (lat, lon, tail), rad.
+      output_to_blade_pitch: [0.003954078, 0.001685945, 0.003932725]  # (lat, lon, tail) rad per unit of u
+      trim_rad: [0.01115421, 0, 0.1647452]  # hover trim (lat, lon, tail)
+
+# Attitude mode (paper sec. 3.1): no position/velocity loops; the position controller
+# only passes the attitude reference through and holds the hover-trim collective.
+position_controller:
+  ros__parameters:
+    controller_type: feso_smc
+    gain_table: "Table 5"
+    collective:
+      trim_rad: 0.1186795  # hover trim collective at 30 kg, held in attitude mode

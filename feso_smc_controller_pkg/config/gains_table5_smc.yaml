@@ -12,10 +12,21 @@ attitude_controller:
       b0: [1.54, 0.39, 0.65]
       d_lower: [-50.0, -20.0, -20.0]
       d_upper: [20.0, 20.0, 50.0]
-      u_min: [-200.0, -200.0, -200.0]
-      u_max: [200.0, 200.0, 200.0]
+      u_min: [-43.668, -118.63, -138.94]  # = (blade-pitch limit - trim) / K: the plant's cyclic/tail limits
+      u_max: [37.623, 118.63, 50.005]  # (ours; the paper gives none)
       u_rate_max: [100000.0, 100000.0, 100000.0]
       boundary_layer: [0.0, 0.0, 0.0]  # 0 = sgn(), as in the paper
-      # PLACEHOLDER: K = b0 / b_real from heli_sim_pkg identification; the integrator sets these.
-      output_to_blade_pitch: [0.01, 0.01, 0.01]  # PLACEHOLDER (lat, lon, tail)
-      trim_rad: [0.0, 0.0, 0.0]                  # PLACEHOLDER hover trim (lat, lon, tail)
+      # K = b0 / b_real (quasi-steady, hover trim 30 kg, heli_sim_pkg.plant.control_effectiveness:
+      # b_real roll 417.29, pitch 308.43, yaw 175.45 (rad/s^2)/rad); checked by
+      # test/test_closed_loop_mapping.py. Trim = trim_hover at 30 kg (lat, lon, tail), rad.
+      output_to_blade_pitch: [0.003690473, 0.001264459, 0.003704741]  # (lat, lon, tail) rad per unit of u
+      trim_rad: [0.01115421, 0, 0.1647452]  # hover trim (lat, lon, tail)
+
+# Attitude mode (paper sec. 3.1): no position/velocity loops; the position controller
+# only passes the attitude reference through and holds the hover-trim collective.
+position_controller:
+  ros__parameters:
+    controller_type: smc
+    gain_table: "Table 5"
+    collective:
+      trim_rad: 0.1186795  # hover trim collective at 30 kg, held in attitude mode

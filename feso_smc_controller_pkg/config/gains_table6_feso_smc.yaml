@@ -24,13 +24,15 @@ attitude_controller:
         delta_beta3_scale: [0.64, 0.32, 0.51]  # 0.01 beta3 per step
         beta_lo_ratio: [0.7, 0.7, 0.7]  # keeps every corner of the beta box Hurwitz
         beta_hi_ratio: [1.5, 1.5, 1.5]
-      u_min: [-200.0, -200.0, -200.0]
-      u_max: [200.0, 200.0, 200.0]
+      u_min: [-58.477, -144.58, -138.94]  # = (blade-pitch limit - trim) / K: the plant's cyclic/tail limits
+      u_max: [50.382, 144.58, 50.005]  # (ours; the paper gives none)
       u_rate_max: [100000.0, 100000.0, 100000.0]
       boundary_layer: [0.0, 0.0, 0.0]  # 0 = sgn(), as in the paper
-      # PLACEHOLDER: K = b0 / b_real from heli_sim_pkg identification; the integrator sets these.
-      output_to_blade_pitch: [0.01, 0.01, 0.01]  # PLACEHOLDER (lat, lon, tail)
-      trim_rad: [0.0, 0.0, 0.0]                  # PLACEHOLDER hover trim (lat, lon, tail)
+      # K = b0 / b_real (quasi-steady, hover trim 30 kg, heli_sim_pkg.plant.control_effectiveness:
+      # b_real roll 417.29, pitch 308.43, yaw 175.45 (rad/s^2)/rad); checked by
+      # test/test_closed_loop_mapping.py. Trim = trim_hover at 30 kg (lat, lon, tail), rad.
+      output_to_blade_pitch: [0.002755872, 0.001037505, 0.003704741]  # (lat, lon, tail) rad per unit of u
+      trim_rad: [0.01115421, 0, 0.1647452]  # hover trim (lat, lon, tail)
 
 position_controller:
   ros__parameters:
@@ -83,5 +85,5 @@ position_controller:
       u_rate_max: [2.0, 2.0, 200.0]
       boundary_layer: [0.0, 0.0, 0.0]  # 0 = sgn(), as in the paper
     collective:
-      trim_rad: 0.1                # PLACEHOLDER hover collective
-      output_to_blade_pitch: 0.01  # PLACEHOLDER rad per unit of the vertical velocity-loop output
+      trim_rad: 0.1186795  # hover trim collective at 30 kg
+      output_to_blade_pitch: 0.01169044  # = b0_vz / b_real,vertical (108.64 (m/s^2)/rad), rad per unit of u_z

@@ -12,13 +12,15 @@ attitude_controller:
       b0: [1.55, 0.41, 0.58]
       d_lower: [-50.0, -20.0, -20.0]
       d_upper: [20.0, 20.0, 50.0]
-      u_min: [-200.0, -200.0, -200.0]
-      u_max: [200.0, 200.0, 200.0]
+      u_min: [-43.386, -112.84, -155.71]  # = (blade-pitch limit - trim) / K: the plant's cyclic/tail limits
+      u_max: [37.38, 112.84, 56.04]  # (ours; the paper gives none)
       u_rate_max: [100000.0, 100000.0, 100000.0]
       boundary_layer: [0.0, 0.0, 0.0]  # 0 = sgn(), as in the paper
-      # PLACEHOLDER: K = b0 / b_real from heli_sim_pkg identification; the integrator sets these.
-      output_to_blade_pitch: [0.01, 0.01, 0.01]  # PLACEHOLDER (lat, lon, tail)
-      trim_rad: [0.0, 0.0, 0.0]                  # PLACEHOLDER hover trim (lat, lon, tail)
+      # K = b0 / b_real (quasi-steady, hover trim 30 kg, heli_sim_pkg.plant.control_effectiveness:
+      # b_real roll 417.29, pitch 308.43, yaw 175.45 (rad/s^2)/rad); checked by
+      # test/test_closed_loop_mapping.py. Trim = trim_hover at 30 kg (lat, lon, tail), rad.
+      output_to_blade_pitch: [0.003714437, 0.001329303, 0.003305768]  # (lat, lon, tail) rad per unit of u
+      trim_rad: [0.01115421, 0, 0.1647452]  # hover trim (lat, lon, tail)
 
 position_controller:
   ros__parameters:
@@ -47,5 +49,5 @@ position_controller:
       u_rate_max: [2.0, 2.0, 200.0]
       boundary_layer: [0.0, 0.0, 0.0]  # 0 = sgn(), as in the paper
     collective:
-      trim_rad: 0.1                # PLACEHOLDER hover collective
-      output_to_blade_pitch: 0.01  # PLACEHOLDER rad per unit of the vertical velocity-loop output
+      trim_rad: 0.1186795  # hover trim collective at 30 kg
+      output_to_blade_pitch: 0.01141429  # = b0_vz / b_real,vertical (108.64 (m/s^2)/rad), rad per unit of u_z

@@ -1,0 +1,394 @@
+"""Loop answerers: the per-step logic the controller nodes and the in-process runner share.
+
+Pure Python (no rclpy, no ROS messages): plain dicts/tuples in, plain dataclasses out, so a
+lockstep graph run and an in-process run execute exactly the same code (docs/graph.md,
+docs/control.md).
+
+Rules (docs/graph.md, lockstep protocol):
+
+- Every state step ``k`` gets an answer. A loop running slower than the state rate recomputes
+  only when ``k % (state_rate_hz / loop_rate_hz) == 0`` and returns its held output otherwise.
+- A repeated ``k`` returns the cached answer without touching the observers (idempotent).
+- Non-finite inputs are a fault: the held output is returned, ``fault_count`` goes up, and no
+  NaN is ever emitted.
+"""
+
+import math
+from dataclasses import dataclass
+
+from .core.cascade import (AttitudeController, AttitudeSetpoint, PositionVelocityController,
+                           Reference, RotorCommand, VehicleState)
+from .core.gains import CONTROLLER_TYPES, AttitudeConfig, PositionConfig, load_gains
+
+__all__ = ['ChannelTelemetry', 'PositionLoop', 'AttitudeLoop', 'load_loops', 'gain_file',
+           'STATE_KEYS', 'REFERENCE_KEYS']
+
+NAN = float('nan')
+STATE_KEYS = ('position_ned_m', 'velocity_ned_m_s', 'velocity_body_m_s', 'euler_rad',
+              'body_rates_rad_s')
+REFERENCE_KEYS = ('position_ned', 'velocity_ned', 'accel_ned', 'yaw_rad', 'yaw_rate_rad_s',
+                  'yaw_acc_rad_s2', 'attitude_mode', 'attitude_rad', 'attitude_rate_rad_s',
+                  'attitude_acc_rad_s2')
+
+
+@dataclass(frozen=True)
+class ChannelTelemetry:
+    """One channel of a loop, as logged (ObserverChannel message fields).
+
+    Attributes
+    ----------
+    name : str
+        ``roll``, ``pitch``, ``yaw`` (attitude loop); ``x``, ``y``, ``z`` (position loop,
+        z up); ``vx``, ``vy``, ``vz`` (velocity loop, z up).
+    reference : float
+        x_g of the channel (rad, m or m/s).
+    measurement : float
+        y of the channel (same unit).
+    x1_hat, x2_hat, x3_hat, beta1, beta2, beta3 : float
+        Observer state and gains (eq. 13/16); NaN for ``smc`` (no observer).
+    s : float
+        Sliding variable (eq. 5/19).
+    u : float
+        Limited channel output (channel unit, before the output-to-blade-pitch map).
+    fault : str
+        '' when healthy.
+    """
+
+    name: str
+    reference: float
+    measurement: float
+    x1_hat: float
+    x2_hat: float
+    x3_hat: float
+    beta1: float
+    beta2: float
+    beta3: float
+    s: float
+    u: float
+    fault: str = ''
+
+
+def _decimation(state_rate_hz, loop_rate_hz, what):
+    for n, v in (('state_rate_hz', state_rate_hz), (what, loop_rate_hz)):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+            raise ValueError(f'{n}: must be a finite number > 0, got {v!r}')
+    ratio = float(state_rate_hz) / float(loop_rate_hz)
+    n = int(round(ratio))
+    if n < 1 or abs(ratio - n) > 1e-9:
+        raise ValueError(f'{what}: state_rate_hz / {what} = {state_rate_hz!r} / {loop_rate_hz!r} '
+                         f'= {ratio!r} must be a whole number >= 1')
+    return n
+
+
+def _check_type(controller_type):
+    if controller_type not in CONTROLLER_TYPES:
+        raise ValueError(f'controller_type: must be one of {CONTROLLER_TYPES}, got {controller_type!r}')
+
+
+def _finite_all(values):
+    for v in values:
+        if v is None or not math.isfinite(v):
+            return False
+    return True
+
+
+def _vec(d, key, where):
+    try:
+        v = d[key]
+    except KeyError:
+        raise ValueError(f'{where}: missing key {key!r}') from None
+    return tuple(float(x) for x in v)
+
+
+def _tel(names, refs, meas, core_tel, observer):
+    out = []
+    for n, r, m, t in zip(names, refs, meas, core_tel):
+        if observer:
+            out.append(ChannelTelemetry(n, r, m, t.x1_hat, t.x2_hat, t.x3_hat, t.beta1, t.beta2,
+                                        t.beta3, t.s, t.u, t.fault))
+        else:
+            out.append(ChannelTelemetry(n, r, m, NAN, NAN, NAN, NAN, NAN, NAN, t.s, t.u, t.fault))
+    return out
+
+
+class PositionLoop:
+    """Position + velocity loops (Fig. 4) answering one state step at a time.
+
+    Parameters
+    ----------
+    config : PositionConfig or None
+        The position/velocity gains and collective map. ``None`` is allowed for attitude-only
+        gain sets (Table 5): only ``attitude_mode`` references can then be answered.
+    controller_type : {'smc', 'eso_smc', 'feso_smc'}
+        Must match the loops of ``config`` (ValueError otherwise).
+    state_rate_hz, position_rate_hz : float
+        The ratio must be a whole number (recompute every ``ratio``-th step).
+    collective_trim_rad : float, optional
+        Collective held in attitude mode. Default: ``config.collective_trim_rad``; required
+        when ``config`` is None.
+
+    Notes
+    -----
+    Attitude mode (paper sec. 3.1): the setpoint is the reference's attitude (with its Euler
+    rate and acceleration feed-forward) and the collective **holds the hover trim** (ours: the
+    paper's attitude tests report attitude only; Table 5 has no vertical gains, and a held
+    collective keeps the attitude loops free of any vertical-loop coupling). The altitude is
+    therefore not held: after the payload drop the vehicle climbs (docs/results.md gives how
+    much).
+    """
+
+    def __init__(self, config, controller_type, state_rate_hz=200.0, position_rate_hz=100.0,
+                 collective_trim_rad=None):
+        _check_type(controller_type)
+        self.decimation = _decimation(state_rate_hz, position_rate_hz, 'position_rate_hz')
+        self.dt_s = 1.0 / float(position_rate_hz)
+        self.controller_type = controller_type
+        if config is not None:
+            if not isinstance(config, PositionConfig):
+                raise ValueError(f'config: must be a PositionConfig or None, got {type(config)}')
+            if config.position.controller_type != controller_type:
+                raise ValueError(f'controller_type: {controller_type!r} differs from the config\'s '
+                                 f'{config.position.controller_type!r}')
+            self.core = PositionVelocityController(config)
+            trim = config.collective_trim_rad if collective_trim_rad is None else collective_trim_rad
+        else:
+            self.core = None
+            if collective_trim_rad is None:
+                raise ValueError('collective_trim_rad: required when config is None (attitude-only)')
+            trim = collective_trim_rad
+        trim = float(trim)
+        if not math.isfinite(trim):
+            raise ValueError(f'collective_trim_rad: must be finite, got {trim!r}')
+        self.collective_trim_rad = trim
+        self.fault_count = 0
+        self._step = None
+        self._held = (AttitudeSetpoint(collective_rad=trim), [])
+        self._cached = None
+
+    def answer(self, step, state, reference):
+        """Answer state ``step``.
+
+        Parameters
+        ----------
+        step : int
+            State step k (>= 0).
+        state : dict
+            ``position_ned_m, velocity_ned_m_s, velocity_body_m_s, euler_rad,
+            body_rates_rad_s`` (3-tuples of float; NED/FRD, SI).
+        reference : dict
+            ``position_ned, velocity_ned, accel_ned`` (NED), ``yaw_rad, yaw_rate_rad_s,
+            yaw_acc_rad_s2``, ``attitude_mode`` (bool), ``attitude_rad, attitude_rate_rad_s,
+            attitude_acc_rad_s2`` (Euler angles and their derivatives; used in attitude mode).
+
+        Returns
+        -------
+        setpoint : AttitudeSetpoint
+        telemetry : list of ChannelTelemetry
+            x, y, z, vx, vy, vz (z up); empty in attitude mode.
+        fault_count : int
+        """
+        if self._step is not None and step == self._step:
+            return self._cached
+        self._step = step
+        if step % self.decimation == 0:
+            self._compute(state, reference)
+        sp, tel = self._held
+        self._cached = (sp, tel, self.fault_count)
+        return self._cached
+
+    def _fault(self, why):
+        self.fault_count += 1
+        sp, tel = self._held
+        self._held = (sp, [ChannelTelemetry(t.name, t.reference, t.measurement, t.x1_hat, t.x2_hat,
+                                            t.x3_hat, t.beta1, t.beta2, t.beta3, t.s, t.u, why)
+                           for t in tel])
+
+    def _compute(self, state, reference):
+        if bool(reference['attitude_mode']):
+            a = _vec(reference, 'attitude_rad', 'reference')
+            ad = _vec(reference, 'attitude_rate_rad_s', 'reference')
+            add = _vec(reference, 'attitude_acc_rad_s2', 'reference')
+            if not _finite_all(a + ad + add):
+                self._fault('position: non-finite attitude reference')
+                return
+            sp = AttitudeSetpoint(a[0], a[1], a[2], ad[0], ad[1], ad[2], add[0], add[1], add[2],
+                                  self.collective_trim_rad)
+            self._held = (sp, [])
+            return
+        if self.core is None:
+            raise ValueError('reference: attitude_mode is False but this PositionLoop has no '
+                             'position/velocity gains (attitude-only gain set)')
+        pos = _vec(state, 'position_ned_m', 'state')
+        vel = _vec(state, 'velocity_ned_m_s', 'state')
+        eul = _vec(state, 'euler_rad', 'state')
+        rates = _vec(state, 'body_rates_rad_s', 'state')
+        rp = _vec(reference, 'position_ned', 'reference')
+        rv = _vec(reference, 'velocity_ned', 'reference')
+        ra = _vec(reference, 'accel_ned', 'reference')
+        yaw, yr, yacc = (float(reference[k]) for k in ('yaw_rad', 'yaw_rate_rad_s', 'yaw_acc_rad_s2'))
+        if not _finite_all(pos + vel + eul + rates + rp + rv + ra + (yaw, yr, yacc)):
+            self._fault('position: non-finite state or reference')
+            return
+        res = self.core.step(VehicleState(pos, vel, eul, rates), Reference(rp, rv, ra, yaw, yr),
+                             self.dt_s)
+        if res.fault:  # cannot happen after the check above; kept for safety
+            self._fault(res.fault)
+            return
+        s = res.setpoint
+        sp = AttitudeSetpoint(s.roll, s.pitch, s.yaw, s.roll_rate, s.pitch_rate, s.yaw_rate,
+                              s.roll_acc, s.pitch_acc, yacc, s.collective_rad)
+        obs = self.controller_type != 'smc'
+        up = (1.0, 1.0, -1.0)
+        p_up = [up[i] * pos[i] for i in range(3)]
+        v_up = [up[i] * vel[i] for i in range(3)]
+        pr_up = [up[i] * rp[i] for i in range(3)]
+        tel = (_tel(('x', 'y', 'z'), pr_up, p_up, res.position_telemetry, obs)
+               + _tel(('vx', 'vy', 'vz'), res.velocity_command, v_up, res.velocity_telemetry, obs))
+        self._held = (sp, tel)
+
+
+class AttitudeLoop:
+    """Attitude loop (roll, pitch, yaw -> lat, lon, tail) answering one state step at a time.
+
+    Parameters
+    ----------
+    config : AttitudeConfig
+    controller_type : {'smc', 'eso_smc', 'feso_smc'}
+        Must match ``config`` (ValueError otherwise).
+    state_rate_hz, attitude_rate_hz : float
+        The ratio must be a whole number.
+    """
+
+    def __init__(self, config, controller_type, state_rate_hz=200.0, attitude_rate_hz=200.0):
+        _check_type(controller_type)
+        if not isinstance(config, AttitudeConfig):
+            raise ValueError(f'config: must be an AttitudeConfig, got {type(config)}')
+        if config.attitude.controller_type != controller_type:
+            raise ValueError(f'controller_type: {controller_type!r} differs from the config\'s '
+                             f'{config.attitude.controller_type!r}')
+        self.decimation = _decimation(state_rate_hz, attitude_rate_hz, 'attitude_rate_hz')
+        self.dt_s = 1.0 / float(attitude_rate_hz)
+        self.controller_type = controller_type
+        self.core = AttitudeController(config)
+        self.fault_count = 0
+        self._step = None
+        self._held = (self.core._last.command, [])
+        self._cached = None
+
+    def answer(self, step, state, setpoint):
+        """Answer state ``step``.
+
+        Parameters
+        ----------
+        step : int
+        state : dict
+            As :meth:`PositionLoop.answer` (uses ``euler_rad`` and ``body_rates_rad_s``).
+        setpoint : AttitudeSetpoint
+            From :meth:`PositionLoop.answer` (or the AttitudeSetpoint message's fields).
+
+        Returns
+        -------
+        command : RotorCommand
+            (collective, lon, lat, tail) blade pitch, rad; the collective is the setpoint's.
+        telemetry : list of ChannelTelemetry
+            roll, pitch, yaw.
+        fault_count : int
+        """
+        if self._step is not None and step == self._step:
+            return self._cached
+        self._step = step
+        if step % self.decimation == 0:
+            self._compute(state, setpoint)
+        cmd, tel = self._held
+        self._cached = (cmd, tel, self.fault_count)
+        return self._cached
+
+    def _compute(self, state, sp):
+        eul = _vec(state, 'euler_rad', 'state')
+        rates = _vec(state, 'body_rates_rad_s', 'state')
+        vals = (sp.roll, sp.pitch, sp.yaw, sp.roll_rate, sp.pitch_rate, sp.yaw_rate, sp.roll_acc,
+                sp.pitch_acc, sp.yaw_acc, sp.collective_rad)
+        if not _finite_all(eul + rates + vals):
+            self.fault_count += 1
+            cmd, tel = self._held
+            self._held = (cmd, [ChannelTelemetry(t.name, t.reference, t.measurement, t.x1_hat,
+                                                 t.x2_hat, t.x3_hat, t.beta1, t.beta2, t.beta3,
+                                                 t.s, t.u, 'attitude: non-finite state or setpoint')
+                                for t in tel])
+            return
+        res = self.core.step(VehicleState((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), eul, rates), sp,
+                             self.dt_s)
+        c = res.command
+        cmd = RotorCommand(float(c.collective_rad), float(c.lon_cyclic_rad),
+                           float(c.lat_cyclic_rad), float(c.tail_collective_rad))
+        obs = self.controller_type != 'smc'
+        yaw_meas = self.core._yaw_cont
+        yaw_ref = yaw_meas + ((sp.yaw - yaw_meas + math.pi) % (2.0 * math.pi) - math.pi)
+        tel = _tel(('roll', 'pitch', 'yaw'), (sp.roll, sp.pitch, yaw_ref),
+                   (eul[0], eul[1], yaw_meas), res.telemetry, obs)
+        self._held = (cmd, tel)
+
+
+_CONFIG_DIR = None
+
+
+def gain_file(table, controller_type):
+    """Path of the shipped gain file for ``table`` (``table5``, ``table6``, ``tuned6`` ...).
+
+    ``eso_smc`` uses the ``feso_smc`` file (tuner off). Looks in the source checkout's
+    ``config/`` first, then in the installed share directory.
+    """
+    import os
+    _check_type(controller_type)
+    kind = 'smc' if controller_type == 'smc' else 'feso_smc'
+    name = str(table).replace('table', 'gains_table', 1) if str(table).startswith('table') \
+        else f'gains_{table}'
+    here = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'config')
+    cands = [os.path.join(here, f'{name}_{kind}.yaml')]
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        cands.append(os.path.join(get_package_share_directory('feso_smc_controller_pkg'), 'config',
+                                  f'{name}_{kind}.yaml'))
+    except Exception:  # noqa: BLE001 - not installed / no ament: the source path only
+        pass
+    for c in cands:
+        if os.path.isfile(c):
+            return c
+    raise ValueError(f'table: no gain file for {table!r} / {controller_type!r} (looked for {cands})')
+
+
+def load_loops(gain_file_or_table, controller_type, state_rate_hz=200.0, attitude_rate_hz=200.0,
+               position_rate_hz=100.0):
+    """Build both loops from a gain file (path) or a shipped table name.
+
+    Parameters
+    ----------
+    gain_file_or_table : str or os.PathLike
+        A YAML path, or ``table5`` / ``table6`` / a tuned set name (see :func:`gain_file`).
+    controller_type : {'smc', 'eso_smc', 'feso_smc'}
+    state_rate_hz, attitude_rate_hz, position_rate_hz : float
+
+    Returns
+    -------
+    (PositionLoop, AttitudeLoop)
+    """
+    import yaml
+    _check_type(controller_type)
+    path = str(gain_file_or_table)
+    if not (path.endswith('.yaml') or '/' in path):
+        path = gain_file(path, controller_type)
+    att = load_gains(path, 'attitude_controller', controller_type)
+    with open(path, 'r', encoding='utf-8') as fh:
+        doc = yaml.safe_load(fh)
+    pc = (doc.get('position_controller') or {}).get('ros__parameters') or {}
+    if 'position' in pc:
+        pos_cfg = load_gains(path, 'position_controller', controller_type)
+        trim = None
+    else:
+        pos_cfg = None
+        trim = (pc.get('collective') or {}).get('trim_rad')
+        if trim is None:
+            raise ValueError(f'{path}: position_controller.collective.trim_rad missing '
+                             '(needed by an attitude-only gain file)')
+    return (PositionLoop(pos_cfg, controller_type, state_rate_hz, position_rate_hz, trim),
+            AttitudeLoop(att, controller_type, state_rate_hz, attitude_rate_hz))

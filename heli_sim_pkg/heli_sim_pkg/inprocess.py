@@ -1,0 +1,303 @@
+"""In-process closed-loop runner: the lockstep graph of docs/graph.md in one Python loop.
+
+No rclpy, no DDS. Step k (exactly the graph's order):
+
+1. ``outputs = sim.outputs()`` (state k, as the HeliState message carries it: float64 fields);
+2. reference = trajectory sample at t_k = ``sim.time_ns * 1e-9`` (attitude sample in attitude
+   mode);
+3. disturbance = ``schedule.sample(t_k)`` -> ``sim.apply_disturbance`` (values as float, as the
+   Disturbance message carries them);
+4. setpoint = ``PositionLoop.answer(k, state, reference)``;
+5. command = ``AttitudeLoop.answer(k, state, setpoint)``; ``sim.apply_command(command)``;
+6. ``sim.advance()``.
+
+The loops are :mod:`feso_smc_controller_pkg.loops`, the same code the controller nodes run.
+"""
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from feso_smc_controller_pkg.loops import load_loops
+
+from .plant import load_params
+from .scenario import Scenario, load_scenario
+from .simulator import SimulationDiverged, Simulator
+
+__all__ = ['RunResult', 'run_scenario', 'compute_metrics', 'DEFAULT_RATES', 'TEL_FIELDS']
+
+DEFAULT_RATES = {'state_rate_hz': 200.0, 'physics_rate_hz': 1000.0, 'attitude_rate_hz': 200.0,
+                 'position_rate_hz': 100.0}
+TEL_FIELDS = ('reference', 'measurement', 'x1_hat', 'x2_hat', 'x3_hat', 'beta1', 'beta2', 'beta3',
+              's', 'u')
+AXES_ATT = ('roll', 'pitch', 'yaw')
+AXES_POS = ('x', 'y', 'z')
+
+
+@dataclass
+class RunResult:
+    """Everything one run produced.
+
+    Attributes
+    ----------
+    scenario : str
+    controller_type : str
+    gains : str
+        Gain file used.
+    t_s : ndarray (N,)
+        State stamps (s), t_k = k / state_rate_hz.
+    position_ned_m, velocity_ned_m_s, euler_rad, body_rates_rad_s : ndarray (N, 3)
+    reference_position_ned_m : ndarray (N, 3)
+        NaN in attitude mode.
+    reference_attitude_rad : ndarray (N, 3)
+        Attitude reference (attitude mode) or (NaN, NaN, yaw ref).
+    setpoint : ndarray (N, 4)
+        roll, pitch, yaw (rad), collective (rad) of step k's setpoint.
+    command : ndarray (N, 4)
+        collective, lon, lat, tail (rad) answering step k.
+    telemetry : dict
+        channel name -> ndarray (N, len(TEL_FIELDS)).
+    metrics : dict
+        See :func:`compute_metrics`.
+    wall_time_s, real_time_factor : float
+    diverged : str or None
+        Reason if the sim left its envelope (the arrays stop at the last good step).
+    fault_counts : dict
+    sim_counters : dict
+    """
+
+    scenario: str
+    controller_type: str
+    gains: str
+    t_s: np.ndarray
+    position_ned_m: np.ndarray
+    velocity_ned_m_s: np.ndarray
+    euler_rad: np.ndarray
+    body_rates_rad_s: np.ndarray
+    reference_position_ned_m: np.ndarray
+    reference_attitude_rad: np.ndarray
+    setpoint: np.ndarray
+    command: np.ndarray
+    telemetry: dict
+    metrics: dict = field(default_factory=dict)
+    wall_time_s: float = 0.0
+    real_time_factor: float = 0.0
+    diverged: str = None
+    fault_counts: dict = field(default_factory=dict)
+    sim_counters: dict = field(default_factory=dict)
+
+
+def _wrap(a):
+    return (a + np.pi) % (2.0 * np.pi) - np.pi
+
+
+def _stats(err, mask, axes):
+    out = {}
+    if not mask.any():
+        return {a: {'max_abs': float('nan'), 'rms': float('nan'), 'ptp': float('nan')} for a in axes}
+    e = err[mask]
+    for i, a in enumerate(axes):
+        x = e[:, i]
+        out[a] = {'max_abs': float(np.max(np.abs(x))), 'rms': float(np.sqrt(np.mean(x * x))),
+                  'ptp': float(np.ptp(x))}
+    return out
+
+
+def compute_metrics(t_s, errors, windows, drift_span_s=1.0):
+    """Max abs, RMS, peak-to-peak and drift per axis, per window.
+
+    Parameters
+    ----------
+    t_s : ndarray (N,)
+    errors : dict
+        name -> (ndarray (N, 3), axis names); rows with NaN are ignored.
+    windows : dict
+        name -> (start_s, end_s), half-open [start, end).
+    drift_span_s : float
+        ``drift`` = mean error over the window's last ``drift_span_s`` minus the mean over
+        the ``drift_span_s`` before the window (0 if the window starts at 0).
+
+    Returns
+    -------
+    dict
+        window -> error name -> axis -> {max_abs, rms, ptp, drift}.
+    """
+    out = {}
+    for wname, (a, b) in windows.items():
+        w = {}
+        for ename, (err, axes) in errors.items():
+            valid = np.all(np.isfinite(err), axis=1)
+            mask = valid & (t_s >= a) & (t_s < b)
+            st = _stats(err, mask, axes)
+            last = valid & (t_s >= b - drift_span_s) & (t_s < b)
+            before = valid & (t_s >= a - drift_span_s) & (t_s < a)
+            for i, ax in enumerate(axes):
+                if last.any() and before.any():
+                    st[ax]['drift'] = float(np.mean(err[last, i]) - np.mean(err[before, i]))
+                else:
+                    st[ax]['drift'] = float('nan')
+            w[ename] = st
+        out[wname] = w
+    return out
+
+
+def _rates(scenario, overrides):
+    r = dict(DEFAULT_RATES)
+    for k in r:
+        v = getattr(scenario.rates, k)
+        if v is not None:
+            r[k] = float(v)
+    if overrides:
+        for k, v in overrides.items():
+            if k not in r:
+                raise ValueError(f'rates: unknown rate {k!r} (known {sorted(r)})')
+            r[k] = float(v)
+    return r
+
+
+def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_s=None,
+                 rates=None, params=None, plant_overrides=None):
+    """Run a scenario closed loop in process.
+
+    Parameters
+    ----------
+    scenario : Scenario or str
+        A loaded scenario, or a name/path for :func:`heli_sim_pkg.scenario.load_scenario`.
+    controller_type : {'smc', 'eso_smc', 'feso_smc'}
+    recorder : callable, optional
+        ``recorder(step, outputs, reference, disturbance, setpoint, att_telem, pos_telem,
+        command)`` every step (outputs = ``Simulator.outputs()``, reference = the dict given to
+        the position loop, disturbance = the DisturbanceSample, command = RotorCommand).
+    gains : str, optional
+        Gain file path or set name (default: the scenario's ``gains``, e.g. ``table5``).
+    duration_s : float, optional
+        Shorter run (default: the scenario's).
+    rates : dict, optional
+        Overrides of state/physics/attitude/position rates (Hz).
+    params : HeliParams, optional
+        Plant parameters (default: the scenario's aircraft file, or the shipped one).
+    plant_overrides : dict, optional
+        ``params.replace(**plant_overrides)`` after the scenario's overrides.
+
+    Returns
+    -------
+    RunResult
+    """
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario)
+    r = _rates(scenario, rates)
+    if params is None:
+        params = load_params(scenario.plant.aircraft)
+    if scenario.plant.flapping_time_constant_s is not None:
+        params = params.replace(flapping_time_constant_s=scenario.plant.flapping_time_constant_s)
+    if plant_overrides:
+        params = params.replace(**plant_overrides)
+    gains = gains or scenario.gains
+    pos_loop, att_loop = load_loops(gains, controller_type, r['state_rate_hz'],
+                                    r['attitude_rate_hz'], r['position_rate_hz'])
+    sim = Simulator(params, r['state_rate_hz'], r['physics_rate_hz'],
+                    scenario.initial_state.position_ned, scenario.initial_state.yaw_rad)
+    traj = scenario.make_trajectory()
+    sched = scenario.make_disturbance_schedule()
+    attitude_mode = scenario.mode == 'attitude'
+    dur = scenario.duration_s if duration_s is None else min(float(duration_s), scenario.duration_s)
+    n_steps = int(round(dur * r['state_rate_hz']))
+
+    N = n_steps + 1
+    t = np.full(N, np.nan)
+    pos = np.full((N, 3), np.nan)
+    vel = np.full((N, 3), np.nan)
+    eul = np.full((N, 3), np.nan)
+    rat = np.full((N, 3), np.nan)
+    rpos = np.full((N, 3), np.nan)
+    ratt = np.full((N, 3), np.nan)
+    spa = np.full((N, 4), np.nan)
+    cmda = np.full((N, 4), np.nan)
+    tel_rows = {}
+    nan3 = (math.nan, math.nan, math.nan)
+    zero3 = (0.0, 0.0, 0.0)
+    diverged = None
+    wall0 = time.perf_counter()
+    k_done = 0
+    for k in range(N):
+        out = sim.outputs()
+        tk = sim.time_ns * 1e-9
+        state = {'position_ned_m': tuple(float(x) for x in out['position_ned_m']),
+                 'velocity_ned_m_s': tuple(float(x) for x in out['velocity_ned_m_s']),
+                 'velocity_body_m_s': tuple(float(x) for x in out['velocity_body_m_s']),
+                 'euler_rad': tuple(float(x) for x in out['euler_rad']),
+                 'body_rates_rad_s': tuple(float(x) for x in out['body_rates_rad_s'])}
+        if attitude_mode:
+            a = traj.sample_attitude(tk)
+            ref = {'position_ned': nan3, 'velocity_ned': zero3, 'accel_ned': zero3,
+                   'yaw_rad': float(a.yaw_rad), 'yaw_rate_rad_s': float(a.rates_rad_s[2]),
+                   'yaw_acc_rad_s2': float(a.accels_rad_s2[2]), 'attitude_mode': True,
+                   'attitude_rad': (float(a.roll_rad), float(a.pitch_rad), float(a.yaw_rad)),
+                   'attitude_rate_rad_s': tuple(float(x) for x in a.rates_rad_s),
+                   'attitude_acc_rad_s2': tuple(float(x) for x in a.accels_rad_s2)}
+        else:
+            s = traj.sample(tk)
+            ref = {'position_ned': tuple(float(x) for x in s.position_ned),
+                   'velocity_ned': tuple(float(x) for x in s.velocity_ned),
+                   'accel_ned': tuple(float(x) for x in s.accel_ned),
+                   'yaw_rad': float(s.yaw_rad), 'yaw_rate_rad_s': float(s.yaw_rate_rad_s),
+                   'yaw_acc_rad_s2': float(s.yaw_acc_rad_s2), 'attitude_mode': False,
+                   'attitude_rad': zero3, 'attitude_rate_rad_s': zero3, 'attitude_acc_rad_s2': zero3}
+        d = sched.sample(tk)
+        kw = {}
+        if d.mass_override_kg is not None:
+            kw = {'mass_kg': float(d.mass_override_kg),
+                  'inertia_diag': tuple(float(x) for x in d.inertia_override_kg_m2)}
+        sim.apply_disturbance(tuple(float(x) for x in d.force_body_n),
+                              tuple(float(x) for x in d.moment_body_nm),
+                              tuple(float(x) for x in d.wind_ned_m_s), **kw)
+        sp, pos_tel, _ = pos_loop.answer(k, state, ref)
+        cmd, att_tel, _ = att_loop.answer(k, state, sp)
+        sim.apply_command((cmd.collective_rad, cmd.lon_cyclic_rad, cmd.lat_cyclic_rad,
+                           cmd.tail_collective_rad))
+        if recorder is not None:
+            recorder(k, out, ref, d, sp, att_tel, pos_tel, cmd)
+        # record step k
+        t[k] = tk
+        pos[k], vel[k], eul[k], rat[k] = (state['position_ned_m'], state['velocity_ned_m_s'],
+                                          state['euler_rad'], state['body_rates_rad_s'])
+        rpos[k] = ref['position_ned']
+        ratt[k] = ref['attitude_rad'] if attitude_mode else (math.nan, math.nan, ref['yaw_rad'])
+        spa[k] = (sp.roll, sp.pitch, sp.yaw, sp.collective_rad)
+        cmda[k] = (cmd.collective_rad, cmd.lon_cyclic_rad, cmd.lat_cyclic_rad,
+                   cmd.tail_collective_rad)
+        for ch in att_tel + pos_tel:
+            rows = tel_rows.get(ch.name)
+            if rows is None:
+                rows = tel_rows[ch.name] = np.full((N, len(TEL_FIELDS)), np.nan)
+            rows[k] = (ch.reference, ch.measurement, ch.x1_hat, ch.x2_hat, ch.x3_hat, ch.beta1,
+                       ch.beta2, ch.beta3, ch.s, ch.u)
+        k_done = k + 1
+        if k == N - 1:
+            break
+        try:
+            sim.advance()
+        except SimulationDiverged as exc:
+            diverged = f't = {(k + 1) / r["state_rate_hz"]:.3f} s: {exc.reason}'
+            break
+    wall = time.perf_counter() - wall0
+    sl = slice(0, k_done)
+    res = RunResult(scenario.name, controller_type, str(gains), t[sl], pos[sl], vel[sl], eul[sl],
+                    rat[sl], rpos[sl], ratt[sl], spa[sl], cmda[sl],
+                    {n: v[sl] for n, v in tel_rows.items()}, wall_time_s=wall,
+                    real_time_factor=(k_done - 1) / r['state_rate_hz'] / wall if wall > 0 else 0.0,
+                    diverged=diverged,
+                    fault_counts={'position': pos_loop.fault_count, 'attitude': att_loop.fault_count},
+                    sim_counters=dict(sim.counters))
+    att_err = res.euler_rad - res.setpoint[:, :3]
+    att_err[:, 2] = _wrap(att_err[:, 2])
+    errors = {'attitude_deg': (np.degrees(att_err), AXES_ATT)}
+    if not attitude_mode:
+        errors['position_m'] = (res.position_ned_m - res.reference_position_ned_m, AXES_POS)
+    windows = {k: (float(a), float(b)) for k, (a, b) in scenario.windows.items()}
+    if duration_s is not None:
+        windows = {k: (a, min(b, dur + 1e-9)) for k, (a, b) in windows.items() if a < dur}
+    res.metrics = compute_metrics(res.t_s, errors, windows)
+    return res
