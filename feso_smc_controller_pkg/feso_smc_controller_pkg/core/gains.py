@@ -353,11 +353,19 @@ def load_gains(path, node_name, controller_type=None):
     section = doc[node_name]
     if not isinstance(section, dict) or 'ros__parameters' not in section:
         raise ValueError(f'{path}: {node_name} has no ros__parameters')
-    params = flatten_params(section['ros__parameters'])
+    return config_from_params(flatten_params(section['ros__parameters']), node_name, controller_type,
+                              f'{path} ({node_name})')
+
+
+def config_from_params(params, node_name, controller_type=None, where='params'):
+    """Build the validated config of ``node_name`` from flat parameters (``{'attitude.c': [...]}``).
+
+    The ROS nodes use this with their declared parameters (so ``--params-file`` and ``-p``
+    overrides apply); :func:`load_gains` with a file's. ``where`` names the source in errors.
+    """
     ctype = controller_type or params.get('controller_type')
     if ctype is None:
-        raise ValueError(f'{path}: missing parameter controller_type')
-    where = f'{path} ({node_name})'
+        raise ValueError(f'{where}: missing parameter controller_type')
     if node_name == 'attitude_controller':
         return AttitudeConfig(
             loop_from_params(params, 'attitude', ctype, where),
@@ -369,5 +377,5 @@ def load_gains(path, node_name, controller_type=None):
             loop_from_params(params, 'velocity', ctype, where),
             params.get('collective.trim_rad', 0.0),
             params.get('collective.output_to_blade_pitch', 1.0))
-    raise ValueError(f'{path}: node_name must be attitude_controller or position_controller, '
+    raise ValueError(f'{where}: node_name must be attitude_controller or position_controller, '
                      f'got {node_name!r}')
