@@ -1,0 +1,42 @@
+#!/usr/bin/env python3
+"""Analyse one or several bags of the graph: metrics.json, figures (PNG), report.md.
+
+    . scripts/env.sh
+    python scripts/analyze_bag.py BAG [BAG...] --out DIR [--scenario NAME_OR_FILE]
+
+Several bags (e.g. SMC and FESO-SMC on one scenario) are overlaid and compared in report.md.
+``--scenario`` is used only for bags without /heli/run_info (e.g. ``ros2 bag record`` of a
+partial graph). Exit status 2 with the error message on a bad bag. See docs/analysis.md.
+"""
+import argparse
+import pathlib
+import sys
+
+try:
+    import heli_sim_pkg.analysis  # noqa: F401
+except ImportError:  # not sourced: fall back to the source tree
+    _ws = pathlib.Path(__file__).resolve().parents[1]
+    sys.path[:0] = [str(_ws / p) for p in ('heli_sim_pkg', 'trajectory_pkg',
+                                           'feso_smc_controller_pkg')]
+
+from heli_sim_pkg.analysis import BagError, analyze  # noqa: E402
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    parser.add_argument('bags', nargs='+', help='rosbag2 bag directories')
+    parser.add_argument('--out', required=True, help='output directory')
+    parser.add_argument('--scenario', help='scenario name or YAML file (bags without run_info)')
+    args = parser.parse_args(argv)
+    try:
+        result = analyze(args.bags, args.out, scenario=args.scenario)
+    except (BagError, ValueError) as exc:
+        print(f'analyze_bag: {exc}', file=sys.stderr)
+        return 2
+    print(f'analyze_bag: {len(result["metrics"])} run(s) -> {result["report"]} '
+          f'({len(result["figures"])} figures)')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
