@@ -34,6 +34,8 @@ TEL_FIELDS = ('reference', 'measurement', 'x1_hat', 'x2_hat', 'x3_hat', 'beta1',
               's', 'u')
 AXES_ATT = ('roll', 'pitch', 'yaw')
 AXES_POS = ('x', 'y', 'z')
+_STATE_KEYS = ('position_ned_m', 'velocity_ned_m_s', 'velocity_body_m_s', 'euler_rad',
+               'body_rates_rad_s')
 
 
 @dataclass
@@ -149,6 +151,10 @@ def _rates(scenario, overrides):
         v = getattr(scenario.rates, k)
         if v is not None:
             r[k] = float(v)
+    # lockstep: a loop cannot run faster than the state it answers. A scenario that asks for
+    # a faster attitude loop without setting the state rate gets the state rate raised to it.
+    if scenario.rates.state_rate_hz is None and r['attitude_rate_hz'] > r['state_rate_hz']:
+        r['state_rate_hz'] = r['attitude_rate_hz']
     if overrides:
         for k, v in overrides.items():
             if k not in r:
@@ -206,15 +212,7 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
     n_steps = int(round(dur * r['state_rate_hz']))
 
     N = n_steps + 1
-    t = np.full(N, np.nan)
-    pos = np.full((N, 3), np.nan)
-    vel = np.full((N, 3), np.nan)
-    eul = np.full((N, 3), np.nan)
-    rat = np.full((N, 3), np.nan)
-    rpos = np.full((N, 3), np.nan)
-    ratt = np.full((N, 3), np.nan)
-    spa = np.full((N, 4), np.nan)
-    cmda = np.full((N, 4), np.nan)
+    rec_t, rec_s, rec_r, rec_c = [], [], [], []
     tel_rows = {}
     nan3 = (math.nan, math.nan, math.nan)
     zero3 = (0.0, 0.0, 0.0)
@@ -224,11 +222,9 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
     for k in range(N):
         out = sim.outputs()
         tk = sim.time_ns * 1e-9
-        state = {'position_ned_m': tuple(float(x) for x in out['position_ned_m']),
-                 'velocity_ned_m_s': tuple(float(x) for x in out['velocity_ned_m_s']),
-                 'velocity_body_m_s': tuple(float(x) for x in out['velocity_body_m_s']),
-                 'euler_rad': tuple(float(x) for x in out['euler_rad']),
-                 'body_rates_rad_s': tuple(float(x) for x in out['body_rates_rad_s'])}
+        # float64 message fields: plant_outputs already gives tuples of Python floats; the
+        # conversion is kept (cheap) so a numpy-typed output could never slip through.
+        state = {key: tuple(map(float, out[key])) for key in _STATE_KEYS}
         if attitude_mode:
             a = traj.sample_attitude(tk)
             ref = {'position_ned': nan3, 'velocity_ned': zero3, 'accel_ned': zero3,
@@ -259,19 +255,18 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
                            cmd.tail_collective_rad))
         if recorder is not None:
             recorder(k, out, ref, d, sp, att_tel, pos_tel, cmd)
-        # record step k
-        t[k] = tk
-        pos[k], vel[k], eul[k], rat[k] = (state['position_ned_m'], state['velocity_ned_m_s'],
-                                          state['euler_rad'], state['body_rates_rad_s'])
-        rpos[k] = ref['position_ned']
-        ratt[k] = ref['attitude_rad'] if attitude_mode else (math.nan, math.nan, ref['yaw_rad'])
-        spa[k] = (sp.roll, sp.pitch, sp.yaw, sp.collective_rad)
-        cmda[k] = (cmd.collective_rad, cmd.lon_cyclic_rad, cmd.lat_cyclic_rad,
-                   cmd.tail_collective_rad)
+        # record step k (plain lists: numpy row assignment per step is the slower path)
+        rec_t.append(tk)
+        rec_s.append(state['position_ned_m'] + state['velocity_ned_m_s'] + state['euler_rad']
+                     + state['body_rates_rad_s'])
+        rec_r.append(ref['position_ned'] + (ref['attitude_rad'] if attitude_mode
+                                            else (math.nan, math.nan, ref['yaw_rad'])))
+        rec_c.append((sp.roll, sp.pitch, sp.yaw, sp.collective_rad, cmd.collective_rad,
+                      cmd.lon_cyclic_rad, cmd.lat_cyclic_rad, cmd.tail_collective_rad))
         for ch in att_tel + pos_tel:
             rows = tel_rows.get(ch.name)
             if rows is None:
-                rows = tel_rows[ch.name] = np.full((N, len(TEL_FIELDS)), np.nan)
+                rows = tel_rows[ch.name] = [None] * N
             rows[k] = (ch.reference, ch.measurement, ch.x1_hat, ch.x2_hat, ch.x3_hat, ch.beta1,
                        ch.beta2, ch.beta3, ch.s, ch.u)
         k_done = k + 1
@@ -283,10 +278,15 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
             diverged = f't = {(k + 1) / r["state_rate_hz"]:.3f} s: {exc.reason}'
             break
     wall = time.perf_counter() - wall0
-    sl = slice(0, k_done)
-    res = RunResult(scenario.name, controller_type, str(gains), t[sl], pos[sl], vel[sl], eul[sl],
-                    rat[sl], rpos[sl], ratt[sl], spa[sl], cmda[sl],
-                    {n: v[sl] for n, v in tel_rows.items()}, wall_time_s=wall,
+    S = np.array(rec_s, dtype=float).reshape(-1, 12)
+    R = np.array(rec_r, dtype=float).reshape(-1, 6)
+    C = np.array(rec_c, dtype=float).reshape(-1, 8)
+    nan_row = (math.nan,) * len(TEL_FIELDS)
+    tel = {n: np.array([row if row is not None else nan_row for row in v[:k_done]], dtype=float)
+           for n, v in tel_rows.items()}
+    res = RunResult(scenario.name, controller_type, str(gains), np.array(rec_t, dtype=float),
+                    S[:, 0:3], S[:, 3:6], S[:, 6:9], S[:, 9:12], R[:, 0:3], R[:, 3:6],
+                    C[:, 0:4], C[:, 4:8], tel, wall_time_s=wall,
                     real_time_factor=(k_done - 1) / r['state_rate_hz'] / wall if wall > 0 else 0.0,
                     diverged=diverged,
                     fault_counts={'position': pos_loop.fault_count, 'attitude': att_loop.fault_count},
