@@ -22,8 +22,8 @@ setup(
     tests_require=['pytest'],
     entry_points={
         'console_scripts': [
-            'position_controller = feso_smc_controller_pkg.position_controller_node:main',
-            'attitude_controller = feso_smc_controller_pkg.attitude_controller_node:main',
+            'position_controller = feso_smc_controller_pkg.controller_node:main_position',
+            'attitude_controller = feso_smc_controller_pkg.controller_node:main_attitude',
         ],
     },
 )

@@ -9,11 +9,11 @@ applies the disturbance of its own time.
 import json
 
 import heli_graph as graph
+from heli_graph.convert import disturbance_msg
 from interfaces_pkg.msg import Disturbance, HeliState
 from rclpy.node import Node
 
 from .disturbances import DisturbanceSchedule, make_event
-from .messages import disturbance_msg
 
 
 def schedule_from_json(text, seed, duration_s):

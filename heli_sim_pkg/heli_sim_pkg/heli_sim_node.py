@@ -11,7 +11,9 @@ import signal
 import sys
 import time
 
+import heli_graph as graph
 import rclpy
+from heli_graph import convert as messages
 from interfaces_pkg.msg import Disturbance, HeliState, RotorCommand
 from nav_msgs.msg import Odometry
 from rclpy.duration import Duration
@@ -21,9 +23,6 @@ from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import String
 
-import heli_graph as graph
-
-from . import messages
 from .plant import DEFAULT_PARAMS_PATH, load_params
 from .simulator import SimulationDiverged, Simulator
 

@@ -1,13 +1,15 @@
-"""Conversions between the simulator's quantities and the graph's messages.
+"""Conversions between the graph's messages and plain data (dicts and tuples of floats).
 
-No rclpy: the node and the in-process runner build byte-identical messages with these.
+No rclpy: the nodes and the in-process runner build byte-identical messages with these, and the
+cores (plant, controllers, trajectories) never see a message.
 Frames: HeliState is NED/FRD (docs/conventions.md); nav_msgs/Odometry is converted to the
 ROS convention (REP 103: ENU world ``map``, FLU body ``base_link``) so RViz shows it upright.
 """
 import math
 
 from geometry_msgs.msg import Vector3
-from interfaces_pkg.msg import Disturbance, HeliState, RotorInputs
+from interfaces_pkg.msg import (AttitudeSetpoint, Disturbance, HeliState, ObserverChannel,
+                                ObserverState, RotorCommand, RotorInputs, TrajectoryReference)
 from nav_msgs.msg import Odometry
 
 FRAME_NED = 'ned'
@@ -119,3 +121,75 @@ def disturbance_args(msg):
         args['mass_kg'] = msg.mass
         args['inertia_diag'] = (msg.inertia.x, msg.inertia.y, msg.inertia.z)
     return args
+
+
+def reference_msg(ref):
+    """Reference dict -> TrajectoryReference (header and state fields left to the caller)."""
+    msg = TrajectoryReference()
+    msg.position = _vec(ref['position_ned'])
+    msg.velocity = _vec(ref['velocity_ned'])
+    msg.acceleration = _vec(ref['accel_ned'])
+    msg.yaw = ref['yaw_rad']
+    msg.yaw_rate = ref['yaw_rate_rad_s']
+    msg.yaw_acceleration = ref['yaw_acc_rad_s2']
+    msg.attitude_mode = bool(ref['attitude_mode'])
+    msg.attitude = _vec(ref['attitude_rad'])
+    msg.attitude_rate = _vec(ref['attitude_rate_rad_s'])
+    msg.attitude_acceleration = _vec(ref['attitude_acc_rad_s2'])
+    return msg
+
+
+def _f3(v):
+    return (v.x, v.y, v.z)
+
+
+def reference_from_msg(msg):
+    """TrajectoryReference -> reference dict (exact inverse of :func:`reference_msg`)."""
+    return {'position_ned': _f3(msg.position), 'velocity_ned': _f3(msg.velocity),
+            'accel_ned': _f3(msg.acceleration), 'yaw_rad': msg.yaw, 'yaw_rate_rad_s': msg.yaw_rate,
+            'yaw_acc_rad_s2': msg.yaw_acceleration, 'attitude_mode': msg.attitude_mode,
+            'attitude_rad': _f3(msg.attitude), 'attitude_rate_rad_s': _f3(msg.attitude_rate),
+            'attitude_acc_rad_s2': _f3(msg.attitude_acceleration)}
+
+
+SETPOINT_FIELDS = ('roll', 'pitch', 'yaw', 'roll_rate', 'pitch_rate', 'yaw_rate', 'roll_acc',
+                   'pitch_acc', 'yaw_acc', 'collective_rad')
+
+
+def setpoint_msg(sp):
+    """An attitude setpoint (any object with :data:`SETPOINT_FIELDS`) -> AttitudeSetpoint msg."""
+    msg = AttitudeSetpoint()
+    msg.roll, msg.pitch, msg.yaw = float(sp.roll), float(sp.pitch), float(sp.yaw)
+    msg.rate = _vec((sp.roll_rate, sp.pitch_rate, sp.yaw_rate))
+    msg.acceleration = _vec((sp.roll_acc, sp.pitch_acc, sp.yaw_acc))
+    msg.collective = float(sp.collective_rad)
+    return msg
+
+
+def setpoint_fields(msg):
+    """AttitudeSetpoint msg -> dict keyed by :data:`SETPOINT_FIELDS` (the core's dataclass fields)."""
+    return {'roll': msg.roll, 'pitch': msg.pitch, 'yaw': msg.yaw,
+            'roll_rate': msg.rate.x, 'pitch_rate': msg.rate.y, 'yaw_rate': msg.rate.z,
+            'roll_acc': msg.acceleration.x, 'pitch_acc': msg.acceleration.y,
+            'yaw_acc': msg.acceleration.z, 'collective_rad': msg.collective}
+
+
+def rotor_command_msg(cmd):
+    """A rotor command (collective_rad, lon_cyclic_rad, lat_cyclic_rad, tail_collective_rad) -> msg."""
+    msg = RotorCommand()
+    msg.inputs = rotor_inputs_msg((cmd.collective_rad, cmd.lon_cyclic_rad, cmd.lat_cyclic_rad,
+                                   cmd.tail_collective_rad))
+    return msg
+
+
+def observer_state_msg(controller_type, telemetry, fault_count):
+    """Channel telemetry (objects with the ObserverChannel field names) -> ObserverState msg."""
+    msg = ObserverState()
+    msg.controller_type = controller_type
+    msg.fault_count = int(fault_count)
+    msg.channels = [ObserverChannel(
+        name=t.name, reference=float(t.reference), measurement=float(t.measurement),
+        x1_hat=float(t.x1_hat), x2_hat=float(t.x2_hat), x3_hat=float(t.x3_hat),
+        beta1=float(t.beta1), beta2=float(t.beta2), beta3=float(t.beta3), s=float(t.s), u=float(t.u))
+        for t in telemetry]
+    return msg

@@ -8,10 +8,12 @@ pure function of sim time.
 import json
 
 import heli_graph as graph
+from heli_graph.convert import reference_msg
 from interfaces_pkg.msg import HeliState, TrajectoryReference
 from rclpy.node import Node
 
-from .messages import reference_at, reference_msg
+
+from .reference import reference_at
 from .trajectories import make_trajectory
 
 

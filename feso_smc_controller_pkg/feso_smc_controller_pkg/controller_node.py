@@ -1,0 +1,167 @@
+"""The two controller nodes: thin shells around ``loops.PositionLoop`` and ``loops.AttitudeLoop``.
+
+Each node joins, per state step, the state with its other input (the reference, or the attitude
+setpoint), calls the loop's ``answer`` and publishes the answer stamped as the answer to that
+state (docs/graph.md). Gains: the YAML gain file named by ``gains`` (a shipped table name or a
+path) gives every gain parameter its default; each is declared as a ROS parameter, so
+``--params-file`` and ``-p attitude.c:=[...]`` override them; the config is then built from the
+declared values (``core.gains.config_from_params``), which validates them.
+"""
+import heli_graph as graph
+import yaml
+from heli_graph import convert
+from interfaces_pkg.msg import (AttitudeSetpoint, HeliState, ObserverState, RotorCommand,
+                                TrajectoryReference)
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.node import Node
+
+from .core.cascade import AttitudeSetpoint as CoreSetpoint
+from .core.gains import CONTROLLER_TYPES, config_from_params, flatten_params
+from .loops import AttitudeLoop, PositionLoop, gain_file
+
+
+class ControllerNode(Node):
+    """Common shell: parameters, gains, the step join and the publishing of answers."""
+
+    node_name = ''
+    rate_name = ''
+    rate_default = 0.0
+    default_gains = ''
+    second_input = ('', None, '')  # (name, msg type, topic)
+
+    def __init__(self):
+        super().__init__(self.node_name)
+        self.controller_type = graph.declare(
+            self, 'controller_type', 'feso_smc', 'Control law.', read_only=True, choices=CONTROLLER_TYPES)
+        if self.controller_type not in CONTROLLER_TYPES:
+            raise ValueError(f"parameter controller_type = {self.controller_type!r} is not one of "
+                             f"{', '.join(CONTROLLER_TYPES)}")
+        gains = graph.declare(self, 'gains', self.default_gains, 'Gain file: a shipped table name '
+                              '(table5, table6, ...) or the path of a gain YAML.', read_only=True)
+        self.state_rate_hz = graph.declare(self, 'state_rate_hz', 200.0, 'Rate of /heli/state, Hz '
+                                           '(the simulator\'s state_rate_hz).', float_range=(1.0, 2000.0))
+        self.loop_rate_hz = graph.declare(self, self.rate_name, self.rate_default, 'Loop rate, Hz; '
+                                          'state_rate_hz / rate must be a whole number.',
+                                          float_range=(1.0, 2000.0))
+        path = gain_file(gains, self.controller_type) if not str(gains).endswith('.yaml') else gains
+        self.gain_path = path
+        self.gain_values = self._declare_gains(path)
+        self.loop = self.make_loop()
+        self.add_on_set_parameters_callback(self._validate)
+        self.faults_logged = 0
+
+        self.pub_answer = graph.make_publisher(self, self.answer_type, self.answer_topic)
+        self.pub_observer = graph.make_publisher(self, ObserverState, self.observer_topic)
+        name, msg_type, topic = self.second_input
+        self.join = graph.StepJoin(('state', name), self._answer)
+        graph.make_subscription(self, HeliState, graph.TOPIC_STATE,
+                                lambda m: self._publish(self.join.put('state', m.step, m)))
+        graph.make_subscription(self, msg_type, topic,
+                                lambda m: self._publish(self.join.put(name, m.state_step, m)))
+        self.get_logger().info(f'{self.controller_type} at {self.loop_rate_hz:g} Hz (state '
+                               f'{self.state_rate_hz:g} Hz), gains {path}')
+
+    # ------------------------------------------------------------------ parameters
+    def _declare_gains(self, path):
+        with open(path, 'r', encoding='utf-8') as fh:
+            doc = yaml.safe_load(fh) or {}
+        section = (doc.get(self.node_name) or {}).get('ros__parameters')
+        if not isinstance(section, dict):
+            raise ValueError(f'{path}: no {self.node_name}: ros__parameters section')
+        values = {}
+        for key, default in flatten_params(section).items():
+            if key in ('controller_type',):
+                continue
+            values[key] = self.declare_parameter(
+                key, default, graph.descriptor(f'Gain from {path} (docs/control.md).', read_only=True)).value
+        return values
+
+    def _validate(self, params):
+        for p in params:
+            if p.name in ('state_rate_hz', self.rate_name):
+                state = p.value if p.name == 'state_rate_hz' else self.state_rate_hz
+                rate = p.value if p.name == self.rate_name else self.loop_rate_hz
+                ratio = state / rate
+                if abs(ratio - round(ratio)) > 1e-9 or ratio < 1:
+                    return SetParametersResult(successful=False, reason=(
+                        f'{p.name} = {p.value}: state_rate_hz / {self.rate_name} = {ratio:g} '
+                        'must be a whole number >= 1'))
+        for p in params:
+            if p.name == 'state_rate_hz':
+                self.state_rate_hz = p.value
+            elif p.name == self.rate_name:
+                self.loop_rate_hz = p.value
+            else:
+                continue
+            self.loop = self.make_loop()
+            self.get_logger().warning(f'{p.name} set to {p.value}: loop rebuilt, observers restarted')
+        return SetParametersResult(successful=True)
+
+    # ------------------------------------------------------------------ answers
+    def _answer(self, step, msgs):
+        state = msgs['state']
+        out, telemetry, faults = self.compute(step, convert.state_from_msg(state), msgs)
+        if faults > self.faults_logged:
+            self.faults_logged = faults
+            self.get_logger().warning(f'step {step}: non-finite input, output held '
+                                      f'({faults} fault(s) so far)', throttle_duration_sec=1.0)
+        obs = convert.observer_state_msg(self.controller_type, telemetry, faults)
+        return graph.copy_answer_fields(out, state), graph.copy_answer_fields(obs, state)
+
+    def _publish(self, answer):
+        if answer is not None:
+            self.pub_answer.publish(answer[0])
+            self.pub_observer.publish(answer[1])
+
+
+class PositionControllerNode(ControllerNode):
+    node_name = 'position_controller'
+    rate_name = 'position_rate_hz'
+    rate_default = 100.0
+    default_gains = 'table6'
+    second_input = ('reference', TrajectoryReference, graph.TOPIC_REFERENCE)
+    answer_type = AttitudeSetpoint
+    answer_topic = graph.TOPIC_ATTITUDE_SETPOINT
+    observer_topic = graph.TOPIC_OBSERVER_POSITION
+
+    def make_loop(self):
+        v = self.gain_values
+        if 'position.c' in v:
+            cfg = config_from_params(v, self.node_name, self.controller_type, self.gain_path)
+            return PositionLoop(cfg, self.controller_type, self.state_rate_hz, self.loop_rate_hz)
+        trim = v.get('collective.trim_rad')  # attitude-only gain set (Table 5)
+        if trim is None:
+            raise ValueError(f'{self.gain_path}: neither position gains nor collective.trim_rad')
+        return PositionLoop(None, self.controller_type, self.state_rate_hz, self.loop_rate_hz, trim)
+
+    def compute(self, step, state, msgs):
+        sp, tel, faults = self.loop.answer(step, state, convert.reference_from_msg(msgs['reference']))
+        return convert.setpoint_msg(sp), tel, faults
+
+
+class AttitudeControllerNode(ControllerNode):
+    node_name = 'attitude_controller'
+    rate_name = 'attitude_rate_hz'
+    rate_default = 200.0
+    default_gains = 'table6'
+    second_input = ('setpoint', AttitudeSetpoint, graph.TOPIC_ATTITUDE_SETPOINT)
+    answer_type = RotorCommand
+    answer_topic = graph.TOPIC_ROTOR_CMD
+    observer_topic = graph.TOPIC_OBSERVER_ATTITUDE
+
+    def make_loop(self):
+        cfg = config_from_params(self.gain_values, self.node_name, self.controller_type, self.gain_path)
+        return AttitudeLoop(cfg, self.controller_type, self.state_rate_hz, self.loop_rate_hz)
+
+    def compute(self, step, state, msgs):
+        sp = CoreSetpoint(**convert.setpoint_fields(msgs['setpoint']))
+        cmd, tel, faults = self.loop.answer(step, state, sp)
+        return convert.rotor_command_msg(cmd), tel, faults
+
+
+def main_position(args=None):
+    graph.spin_node(PositionControllerNode, 'position_controller', args)
+
+
+def main_attitude(args=None):
+    graph.spin_node(AttitudeControllerNode, 'attitude_controller', args)
