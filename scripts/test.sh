@@ -22,7 +22,7 @@ status=0
 # With no test path given, every package's tests and the graph tests in test/.
 paths=(heli_sim_pkg/test feso_smc_controller_pkg/test trajectory_pkg/test test)
 for arg in "$@"; do [ -e "${arg%%::*}" ] && { paths=(); break; }; done
-setsid python -m pytest -p no:cacheprovider --import-mode=importlib -ra "${paths[@]}" "$@" &
+setsid python -m pytest -p no:cacheprovider -ra "${paths[@]}" "$@" &
 pid=$!
 trap 'kill -TERM -- -$pid 2>/dev/null || true' INT TERM
 wait $pid || status=$?

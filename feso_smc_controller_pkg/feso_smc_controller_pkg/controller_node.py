@@ -72,6 +72,9 @@ class ControllerNode(Node):
         for key, default in flatten_params(section).items():
             if key in ('controller_type',):
                 continue
+            if isinstance(default, list) and all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                                 for x in default):
+                default = [float(x) for x in default]  # ROS arrays are homogeneous: [0.01, 0, 0.16]
             values[key] = self.declare_parameter(
                 key, default, graph.descriptor(f'Gain from {path} (docs/control.md).', read_only=True)).value
         return values

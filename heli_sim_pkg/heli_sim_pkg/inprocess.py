@@ -163,6 +163,14 @@ def _rates(scenario, overrides):
     return r
 
 
+def resolve_rates(scenario, overrides=None):
+    """The rates of a run (Hz): defaults, then the scenario's ``rates``, then ``overrides``.
+
+    Shared with the graph (``heli_sim_pkg.experiment``), so both run at the same rates.
+    """
+    return _rates(scenario, overrides)
+
+
 def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_s=None,
                  rates=None, params=None, plant_overrides=None):
     """Run a scenario closed loop in process.

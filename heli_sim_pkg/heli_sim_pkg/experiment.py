@@ -1,0 +1,261 @@
+"""Run one scenario through the real node graph: every node its own process, recorded to a bag.
+
+``scripts/run_experiment.sh`` is this module's command line. It validates the scenario before
+any node starts, writes the parameters of every node into ``OUT/params.yaml`` (a ROS 2
+parameter file, reusable with ``--params-file``), starts the recorder, then the trajectory,
+disturbance and controller nodes, then the simulator; prints the simulator's progress (sim
+time, real-time factor); and stops everything when the simulator reaches the scenario's end.
+A node that dies before that ends the run with its name and a non-zero exit; so does Ctrl-C
+(SIGINT/SIGTERM). In every case the recorder is stopped last, so the bag is closed cleanly.
+
+No process outlives the run: each node is started in its own session and its whole process
+group is killed if it does not exit after SIGINT.
+"""
+import argparse
+import json
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import time
+
+import yaml
+
+from .inprocess import resolve_rates
+from .scenario import ScenarioError, list_scenarios, load_scenario
+
+CONTROLLERS = ('smc', 'eso_smc', 'feso_smc')
+MODES = ('lockstep', 'realtime')
+# Start order (the recorder first, the simulator last) and stop order (the reverse, recorder last).
+NODES = ('recorder', 'trajectory', 'disturbance', 'attitude_controller', 'position_controller',
+         'heli_sim')
+
+
+def workspace():
+    return pathlib.Path(os.environ.get('HELI_WS') or pathlib.Path(__file__).resolve().parents[2])
+
+
+def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', storage='mcap'):
+    """The ROS parameters of every node for one run, as ``{node: {name: value}}``.
+
+    The same function feeds ``run_experiment.sh`` and the launch file, so both start the same
+    graph. Rates and plant overrides come from the scenario (``resolve_rates``: the defaults the
+    in-process runner uses too).
+    """
+    if controller_type not in CONTROLLERS:
+        raise ValueError(f"controller {controller_type!r} is not one of {', '.join(CONTROLLERS)}")
+    if mode not in MODES:
+        raise ValueError(f"mode {mode!r} is not one of {', '.join(MODES)}")
+    sc = scenario
+    r = resolve_rates(sc, None)
+    start = [float(x) for x in sc.initial_state.position_ned]
+    yaw = float(sc.initial_state.yaw_deg)
+    info = {'scenario': sc.to_dict(), 'controller': controller_type, 'mode': mode, 'rates': r}
+    sim = {'mode': mode, 'state_rate_hz': r['state_rate_hz'], 'physics_rate_hz': r['physics_rate_hz'],
+           'initial_position_ned': start, 'initial_yaw_deg': yaw, 'duration_s': float(sc.duration_s),
+           'wait_for_disturbance': True, 'min_state_subscribers': 5, 'run_info': json.dumps(info)}
+    if sc.plant.flapping_time_constant_s is not None:
+        sim['flapping_time_constant_s'] = float(sc.plant.flapping_time_constant_s)
+    if sc.plant.aircraft is not None:
+        sim['aircraft_file'] = str(sc.plant.aircraft)
+    controller = {'controller_type': controller_type, 'gains': sc.gains,
+                  'state_rate_hz': r['state_rate_hz']}
+    return {
+        'heli_sim': sim,
+        'trajectory': {'trajectory': json.dumps(sc.to_dict()['trajectory']),
+                       'initial_position_ned': start, 'initial_yaw_deg': yaw},
+        'disturbance': {'disturbances': json.dumps(sc.to_dict()['disturbances']), 'seed': int(sc.seed),
+                        'duration_s': float(sc.duration_s)},
+        'position_controller': dict(controller, position_rate_hz=r['position_rate_hz']),
+        'attitude_controller': dict(controller, attitude_rate_hz=r['attitude_rate_hz']),
+        'recorder': {'output': str(bag_dir), 'storage': storage},
+    }
+
+
+class _NoAliasDumper(yaml.SafeDumper):
+    """rcl's parameter-file parser refuses YAML aliases: write every value out."""
+
+    def ignore_aliases(self, data):
+        return True
+
+
+def write_params_file(params, path):
+    """Write ``{node: {name: value}}`` as a ROS 2 parameter file."""
+    doc = {node: {'ros__parameters': values} for node, values in params.items()}
+    pathlib.Path(path).write_text(yaml.dump(doc, Dumper=_NoAliasDumper, sort_keys=False, width=1000))
+
+
+class Graph:
+    """The node processes of one run."""
+
+    def __init__(self, out_dir, params_file, env):
+        self.out_dir = pathlib.Path(out_dir)
+        self.params_file = params_file
+        self.env = env
+        self.procs = {}
+        (self.out_dir / 'logs').mkdir(parents=True, exist_ok=True)
+
+    def start(self, node):
+        log = open(self.out_dir / 'logs' / f'{node}.log', 'wb')
+        cmd = ['bash', str(workspace() / 'scripts' / 'node.sh'), node, '--ros-args',
+               '--params-file', str(self.params_file)]
+        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+                                env=self.env, start_new_session=True)
+        proc.log_file = log
+        self.procs[node] = proc
+        return proc
+
+    def log_text(self, node):
+        return (self.out_dir / 'logs' / f'{node}.log').read_text(errors='replace')
+
+    def wait_for_line(self, node, text, timeout_s):
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            if text in self.log_text(node):
+                return True
+            if self.procs[node].poll() is not None:
+                return False
+            time.sleep(0.05)
+        return False
+
+    def dead(self):
+        """Nodes that exited (name, code), in start order, the simulator excluded."""
+        return [(n, p.returncode) for n, p in self.procs.items()
+                if n != 'heli_sim' and p.poll() is not None]
+
+    def stop(self, node, timeout_s=10.0):
+        proc = self.procs.get(node)
+        if proc is None:
+            return None
+        if proc.poll() is None:
+            try:
+                os.killpg(proc.pid, signal.SIGINT)
+            except ProcessLookupError:
+                pass
+            try:
+                proc.wait(timeout_s)
+            except subprocess.TimeoutExpired:
+                pass
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)  # whatever is left of its group
+        except (ProcessLookupError, PermissionError):
+            pass
+        proc.wait()
+        proc.log_file.close()
+        return proc.returncode
+
+    def stop_all(self):
+        for node in reversed(NODES):
+            self.stop(node)
+
+
+def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print):
+    """Run the graph; returns the exit status (0: the scenario ran to its end)."""
+    out_dir = pathlib.Path(out_dir)
+    bag_dir = out_dir / 'bag'
+    if bag_dir.exists() and any(bag_dir.iterdir()):
+        raise ValueError(f'{bag_dir} already exists and is not empty: choose another --out')
+    out_dir.mkdir(parents=True, exist_ok=True)
+    params = node_parameters(scenario, controller_type, mode, bag_dir, storage)
+    params_file = out_dir / 'params.yaml'
+    write_params_file(params, params_file)
+    graph = Graph(out_dir, params_file, dict(os.environ))
+
+    stop = []
+
+    def on_signal(signum, _frame):
+        stop.append(signum)
+
+    old = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+    wall0 = time.monotonic()
+    status = 1
+    try:
+        graph.start('recorder')
+        if not graph.wait_for_line('recorder', 'recorder ready', 60.0):
+            echo(f'run_experiment: the recorder did not start:\n{graph.log_text("recorder")}')
+            return 1
+        for node in NODES[1:]:
+            graph.start(node)
+        echo(f'run_experiment: {scenario.name} with {controller_type} ({mode}), '
+             f'{scenario.duration_s:g} s of sim time; logs in {out_dir / "logs"}')
+        sim = graph.procs['heli_sim']
+        printed = 0
+        while sim.poll() is None and not stop:
+            dead = graph.dead()
+            if dead:
+                name, code = dead[0]
+                echo(f'run_experiment: node {name} exited with status {code} before the end of the '
+                     f'run; its log ({out_dir / "logs" / (name + ".log")}) ends with:')
+                echo('\n'.join(graph.log_text(name).splitlines()[-15:]))
+                return 1
+            lines = [ln for ln in graph.log_text('heli_sim').splitlines() if 'progress:' in ln]
+            for ln in lines[printed:]:
+                echo('  ' + ln[ln.index('progress:'):])
+            printed = len(lines)
+            time.sleep(0.2)
+        if stop:
+            echo(f'run_experiment: interrupted (signal {stop[0]}): stopping every node')
+            status = 130
+            return status
+        status = sim.returncode
+        if status != 0:
+            echo('run_experiment: heli_sim stopped with an error:')
+            echo('\n'.join(ln for ln in graph.log_text('heli_sim').splitlines() if 'ERROR' in ln))
+        else:
+            tail = [ln for ln in graph.log_text('heli_sim').splitlines() if 'finished:' in ln]
+            if tail:
+                data = json.loads(tail[-1][tail[-1].index('finished:') + len('finished:'):])
+                echo(f'run_experiment: finished {data["sim_time_s"]:.2f} s of sim time in '
+                     f'{time.monotonic() - wall0:.1f} s wall (graph real-time factor '
+                     f'{data["realtime_factor"]:.2f}); missed commands {data["missed_commands"]}, '
+                     f'late {data["late_commands"]}, rejected {data["rejected_commands"]}')
+        return status
+    finally:
+        graph.stop_all()
+        for s, h in old.items():
+            signal.signal(s, h)
+        if bag_dir.exists():
+            echo(f'run_experiment: bag: {bag_dir}')
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(
+        prog='run_experiment.sh',
+        description='Run a scenario through the real ROS 2 graph and record it to a rosbag2 bag.')
+    ap.add_argument('--list', action='store_true', help='list the named scenarios and exit')
+    ap.add_argument('--scenario', help='scenario name (see --list) or path of a scenario YAML')
+    ap.add_argument('--controller', choices=CONTROLLERS, default='feso_smc')
+    ap.add_argument('--mode', choices=MODES, default='lockstep')
+    ap.add_argument('--out', help='output directory (default results/<scenario>_<controller>_<mode>)')
+    ap.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
+    ap.add_argument('--no-analysis', action='store_true', help='do not run analyze_bag.py on the bag')
+    opts = ap.parse_args(argv)
+    if opts.list:
+        for name, desc in list_scenarios():
+            print(f'{name:28s} {desc}')
+        return 0
+    if not opts.scenario:
+        ap.error('--scenario is required (or --list)')
+    try:
+        scenario = load_scenario(opts.scenario)
+    except ScenarioError as exc:
+        print(f'run_experiment: invalid scenario: {exc}', file=sys.stderr)
+        return 2
+    out = opts.out or str(workspace() / 'results' / f'{scenario.name}_{opts.controller}_{opts.mode}')
+    try:
+        status = run(scenario, opts.controller, opts.mode, out, opts.storage)
+    except ValueError as exc:
+        print(f'run_experiment: {exc}', file=sys.stderr)
+        return 2
+    if status == 0 and not opts.no_analysis:
+        analysis = [sys.executable, str(workspace() / 'scripts' / 'analyze_bag.py'),
+                    str(pathlib.Path(out) / 'bag'), '--out', str(pathlib.Path(out) / 'analysis')]
+        status = subprocess.call(analysis)
+        if status == 0:
+            print(f'run_experiment: metrics and figures in {pathlib.Path(out) / "analysis"}')
+    return status
+
+
+if __name__ == '__main__':
+    sys.exit(main())
