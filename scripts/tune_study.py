@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Batch runs and the SMC vs FESO-SMC study (docs/results.md).
+"""Batch runs, the tuned gain sets and the SMC vs FESO-SMC study (docs/results.md).
 
     python scripts/tune_study.py batch [--out DIR] [--gains SET] [--controllers a,b] [SCENARIO ...]
-    python scripts/tune_study.py tau   # flapping-lag sweep on paper_attitude_gust
+    python scripts/tune_study.py tau     # flapping-lag sweep on paper_attitude_gust
+    python scripts/tune_study.py make-gains [--config-dir DIR]   # writes gains_tuned{5,6}_*.yaml
+    python scripts/tune_study.py tuner [--out DIR]   # why FESO does not beat SMC: option sweep
 
 ``batch`` runs every scenario x controller in a multiprocessing pool (all cores) and writes
 ``DIR/metrics.md`` and ``DIR/metrics.csv`` (one row per run and window/error/axis) plus a
@@ -14,6 +16,220 @@ import math
 import multiprocessing as mp
 import os
 import sys
+
+# ---- tuned gain sets: ONE procedure for SMC and FESO-SMC (docs/results.md, "Tuning procedure")
+G_M_S2 = 9.80665
+# unit choices (b0 only scales u, since every output map is K = b0 / b_real): Table 6 FESO-SMC b0
+B0 = {'attitude': [1.15, 0.32, 0.65], 'velocity': [7.21, 9.35, 1.27], 'position': [2.41, 0.79, 0.92]}
+ZETA = {'attitude': [0.005, 0.01, 0.01], 'velocity': [0.01, 0.01, 0.01],
+        'position': [0.01, 0.01, 0.01]}
+B_REAL = {'roll': 417.29, 'pitch': 308.43, 'yaw': 175.45, 'vertical': 108.64}  # plant, hover 30 kg
+TRIM = {'lat': 0.01115421, 'lon': 0.0, 'tail': 0.1647452, 'collective': 0.1186795}
+LIMITS = {'lat': (-0.15, 0.15), 'lon': (-0.15, 0.15), 'tail': (-0.35, 0.35)}
+# Disturbance bound D per channel (x3 units) for the SMC's dL = -D, dU = +D, see make_tuned.
+# D = max |x3_hat| of the ESO-SMC run of the same set on paper_figure8 (60 s), rounded up to
+# 2 significant digits (measured: attitude 34.66/25.25/29.16 rad/s^2, position 0.027/0.063/0.21
+# m/s^2, velocity 2.669/6.357/14.10 m/s^3).
+TUNED = {'omega_att': 50.0, 'sigma': 5.0, 'k_ratio': 2.0, 'eps_ratio': 0.01, 'rho_obs': 1.0,
+         'd_attitude': [35.0, 26.0, 30.0], 'd_velocity': [2.7, 6.4, 15.0],
+         'd_position': [0.027, 0.064, 0.21],
+         'tilt_rate_max': 1.0, 'accel_max': [3.0, 3.0, 2.0], 'collective_rate_max': 0.5}
+
+
+def _r(x, n=7):
+    return float(f'{x:.{n}g}')
+
+
+def _channel_gains(loop, omega, p, ctype, d_bound):
+    """c = ω, k = k_ratio·ω, ε = eps_ratio·k; β by Han's bandwidth rule in fal's linear zone."""
+    c = [_r(omega)] * 3
+    k = [_r(p['k_ratio'] * omega)] * 3
+    eps = [_r(p['eps_ratio'] * p['k_ratio'] * omega)] * 3
+    sec = {'c': c, 'epsilon': eps, 'k': k, 'b0': list(B0[loop])}
+    if ctype == 'smc':
+        sec['d_lower'] = [_r(-d) for d in d_bound]
+        sec['d_upper'] = [_r(d) for d in d_bound]
+        return sec
+    wo = p['rho_obs'] * p['k_ratio'] * omega           # observer bandwidth (all poles at -wo)
+    z = ZETA[loop]
+    # linear zone: A = [[-b1,1,0],[-b2 z^(l1-1),0,1],[-b3 z^(l2-1),0,0]] ~ (s + wo)^3
+    sec['beta1'] = [_r(3.0 * wo)] * 3
+    sec['beta2'] = [_r(3.0 * wo ** 2 * zi ** 0.5) for zi in z]
+    sec['beta3'] = [_r(wo ** 3 * zi ** 0.75) for zi in z]
+    sec['zeta'] = list(z)
+    sec['lambda1'] = [0.5] * 3
+    sec['lambda2'] = [0.25] * 3
+    sec['fuzzy'] = {'e_scale': list(z), 'de_scale': [_r(100.0 * zi) for zi in z],
+                    'delta_beta1_scale': [_r(0.01 * b) for b in sec['beta1']],
+                    'delta_beta2_scale': [_r(0.01 * b) for b in sec['beta2']],
+                    'delta_beta3_scale': [_r(0.01 * b) for b in sec['beta3']],
+                    'beta_lo_ratio': [0.7] * 3, 'beta_hi_ratio': [1.5] * 3}
+    return sec
+
+
+def make_tuned(ctype, params=None, attitude_only=False):
+    """Gain-file document (dict) of the tuned set for ``ctype`` in {'smc', 'feso_smc'}.
+
+    Procedure (the same for both controllers, per loop L with bandwidth ω_L):
+    ω_att = omega_att, ω_vel = ω_att/σ, ω_pos = ω_vel/σ (σ = bandwidth-separation factor);
+    c = ω_L, k = k_ratio·ω_L, ε = eps_ratio·k, b0 = Table 6 FESO b0 (a unit choice);
+    observer poles all at −ρ·k (Han's bandwidth rule, β2, β3 scaled into fal's linear zone),
+    tuner scaling as Table 6 files (e_scale = ζ, de_scale = 100ζ/s, 1 %/step, box 0.7-1.5);
+    SMC bounds dL = −D, dU = D with D the disturbance bound of the channel (attitude: the 10 N·m
+    pulse over the smallest inertia; outer loops: ``d_velocity``/``d_position``).
+    Cascade: position.output velocity_rate, velocity.output tilt_rate.
+    """
+    p = dict(TUNED, **(params or {}))
+    wa = p['omega_att']
+    wv = wa / p['sigma']
+    wp = wv / p['sigma']
+    att = _channel_gains('attitude', wa, p, ctype, p['d_attitude'])
+    K = [_r(att['b0'][i] / B_REAL[a]) for i, a in enumerate(('roll', 'pitch', 'yaw'))]
+    trim = [TRIM['lat'], TRIM['lon'], TRIM['tail']]
+    lims = [LIMITS['lat'], LIMITS['lon'], LIMITS['tail']]
+    att['u_min'] = [_r((lims[i][0] - trim[i]) / K[i], 5) for i in range(3)]
+    att['u_max'] = [_r((lims[i][1] - trim[i]) / K[i], 5) for i in range(3)]
+    # the rounding must stay inside the plant's limits
+    att['u_min'] = [u if trim[i] + K[i] * u >= lims[i][0] - 1e-5 else _r(u * (1 - 1e-5), 5)
+                    for i, u in enumerate(att['u_min'])]
+    att['u_rate_max'] = [100000.0] * 3
+    att['boundary_layer'] = [0.0] * 3
+    att['output_to_blade_pitch'] = K
+    att['trim_rad'] = trim
+    tag = 'tuned5' if attitude_only else 'tuned6'
+    doc = {'attitude_controller': {'ros__parameters': {
+        'controller_type': ctype, 'gain_table': tag, 'attitude': att}}}
+    if attitude_only:
+        doc['position_controller'] = {'ros__parameters': {
+            'controller_type': ctype, 'gain_table': tag,
+            'collective': {'trim_rad': TRIM['collective']}}}
+        return doc
+    pos = _channel_gains('position', wp, p, ctype, p['d_position'])
+    pos['output'] = 'velocity_rate'
+    pos['command_limit'] = [8.0, 8.0, 3.0]
+    pos['u_min'] = [_r(-a / b) for a, b in zip(p['accel_max'], B0['position'])]
+    pos['u_max'] = [_r(a / b) for a, b in zip(p['accel_max'], B0['position'])]
+    pos['u_rate_max'] = [100000.0] * 3
+    pos['boundary_layer'] = [0.0] * 3
+    vel = _channel_gains('velocity', wv, p, ctype, p['d_velocity'])
+    kcol = _r(B0['velocity'][2] / B_REAL['vertical'])
+    vel['output'] = 'tilt_rate'
+    vel['command_limit'] = [0.35, 0.35, 0.2]
+    um = [p['tilt_rate_max'] * G_M_S2 / B0['velocity'][0], p['tilt_rate_max'] * G_M_S2 / B0['velocity'][1],
+          p['collective_rate_max'] / kcol]
+    vel['u_min'] = [_r(-x) for x in um]
+    vel['u_max'] = [_r(x) for x in um]
+    vel['u_rate_max'] = [100000.0] * 3
+    vel['boundary_layer'] = [0.0] * 3
+    doc['position_controller'] = {'ros__parameters': {
+        'controller_type': ctype, 'gain_table': tag, 'position': pos, 'velocity': vel,
+        'collective': {'trim_rad': TRIM['collective'], 'output_to_blade_pitch': kcol}}}
+    return doc
+
+
+def write_tuned(path, doc, header=''):
+    import yaml
+    with open(path, 'w', encoding='utf-8') as fh:
+        fh.write(header)
+        yaml.safe_dump(doc, fh, sort_keys=False, default_flow_style=None, width=100)
+
+
+HEADER = """# Tuned gain set {tag} ({ctype}): generated by `python scripts/tune_study.py make-gains`
+# (scripts/tune_study.py make_tuned; procedure in docs/results.md, "Tuning procedure"). NOT the
+# paper's gains: one rule applied equally to SMC and FESO-SMC (same c, k, epsilon, b0 per channel;
+# observer poles all at -k (Han's bandwidth rule in fal's linear zone); SMC dL/dU = -/+ D with D
+# the ESO-SMC's measured max |x3_hat| on paper_figure8). K = b0 / b_real and the u limits as the
+# Table 6 FESO file (same b0). Cascade: position.output velocity_rate, velocity.output tilt_rate.
+"""
+
+
+def make_gains(config_dir):
+    """Write gains_tuned6_{smc,feso_smc}.yaml and gains_tuned5_{smc,feso_smc}.yaml."""
+    paths = []
+    for tag, att_only in (('tuned6', False), ('tuned5', True)):
+        for ctype in ('smc', 'feso_smc'):
+            path = os.path.join(config_dir, f'gains_{tag}_{ctype}.yaml')
+            write_tuned(path, make_tuned(ctype, attitude_only=att_only),
+                        HEADER.format(tag=tag, ctype=ctype))
+            paths.append(path)
+    return paths
+
+
+def _set_fuzzy(doc, **kw):
+    fz = doc['attitude_controller']['ros__parameters']['attitude']['fuzzy']
+    for k, v in kw.items():
+        if k == 'delta_ratio':
+            for j in (1, 2, 3):
+                b = doc['attitude_controller']['ros__parameters']['attitude'][f'beta{j}']
+                fz[f'delta_beta{j}_scale'] = [_r(v * x) for x in b]
+        elif k == 'e_scale_ratio':
+            z = doc['attitude_controller']['ros__parameters']['attitude']['zeta']
+            fz['e_scale'] = [_r(v * x) for x in z]
+            fz['de_scale'] = [_r(100.0 * v * x) for x in z]
+        else:
+            fz[k] = v if k == 'error' else [v] * 3
+    return doc
+
+
+# (label, controller types, make_tuned params, fuzzy modifications)
+TUNER_VARIANTS = [
+    ('tuned5 (rho 1, D measured)', ('smc', 'eso_smc', 'feso_smc'), {}, {}),
+    ('tuner e = y - x1_hat', ('feso_smc',), {}, {'error': 'negative_innovation'}),
+    ('tuner e = x_g - y (tracking)', ('feso_smc',), {}, {'error': 'tracking'}),
+    ('tuner step 5 %/step', ('feso_smc',), {}, {'delta_ratio': 0.05}),
+    ('tuner step 5 %/step, box 0.7-3', ('feso_smc',), {}, {'delta_ratio': 0.05,
+                                                            'beta_hi_ratio': 3.0}),
+    ('tuner e_scale 0.2 zeta', ('feso_smc',), {}, {'e_scale_ratio': 0.2}),
+    ('tuner e_scale 5 zeta', ('feso_smc',), {}, {'e_scale_ratio': 5.0}),
+    ('observer rho 0.5', ('eso_smc', 'feso_smc'), {'rho_obs': 0.5}, {}),
+    ('observer rho 1.5', ('eso_smc', 'feso_smc'), {'rho_obs': 1.5}, {}),
+    ('SMC D x 0.25', ('smc',), {'d_attitude': [8.75, 6.5, 7.5]}, {}),
+    ('SMC D x 0 (no bound term)', ('smc',), {'d_attitude': [0.0, 0.0, 0.0]}, {}),
+    ('SMC D x 2', ('smc',), {'d_attitude': [70.0, 52.0, 60.0]}, {}),
+]
+
+
+def _tuner_job(job):
+    import tempfile
+    label, ctype, params, fuzzy, scenario = job
+    kind = 'smc' if ctype == 'smc' else 'feso_smc'
+    doc = make_tuned(kind, params, attitude_only=True)
+    if fuzzy and kind == 'feso_smc':
+        _set_fuzzy(doc, **fuzzy)
+    d = tempfile.mkdtemp(prefix='tuner_')
+    path = os.path.join(d, f'g_{kind}.yaml')
+    write_tuned(path, doc)
+    from heli_sim_pkg.inprocess import run_scenario
+    try:
+        r = run_scenario(scenario, ctype, gains=path)
+    except Exception as exc:  # noqa: BLE001 - reported in the table
+        return {'label': label, 'controller': ctype, 'error': repr(exc)}
+    m = r.metrics['disturbance']['attitude_deg']
+    return {'label': label, 'controller': ctype, 'diverged': r.diverged,
+            'max': [m[a]['max_abs'] for a in ('roll', 'pitch', 'yaw')]}
+
+
+def tuner_study(out_dir, scenario='paper_attitude_gust'):
+    """Max attitude error in the ``disturbance`` window per variant; markdown lines."""
+    jobs = [(lab, c, prm, fz, scenario) for lab, cs, prm, fz in TUNER_VARIANTS for c in cs]
+    with mp.get_context('fork').Pool(os.cpu_count()) as pool:
+        res = pool.map(_tuner_job, jobs, chunksize=1)
+    ref = {r['controller']: r['max'] for r in res if r['label'].startswith('tuned5') and 'max' in r}
+    md = [f'Scenario {scenario}, window disturbance, max |attitude error| (deg)', '',
+          '| variant | controller | roll | pitch | yaw | / SMC (tuned5) r/p/y | diverged |',
+          '| --- | --- | --- | --- | --- | --- | --- |']
+    for r in res:
+        if 'error' in r:
+            md.append(f"| {r['label']} | {r['controller']} | ERROR {r['error']} | | | | |")
+            continue
+        rat = '/'.join(f'{a / b:.2f}' for a, b in zip(r['max'], ref.get('smc', [math.nan] * 3)))
+        md.append(f"| {r['label']} | {r['controller']} | "
+                  + ' | '.join(f'{x:.3f}' for x in r['max']) + f" | {rat} | {r['diverged'] or 'no'} |")
+    os.makedirs(out_dir, exist_ok=True)
+    with open(os.path.join(out_dir, 'tuner.md'), 'w', encoding='utf-8') as fh:
+        fh.write('\n'.join(md) + '\n')
+    return md
+
 
 PAPER = ('paper_attitude_gust', 'paper_attitude_payload', 'paper_figure8')
 HEADLINE = {'paper_attitude_gust': ('disturbance', 'attitude_deg', 'max_abs'),
@@ -88,7 +304,21 @@ def main(argv=None):
     t = sub.add_parser('tau')
     t.add_argument('--out', default='results/tau')
     t.add_argument('--taus', default='0.005,0.01,0.02,0.035,0.05')
+    g = sub.add_parser('make-gains')
+    g.add_argument('--config-dir', default=os.path.join(
+        os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'feso_smc_controller_pkg',
+        'config'))
+    u = sub.add_parser('tuner')
+    u.add_argument('--out', default='results/tuner')
+    u.add_argument('--scenario', default='paper_attitude_gust')
     a = ap.parse_args(argv)
+    if a.cmd == 'make-gains':
+        for pth in make_gains(a.config_dir):
+            print(pth)
+        return 0
+    if a.cmd == 'tuner':
+        print('\n'.join(tuner_study(a.out, a.scenario)))
+        return 0
     if a.cmd == 'batch':
         ctypes = a.controllers.split(',')
         jobs = [(s, c, a.gains, None) for s in a.scenarios for c in ctypes]

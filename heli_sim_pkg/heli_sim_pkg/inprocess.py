@@ -3,8 +3,8 @@
 No rclpy, no DDS. Step k (exactly the graph's order):
 
 1. ``outputs = sim.outputs()`` (state k, as the HeliState message carries it: float64 fields);
-2. reference = trajectory sample at t_k = ``sim.time_ns * 1e-9`` (attitude sample in attitude
-   mode);
+2. reference = ``trajectory_pkg.reference.reference_at(trajectory, t_k)`` at
+   t_k = ``sim.time_ns * 1e-9`` (the function the trajectory node uses: one code path);
 3. disturbance = ``schedule.sample(t_k)`` -> ``sim.apply_disturbance`` (values as float, as the
    Disturbance message carries them);
 4. setpoint = ``PositionLoop.answer(k, state, reference)``;
@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from feso_smc_controller_pkg.loops import load_loops
+from trajectory_pkg.reference import reference_at
 
 from .plant import load_params
 from .scenario import Scenario, load_scenario
@@ -223,42 +224,37 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
     rec_t, rec_s, rec_r, rec_c = [], [], [], []
     tel_rows = {}
     nan3 = (math.nan, math.nan, math.nan)
-    zero3 = (0.0, 0.0, 0.0)
     diverged = None
+    # Disturbance: the schedule is piecewise constant; the message-field conversion (floats) is
+    # redone only when the sample changes (same values handed to the sim either way).
+    last_d_key = None
+    d_args = d_kw = None
     wall0 = time.perf_counter()
     k_done = 0
+    pos_answer, att_answer = pos_loop.answer, att_loop.answer
     for k in range(N):
         out = sim.outputs()
         tk = sim.time_ns * 1e-9
-        # float64 message fields: plant_outputs already gives tuples of Python floats; the
-        # conversion is kept (cheap) so a numpy-typed output could never slip through.
-        state = {key: tuple(map(float, out[key])) for key in _STATE_KEYS}
-        if attitude_mode:
-            a = traj.sample_attitude(tk)
-            ref = {'position_ned': nan3, 'velocity_ned': zero3, 'accel_ned': zero3,
-                   'yaw_rad': float(a.yaw_rad), 'yaw_rate_rad_s': float(a.rates_rad_s[2]),
-                   'yaw_acc_rad_s2': float(a.accels_rad_s2[2]), 'attitude_mode': True,
-                   'attitude_rad': (float(a.roll_rad), float(a.pitch_rad), float(a.yaw_rad)),
-                   'attitude_rate_rad_s': tuple(float(x) for x in a.rates_rad_s),
-                   'attitude_acc_rad_s2': tuple(float(x) for x in a.accels_rad_s2)}
-        else:
-            s = traj.sample(tk)
-            ref = {'position_ned': tuple(float(x) for x in s.position_ned),
-                   'velocity_ned': tuple(float(x) for x in s.velocity_ned),
-                   'accel_ned': tuple(float(x) for x in s.accel_ned),
-                   'yaw_rad': float(s.yaw_rad), 'yaw_rate_rad_s': float(s.yaw_rate_rad_s),
-                   'yaw_acc_rad_s2': float(s.yaw_acc_rad_s2), 'attitude_mode': False,
-                   'attitude_rad': zero3, 'attitude_rate_rad_s': zero3, 'attitude_acc_rad_s2': zero3}
+        # float64 message fields (plant_outputs gives tuples of Python floats; the conversion
+        # keeps a numpy-typed output from ever slipping through)
+        state = {key: (float(v[0]), float(v[1]), float(v[2]))
+                 for key, v in ((key, out[key]) for key in _STATE_KEYS)}
+        ref = reference_at(traj, tk)
         d = sched.sample(tk)
-        kw = {}
-        if d.mass_override_kg is not None:
-            kw = {'mass_kg': float(d.mass_override_kg),
-                  'inertia_diag': tuple(float(x) for x in d.inertia_override_kg_m2)}
-        sim.apply_disturbance(tuple(float(x) for x in d.force_body_n),
-                              tuple(float(x) for x in d.moment_body_nm),
-                              tuple(float(x) for x in d.wind_ned_m_s), **kw)
-        sp, pos_tel, _ = pos_loop.answer(k, state, ref)
-        cmd, att_tel, _ = att_loop.answer(k, state, sp)
+        d_key = (tuple(d.force_body_n), tuple(d.moment_body_nm), tuple(d.wind_ned_m_s),
+                 d.mass_override_kg,
+                 None if d.inertia_override_kg_m2 is None else tuple(d.inertia_override_kg_m2))
+        if d_key != last_d_key:
+            last_d_key = d_key
+            d_args = (tuple(float(x) for x in d_key[0]), tuple(float(x) for x in d_key[1]),
+                      tuple(float(x) for x in d_key[2]))
+            d_kw = {}
+            if d.mass_override_kg is not None:
+                d_kw = {'mass_kg': float(d.mass_override_kg),
+                        'inertia_diag': tuple(float(x) for x in d.inertia_override_kg_m2)}
+        sim.apply_disturbance(*d_args, **d_kw)
+        sp, pos_tel, _ = pos_answer(k, state, ref)
+        cmd, att_tel, _ = att_answer(k, state, sp)
         sim.apply_command((cmd.collective_rad, cmd.lon_cyclic_rad, cmd.lat_cyclic_rad,
                            cmd.tail_collective_rad))
         if recorder is not None:
@@ -267,16 +263,20 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
         rec_t.append(tk)
         rec_s.append(state['position_ned_m'] + state['velocity_ned_m_s'] + state['euler_rad']
                      + state['body_rates_rad_s'])
-        rec_r.append(ref['position_ned'] + (ref['attitude_rad'] if attitude_mode
-                                            else (math.nan, math.nan, ref['yaw_rad'])))
+        rec_r.append(nan3 + ref['attitude_rad'] if attitude_mode
+                     else ref['position_ned'] + (math.nan, math.nan, ref['yaw_rad']))
         rec_c.append((sp.roll, sp.pitch, sp.yaw, sp.collective_rad, cmd.collective_rad,
                       cmd.lon_cyclic_rad, cmd.lat_cyclic_rad, cmd.tail_collective_rad))
-        for ch in att_tel + pos_tel:
+        for ch in att_tel:
             rows = tel_rows.get(ch.name)
             if rows is None:
                 rows = tel_rows[ch.name] = [None] * N
-            rows[k] = (ch.reference, ch.measurement, ch.x1_hat, ch.x2_hat, ch.x3_hat, ch.beta1,
-                       ch.beta2, ch.beta3, ch.s, ch.u)
+            rows[k] = ch
+        for ch in pos_tel:
+            rows = tel_rows.get(ch.name)
+            if rows is None:
+                rows = tel_rows[ch.name] = [None] * N
+            rows[k] = ch
         k_done = k + 1
         if k == N - 1:
             break
@@ -290,7 +290,9 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
     R = np.array(rec_r, dtype=float).reshape(-1, 6)
     C = np.array(rec_c, dtype=float).reshape(-1, 8)
     nan_row = (math.nan,) * len(TEL_FIELDS)
-    tel = {n: np.array([row if row is not None else nan_row for row in v[:k_done]], dtype=float)
+    tel = {n: np.array([nan_row if ch is None else
+                        (ch.reference, ch.measurement, ch.x1_hat, ch.x2_hat, ch.x3_hat, ch.beta1,
+                         ch.beta2, ch.beta3, ch.s, ch.u) for ch in v[:k_done]], dtype=float)
            for n, v in tel_rows.items()}
     res = RunResult(scenario.name, controller_type, str(gains), np.array(rec_t, dtype=float),
                     S[:, 0:3], S[:, 3:6], S[:, 6:9], S[:, 9:12], R[:, 0:3], R[:, 3:6],

@@ -6,7 +6,10 @@ Channel definitions (see docs/control.md):
   x2 = velocity (m/s), u = velocity command (m/s); b0 ≈ 1 (Table 6).
 - velocity loop, same axes: x1 = velocity (m/s), x2 = acceleration (m/s²),
   u_x, u_y = tilt demand (rad) in NED axes (a ≈ g·u), u_z = collective-like
-  climb command; b0 ≈ g for x, y (Table 6).
+  climb command; b0 ≈ g for x, y (Table 6). With ``velocity_output='tilt_rate'``
+  (ours) the outputs are integrated instead: tilt rate = (b0/g)·u, collective rate
+  = K_col·u_z, so the channel really is v̈ = x3 + b0·u; likewise
+  ``position_output='velocity_rate'`` integrates v̇_cmd = b0·u.
 - attitude loop, channels (φ, θ, ψ): x1 = Euler angle (rad), x2 = Euler rate
   (rad/s, from body rates by E(φ, θ)), u -> (δ_lat, δ_lon, δ_TR) via
   δ = δ_trim + K·u.
@@ -17,6 +20,8 @@ from dataclasses import dataclass
 
 from .gains import AttitudeConfig, PositionConfig
 from .smc import ChannelController
+
+G_M_S2 = 9.80665  # standard gravity: tilt -> horizontal acceleration at hover (a ≈ g·tilt)
 
 __all__ = ['VehicleState', 'Reference', 'AttitudeSetpoint', 'RotorCommand', 'AttitudeResult',
            'PositionResult', 'CascadeResult', 'euler_rates', 'wrap_pi', 'AttitudeController',
@@ -246,6 +251,12 @@ class PositionVelocityController:
                               for g in config.velocity.channels)
         self.fault_count = 0
         self._v_prev = None
+        # integrated commands of the rate modes (docs/control.md, "Cascade options")
+        self.position_rate_mode = config.position_output == 'velocity_rate'
+        self.velocity_rate_mode = config.velocity_output == 'tilt_rate'
+        self.v_cmd = [0.0, 0.0, 0.0]        # m/s (north, east, up), position_output velocity_rate
+        self.tilt_ned = [0.0, 0.0]          # rad, velocity_output tilt_rate
+        self.collective_offset_rad = 0.0    # rad, velocity_output tilt_rate
         sp = AttitudeSetpoint(collective_rad=config.collective_trim_rad)
         self._last = PositionResult(sp, (0.0, 0.0, 0.0), (0.0, 0.0),
                                     tuple(c.telemetry for c in self.position),
@@ -293,21 +304,59 @@ class PositionVelocityController:
         acc = ([0.0] * 3 if self._v_prev is None
                else [(v[i] - self._v_prev[i]) / dt for i in range(3)])
         self._v_prev = v
-        v_cmd, tp = [], []
+        cfg = self.config
+        v_cmd, vd_cmd, tp = [], [], []
         for i, ch in enumerate(self.position):
             u, t = ch.step(pr[i], vr[i], ar[i], p[i], v[i], dt)
-            v_cmd.append(u)
             tp.append(t)
+            if self.position_rate_mode:
+                # velocity_rate: v̇_cmd = b0·u (b_real = 1: p̈ = v̇ ≈ v̇_cmd), so p̈ = x3 + b0·u (eq. 2)
+                b0, lim = ch.gains.b0, cfg.position_command_limit[i]
+                old = self.v_cmd[i]
+                new = min(max(old + b0 * u * dt, -lim), lim)
+                self.v_cmd[i] = new
+                ch.set_applied((new - old) / (b0 * dt))    # the observer sees the clipped rate
+                v_cmd.append(new)
+                vd_cmd.append((new - old) / dt)
+            else:
+                v_cmd.append(u)
+                vd_cmd.append(ar[i])     # paper reading: a_ref as ẋ_g (true dv_cmd/dt unknown)
         uv, tv = [], []
         for i, ch in enumerate(self.velocity):
-            u, t = ch.step(v_cmd[i], ar[i], 0.0, v[i], acc[i], dt)
+            u, t = ch.step(v_cmd[i], vd_cmd[i], 0.0, v[i], acc[i], dt)
             uv.append(u)
             tv.append(t)
-        roll, pitch = self.tilt_to_attitude(uv[0], uv[1], state.euler_rad[2])
-        cfg = self.config
-        sp = AttitudeSetpoint(roll=roll, pitch=pitch, yaw=r.yaw_rad, yaw_rate=r.yaw_rate_rad_s,
-                              collective_rad=cfg.collective_trim_rad + cfg.collective_per_u * uv[2])
-        self._last = PositionResult(sp, tuple(v_cmd), (uv[0], uv[1]), tuple(tp), tuple(tv), '',
+        psi = state.euler_rad[2]
+        if self.velocity_rate_mode:
+            # tilt_rate: tilt rate = (b0/g)·u, so v̈ ≈ g·(tilt rate) = b0·u (eq. 2);
+            # collective rate = K_col·u_z, so v̈_z ≈ b_real,vert·K_col·u_z = b0_z·u_z.
+            rates = []
+            for i in range(2):
+                ch = self.velocity[i]
+                kk, lim = ch.gains.b0 / G_M_S2, cfg.velocity_command_limit[i]
+                old = self.tilt_ned[i]
+                new = min(max(old + kk * uv[i] * dt, -lim), lim)
+                self.tilt_ned[i] = new
+                ch.set_applied((new - old) / (kk * dt))
+                rates.append((new - old) / dt)
+            kc, lim = cfg.collective_per_u, cfg.velocity_command_limit[2]
+            old = self.collective_offset_rad
+            new = min(max(old + kc * uv[2] * dt, -lim), lim)
+            self.collective_offset_rad = new
+            self.velocity[2].set_applied((new - old) / (kc * dt))
+            roll, pitch = self.tilt_to_attitude(self.tilt_ned[0], self.tilt_ned[1], psi)
+            roll_rate, pitch_rate = self.tilt_to_attitude(rates[0], rates[1], psi)
+            tilt = (self.tilt_ned[0], self.tilt_ned[1])
+            collective = cfg.collective_trim_rad + new
+        else:
+            roll, pitch = self.tilt_to_attitude(uv[0], uv[1], psi)
+            roll_rate = pitch_rate = 0.0
+            tilt = (uv[0], uv[1])
+            collective = cfg.collective_trim_rad + cfg.collective_per_u * uv[2]
+        sp = AttitudeSetpoint(roll=roll, pitch=pitch, yaw=r.yaw_rad, roll_rate=roll_rate,
+                              pitch_rate=pitch_rate, yaw_rate=r.yaw_rate_rad_s,
+                              collective_rad=collective)
+        self._last = PositionResult(sp, tuple(v_cmd), tilt, tuple(tp), tuple(tv), '',
                                     self.fault_count)
         return self._last
 

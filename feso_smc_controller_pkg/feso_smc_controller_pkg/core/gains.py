@@ -16,10 +16,19 @@ node declares them; dotted keys are accepted as well. See docs/control.md.
 import math
 from dataclasses import dataclass
 
-__all__ = ['CONTROLLER_TYPES', 'FuzzyConfig', 'ChannelGains', 'LoopGains',
-           'AttitudeConfig', 'PositionConfig', 'load_gains', 'flatten_params']
+from .observer import TUNER_ERRORS
+
+__all__ = ['CONTROLLER_TYPES', 'POSITION_OUTPUTS', 'VELOCITY_OUTPUTS', 'FuzzyConfig',
+           'ChannelGains', 'LoopGains', 'AttitudeConfig', 'PositionConfig', 'load_gains',
+           'flatten_params', 'config_from_params', 'loop_from_params']
 
 CONTROLLER_TYPES = ('smc', 'eso_smc', 'feso_smc')
+# Cascade options (docs/control.md, "Cascade options"): what the outer loops' outputs are.
+# 'velocity' / 'tilt': the paper's literal reading (the output IS the next loop's reference).
+# 'velocity_rate' / 'tilt_rate': the output is integrated into it (ours), so that each channel
+# really is the double integrator x1'' = x3 + b0*u of eq. 2.
+POSITION_OUTPUTS = ('velocity', 'velocity_rate')
+VELOCITY_OUTPUTS = ('tilt', 'tilt_rate')
 INF = float('inf')
 
 
@@ -52,6 +61,8 @@ class FuzzyConfig:
         β_j is kept in [lo·β_j,nom, hi·β_j,nom]; 0 < lo <= 1 <= hi.
     enabled : bool
         False gives the plain ESO (controller type ``eso_smc``).
+    error : {'innovation', 'negative_innovation', 'tracking'}
+        The tuner's e(t) (key ``<loop>.fuzzy.error``): x̂1 − y (default), y − x̂1, x_g − y.
     name : str
         Channel name used in error messages.
     """
@@ -63,9 +74,13 @@ class FuzzyConfig:
     beta_hi_ratio: float = 1.5
     enabled: bool = True
     name: str = 'channel'
+    error: str = 'innovation'
 
     def __post_init__(self):
         n = self.name
+        if self.error not in TUNER_ERRORS:
+            raise ValueError(f'{n.split(".")[0]}.fuzzy.error: must be one of {TUNER_ERRORS}, '
+                             f'got {self.error!r}')
         object.__setattr__(self, 'e_scale', _num(f'{n}.fuzzy.e_scale', self.e_scale, positive=True))
         object.__setattr__(self, 'de_scale', _num(f'{n}.fuzzy.de_scale', self.de_scale, positive=True))
         ds = tuple(self.delta_scale)
@@ -229,13 +244,35 @@ class PositionConfig:
     """Position and velocity loops (x north, y east, z up) and the collective map.
 
     ``collective = collective_trim_rad + collective_per_u · u_z`` with u_z the
-    vertical velocity-loop output.
+    vertical velocity-loop output (``velocity_output='tilt'``).
+
+    Parameters
+    ----------
+    position, velocity : LoopGains
+    collective_trim_rad : float
+        Hover collective (rad).
+    collective_per_u : float
+        K_col = b0_vz / b_real,vertical (rad of collective per unit of u_z).
+    position_output : {'velocity', 'velocity_rate'}
+        ``velocity`` (paper, literal): v_cmd = u. ``velocity_rate`` (ours): v̇_cmd = b0·u,
+        v_cmd integrated and clipped to ±``position_command_limit`` (m/s).
+    velocity_output : {'tilt', 'tilt_rate'}
+        ``tilt`` (paper, literal): tilt = u (rad), collective = trim + K_col·u_z.
+        ``tilt_rate`` (ours): tilt rate = (b0/g)·u, collective rate = K_col·u_z; the tilt is
+        clipped to ±``velocity_command_limit[0:2]`` (rad), the collective offset to
+        ±``velocity_command_limit[2]`` (rad).
+    position_command_limit, velocity_command_limit : tuple of 3 float
+        Bounds of the integrated commands (rate modes only), > 0.
     """
 
     position: LoopGains
     velocity: LoopGains
     collective_trim_rad: float = 0.0
     collective_per_u: float = 1.0
+    position_output: str = 'velocity'
+    velocity_output: str = 'tilt'
+    position_command_limit: tuple = (8.0, 8.0, 3.0)
+    velocity_command_limit: tuple = (0.35, 0.35, 0.2)
 
     def __post_init__(self):
         object.__setattr__(self, 'collective_trim_rad',
@@ -243,6 +280,18 @@ class PositionConfig:
         object.__setattr__(self, 'collective_per_u',
                            _num('collective.output_to_blade_pitch', self.collective_per_u,
                                 positive=True))
+        for key, allowed in (('position_output', POSITION_OUTPUTS),
+                             ('velocity_output', VELOCITY_OUTPUTS)):
+            v = getattr(self, key)
+            if v not in allowed:
+                raise ValueError(f"{key.replace('_', '.', 1)}: must be one of {allowed}, got {v!r}")
+        for key in ('position_command_limit', 'velocity_command_limit'):
+            name = key.replace('_', '.', 1)
+            v = getattr(self, key)
+            if not isinstance(v, (list, tuple)) or len(v) != 3:
+                raise ValueError(f'{name}: expected 3 values, got {v!r}')
+            object.__setattr__(self, key, tuple(_num(f'{name}[{i}]', x, positive=True)
+                                                for i, x in enumerate(v)))
 
 
 def flatten_params(d, prefix=''):
@@ -308,13 +357,14 @@ def loop_from_params(params, loop, controller_type, where='params'):
         fe, fde = g('fuzzy.e_scale'), g('fuzzy.de_scale')
         fd = [g(f'fuzzy.delta_beta{j}_scale') for j in (1, 2, 3)]
         flo, fhi = g('fuzzy.beta_lo_ratio', 0.7), g('fuzzy.beta_hi_ratio', 1.5)
+        ferr = params.get(f'{loop}.fuzzy.error', 'innovation')
     channels = []
     for i, chn in enumerate(_CHANNEL_NAMES[loop]):
         name = f'{loop}.{chn}'
         fz = None
         if has_fuzzy:
             fz = FuzzyConfig(fe[i], fde[i], (fd[0][i], fd[1][i], fd[2][i]), flo[i], fhi[i],
-                             enabled=(controller_type == 'feso_smc'), name=name)
+                             enabled=(controller_type == 'feso_smc'), name=name, error=ferr)
         channels.append(ChannelGains(
             name=name, c=c[i], epsilon=eps[i], k=k[i], b0=b0[i], d_lower=dl[i], d_upper=du[i],
             beta1=b1[i], beta2=b2[i], beta3=b3[i], zeta=zeta[i], lambda1=l1[i], lambda2=l2[i],
@@ -372,10 +422,24 @@ def config_from_params(params, node_name, controller_type=None, where='params'):
             tuple(_list3(params, 'attitude.output_to_blade_pitch', where)),
             tuple(_list3(params, 'attitude.trim_rad', where)))
     if node_name == 'position_controller':
-        return PositionConfig(
-            loop_from_params(params, 'position', ctype, where),
-            loop_from_params(params, 'velocity', ctype, where),
-            params.get('collective.trim_rad', 0.0),
-            params.get('collective.output_to_blade_pitch', 1.0))
+        opts = {}
+        for key, pkey in (('position_output', 'position.output'),
+                          ('velocity_output', 'velocity.output')):
+            if pkey in params:
+                opts[key] = params[pkey]
+        for key, pkey in (('position_command_limit', 'position.command_limit'),
+                          ('velocity_command_limit', 'velocity.command_limit')):
+            if pkey in params:
+                opts[key] = tuple(_list3(params, pkey, where))
+        try:
+            return PositionConfig(
+                loop_from_params(params, 'position', ctype, where),
+                loop_from_params(params, 'velocity', ctype, where),
+                params.get('collective.trim_rad', 0.0),
+                params.get('collective.output_to_blade_pitch', 1.0), **opts)
+        except ValueError as exc:
+            if str(exc).startswith(where):
+                raise
+            raise ValueError(f'{where}: {exc}') from None
     raise ValueError(f'{where}: node_name must be attitude_controller or position_controller, '
                      f'got {node_name!r}')

@@ -14,7 +14,12 @@ import numpy as np
 
 from .fuzzy import FuzzyGainTuner
 
-__all__ = ['eso_linear_matrix', 'euler_step_limit', 'euler_spectral_radius', 'ESO', 'FESO']
+__all__ = ['eso_linear_matrix', 'euler_step_limit', 'euler_spectral_radius', 'ESO', 'FESO',
+           'TUNER_ERRORS']
+
+# Which error feeds the fuzzy tuner (paper sec. 2.4.1 says only "e(t)"; docs/control.md):
+# 'innovation' = x̂1 − y (default), 'negative_innovation' = y − x̂1, 'tracking' = x_g − y (eq. 3).
+TUNER_ERRORS = ('innovation', 'negative_innovation', 'tracking')
 
 
 def eso_linear_matrix(beta1, beta2, beta3, zeta, lambda1=0.5, lambda2=0.25):
@@ -227,6 +232,8 @@ class FESO(ESO):
         Default ``FuzzyGainTuner()`` (eq. 17 weighted average).
     enabled : bool
         False freezes the gains at nominal (plain ESO).
+    error : {'innovation', 'negative_innovation', 'tracking'}
+        The tuner's e(t): x̂1 − y, y − x̂1, or x_g − y (needs ``x_g`` in :meth:`update`).
 
     Notes
     -----
@@ -237,7 +244,10 @@ class FESO(ESO):
 
     def __init__(self, b0, beta1, beta2, beta3, zeta, e_scale, de_scale, delta_scale,
                  lambda1=0.5, lambda2=0.25, beta_lo_ratio=0.7, beta_hi_ratio=1.5,
-                 tuner=None, enabled=True, substep_safety=0.5):
+                 tuner=None, enabled=True, substep_safety=0.5, error='innovation'):
+        if error not in TUNER_ERRORS:
+            raise ValueError(f'FESO: error must be one of {TUNER_ERRORS}, got {error!r}')
+        self.error = error
         box = [(beta_lo_ratio * b, beta_hi_ratio * b) for b in (beta1, beta2, beta3)]
         super().__init__(b0, beta1, beta2, beta3, zeta, lambda1, lambda2, substep_safety,
                          beta_box=box if enabled else None)
@@ -257,11 +267,19 @@ class FESO(ESO):
         super().reset(y, ydot)
         self._e_prev = None
 
-    def update(self, y, u, dt):
+    def update(self, y, u, dt, x_g=None):
+        """As :meth:`ESO.update`; ``x_g`` (the reference) is used by ``error='tracking'``."""
         if not self.initialised:
             self.reset(y)
         if self.enabled:
-            e = self.x_hat[0] - y
+            if self.error == 'innovation':
+                e = self.x_hat[0] - y
+            elif self.error == 'negative_innovation':
+                e = y - self.x_hat[0]
+            else:
+                if x_g is None:
+                    raise ValueError("FESO.update: x_g is required with error='tracking'")
+                e = x_g - y
             de = 0.0 if self._e_prev is None else (e - self._e_prev) / dt
             self._e_prev = e
             en = max(-1.0, min(1.0, e / self.e_scale))

@@ -110,7 +110,8 @@ class ChannelController:
             f = g.fuzzy
             self.observer = FESO(g.b0, g.beta1, g.beta2, g.beta3, g.zeta, f.e_scale, f.de_scale,
                                  f.delta_scale, g.lambda1, g.lambda2, f.beta_lo_ratio,
-                                 f.beta_hi_ratio, enabled=True, substep_safety=substep_safety)
+                                 f.beta_hi_ratio, enabled=True, substep_safety=substep_safety,
+                                 error=f.error)
         self.u = 0.0
         self.limiter.reset(0.0)  # the output starts at 0: the rate limit applies from step 1
         self.telemetry = ChannelTelemetry(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
@@ -125,6 +126,15 @@ class ChannelController:
                 self.observer.initialised = False
             else:
                 self.observer.reset(y, ydot)
+
+    def set_applied(self, u):
+        """Override the output the plant actually received (e.g. an integrator clipped it).
+
+        The observer sees this value at the next step (as it sees the limited u), so a
+        saturated downstream integrator does not wind x̂3 up. Telemetry keeps the computed u.
+        """
+        self.u = float(u)
+        self.limiter.last = self.u
 
     def step(self, x_g, xd_g, xdd_g, y, ydot, dt):
         """Compute the channel output.
@@ -167,7 +177,10 @@ class ChannelController:
             x3 = self._dm - self._dr * sw                            # d̂ from [dL, dU]
             b = (0.0, 0.0, 0.0)
         else:
-            x1, x2, x3 = self.observer.update(y, self.u, dt)        # eq. 13 / 16
+            if self.controller_type == 'feso_smc':
+                x1, x2, x3 = self.observer.update(y, self.u, dt, x_g)   # eq. 13 / 16
+            else:
+                x1, x2, x3 = self.observer.update(y, self.u, dt)        # eq. 13
             s = g.c * (x_g - x1) + (xd_g - x2)                       # eq. 19
             sw = switching(s, g.boundary_layer)
             b = tuple(self.observer.beta)
