@@ -23,9 +23,23 @@ G_M_S2 = 9.80665
 B0 = {'attitude': [1.15, 0.32, 0.65], 'velocity': [7.21, 9.35, 1.27], 'position': [2.41, 0.79, 0.92]}
 ZETA = {'attitude': [0.005, 0.01, 0.01], 'velocity': [0.01, 0.01, 0.01],
         'position': [0.01, 0.01, 0.01]}
-B_REAL = {'roll': 417.29, 'pitch': 308.43, 'yaw': 175.45, 'vertical': 108.64}  # plant, hover 30 kg
-TRIM = {'lat': 0.01115421, 'lon': 0.0, 'tail': 0.1647452, 'collective': 0.1186795}
-LIMITS = {'lat': (-0.15, 0.15), 'lon': (-0.15, 0.15), 'tail': (-0.35, 0.35)}
+B_REAL, TRIM, LIMITS = {}, {}, {}
+
+
+def _identify():
+    """b_real (quasi-steady), hover trims and blade-pitch limits from heli_sim_pkg.plant (30 kg)."""
+    if B_REAL:
+        return
+    from heli_sim_pkg.plant import control_effectiveness, load_params, trim_hover
+    p = load_params()
+    trim = trim_hover(p, position_ned=(0.0, 0.0, -10.0))
+    B_REAL.update(control_effectiveness(p, trim).quasi_steady)
+    col, lon, lat, tail = trim.inputs
+    TRIM.update({'lat': _r(lat), 'lon': _r(lon) if abs(lon) > 1e-12 else 0.0, 'tail': _r(tail),
+                 'collective': _r(col)})
+    LIMITS.update({'lat': (-p.lat_cyclic_max_rad, p.lat_cyclic_max_rad),
+                   'lon': (-p.lon_cyclic_max_rad, p.lon_cyclic_max_rad),
+                   'tail': (p.tail_collective_min_rad, p.tail_collective_max_rad)})
 # Disturbance bound D per channel (x3 units) for the SMC's dL = -D, dU = +D, see make_tuned.
 # D = max |x3_hat| of the ESO-SMC run of the same set on paper_figure8 (60 s), rounded up to
 # 2 significant digits (measured: attitude 34.66/25.25/29.16 rad/s^2, position 0.027/0.063/0.21
@@ -79,6 +93,7 @@ def make_tuned(ctype, params=None, attitude_only=False):
     pulse over the smallest inertia; outer loops: ``d_velocity``/``d_position``).
     Cascade: position.output velocity_rate, velocity.output tilt_rate.
     """
+    _identify()
     p = dict(TUNED, **(params or {}))
     wa = p['omega_att']
     wv = wa / p['sigma']

@@ -15,7 +15,8 @@ from heli_sim_pkg.plant import control_effectiveness, load_params, trim_hover
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CFG = os.path.join(ROOT, 'feso_smc_controller_pkg', 'config')
-FILES = [f'gains_table{t}_{c}.yaml' for t in (5, 6) for c in ('smc', 'feso_smc')]
+FILES = [f'gains_{t}_{c}.yaml' for t in ('table5', 'table6', 'tuned5', 'tuned6')
+         for c in ('smc', 'feso_smc')]
 
 
 @pytest.fixture(scope='module')

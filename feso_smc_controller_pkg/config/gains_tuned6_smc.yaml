@@ -19,7 +19,7 @@ attitude_controller:
       u_max: [50.382, 144.58, 50.005]
       u_rate_max: [100000.0, 100000.0, 100000.0]
       boundary_layer: [0.0, 0.0, 0.0]
-      output_to_blade_pitch: [0.002755877, 0.001037513, 0.003704759]
+      output_to_blade_pitch: [0.002755872, 0.001037505, 0.003704741]
       trim_rad: [0.01115421, 0.0, 0.1647452]
 position_controller:
   ros__parameters:
@@ -47,8 +47,8 @@ position_controller:
       d_upper: [2.7, 6.4, 15.0]
       output: tilt_rate
       command_limit: [0.35, 0.35, 0.2]
-      u_min: [-1.360146, -1.04884, -42.77164]
-      u_max: [1.360146, 1.04884, 42.77164]
+      u_min: [-1.360146, -1.04884, -42.76999]
+      u_max: [1.360146, 1.04884, 42.76999]
       u_rate_max: [100000.0, 100000.0, 100000.0]
       boundary_layer: [0.0, 0.0, 0.0]
-    collective: {trim_rad: 0.1186795, output_to_blade_pitch: 0.01168999}
+    collective: {trim_rad: 0.1186795, output_to_blade_pitch: 0.01169044}

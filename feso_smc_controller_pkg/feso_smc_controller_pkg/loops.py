@@ -86,6 +86,11 @@ def _check_type(controller_type):
 
 
 def _finite_all(values):
+    try:
+        if math.isfinite(sum(values)):
+            return True
+    except TypeError:
+        pass
     for v in values:
         if v is None or not math.isfinite(v):
             return False

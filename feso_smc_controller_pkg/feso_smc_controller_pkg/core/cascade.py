@@ -129,6 +129,15 @@ def euler_rates(euler_rad, body_rates):
 
 
 def _finite(*groups):
+    # fast path: one float sum (NaN/inf propagate); the per-value loop only if it is not finite
+    try:
+        tot = 0.0
+        for g in groups:
+            tot += sum(g) if isinstance(g, (tuple, list)) else g
+        if math.isfinite(tot):
+            return True
+    except TypeError:
+        pass
     for g in groups:
         for v in (g if isinstance(g, (tuple, list)) else (g,)):
             if v is None or not math.isfinite(v):

@@ -157,11 +157,20 @@ class ChannelController:
         telemetry : ChannelTelemetry
             ``fault`` names the bad input, if any.
         """
-        vals = (x_g, xd_g, xdd_g, y, dt) + ((ydot,) if self.observer is None else ())
-        bad = [n for n, v in zip(('x_g', 'xd_g', 'xdd_g', 'y', 'dt', 'ydot'), vals)
-               if v is None or not math.isfinite(v)]
-        if not bad and not dt > 0.0:
-            bad = ['dt']
+        # fast path: a finite sum means every term is finite (NaN/inf propagate); anything
+        # else (None, a non-finite value, an overflowing sum) takes the per-input check
+        try:
+            ok = math.isfinite(x_g + xd_g + xdd_g + y + dt
+                               + (ydot if self.observer is None else 0.0)) and dt > 0.0
+        except TypeError:
+            ok = False
+        bad = None
+        if not ok:
+            vals = (x_g, xd_g, xdd_g, y, dt) + ((ydot,) if self.observer is None else ())
+            bad = [n for n, v in zip(('x_g', 'xd_g', 'xdd_g', 'y', 'dt', 'ydot'), vals)
+                   if v is None or not math.isfinite(v)]
+            if not bad and not dt > 0.0:
+                bad = ['dt']
         if bad:
             self.fault_count += 1
             t = self.telemetry
