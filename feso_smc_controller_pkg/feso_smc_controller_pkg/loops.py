@@ -18,7 +18,8 @@ from dataclasses import dataclass
 
 from .core.cascade import (AttitudeController, AttitudeSetpoint, PositionVelocityController,
                            Reference, RotorCommand, VehicleState)
-from .core.gains import CONTROLLER_TYPES, AttitudeConfig, PositionConfig, load_gains
+from .core.gains import (CONTROLLER_TYPES, AttitudeConfig, PositionConfig, gains_from_doc,
+                         read_gain_doc)
 
 __all__ = ['ChannelTelemetry', 'PositionLoop', 'AttitudeLoop', 'load_loops', 'gain_file',
            'STATE_KEYS', 'REFERENCE_KEYS']
@@ -377,17 +378,15 @@ def load_loops(gain_file_or_table, controller_type, state_rate_hz=200.0, attitud
     -------
     (PositionLoop, AttitudeLoop)
     """
-    import yaml
     _check_type(controller_type)
     path = str(gain_file_or_table)
     if not (path.endswith('.yaml') or '/' in path):
         path = gain_file(path, controller_type)
-    att = load_gains(path, 'attitude_controller', controller_type)
-    with open(path, 'r', encoding='utf-8') as fh:
-        doc = yaml.safe_load(fh)
+    doc = read_gain_doc(path)          # parsed once (libyaml when available)
+    att = gains_from_doc(doc, path, 'attitude_controller', controller_type)
     pc = (doc.get('position_controller') or {}).get('ros__parameters') or {}
     if 'position' in pc:
-        pos_cfg = load_gains(path, 'position_controller', controller_type)
+        pos_cfg = gains_from_doc(doc, path, 'position_controller', controller_type)
         trim = None
     else:
         pos_cfg = None

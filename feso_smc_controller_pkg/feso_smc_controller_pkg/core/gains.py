@@ -20,7 +20,8 @@ from .observer import TUNER_ERRORS
 
 __all__ = ['CONTROLLER_TYPES', 'POSITION_OUTPUTS', 'VELOCITY_OUTPUTS', 'FuzzyConfig',
            'ChannelGains', 'LoopGains', 'AttitudeConfig', 'PositionConfig', 'load_gains',
-           'flatten_params', 'config_from_params', 'loop_from_params']
+           'flatten_params', 'config_from_params', 'loop_from_params', 'read_gain_doc',
+           'gains_from_doc']
 
 CONTROLLER_TYPES = ('smc', 'eso_smc', 'feso_smc')
 # Cascade options (docs/control.md, "Cascade options"): what the outer loops' outputs are.
@@ -394,10 +395,20 @@ def load_gains(path, node_name, controller_type=None):
     ValueError
         Missing node or parameter, wrong list length, invalid value.
     """
+    return gains_from_doc(read_gain_doc(path), path, node_name, controller_type)
+
+
+def read_gain_doc(path):
+    """Parse a gain YAML file (libyaml's CSafeLoader when available, else SafeLoader)."""
     import yaml  # lazy: the core imports without PyYAML
 
+    loader = getattr(yaml, 'CSafeLoader', yaml.SafeLoader)
     with open(path, 'r', encoding='utf-8') as fh:
-        doc = yaml.safe_load(fh)
+        return yaml.load(fh, Loader=loader)  # noqa: S506 - a safe loader
+
+
+def gains_from_doc(doc, path, node_name, controller_type=None):
+    """:func:`load_gains` on an already parsed document (``path`` names it in errors)."""
     if not isinstance(doc, dict) or node_name not in doc:
         raise ValueError(f'{path}: no top-level node {node_name!r}')
     section = doc[node_name]

@@ -140,6 +140,7 @@ class ESO:
                              'narrow the beta bounds (beta_lo_ratio/beta_hi_ratio)')
         self.euler_limit_s = limit
         self.max_substep_s = substep_safety * limit
+        self._n_dt, self._n_sub = None, 1
         self.x_hat = [0.0, 0.0, 0.0]
         self.initialised = False
 
@@ -154,7 +155,11 @@ class ESO:
 
     def substeps_for(self, dt):
         """Number of Euler sub-steps used for a period ``dt`` (s)."""
-        return max(1, int(math.ceil(dt / self.max_substep_s - 1e-9)))
+        if dt == self._n_dt:        # the period is constant in a run: cache the last answer
+            return self._n_sub
+        n = max(1, int(math.ceil(dt / self.max_substep_s - 1e-9)))
+        self._n_dt, self._n_sub = dt, n
+        return n
 
     def spectral_radius(self, dt, betas=None):
         """Spectral radius of the linearised sub-step map at period ``dt``."""
@@ -262,6 +267,7 @@ class FESO(ESO):
         self.tuner = tuner or FuzzyGainTuner()
         self.enabled = bool(enabled)
         self._e_prev = None
+        self._last_in, self._last_d = (None, None), None
 
     def reset(self, y=0.0, ydot=0.0):
         super().reset(y, ydot)
@@ -284,7 +290,11 @@ class FESO(ESO):
             self._e_prev = e
             en = max(-1.0, min(1.0, e / self.e_scale))
             den = max(-1.0, min(1.0, de / self.de_scale))
-            d = self.tuner.evaluate(en, den)
+            if en == self._last_in[0] and den == self._last_in[1]:
+                d = self._last_d           # same (clipped) inputs: same eq. 17 output, exactly
+            else:
+                d = self.tuner.evaluate(en, den)
+                self._last_in, self._last_d = (en, den), d
             for j in range(3):
                 lo, hi = self.beta_box[j]
                 b = self.beta[j] + self.delta_scale[j] * d[j]     # eq. 16
