@@ -28,6 +28,9 @@ from .scenario import ScenarioError, list_scenarios, load_scenario
 CONTROLLERS = ('smc', 'eso_smc', 'feso_smc')
 MODES = ('lockstep', 'realtime')
 # Start order (the recorder first, the simulator last) and stop order (the reverse, recorder last).
+# The recorder is off the lockstep chain: at a lower priority it takes the CPU the chain leaves
+# idle while it waits for answers, and catches up from the publishers' history (depth 1000).
+RECORDER_NICE = 10
 NODES = ('recorder', 'trajectory', 'disturbance', 'attitude_controller', 'position_controller',
          'heli_sim')
 
@@ -36,7 +39,8 @@ def workspace():
     return pathlib.Path(os.environ.get('HELI_WS') or pathlib.Path(__file__).resolve().parents[2])
 
 
-def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', storage='mcap'):
+def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', storage='mcap',
+                    record=True):
     """The ROS parameters of every node for one run, as ``{node: {name: value}}``.
 
     The same function feeds ``run_experiment.sh`` and the launch file, so both start the same
@@ -54,7 +58,8 @@ def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', s
     info = {'scenario': sc.to_dict(), 'controller': controller_type, 'mode': mode, 'rates': r}
     sim = {'mode': mode, 'state_rate_hz': r['state_rate_hz'], 'physics_rate_hz': r['physics_rate_hz'],
            'initial_position_ned': start, 'initial_yaw_deg': yaw, 'duration_s': float(sc.duration_s),
-           'wait_for_disturbance': True, 'min_state_subscribers': 5, 'run_info': json.dumps(info)}
+           'wait_for_disturbance': True, 'min_state_subscribers': 5 if record else 4,
+           'run_info': json.dumps(info)}
     if sc.plant.flapping_time_constant_s is not None:
         sim['flapping_time_constant_s'] = float(sc.plant.flapping_time_constant_s)
     if sc.plant.aircraft is not None:
@@ -96,12 +101,14 @@ class Graph:
         self.procs = {}
         (self.out_dir / 'logs').mkdir(parents=True, exist_ok=True)
 
-    def start(self, node):
+    def start(self, node, nice=0):
+        """Start ``node``; ``nice`` > 0 lowers its CPU priority (the recorder: see docs/graph.md)."""
         log = open(self.out_dir / 'logs' / f'{node}.log', 'wb')
         cmd = ['bash', str(workspace() / 'scripts' / 'node.sh'), node, '--ros-args',
                '--params-file', str(self.params_file)]
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                env=self.env, start_new_session=True)
+                                env=self.env, start_new_session=True,
+                                preexec_fn=(lambda: os.nice(nice)) if nice else None)
         proc.log_file = log
         self.procs[node] = proc
         return proc
@@ -123,6 +130,15 @@ class Graph:
         """Nodes that exited (name, code), in start order, the simulator excluded."""
         return [(n, p.returncode) for n, p in self.procs.items()
                 if n != 'heli_sim' and p.poll() is not None]
+
+    def cpu_seconds(self, node):
+        """User + system CPU time of a running node so far (Linux /proc), s; None if gone."""
+        proc = self.procs.get(node)
+        try:
+            fields = pathlib.Path(f'/proc/{proc.pid}/stat').read_text().rsplit(')', 1)[1].split()
+        except (OSError, AttributeError, IndexError):
+            return None
+        return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
     def stop(self, node, timeout_s=10.0):
         proc = self.procs.get(node)
@@ -150,14 +166,17 @@ class Graph:
             self.stop(node)
 
 
-def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print):
-    """Run the graph; returns the exit status (0: the scenario ran to its end)."""
+def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, record=True):
+    """Run the graph; returns the exit status (0: the scenario ran to its end).
+
+    ``record=False`` runs without the recorder (benchmarks of the graph alone).
+    """
     out_dir = pathlib.Path(out_dir)
     bag_dir = out_dir / 'bag'
     if bag_dir.exists() and any(bag_dir.iterdir()):
         raise ValueError(f'{bag_dir} already exists and is not empty: choose another --out')
     out_dir.mkdir(parents=True, exist_ok=True)
-    params = node_parameters(scenario, controller_type, mode, bag_dir, storage)
+    params = node_parameters(scenario, controller_type, mode, bag_dir, storage, record)
     params_file = out_dir / 'params.yaml'
     write_params_file(params, params_file)
     graph = Graph(out_dir, params_file, dict(os.environ))
@@ -171,10 +190,11 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print):
     wall0 = time.monotonic()
     status = 1
     try:
-        graph.start('recorder')
-        if not graph.wait_for_line('recorder', 'recorder ready', 60.0):
-            echo(f'run_experiment: the recorder did not start:\n{graph.log_text("recorder")}')
-            return 1
+        if record:
+            graph.start('recorder', nice=RECORDER_NICE)
+            if not graph.wait_for_line('recorder', 'recorder ready', 60.0):
+                echo(f'run_experiment: the recorder did not start:\n{graph.log_text("recorder")}')
+                return 1
         for node in NODES[1:]:
             graph.start(node)
         echo(f'run_experiment: {scenario.name} with {controller_type} ({mode}), '
@@ -199,6 +219,11 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print):
             status = 130
             return status
         status = sim.returncode
+        cpu = {n: graph.cpu_seconds(n) for n in NODES if n != 'heli_sim'}
+        cpu = {n: c for n, c in cpu.items() if c is not None}
+        if cpu:
+            echo('run_experiment: CPU time per node (s): ' +
+                 ', '.join(f'{n} {c:.2f}' for n, c in cpu.items()))
         if status != 0:
             echo('run_experiment: heli_sim stopped with an error:')
             echo('\n'.join(ln for ln in graph.log_text('heli_sim').splitlines() if 'ERROR' in ln))

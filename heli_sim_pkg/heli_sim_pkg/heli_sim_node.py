@@ -16,8 +16,6 @@ import rclpy
 from heli_graph import convert as messages
 from interfaces_pkg.msg import Disturbance, HeliState, RotorCommand
 from nav_msgs.msg import Odometry
-from rclpy.duration import Duration
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock as ClockMsg
@@ -80,6 +78,9 @@ class HeliSimNode(Node):
                    read_only=True, float_range=(0.01, 3.2))
         self.run_info = d('run_info', '', 'JSON describing the run (scenario, controller), published '
                           'latched on /heli/run_info for the bag.', read_only=True)
+        self.max_missed = d('max_consecutive_missed', 25, 'Lockstep: stop the run with an error after '
+                            'this many steps in a row without a command (the controllers are gone).',
+                            int_range=(1, 1_000_000))
         self.status_period_s = d('status_period_s', 1.0, 'Wall-clock period of /heli/sim_status and '
                                  'of the progress log line, s.', float_range=(0.05, 3600.0))
 
@@ -109,6 +110,7 @@ class HeliSimNode(Node):
                          'stale_messages': 0}
         self.got_command = False
         self.wall_start = None
+        self.wall_end = None   # set when the stepping ends: the real-time factor excludes shutdown
         self.last_status_wall = 0.0
         self.error = None
         self.finished = False
@@ -161,7 +163,8 @@ class HeliSimNode(Node):
         self.pub_clock.publish(clock)
 
     def status(self):
-        wall = time.monotonic() - self.wall_start if self.wall_start else 0.0
+        end = self.wall_end if self.wall_end is not None else time.monotonic()
+        wall = end - self.wall_start if self.wall_start else 0.0
         sim_s = self.sim.time_ns * 1e-9
         data = {'node': 'heli_sim', 'mode': self.mode, 'step': self.sim.step, 'sim_time_s': sim_s,
                 'wall_time_s': wall, 'realtime_factor': (sim_s / wall) if wall > 0 else 0.0,
@@ -211,6 +214,7 @@ class HeliSimNode(Node):
             return
         self.wall_start = time.monotonic()
         first = True
+        consecutive = 0
         while not stop() and rclpy.ok():
             k = self.sim.step
             self.publish_state()
@@ -225,6 +229,11 @@ class HeliSimNode(Node):
                     break
                 if k not in self.commands:
                     self.counters['missed_commands'] += 1
+                    consecutive += 1
+                    if consecutive >= self.max_missed:
+                        self.error = (f'no rotor command for {consecutive} steps in a row (steps '
+                                      f'{k - consecutive + 1}..{k}): is attitude_controller running?')
+                        return
                     self.get_logger().warning(f'no rotor command answered step {k} within {timeout} s: '
                                               'going on with the last command', throttle_duration_sec=1.0)
                 if need_dist and k not in self.disturbances:
@@ -232,6 +241,8 @@ class HeliSimNode(Node):
                     self.get_logger().warning(f'no disturbance answered step {k} within {timeout} s',
                                               throttle_duration_sec=1.0)
             first = False
+            if k in self.commands:
+                consecutive = 0
             if k in self.disturbances:
                 self._take_disturbance(self.disturbances.pop(k))
             if k in self.commands:
@@ -256,8 +267,7 @@ class HeliSimNode(Node):
             self.publish_status()
 
     def run(self, stop):
-        executor = SingleThreadedExecutor()
-        executor.add_node(self)
+        executor = graph.LeanExecutor(self)
         if self.run_info:
             self.pub_info.publish(String(data=self.run_info))
         try:
@@ -266,7 +276,9 @@ class HeliSimNode(Node):
             else:
                 self.run_realtime(executor, stop)
             self.finished = self.done()
+            self.wall_end = time.monotonic()
         except SimulationDiverged as exc:
+            self.wall_end = time.monotonic()
             self.error = str(exc)
             last = exc.last_good
             self.get_logger().error(
@@ -274,9 +286,7 @@ class HeliSimNode(Node):
                 f'attitude {tuple(round(math.degrees(x), 2) for x in last["euler_rad"])} deg, '
                 f'rates {tuple(round(x, 3) for x in last["body_rates_rad_s"])} rad/s')
         self.publish_status(force=True)
-        for pub in (self.pub_state, self.pub_odom, self.pub_status, self.pub_info):
-            pub.wait_for_all_acked(Duration(seconds=2.0))
-        executor.remove_node(self)
+        graph.flush_publishers(self)
         if self.error:
             self.get_logger().error(f'stopped: {self.error}')
             return 1

@@ -26,11 +26,11 @@ import signal
 import sys
 import time
 
+import heli_graph as graph
 import rclpy
 from rclpy.event_handler import SubscriptionEventCallbacks
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import QoSProfile
 from rclpy.signals import SignalHandlerOptions
 
 from heli_sim_pkg.bag import GRAPH_TOPICS, SimStamper, SplitBagWriter
@@ -44,17 +44,8 @@ _POLICY_NAMES = {0: 'INVALID', 1: 'DURABILITY', 2: 'DEADLINE', 3: 'LIVELINESS',
 
 
 def topic_qos(topic: str) -> QoSProfile:
-    """The subscription QoS of ``topic`` (docs/graph.md).
-
-    Data topics: reliable, transient_local, keep_last 1000. ``/clock``: reliable, volatile, 10.
-    """
-    if topic == '/clock':
-        return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,
-                          reliability=ReliabilityPolicy.RELIABLE,
-                          durability=DurabilityPolicy.VOLATILE)
-    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000,
-                      reliability=ReliabilityPolicy.RELIABLE,
-                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
+    """The subscription QoS of ``topic``: the graph's own (heli_graph, docs/graph.md)."""
+    return graph.clock_qos() if topic == graph.TOPIC_CLOCK else graph.graph_qos()
 
 
 def msg_class(type_name: str):
@@ -135,8 +126,7 @@ def main(args=None):
         print(f'recorder: {exc}', file=sys.stderr, flush=True)
         rclpy.try_shutdown()
         return 2
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
+    executor = graph.LeanExecutor(node)
     try:
         while not stop['flag']:
             executor.spin_once(timeout_sec=0.1)
@@ -146,7 +136,6 @@ def main(args=None):
             executor.spin_once(timeout_sec=0.05)
     finally:
         node.close()
-        executor.remove_node(node)
         node.destroy_node()
         rclpy.try_shutdown()
     return 0

@@ -34,8 +34,13 @@ def graph_qos():
 
 
 def clock_qos():
-    """QoS of /clock: reliable, volatile, depth 10 (rclpy's TimeSource subscribes best-effort)."""
-    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10,
+    """QoS of /clock: reliable, volatile, keep_last(1000).
+
+    Volatile, as every ROS clock source (rclpy's TimeSource subscribes best-effort, depth 1,
+    which is compatible); reliable with a deep history so the recorder, lagging behind a fast
+    lockstep run, still receives every tick.
+    """
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=GRAPH_DEPTH,
                       reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE)
 
@@ -173,27 +178,124 @@ class StepJoin:
         return self.last_answer
 
 
+class LeanExecutor:
+    """A single-threaded wait loop for one node, much cheaper per message than rclpy's executors.
+
+    rclpy 7.1's SingleThreadedExecutor rebuilds its wait set through generators and context
+    managers on every ``spin_once``: about 340 us of CPU per received message was measured here,
+    which made the lockstep graph CPU-bound on 2 cores. This loop keeps one wait set and calls
+    the node's callbacks directly: subscriptions (raw or not), services (so ``ros2 param`` works)
+    and waitables (the QoS event handlers). No timers, no clients, no callback groups, no
+    coroutines beyond the event handlers' — the graph's nodes use none of them.
+    """
+
+    def __init__(self, node):
+        self.node = node
+        self._key = None
+        self._ws = None
+
+    def _rebuild(self):
+        from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
+        from rclpy.waitable import NumberOfEntities
+
+        n = self.node
+        self.subs = list(n.subscriptions)
+        self.srvs = list(n.services)
+        self.waitables = list(n.waitables)
+        count = NumberOfEntities(len(self.subs), 0, 0, 0, len(self.srvs), 0)
+        for w in self.waitables:
+            count += w.get_num_entities()
+        self._ws = _rclpy.WaitSet(count.num_subscriptions, count.num_guard_conditions,
+                                  count.num_timers, count.num_clients, count.num_services,
+                                  count.num_events, n.context.handle)
+
+    def spin_once(self, timeout_sec=None):
+        """Wait up to ``timeout_sec`` (None: forever) and run every ready callback once."""
+        n = self.node
+        # rclpy's Node keeps its entities in lists (the public properties are generators)
+        key = (len(getattr(n, '_subscriptions', ())), len(getattr(n, '_services', ())),
+               len(getattr(n, '_waitables', ())))
+        if self._ws is None or key != self._key:
+            self._rebuild()
+            self._key = key
+        ws = self._ws
+        ws.clear_entities()
+        for sub in self.subs:
+            ws.add_subscription(sub.handle)
+        for srv in self.srvs:
+            ws.add_service(srv.handle)
+        for w in self.waitables:
+            w.add_to_wait_set(ws)
+        ws.wait(-1 if timeout_sec is None else int(timeout_sec * 1e9))
+        if not n.context.ok():
+            from rclpy.executors import ExternalShutdownException
+            raise ExternalShutdownException()
+        ready = ws.get_ready_entities('subscription')
+        if ready:
+            for sub in self.subs:
+                if sub.handle.pointer in ready:
+                    info = sub.handle.take_message(sub.msg_type, sub.raw)
+                    if info is not None:
+                        sub.callback(info[0])
+        ready = ws.get_ready_entities('service')
+        if ready:
+            for srv in self.srvs:
+                if srv.handle.pointer in ready:
+                    request, header = srv.handle.service_take_request(srv.srv_type.Request)
+                    if header is not None:
+                        srv.send_response(srv.callback(request, srv.srv_type.Response()), header)
+        for w in self.waitables:
+            if w.is_ready(ws):
+                coro = w.execute(w.take_data())
+                try:
+                    coro.send(None)
+                except StopIteration:
+                    pass
+
+    def spin(self):
+        while self.node.context.ok():
+            self.spin_once(1.0)
+
+
+def flush_publishers(node, timeout_s=5.0):
+    """Wait until every subscriber has acknowledged what ``node`` published (reliable QoS).
+
+    Called before a node exits, so a recorder that lags behind still gets the last messages.
+    """
+    from rclpy.duration import Duration
+
+    for pub in list(getattr(node, '_publishers', ())):
+        try:
+            pub.wait_for_all_acked(Duration(seconds=timeout_s))
+        except Exception:  # noqa: BLE001 - best effort at shutdown
+            pass
+
+
 def spin_node(factory, name, args=None):
     """``main()`` of a node that answers messages: init, build, spin, clean shutdown.
 
-    A ``ValueError`` from the constructor (a bad parameter) is printed as ``name: reason`` and
-    the process exits with status 2; Ctrl-C and SIGTERM end it cleanly with status 0.
+    SIGINT and SIGTERM stop the loop; the node then flushes its publishers (so subscribers that
+    lag, like the recorder, receive everything) and exits with status 0. A ``ValueError`` from
+    the constructor (a bad parameter) is printed as ``name: reason``; the process exits with 2.
     """
     import signal
     import sys
 
     import rclpy
-    from rclpy.executors import ExternalShutdownException
+    from rclpy.signals import SignalHandlerOptions
 
-    rclpy.init(args=args)
-    signal.signal(signal.SIGTERM, lambda *_: rclpy.try_shutdown())
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop = []
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.append(1))
     node = None
     code = 0
     try:
         node = factory()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        executor = LeanExecutor(node)  # rclpy 7.1's EventsExecutor delivered nothing here
+        while not stop and rclpy.ok():
+            executor.spin_once(0.2)
+        flush_publishers(node)
     except ValueError as exc:
         print(f'{name}: {exc}', file=sys.stderr)
         code = 2
@@ -213,4 +315,4 @@ def status_message(msg_type, data):
 
 __all__ = [n for n in dir() if n.isupper() or n in (
     'graph_qos', 'clock_qos', 'make_publisher', 'make_subscription', 'stamp_ns', 'set_stamp',
-    'copy_answer_fields', 'StepJoin', 'spin_node', 'descriptor', 'declare', 'choice_validator', 'status_message', 'Parameter')]
+    'copy_answer_fields', 'StepJoin', 'LeanExecutor', 'flush_publishers', 'spin_node', 'descriptor', 'declare', 'choice_validator', 'status_message', 'Parameter')]

@@ -13,7 +13,6 @@ import time
 
 import heli_graph as graph
 import rclpy
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
 
@@ -42,8 +41,7 @@ def main():
         qos = graph.clock_qos() if topic == graph.TOPIC_CLOCK else graph.graph_qos()
         graph.make_subscription(node, cls, topic, writer(topic), qos=qos, raw=True)
     print('topic_logger ready', flush=True)
-    ex = SingleThreadedExecutor()
-    ex.add_node(node)
+    ex = graph.LeanExecutor(node)
     while not stop:
         ex.spin_once(timeout_sec=0.1)
     last[0] = time.monotonic()
