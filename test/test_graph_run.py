@@ -1,0 +1,178 @@
+"""The whole graph, as a user runs it: scripts/run_experiment.sh, real processes, real DDS, a bag.
+
+- a short lockstep scenario: every topic in the bag at the expected count, and a second run gives
+  byte-identical /heli/state payloads;
+- the same scenario in process (heli_sim_pkg.inprocess) gives the same states, sample for sample;
+- Ctrl-C in the middle: a readable bag, complete up to the signal, no process left;
+- a controller killed in the middle: the run names it, exits non-zero, leaves a readable bag.
+"""
+import os
+import pathlib
+import signal
+import subprocess
+import time
+
+import pytest
+import yaml
+from rosbags.highlevel import AnyReader
+
+from heli_sim_pkg.bag import make_typestore
+
+WS = pathlib.Path(__file__).resolve().parents[1]
+RUN = WS / 'scripts' / 'run_experiment.sh'
+PER_STEP_TOPICS = ('/heli/state', '/heli/odom', '/clock', '/heli/rotor_cmd', '/heli/attitude_setpoint',
+                   '/heli/reference', '/heli/disturbance', '/heli/observer/position',
+                   '/heli/observer/attitude')
+
+
+def scenario_file(tmp_path, duration_s, name='graph_test'):
+    """An attitude-gust scenario of the paper's shape, shortened, at the default 200 Hz."""
+    doc = {
+        'name': name, 'description': 'graph test: 5 deg attitude hold with a moment pulse',
+        'duration_s': duration_s, 'mode': 'attitude',
+        'trajectory': {'type': 'attitude_step', 'target_deg': [5.0, 5.0, 5.0]},
+        'disturbances': [{'type': 'pulse', 'start_s': 0.3, 'width_s': 0.3, 'moment_nm': 10.0,
+                          'axes': ['x', 'y', 'z']}],
+        'initial_state': {'position_ned': [0.0, 0.0, -10.0], 'yaw_deg': 0.0},
+        'gains': 'table5', 'seed': 0, 'windows': {'disturbance': [0.3, 'end']},
+    }
+    path = tmp_path / f'{name}.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+def start_run(env, scenario, out, controller='feso_smc', extra=()):
+    return subprocess.Popen(['bash', str(RUN), '--scenario', str(scenario), '--controller', controller,
+                             '--out', str(out), '--no-analysis', *extra], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+
+
+def finish(proc, timeout=180):
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
+        pytest.fail('run_experiment.sh did not finish:\n' + out)
+    return proc.returncode, out
+
+
+def graph_processes(out):
+    """Processes still running that belong to the run in ``out`` (its params file is in their argv)."""
+    found = []
+    for d in pathlib.Path('/proc').iterdir():
+        if not d.name.isdigit():
+            continue
+        try:
+            cmd = (d / 'cmdline').read_bytes().replace(b'\0', b' ').decode(errors='replace')
+        except OSError:
+            continue
+        if str(out) in cmd and int(d.name) != os.getpid():
+            found.append(f'{d.name}: {cmd}')
+    return found
+
+
+def read_bag(bag_dir):
+    """{topic: [raw bytes, ...]} in bag order, read back with rosbags."""
+    out = {}
+    with AnyReader([pathlib.Path(bag_dir)], default_typestore=make_typestore()) as reader:
+        for conn, _t, raw in reader.messages():
+            out.setdefault(conn.topic, []).append(bytes(raw))
+    return out
+
+
+def states(reader_topics):
+    from rclpy.serialization import deserialize_message
+    from interfaces_pkg.msg import HeliState
+    return [deserialize_message(raw, HeliState) for raw in reader_topics['/heli/state']]
+
+
+@pytest.fixture
+def short_scenario(tmp_path):
+    return scenario_file(tmp_path, 1.0)
+
+
+def test_lockstep_run_records_every_topic_and_repeats_bit_for_bit(ros_env, tmp_path, short_scenario):
+    code_a, out_a = finish(start_run(ros_env, short_scenario, tmp_path / 'a'))
+    assert code_a == 0, out_a
+    assert 'finished 1.00 s of sim time' in out_a
+    bag_a = read_bag(tmp_path / 'a' / 'bag')
+    for topic in PER_STEP_TOPICS:
+        assert len(bag_a.get(topic, [])) == 201, (topic, len(bag_a.get(topic, [])))
+    assert len(bag_a['/heli/run_info']) == 1
+    assert len(bag_a['/heli/sim_status']) >= 1
+    meta = yaml.safe_load((tmp_path / 'a' / 'bag' / 'metadata.yaml').read_text())
+    counts = {t['topic_metadata']['name']: t['message_count']
+              for t in meta['rosbag2_bagfile_information']['topics_with_message_count']}
+    assert counts == {t: len(v) for t, v in bag_a.items()}, 'metadata.yaml disagrees with the files'
+    assert [m.step for m in states(bag_a)] == list(range(201))
+
+    code_b, out_b = finish(start_run(ros_env, short_scenario, tmp_path / 'b'))
+    assert code_b == 0, out_b
+    bag_b = read_bag(tmp_path / 'b' / 'bag')
+    assert bag_a['/heli/state'] == bag_b['/heli/state'], 'two lockstep runs differ'
+    assert not graph_processes(tmp_path / 'a') and not graph_processes(tmp_path / 'b')
+
+
+def test_graph_run_equals_in_process_run(ros_env, tmp_path, short_scenario):
+    from heli_sim_pkg.inprocess import run_scenario
+    code, out = finish(start_run(ros_env, short_scenario, tmp_path / 'g'))
+    assert code == 0, out
+    graph_states = states(read_bag(tmp_path / 'g' / 'bag'))
+    result = run_scenario(str(short_scenario), 'feso_smc')
+    assert result.diverged is None
+    assert len(result.t_s) == len(graph_states) == 201
+    for k, m in enumerate(graph_states):
+        assert (m.roll, m.pitch, m.yaw) == tuple(result.euler_rad[k]), f'attitude differs at step {k}'
+        assert (m.position.x, m.position.y, m.position.z) == tuple(result.position_ned_m[k]), k
+
+
+def wait_for_progress(proc, min_sim_s, timeout=120):
+    """Read run_experiment's output until a progress line shows at least ``min_sim_s`` of sim time."""
+    lines = []
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        line = proc.stdout.readline()
+        if not line:
+            break
+        lines.append(line)
+        if 'progress: sim' in line and float(line.split('progress: sim')[1].split()[0]) >= min_sim_s:
+            return lines
+    os.killpg(proc.pid, signal.SIGKILL)
+    pytest.fail('no progress from run_experiment.sh:\n' + ''.join(lines))
+
+
+def test_ctrl_c_leaves_a_readable_complete_bag_and_no_process(ros_env, tmp_path):
+    scenario = scenario_file(tmp_path, 60.0, 'graph_long')
+    out = tmp_path / 'int'
+    proc = start_run(ros_env, scenario, out)
+    wait_for_progress(proc, 1.0)
+    os.kill(proc.pid, signal.SIGINT)  # Ctrl-C reaches run_experiment; the nodes run in sessions of their own
+    code, text = finish(proc, timeout=60)
+    assert code == 130, text
+    assert 'interrupted' in text
+    assert not graph_processes(out), graph_processes(out)
+    bag = read_bag(out / 'bag')
+    steps = [m.step for m in states(bag)]
+    assert len(steps) > 200 and steps == list(range(len(steps))), 'states missing before the signal'
+    n = len(steps)
+    for topic in ('/heli/rotor_cmd', '/heli/reference', '/heli/observer/attitude'):
+        # each answers a state; the last state may have gone out unanswered when the signal came
+        assert n - 1 <= len(bag[topic]) <= n, (topic, len(bag[topic]), n)
+
+
+def test_killed_controller_is_named_and_the_bag_survives(ros_env, tmp_path):
+    scenario = scenario_file(tmp_path, 60.0, 'graph_kill')
+    out = tmp_path / 'kill'
+    proc = start_run(ros_env, scenario, out)
+    wait_for_progress(proc, 1.0)
+    victims = [p for p in graph_processes(out) if 'attitude_controller' in p]
+    assert victims, graph_processes(out)
+    os.kill(int(victims[0].split(':')[0]), signal.SIGKILL)
+    code, text = finish(proc, timeout=60)
+    assert code != 0, text
+    assert 'node attitude_controller exited' in text
+    assert not graph_processes(out), graph_processes(out)
+    steps = [m.step for m in states(read_bag(out / 'bag'))]
+    assert len(steps) > 200 and steps == list(range(len(steps)))
