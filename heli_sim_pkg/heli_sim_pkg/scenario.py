@@ -42,9 +42,30 @@ from heli_sim_pkg.disturbances import (DisturbanceSchedule, DisturbanceSpecError
                                        normalize_event_spec)
 
 __all__ = ['Scenario', 'InitialState', 'PlantOverrides', 'Rates', 'ScenarioError',
-           'load_scenario', 'list_scenarios', 'scenario_dir', 'KNOWN_GAIN_SETS', 'MODES']
+           'load_scenario', 'list_scenarios', 'scenario_dir', 'known_gain_sets', 'MODES']
 
-KNOWN_GAIN_SETS = ('table5', 'table6')
+
+
+def known_gain_sets():
+    """Gain-set names shipped with feso_smc_controller_pkg: those with both an ``smc`` and a
+    ``feso_smc`` file, ``config/gains_<name>_{smc,feso_smc}.yaml`` (e.g. table5, table6, tuned6)."""
+    import glob
+    import os
+
+    from feso_smc_controller_pkg.loops import gain_file
+
+    names = set()
+    try:
+        here = os.path.dirname(gain_file('table5', 'smc'))
+    except ValueError:
+        return ()
+    for path in glob.glob(os.path.join(here, 'gains_*_smc.yaml')):
+        name = os.path.basename(path)[len('gains_'):-len('_smc.yaml')]
+        if name.endswith('_feso'):
+            continue
+        if os.path.exists(os.path.join(here, f'gains_{name}_feso_smc.yaml')):
+            names.add(name)
+    return tuple(sorted(names))
 """Gain-set names a scenario may ask for (paper Table 5: attitude tests; Table 6: cascade)."""
 
 MODES = ('trajectory', 'attitude')
@@ -370,8 +391,9 @@ def _parse(raw: Any, file: str, path: Path) -> Scenario:
     if mode not in MODES:
         raise c.err('mode', f'expected one of {", ".join(MODES)}, got {mode!r}')
     gains = raw['gains']
-    if gains not in KNOWN_GAIN_SETS:
-        raise c.err('gains', f'expected a gain-set name from {", ".join(KNOWN_GAIN_SETS)}, '
+    available = known_gain_sets()
+    if gains not in available:
+        raise c.err('gains', f'expected a gain-set name from {", ".join(available)}, '
                              f'got {gains!r}')
     seed = raw.get('seed', 0)
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
