@@ -1,0 +1,182 @@
+"""The demo: every paper scenario with SMC and FESO-SMC through the real graph, then the report.
+
+``scripts/run_demo.sh`` is this module's command line (after ``scripts/setup.sh``)::
+
+    python -m heli_sim_pkg.demo [--out DIR] [--quick] [--scenarios NAME_OR_FILE ...]
+                                [--controllers smc feso_smc]
+
+For each scenario and controller, :func:`heli_sim_pkg.experiment.run` (lockstep) records one
+bag under ``DIR/runs/<scenario>_<controller>/bag``; then per scenario
+:func:`heli_sim_pkg.analysis.analyze` writes metrics, overlaid figures and report.md into
+``DIR/<scenario>/``; then :func:`heli_sim_pkg.analysis.paper_report.write_paper_report` writes
+``DIR/report.md``. A run that diverges (or fails) is a result: it is reported and the demo goes
+on. ``--quick`` runs only the three paper scenarios (the tuned columns then read "not run").
+
+Imports no rclpy itself; the nodes run as processes of :mod:`heli_sim_pkg.experiment`.
+"""
+import argparse
+import pathlib
+import shutil
+import sys
+import time
+
+from .scenario import ScenarioError, load_scenario
+
+PAPER_SCENARIOS = ('paper_attitude_gust', 'paper_attitude_payload', 'paper_figure8')
+TUNED_SCENARIOS = ('tuned_attitude_gust', 'tuned_attitude_payload', 'tuned_figure8')
+DEFAULT_SCENARIOS = PAPER_SCENARIOS + TUNED_SCENARIOS
+DEFAULT_CONTROLLERS = ('smc', 'feso_smc')
+MARKER = '.heli_demo'
+
+
+def _workspace():
+    from .experiment import workspace
+    return workspace()
+
+
+def prepare_out_dir(out_dir):
+    """Create ``out_dir`` or reuse one made by an earlier demo (its old runs are replaced).
+
+    Raises
+    ------
+    ValueError
+        ``out_dir`` exists, is not empty and was not made by the demo (no ``.heli_demo``).
+    """
+    out = pathlib.Path(out_dir)
+    if out.exists() and not out.is_dir():
+        raise ValueError(f'--out {out}: exists and is not a directory')
+    if out.exists() and any(out.iterdir()) and not (out / MARKER).exists():
+        raise ValueError(f'--out {out}: exists, is not empty and was not made by run_demo '
+                         f'(no {MARKER} file); refusing to write into it')
+    out.mkdir(parents=True, exist_ok=True)
+    (out / MARKER).write_text('made by scripts/run_demo.sh; its runs are replaced on a rerun\n')
+    return out
+
+
+def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLERS,
+             mode='lockstep', echo=print, notes=()):
+    """Run every (scenario, controller), analyse per scenario, write the top-level report.
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        Output directory (see :func:`prepare_out_dir`).
+    scenarios : sequence of str
+        Scenario names or YAML paths (validated before any run starts).
+    controllers : sequence of str
+        ``smc``, ``eso_smc``, ``feso_smc``.
+    mode : str
+        ``lockstep`` (the demo's) or ``realtime``.
+    echo : callable
+        Progress printer.
+
+    Returns
+    -------
+    dict
+        ``report`` (Path), ``results`` (run-result dicts), ``total_wall_s``.
+
+    Raises
+    ------
+    ValueError
+        A scenario that does not load (ScenarioError names file and field), an unknown
+        controller, an empty list, or a refused ``out_dir``.
+    """
+    from .analysis import BagError, analyze
+    from .analysis.paper_report import (failed_run_result, run_result_from_bag,
+                                        write_paper_report)
+    from .experiment import CONTROLLERS, run
+    if not scenarios:
+        raise ValueError('scenarios: give at least one scenario')
+    if not controllers:
+        raise ValueError('controllers: give at least one controller')
+    for c in controllers:
+        if c not in CONTROLLERS:
+            raise ValueError(f"controllers: {c!r} is not one of {', '.join(CONTROLLERS)}")
+    loaded = [load_scenario(s) for s in scenarios]  # every scenario checked before any run
+    out = prepare_out_dir(out_dir)
+    wall0 = time.monotonic()
+    results = []
+    n_total = len(loaded) * len(controllers)
+    n = 0
+    for sc in loaded:
+        bags = []
+        for ctrl in controllers:
+            n += 1
+            run_dir = out / 'runs' / f'{sc.name}_{ctrl}'
+            if run_dir.exists():
+                shutil.rmtree(run_dir)
+            echo(f'demo: [{n}/{n_total}] {sc.name} with {ctrl} '
+                 f'({sc.duration_s:g} s of sim time, gains {sc.gains}) -> {run_dir}')
+            t0 = time.monotonic()
+            message = None
+            try:
+                status = run(sc, ctrl, mode, run_dir)
+            except Exception as exc:  # noqa: BLE001 - one broken run must not end the demo
+                status, message = 1, f'{type(exc).__name__}: {exc}'
+                echo(f'demo: run failed: {message}')
+            wall = time.monotonic() - t0
+            bag = run_dir / 'bag'
+            if (bag / 'metadata.yaml').exists():
+                res = run_result_from_bag(bag, sc.name, ctrl, status, wall, out / sc.name,
+                                          run_dir, message)
+            else:
+                res = failed_run_result(sc.name, ctrl, message or
+                                        f'no bag recorded (status {status}; logs in '
+                                        f'{run_dir / "logs"})', wall, run_dir,
+                                        info={'gains': sc.gains, 'mode': sc.mode})
+            results.append(res)
+            if res['metrics'] is not None:
+                bags.append(bag)
+            state = res['outcome'] + (f' at t = {res["diverged_at_s"]:.2f} s'
+                                      if res['outcome'] == 'diverged' else '')
+            echo(f'demo: {sc.name}/{ctrl}: {state}, {wall:.1f} s wall')
+        if bags:
+            try:
+                analyze(bags, out / sc.name)
+                echo(f'demo: analysis of {sc.name} in {out / sc.name}')
+            except (BagError, ValueError) as exc:
+                echo(f'demo: analysis of {sc.name} failed: {exc}')
+                for res in results:
+                    if res['scenario'] == sc.name:
+                        res['analysis_dir'] = None
+    total = time.monotonic() - wall0
+    report = write_paper_report(results, out, docs_dir=_workspace() / 'docs', total_wall_s=total,
+                                notes=notes)
+    echo(f'demo: {len(results)} runs in {total:.1f} s wall ({total / 60:.1f} min); '
+         f'report: {report}')
+    return {'report': report, 'results': results, 'total_wall_s': total}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(
+        prog='run_demo.sh',
+        description='Run the paper scenarios (paper and tuned gains) with SMC and FESO-SMC '
+                    'through the real ROS 2 graph and write the "paper vs this project" report.')
+    ap.add_argument('--out', help='output directory (default: results/demo in the checkout)')
+    ap.add_argument('--quick', action='store_true',
+                    help='only the three paper-gain scenarios (6 runs instead of 12)')
+    ap.add_argument('--scenarios', nargs='+', metavar='NAME_OR_FILE',
+                    help='run these scenarios instead (names or YAML paths)')
+    ap.add_argument('--controllers', nargs='+', default=list(DEFAULT_CONTROLLERS),
+                    help='controllers (default: smc feso_smc)')
+    opts = ap.parse_args(argv)
+    if opts.quick and opts.scenarios:
+        ap.error('--quick and --scenarios exclude each other')
+    scenarios = opts.scenarios or (PAPER_SCENARIOS if opts.quick else DEFAULT_SCENARIOS)
+    notes = ['`--quick`: only the paper-gain scenarios were run; the tuned columns read '
+             '"not run".'] if opts.quick else []
+    out = pathlib.Path(opts.out) if opts.out else _workspace() / 'results' / 'demo'
+    try:
+        result = run_demo(out, scenarios, opts.controllers, notes=notes)
+    except (ScenarioError, ValueError) as exc:
+        print(f'run_demo: {exc}', file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print('run_demo: interrupted', file=sys.stderr)
+        return 130
+    print(f'run_demo: report in {result["report"]}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
