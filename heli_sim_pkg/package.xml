@@ -16,6 +16,8 @@
   <exec_depend>trajectory_pkg</exec_depend>
   <exec_depend>feso_smc_controller_pkg</exec_depend>
   <exec_depend>ament_index_python</exec_depend>
+  <exec_depend>launch</exec_depend>
+  <exec_depend>launch_ros</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <!-- rosbags (PyPI, no rosdep key): installed by scripts/setup.sh -->
   <exec_depend>python3-numpy</exec_depend>

@@ -96,3 +96,17 @@ def test_divergence_stops_with_the_last_good_state(ros_env, procs, tmp_path):
     assert not final['finished'] and 'diverged' in final['error']
     msgs = [deserialize_message(raw, HeliState) for raw in states]
     assert all(abs(m.roll) <= math.radians(80.0) for m in msgs), 'a state beyond the envelope was published'
+
+
+def test_realtime_mode_steps_on_the_wall_clock(ros_env, procs, tmp_path):
+    t0 = time.monotonic()
+    code, states, status, log = run_sim(procs, ros_env, tmp_path, 'rt',
+                                        {'duration_s': 1.0, 'mode': 'realtime'})
+    assert code == 0, log
+    final = status[-1]
+    assert final['mode'] == 'realtime' and final['finished']
+    assert 0.9 <= final['wall_time_s'] <= 1.5, final  # steps on the wall clock, not as fast as it can
+    assert len(states) == 201
+    assert final['commands'] > 150  # the commander's answers were applied as they came
+    assert final['late_commands'] <= final['commands']
+    assert time.monotonic() - t0 < 60

@@ -108,6 +108,8 @@ class HeliSimNode(Node):
         self.disturbances = {}   # state_step -> Disturbance
         self.counters = {'missed_commands': 0, 'missed_disturbances': 0, 'late_commands': 0,
                          'stale_messages': 0}
+        # where a lockstep step's wall time goes: waiting for the graph's answers vs this node
+        self.timing = {'wait_for_answers_s': 0.0, 'own_work_s': 0.0}
         self.got_command = False
         self.wall_start = None
         self.wall_end = None   # set when the stepping ends: the real-time factor excludes shutdown
@@ -171,6 +173,8 @@ class HeliSimNode(Node):
                 'finished': self.finished, 'error': self.error}
         data.update(self.sim.counters)
         data.update(self.counters)
+        data.update(self.timing)
+        data['cpu_time_s'] = time.process_time()
         return data
 
     def publish_status(self, force=False):
@@ -200,22 +204,29 @@ class HeliSimNode(Node):
             executor.spin_once(timeout_sec=min(remaining, 0.05))
         return True
 
-    def run_lockstep(self, executor, stop):
+    def startup_gate(self, executor, stop):
+        """Wait until the graph is there (subscribers of the state, a command publisher)."""
         gate = lambda: (self.count_subscribers(graph.TOPIC_STATE) >= self.min_state_subscribers  # noqa: E731
                         and self.count_publishers(graph.TOPIC_ROTOR_CMD) >= 1)
         self.get_logger().info(f'waiting for {self.min_state_subscribers} subscriber(s) of '
                                f'{graph.TOPIC_STATE} and a publisher of {graph.TOPIC_ROTOR_CMD}')
-        if not self.wait_for(executor, gate, self.startup_timeout_s, stop):
-            if not stop():
-                self.error = (f'startup: no controller found within {self.startup_timeout_s} s '
-                              f'({self.count_subscribers(graph.TOPIC_STATE)} subscriber(s) of '
-                              f'{graph.TOPIC_STATE}, {self.count_publishers(graph.TOPIC_ROTOR_CMD)} '
-                              f'publisher(s) of {graph.TOPIC_ROTOR_CMD})')
+        if self.wait_for(executor, gate, self.startup_timeout_s, stop):
+            return True
+        if not stop():
+            self.error = (f'startup: no controller found within {self.startup_timeout_s} s '
+                          f'({self.count_subscribers(graph.TOPIC_STATE)} subscriber(s) of '
+                          f'{graph.TOPIC_STATE}, {self.count_publishers(graph.TOPIC_ROTOR_CMD)} '
+                          f'publisher(s) of {graph.TOPIC_ROTOR_CMD})')
+        return False
+
+    def run_lockstep(self, executor, stop):
+        if not self.startup_gate(executor, stop):
             return
         self.wall_start = time.monotonic()
         first = True
         consecutive = 0
         while not stop() and rclpy.ok():
+            t_step = time.monotonic()
             k = self.sim.step
             self.publish_state()
             self.publish_status()
@@ -224,7 +235,12 @@ class HeliSimNode(Node):
             timeout = self.startup_timeout_s if first else self.command_timeout_s
             need_dist = self.wait_for_disturbance
             ready = lambda: k in self.commands and (not need_dist or k in self.disturbances)  # noqa: E731
-            if not self.wait_for(executor, ready, timeout, stop):
+            t_wait = time.monotonic()
+            answered = self.wait_for(executor, ready, timeout, stop)
+            t_work = time.monotonic()
+            if k > 0:  # step 0's wait is discovery, not the graph's speed
+                self.timing['wait_for_answers_s'] += t_work - t_wait
+            if not answered:
                 if stop():
                     break
                 if k not in self.commands:
@@ -248,21 +264,30 @@ class HeliSimNode(Node):
             if k in self.commands:
                 self._take_command(self.commands.pop(k))
             self.sim.advance()
+            self.timing['own_work_s'] += time.monotonic() - t_step - (t_work - t_wait)
 
     # ------------------------------------------------------------------ realtime
     def run_realtime(self, executor, stop):
+        if not self.startup_gate(executor, stop):
+            return
+        time.sleep(0.5)  # let the matching settle (the gate sees discovery, not every pairing)
         period = self.sim.dt_s
+        sub = period / self.sim.substeps
         self.wall_start = time.monotonic()
-        next_tick = self.wall_start
+        tick = self.wall_start
         self.publish_state()
-        while not stop() and rclpy.ok() and not self.done():
-            next_tick += period
+
+        def spin_until(i):  # physics sub-step i of the current period starts at tick + i*sub
             while True:
-                remaining = next_tick - time.monotonic()
+                remaining = tick + i * sub - time.monotonic()
                 if remaining <= 0:
-                    break
+                    return
                 executor.spin_once(timeout_sec=remaining)
-            self.sim.advance()
+
+        while not stop() and rclpy.ok() and not self.done():
+            self.sim.advance(spin_until)  # a command that arrived is applied at the next sub-step
+            tick += period
+            spin_until(0)
             self.publish_state()
             self.publish_status()
 

@@ -143,8 +143,16 @@ class Simulator:
         return reason
 
     # ------------------------------------------------------------------ stepping
-    def advance(self):
+    def advance(self, before_substep=None):
         """Integrate one state period with the held command and disturbance; step += 1.
+
+        Parameters
+        ----------
+        before_substep : callable, optional
+            ``before_substep(i)`` runs before physics sub-step ``i`` (0 .. substeps-1) and may
+            change the held command (``apply_command``). Realtime mode uses it to apply a command
+            at the first sub-step after it arrived, as an actuator update would; lockstep passes
+            nothing (the command is fixed for the whole period).
 
         Raises
         ------
@@ -153,9 +161,17 @@ class Simulator:
         """
         before = list(self.plant.state)
         before_time = self.plant.time_s
-        applied = clip_inputs(self.params, self.inputs)
-        new = self.plant.advance(self.dt_s, applied, self.wind_ned_m_s, self.force_body_n,
-                                 self.moment_body_nm, n_substeps=self.substeps)
+        h = self.dt_s
+        if before_substep is None:
+            applied = clip_inputs(self.params, self.inputs)
+            new = self.plant.advance(h, applied, self.wind_ned_m_s, self.force_body_n,
+                                     self.moment_body_nm, n_substeps=self.substeps)
+        else:
+            for i in range(self.substeps):
+                before_substep(i)
+                applied = clip_inputs(self.params, self.inputs)
+                new = self.plant.advance(h / self.substeps, applied, self.wind_ned_m_s,
+                                         self.force_body_n, self.moment_body_nm, n_substeps=1)
         reason = check_envelope(new)
         if reason is not None:
             last_good = plant_outputs(before, self.plant.mass_kg, self.plant.inertia_diag_kg_m2)

@@ -1,0 +1,100 @@
+#!/usr/bin/env python3
+"""Benchmark of the whole ROS graph (real processes, real DDS) on this machine; prints its figures.
+
+    scripts/bench_graph.py [--scenario tuned_figure8] [--controller feso_smc] [--duration S]
+
+1. Lockstep, recorded (the way run_experiment.sh runs): the graph's real-time factor at the
+   default rates, where a step's wall time goes (the simulator's own work vs waiting for the
+   chain sim -> trajectory/disturbance -> position -> attitude -> sim), the CPU each node used per
+   step, and the bag's completeness.
+2. Lockstep without the recorder: what recording costs.
+3. Realtime mode at the scenario's rate: the late-command rate (commands that answered a state
+   after the next state was already out).
+Runs in a ROS_DOMAIN_ID of its own (default: 90 + pid % 10) with localhost discovery.
+"""
+import argparse
+import json
+import os
+import pathlib
+import shutil
+import sys
+import tempfile
+
+
+def sim_status(out):
+    lines = [ln for ln in (pathlib.Path(out) / 'logs' / 'heli_sim.log').read_text().splitlines()
+             if 'finished:' in ln or 'stopped:' in ln]
+    for ln in reversed(lines):
+        if 'finished:' in ln:
+            return json.loads(ln[ln.index('finished:') + len('finished:'):])
+    return None
+
+
+def one(label, scenario, controller, mode, record, root):
+    from heli_sim_pkg.experiment import run
+    out = pathlib.Path(root) / label
+    captured = []
+    code = run(scenario, controller, mode, out, record=record, echo=captured.append)
+    st = sim_status(out)
+    cpu = next((c for c in captured if c.startswith('run_experiment: CPU time per node')), '')
+    if code != 0 or st is None:
+        print(f'{label}: the run failed (status {code}):\n' + '\n'.join(captured))
+        return None
+    steps = st['step']
+    print(f'\n== {label}: {scenario.name}, {controller}, {mode}, {"with" if record else "without"} recorder')
+    print(f'   {st["sim_time_s"]:.1f} s of sim time ({steps} steps) in {st["wall_time_s"]:.2f} s wall: '
+          f'real-time factor {st["realtime_factor"]:.2f}')
+    if mode == 'lockstep':
+        per = 1e6 / steps
+        print(f'   per step: {st["wall_time_s"] * per:.0f} us wall = simulator\'s own work '
+              f'{st["own_work_s"] * per:.0f} us + waiting for the chain\'s answers '
+              f'{st["wait_for_answers_s"] * per:.0f} us')
+        print(f'   simulator CPU {st["cpu_time_s"] * per:.0f} us/step (incl. start-up)')
+        if cpu:
+            parts = cpu.split(':', 2)[2].split(',')
+            print('   CPU per step of the other nodes: ' + ', '.join(
+                f'{p.split()[0]} {float(p.split()[1]) * per:.0f} us' for p in parts if p.strip()))
+    else:
+        late = st['late_commands']
+        print(f'   late commands {late} of {st["commands"]} ({100.0 * late / max(1, st["commands"]):.2f} %), '
+              f'missed {st["missed_commands"]}')
+    if record:
+        meta = (out / 'bag' / 'metadata.yaml').read_text()
+        import yaml
+        info = yaml.safe_load(meta)['rosbag2_bagfile_information']
+        counts = {t['topic_metadata']['name']: t['message_count'] for t in info['topics_with_message_count']}
+        per_step = {t: c for t, c in counts.items() if t not in ('/heli/sim_status', '/heli/run_info')}
+        print(f'   bag: {info["message_count"]} messages; per-step topics hold '
+              f'{min(per_step.values())}..{max(per_step.values())} (states published: {steps + 1})')
+    return st
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--scenario', default='tuned_figure8')
+    ap.add_argument('--controller', default='feso_smc')
+    ap.add_argument('--duration', type=float, default=None, help='shorten the scenario to S seconds')
+    ap.add_argument('--keep', help='keep the run directories here')
+    opts = ap.parse_args()
+    os.environ.setdefault('ROS_DOMAIN_ID', str(90 + os.getpid() % 10))
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    from heli_sim_pkg.scenario import load_scenario
+    import dataclasses
+    scenario = load_scenario(opts.scenario)
+    if opts.duration:
+        d = float(opts.duration)  # events after the shortened end are dropped
+        scenario = dataclasses.replace(scenario, duration_s=d, disturbances=tuple(
+            e for e in scenario.disturbances if e['start_s'] < d))
+    root = opts.keep or tempfile.mkdtemp(prefix='bench_graph_')
+    try:
+        one('lockstep_recorded', scenario, opts.controller, 'lockstep', True, root)
+        one('lockstep_unrecorded', scenario, opts.controller, 'lockstep', False, root)
+        one('realtime', scenario, opts.controller, 'realtime', False, root)
+    finally:
+        if not opts.keep:
+            shutil.rmtree(root, ignore_errors=True)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
