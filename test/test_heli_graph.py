@@ -1,0 +1,111 @@
+"""heli_graph: message conversions (exact round trips, ENU/FLU odometry), the step join, QoS events."""
+import pathlib
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+import heli_graph as graph
+from heli_graph import convert
+
+WS = pathlib.Path(__file__).resolve().parents[1]
+
+
+def sim_outputs(roll=0.1, pitch=-0.2, yaw=2.5):
+    return {'step': 7, 'stamp_ns': 35_000_000, 'position_ned_m': (1.5, -2.25, -10.0),
+            'velocity_body_m_s': (3.0, 0.5, -0.25), 'velocity_ned_m_s': (0.1, 0.2, 0.3),
+            'euler_rad': (roll, pitch, yaw), 'body_rates_rad_s': (0.01, -0.02, 0.03),
+            'flapping_rad': (0.001, -0.002), 'mass_kg': 30.0, 'inertia_diag_kg_m2': (0.51, 0.69, 1.26),
+            'applied_inputs': (0.11, 0.0, 0.01, 0.16)}
+
+
+def test_state_message_round_trip_is_exact():
+    out = sim_outputs()
+    back = convert.state_from_msg(convert.state_msg(out))
+    for key in ('step', 'stamp_ns', 'position_ned_m', 'velocity_body_m_s', 'velocity_ned_m_s',
+                'euler_rad', 'body_rates_rad_s', 'mass_kg', 'inertia_diag_kg_m2'):
+        assert back[key] == out[key], key
+
+
+@pytest.mark.parametrize('roll,pitch,yaw', [(0.1, -0.2, 2.5), (-0.7, 0.4, -1.0), (0.0, 0.0, 0.0)])
+def test_odometry_is_the_same_attitude_in_enu_flu(roll, pitch, yaw):
+    out = sim_outputs(roll, pitch, yaw)
+    odo = convert.odometry_msg(out)
+    q = odo.pose.pose.orientation
+    r_enu_flu = Rotation.from_quat([q.x, q.y, q.z, q.w]).as_matrix()
+    r_ned_frd = Rotation.from_euler('ZYX', [yaw, pitch, roll]).as_matrix()
+    ned_to_enu = np.array([[0, 1, 0], [1, 0, 0], [0, 0, -1]])
+    frd_to_flu = np.diag([1, -1, -1])
+    np.testing.assert_allclose(r_enu_flu, ned_to_enu @ r_ned_frd @ frd_to_flu.T, atol=1e-12)
+    p = odo.pose.pose.position
+    assert (p.x, p.y, p.z) == (-2.25, 1.5, 10.0)
+    assert odo.header.frame_id == 'map' and odo.child_frame_id == 'base_link'
+
+
+def test_reference_and_setpoint_round_trips_are_exact():
+    ref = {'position_ned': (1.0, 2.0, -3.0), 'velocity_ned': (0.1, 0.2, 0.3), 'accel_ned': (0.0, -1.0, 2.0),
+           'yaw_rad': 0.5, 'yaw_rate_rad_s': 0.01, 'yaw_acc_rad_s2': -0.02, 'attitude_mode': True,
+           'attitude_rad': (0.1, 0.2, 0.3), 'attitude_rate_rad_s': (0.0, 0.1, 0.0),
+           'attitude_acc_rad_s2': (0.0, 0.0, 0.5)}
+    assert convert.reference_from_msg(convert.reference_msg(ref)) == ref
+
+    class Sp:
+        roll, pitch, yaw, roll_rate, pitch_rate, yaw_rate = 0.1, 0.2, 0.3, 0.4, 0.5, 0.6
+        roll_acc, pitch_acc, yaw_acc, collective_rad = 0.7, 0.8, 0.9, 0.11
+    fields = convert.setpoint_fields(convert.setpoint_msg(Sp))
+    assert fields == {k: getattr(Sp, k) for k in convert.SETPOINT_FIELDS}
+
+
+def test_step_join_answers_each_step_once_and_counts_stale_inputs():
+    calls = []
+    join = graph.StepJoin(('state', 'ref'), lambda k, msgs: calls.append((k, dict(msgs))) or f'ans{k}')
+    assert join.put('ref', 0, 'r0') is None
+    assert join.put('state', 0, 's0') == 'ans0'
+    assert join.put('state', 0, 's0-again') == 'ans0'  # a repeated step: cached answer, no recompute
+    assert join.put('state', 1, 's1') is None
+    assert join.put('state', 2, 's2') is None
+    assert join.put('ref', 2, 'r2') == 'ans2'  # step 1 never completed: dropped as stale
+    assert join.stale == 1
+    assert join.put('ref', 1, 'r1') is None and join.stale == 2  # older than the last answer
+    assert [k for k, _ in calls] == [0, 2]
+
+
+def test_incompatible_qos_is_reported_with_topic_and_policy(ros_env, procs, tmp_path):
+    """A subscriber asking /clock for transient_local (it is volatile): heli_sim says so."""
+    sim = procs.start('sim', ['bash', WS / 'scripts' / 'start_heli_sim.sh', '--ros-args',
+                              '-p', 'min_state_subscribers:=1', '-p', 'startup_timeout_s:=30.0'], ros_env)
+    code = ('import rclpy, time\n'
+            'from rclpy.node import Node\n'
+            'from rclpy.qos import QoSProfile, DurabilityPolicy, ReliabilityPolicy\n'
+            'from rosgraph_msgs.msg import Clock\n'
+            'rclpy.init(); n = Node("bad_qos")\n'
+            'n.create_subscription(Clock, "/clock", lambda m: None, QoSProfile(depth=1, '
+            'durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE))\n'
+            'end = time.monotonic() + 20\n'
+            'while time.monotonic() < end: rclpy.spin_once(n, timeout_sec=0.1)\n')
+    procs.python('bad_qos', ['-c', code], ros_env)
+    deadline = time.monotonic() + 25
+    while time.monotonic() < deadline:
+        log = procs.output(sim)
+        if 'incompatible QoS on /clock' in log:
+            break
+        time.sleep(0.2)
+    assert 'incompatible QoS on /clock' in log and 'DURABILITY' in log.upper(), log
+
+
+PURE_MODULES = ['heli_sim_pkg.plant', 'heli_sim_pkg.simulator', 'heli_sim_pkg.disturbances',
+                'heli_sim_pkg.scenario', 'heli_sim_pkg.analysis', 'heli_sim_pkg.bag',
+                'feso_smc_controller_pkg.core', 'feso_smc_controller_pkg.loops',
+                'trajectory_pkg.trajectories', 'trajectory_pkg.reference']
+
+
+@pytest.mark.parametrize('module', PURE_MODULES)
+def test_pure_cores_import_no_rclpy(module):
+    res = subprocess.run([sys.executable, '-c', f'import sys, {module}; '
+                          'print(repr("rclpy" in sys.modules))'],
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    assert res.stdout.strip() == 'False', f'{module} imports rclpy'
