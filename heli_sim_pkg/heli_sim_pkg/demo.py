@@ -15,7 +15,10 @@ on. ``--quick`` runs only the three paper scenarios (the tuned columns then read
 Imports no rclpy itself; the nodes run as processes of :mod:`heli_sim_pkg.experiment`.
 """
 import argparse
+import fcntl
+import os
 import pathlib
+import random
 import shutil
 import sys
 import time
@@ -51,6 +54,35 @@ def prepare_out_dir(out_dir):
     out.mkdir(parents=True, exist_ok=True)
     (out / MARKER).write_text('made by scripts/run_demo.sh; its runs are replaced on a rerun\n')
     return out
+
+
+DOMAIN_LOCK_DIR = pathlib.Path('/tmp/heli_feso_smc_domains')  # shared with test/conftest.py
+
+
+def claim_domain_id():
+    """Take a ROS_DOMAIN_ID in 1..101 that no other run or test on this machine holds.
+
+    The claim is an exclusive flock on ``/tmp/heli_feso_smc_domains/<id>.lock`` (the scheme of
+    test/conftest.py), held by the returned open file until it is closed or the process ends.
+
+    Returns
+    -------
+    (int, file)
+        The domain id and the lock file.
+    """
+    DOMAIN_LOCK_DIR.mkdir(exist_ok=True)
+    ids = list(range(1, 102))
+    random.Random(os.getpid() ^ time.monotonic_ns()).shuffle(ids)
+    for domain in ids:
+        fh = open(DOMAIN_LOCK_DIR / f'{domain}.lock', 'w')
+        try:
+            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            fh.close()
+            continue
+        return domain, fh
+    raise RuntimeError(f'no free ROS_DOMAIN_ID in 1..101 (all locked under {DOMAIN_LOCK_DIR}); '
+                       'set ROS_DOMAIN_ID yourself')
 
 
 def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLERS,
@@ -166,6 +198,12 @@ def main(argv=None):
     notes = ['`--quick`: only the paper-gain scenarios were run; the tuned columns read '
              '"not run".'] if opts.quick else []
     out = pathlib.Path(opts.out) if opts.out else _workspace() / 'results' / 'demo'
+    lock = None
+    if not os.environ.get('ROS_DOMAIN_ID'):
+        # A domain of its own, so that other graphs on this machine cannot answer our states.
+        domain, lock = claim_domain_id()
+        os.environ['ROS_DOMAIN_ID'] = str(domain)
+        print(f'run_demo: ROS_DOMAIN_ID={domain} (free on this machine; set it to choose)')
     try:
         result = run_demo(out, scenarios, opts.controllers, notes=notes)
     except (ScenarioError, ValueError) as exc:
@@ -174,6 +212,9 @@ def main(argv=None):
     except KeyboardInterrupt:
         print('run_demo: interrupted', file=sys.stderr)
         return 130
+    finally:
+        if lock is not None:
+            lock.close()
     print(f'run_demo: report in {result["report"]}')
     return 0
 
