@@ -59,6 +59,14 @@ def test_demo_driver_one_short_scenario_two_controllers(tmp_path, ros_env):
     for link in re.findall(r'\]\(([^)]+)\)', text):
         assert (out / link).exists(), link
     assert '(demo_short/report.md)' in text
+    # the report can be rebuilt from the runs' result.json without running anything
+    (out / 'report.md').unlink()
+    again = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.demo', '--out', str(out),
+                            '--scenarios', str(scenario), '--report-only'], env=env, cwd=WS,
+                           capture_output=True, text=True, timeout=60)
+    assert again.returncode == 0, again.stderr
+    rebuilt = (out / 'report.md').read_text()
+    assert rebuilt.count('| demo_short |') == 2 and '--report-only' in rebuilt
     # a rerun into the same directory replaces the runs; a foreign directory is refused
     foreign = tmp_path / 'foreign'
     foreign.mkdir()

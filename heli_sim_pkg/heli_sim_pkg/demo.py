@@ -16,6 +16,7 @@ Imports no rclpy itself; the nodes run as processes of :mod:`heli_sim_pkg.experi
 """
 import argparse
 import fcntl
+import json
 import os
 import pathlib
 import random
@@ -157,6 +158,8 @@ def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLE
                                         f'{run_dir / "logs"})', wall, run_dir,
                                         info={'gains': sc.gains, 'mode': sc.mode})
             results.append(res)
+            run_dir.mkdir(parents=True, exist_ok=True)
+            (run_dir / 'result.json').write_text(json.dumps(res, indent=2) + '\n')
             if res['metrics'] is not None:
                 bags.append(bag)
             state = res['outcome'] + (f' at t = {res["diverged_at_s"]:.2f} s'
@@ -179,6 +182,32 @@ def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLE
     return {'report': report, 'results': results, 'total_wall_s': total}
 
 
+def rebuild_report(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLERS,
+                   notes=()):
+    """Rewrite ``DIR/report.md`` from the ``runs/<scenario>_<controller>/result.json`` files
+    of an earlier demo (no run; e.g. after a change of the report builder).
+
+    Raises
+    ------
+    ValueError
+        No result.json for any of the given runs.
+    """
+    from .analysis.paper_report import write_paper_report
+    out = pathlib.Path(out_dir)
+    results = []
+    for sc in scenarios:
+        name = pathlib.Path(sc).stem
+        for ctrl in controllers:
+            f = out / 'runs' / f'{name}_{ctrl}' / 'result.json'
+            if f.is_file():
+                results.append(json.loads(f.read_text()))
+    if not results:
+        raise ValueError(f'--out {out}: no runs/<scenario>_<controller>/result.json to '
+                         'rebuild the report from (run the demo first)')
+    notes = list(notes) + ['Rebuilt with `--report-only` from the recorded run results.']
+    return write_paper_report(results, out, docs_dir=_workspace() / 'docs', notes=notes)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(
         prog='run_demo.sh',
@@ -191,6 +220,8 @@ def main(argv=None):
                     help='run these scenarios instead (names or YAML paths)')
     ap.add_argument('--controllers', nargs='+', default=list(DEFAULT_CONTROLLERS),
                     help='controllers (default: smc feso_smc)')
+    ap.add_argument('--report-only', action='store_true',
+                    help='no runs: rebuild DIR/report.md from the result.json of earlier runs')
     opts = ap.parse_args(argv)
     if opts.quick and opts.scenarios:
         ap.error('--quick and --scenarios exclude each other')
@@ -198,6 +229,14 @@ def main(argv=None):
     notes = ['`--quick`: only the paper-gain scenarios were run; the tuned columns read '
              '"not run".'] if opts.quick else []
     out = pathlib.Path(opts.out) if opts.out else _workspace() / 'results' / 'demo'
+    if opts.report_only:
+        try:
+            report = rebuild_report(out, scenarios, opts.controllers, notes)
+        except ValueError as exc:
+            print(f'run_demo: {exc}', file=sys.stderr)
+            return 2
+        print(f'run_demo: report in {report}')
+        return 0
     lock = None
     if not os.environ.get('ROS_DOMAIN_ID'):
         # A domain of its own, so that other graphs on this machine cannot answer our states.
