@@ -382,20 +382,24 @@ PAPER_RESULTS = (
     PaperResult('gust_smc', 'sec. 3.1.1, Fig. 6', 'attitude_gust',
                 'SMC attitude fluctuation under the amplitude-10 pulse', '≤ 0.1°',
                 'reproduced: worst axis ≤ 0.1°; partly ≤ 0.2°', _att_bound('smc', 0.1),
-                "our plant's absolute scale; the SMC's sgn() switching on the blade-pitch limits (results.md sec. 1)"),
+                "our plant's absolute scale; the SMC's sgn() switching on the blade-pitch limits "
+                '(results.md sec. 1)'),
     PaperResult('gust_feso', 'sec. 3.1.1, Fig. 6', 'attitude_gust',
                 'FESO-SMC attitude fluctuation under the pulse', '≤ 0.02°',
                 'reproduced: worst axis ≤ 0.02°; partly ≤ 0.04°', _att_bound('feso_smc', 0.02),
-                'x̂3 of the observer lags a 1-s pulse; the tuner changes β by ≤ 1 %/step (results.md sec. 1, 6)'),
+                'x̂3 of the observer lags a 1-s pulse; the tuner changes β by ≤ 1 %/step '
+                '(results.md sec. 1, 6)'),
     PaperResult('gust_ratio', 'sec. 3.1.1', 'attitude_gust',
                 'FESO-SMC fluctuation 1/5 of SMC', 'FESO/SMC ≤ 0.2',
                 'reproduced: every axis ≤ 0.2; partly: every axis < 1 or one ≤ 0.2',
                 _gust_ratio,
-                'the SMC uses the measured rate x2, the observer types see the pulse only through x̂3 after the observer lag (results.md sec. 6)'),
+                'the SMC uses the measured rate x2, the observer types see the pulse only through '
+                'x̂3 after the observer lag (results.md sec. 6)'),
     PaperResult('payload_smc_roll_drift', 'sec. 3.1.2, Fig. 8', 'attitude_payload',
                 'SMC roll drifts after mass 30 → 15 kg', '0.2° over 5 s',
                 'reproduced: abs(drift) 0.1-0.4°; partly 0.05-0.8°', _payload_drift,
-                'no controller drifts here: hover trim held in attitude mode, gains unchanged (results.md sec. 2)'),
+                'no controller drifts here: hover trim held in attitude mode, gains unchanged '
+                '(results.md sec. 2)'),
     PaperResult('payload_smc_pitch', 'sec. 3.1.2, Fig. 8', 'attitude_payload',
                 'SMC pitch fluctuation after the payload change', '~0.4°',
                 'reproduced: 0.2-0.8°; partly 0.1-1.6°', _payload_fluct('pitch', 0.4),
@@ -408,11 +412,13 @@ PAPER_RESULTS = (
                 'FESO-SMC: no visible fluctuation or drift', 'none visible',
                 f'reproduced: every axis fluctuation and abs(drift) < {VISIBLE_DEG}°; partly: '
                 'below SMC on every axis', _payload_feso,
-                'observer types do not chatter; with tuned5 the tuner matters (FESO/ESO 0.01-0.05) (results.md sec. 2, 5)'),
+                'observer types do not chatter; with tuned5 the tuner matters (FESO/ESO 0.01-0.05)'
+                ' (results.md sec. 2, 5)'),
     PaperResult('fig8_smc_x', 'sec. 3.2, Fig. 11', 'figure8',
                 'SMC position error in X', '> 6 m',
                 'reproduced: > 6 m; partly > 3 m (or SMC diverged)', _fig8_smc('x', 6.0),
-                'paper gains: a bang-bang tilt limit cycle of the velocity loop, not disturbance error; tuned: SMC holds x (results.md sec. 3, 5)'),
+                'paper gains: a bang-bang tilt limit cycle of the velocity loop, not disturbance '
+                'error; tuned: SMC holds x (results.md sec. 3, 5)'),
     PaperResult('fig8_smc_y', 'sec. 3.2, Fig. 11', 'figure8',
                 'SMC position error in Y', '> 12 m',
                 'reproduced: > 12 m; partly > 6 m (or SMC diverged)', _fig8_smc('y', 12.0),
@@ -420,16 +426,19 @@ PAPER_RESULTS = (
     PaperResult('fig8_smc_payload', 'sec. 3.2, Fig. 11', 'figure8',
                 'SMC error sustained after the payload change (t = 20 s)', '~4 m',
                 'max of x, y in window payload; reproduced 2-8 m; partly 1-16 m', _fig8_payload,
-                'paper gains: the limit cycle continues; tuned: 2.0 m in y after the drop (results.md sec. 3, 5)'),
+                'paper gains: the limit cycle continues; tuned: 2.0 m in y after the drop '
+                '(results.md sec. 3, 5)'),
     PaperResult('fig8_feso', 'sec. 3.2, Fig. 11', 'figure8',
                 'FESO-SMC position error', 'within 2 m',
                 'reproduced: every axis ≤ 2 m; partly ≤ 4 m', _fig8_feso,
-                'Table 6 outer loops: relative-degree gain ≈ 200 and no bandwidth separation, the observer types leave the envelope (results.md sec. 3)'),
+                'Table 6 outer loops: relative-degree gain ≈ 200 and no bandwidth separation, the '
+                'observer types leave the envelope (results.md sec. 3)'),
     PaperResult('headline_attitude', 'abstract, sec. 4', 'headline',
                 'attitude error of FESO-SMC vs SMC', '1/5 of SMC',
                 'ratio of worst-axis max errors (gust, payload, figure-8 disturbance windows); '
                 'reproduced: all ≤ 0.2; partly: one ≤ 0.2 or all < 1', _headline_attitude,
-                'the gust favours the SMC, the payload favours FESO-SMC (results.md sec. 1, 2, 5, 6)'),
+                'the gust favours the SMC, the payload favours FESO-SMC (results.md sec. 1, 2, 5, '
+                '6)'),
     PaperResult('headline_position', 'abstract, sec. 4', 'headline',
                 'position accuracy of FESO-SMC vs SMC', '> 2× better',
                 'SMC/FESO max horizontal error (figure-8); reproduced ≥ 2; partly > 1',
@@ -633,6 +642,7 @@ def write_paper_report(results: Sequence[Mapping], out_dir, docs_dir=None, total
     if bad:
         lines += ['', 'Runs that did not complete (shown in the table as such, not hidden): '
                   + '; '.join(f'{r["scenario"]}/{r["controller"]}: {_outcome_text(r)}'
+                              + (f' ({_cell(r["error"])})' if r['outcome'] == 'diverged' else '')
                               for r in bad) + '.']
 
     # --- differences
