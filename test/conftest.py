@@ -5,45 +5,23 @@ its own and discovery limited to localhost) and starts its nodes with ``procs.st
 ``procs`` stops every process it started when the test ends, passed or failed: SIGINT first (the
 nodes shut down cleanly), SIGKILL to the whole process group after a grace period.
 """
-import fcntl
 import os
 import pathlib
-import random
 import signal
 import subprocess
 import sys
 import time
 
 import pytest
+from heli_graph import claim_domain_id
 
 WS = pathlib.Path(__file__).resolve().parents[1]
-LOCK_DIR = pathlib.Path('/tmp/heli_feso_smc_domains')
-
-
-def _claim_domain():
-    """Take a ROS_DOMAIN_ID in 1..101 that no other test (of any run on this machine) holds.
-
-    The claim is an exclusive flock on /tmp/heli_feso_smc_domains/<id>.lock, held until released;
-    the kernel drops it if the holder dies, so a crashed run never blocks the next.
-    """
-    LOCK_DIR.mkdir(exist_ok=True)
-    ids = list(range(1, 102))
-    random.Random(os.getpid() ^ time.monotonic_ns()).shuffle(ids)
-    for domain in ids:
-        fh = open(LOCK_DIR / f'{domain}.lock', 'w')
-        try:
-            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            fh.close()
-            continue
-        return domain, fh
-    raise RuntimeError('no free ROS_DOMAIN_ID in 1..101 (all locked under /tmp/heli_feso_smc_domains)')
 
 
 @pytest.fixture
 def ros_env():
     """Environment for node processes: own ROS_DOMAIN_ID, localhost discovery, unbuffered output."""
-    domain, lock = _claim_domain()
+    domain, lock = claim_domain_id()
     env = dict(os.environ)
     env['ROS_DOMAIN_ID'] = str(domain)
     env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'

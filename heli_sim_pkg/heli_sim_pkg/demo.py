@@ -15,14 +15,14 @@ on. ``--quick`` runs only the three paper scenarios (the tuned columns then read
 Imports no rclpy itself; the nodes run as processes of :mod:`heli_sim_pkg.experiment`.
 """
 import argparse
-import fcntl
 import json
 import os
 import pathlib
-import random
 import shutil
 import sys
 import time
+
+from heli_graph import claim_domain_id
 
 from .scenario import ScenarioError, load_scenario
 
@@ -57,33 +57,6 @@ def prepare_out_dir(out_dir):
     return out
 
 
-DOMAIN_LOCK_DIR = pathlib.Path('/tmp/heli_feso_smc_domains')  # shared with test/conftest.py
-
-
-def claim_domain_id():
-    """Take a ROS_DOMAIN_ID in 1..101 that no other run or test on this machine holds.
-
-    The claim is an exclusive flock on ``/tmp/heli_feso_smc_domains/<id>.lock`` (the scheme of
-    test/conftest.py), held by the returned open file until it is closed or the process ends.
-
-    Returns
-    -------
-    (int, file)
-        The domain id and the lock file.
-    """
-    DOMAIN_LOCK_DIR.mkdir(exist_ok=True)
-    ids = list(range(1, 102))
-    random.Random(os.getpid() ^ time.monotonic_ns()).shuffle(ids)
-    for domain in ids:
-        fh = open(DOMAIN_LOCK_DIR / f'{domain}.lock', 'w')
-        try:
-            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
-            fh.close()
-            continue
-        return domain, fh
-    raise RuntimeError(f'no free ROS_DOMAIN_ID in 1..101 (all locked under {DOMAIN_LOCK_DIR}); '
-                       'set ROS_DOMAIN_ID yourself')
 
 
 def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLERS,

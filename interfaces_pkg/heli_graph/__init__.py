@@ -306,6 +306,42 @@ def spin_node(factory, name, args=None):
     sys.exit(code)
 
 
+DOMAIN_LOCK_DIR = '/tmp/heli_feso_smc_domains'
+
+
+def claim_domain_id():
+    """Take a ROS_DOMAIN_ID in 1..101 that no other run or test on this machine holds.
+
+    The claim is an exclusive flock on ``/tmp/heli_feso_smc_domains/<id>.lock``, held by the
+    returned open file until it is closed or the process ends (the kernel drops it then, so a
+    crashed run never blocks the next). The tests and the demo use it so that graphs running at
+    the same time on one machine never see each other.
+
+    Returns
+    -------
+    (int, file)
+        The domain id and the lock file.
+    """
+    import fcntl
+    import os
+    import random
+    import time
+
+    os.makedirs(DOMAIN_LOCK_DIR, exist_ok=True)
+    ids = list(range(1, 102))
+    random.Random(os.getpid() ^ time.monotonic_ns()).shuffle(ids)
+    for domain in ids:
+        fh = open(os.path.join(DOMAIN_LOCK_DIR, f'{domain}.lock'), 'w')
+        try:
+            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            fh.close()
+            continue
+        return domain, fh
+    raise RuntimeError(f'no free ROS_DOMAIN_ID in 1..101 (all locked under {DOMAIN_LOCK_DIR}); '
+                       'set ROS_DOMAIN_ID yourself')
+
+
 def status_message(msg_type, data):
     """A std_msgs/String carrying ``data`` as JSON."""
     msg = msg_type()
@@ -315,4 +351,4 @@ def status_message(msg_type, data):
 
 __all__ = [n for n in dir() if n.isupper() or n in (
     'graph_qos', 'clock_qos', 'make_publisher', 'make_subscription', 'stamp_ns', 'set_stamp',
-    'copy_answer_fields', 'StepJoin', 'LeanExecutor', 'flush_publishers', 'spin_node', 'descriptor', 'declare', 'choice_validator', 'status_message', 'Parameter')]
+    'copy_answer_fields', 'StepJoin', 'LeanExecutor', 'flush_publishers', 'claim_domain_id', 'spin_node', 'descriptor', 'declare', 'choice_validator', 'status_message', 'Parameter')]
