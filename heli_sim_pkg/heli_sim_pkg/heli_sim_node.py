@@ -7,8 +7,6 @@ its outputs into HeliState, Odometry and Clock messages.
 import json
 import math
 import os
-import signal
-import sys
 import time
 
 import heli_graph as graph
@@ -17,7 +15,6 @@ from heli_graph import convert as messages
 from interfaces_pkg.msg import Disturbance, HeliState, RotorCommand
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
-from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import String
 
@@ -320,23 +317,7 @@ class HeliSimNode(Node):
 
 
 def main(args=None):
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    stopping = []
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stopping.append(True))
-    code = 0
-    node = None
-    try:
-        node = HeliSimNode()
-        code = node.run(lambda: bool(stopping))
-    except ValueError as exc:
-        print(f'heli_sim: {exc}', file=sys.stderr)
-        code = 2
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    sys.exit(code)
+    graph.run_node(HeliSimNode, 'heli_sim', lambda node, stop: node.run(stop), args)
 
 
 if __name__ == '__main__':

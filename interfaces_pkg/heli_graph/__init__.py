@@ -271,12 +271,14 @@ def flush_publishers(node, timeout_s=5.0):
             pass
 
 
-def spin_node(factory, name, args=None):
-    """``main()`` of a node that answers messages: init, build, spin, clean shutdown.
+def run_node(factory, name, body, args=None):
+    """``main()`` of a graph node: init rclpy, build the node, run ``body``, shut down cleanly.
 
-    SIGINT and SIGTERM stop the loop; the node then flushes its publishers (so subscribers that
-    lag, like the recorder, receive everything) and exits with status 0. A ``ValueError`` from
-    the constructor (a bad parameter) is printed as ``name: reason``; the process exits with 2.
+    SIGINT and SIGTERM only set a flag (``stop()`` turns true): ``body(node, stop)`` ends its loop
+    and may still publish and flush, which rclpy's own handlers (they shut the context down at
+    once) would not allow. The process exits with ``body``'s return value (None = 0). A
+    ``ValueError`` from the constructor (a bad parameter) is printed as ``name: reason`` and the
+    process exits with 2.
     """
     import signal
     import sys
@@ -285,17 +287,14 @@ def spin_node(factory, name, args=None):
     from rclpy.signals import SignalHandlerOptions
 
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    stop = []
+    flag = []
     for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, lambda *_: stop.append(1))
+        signal.signal(sig, lambda *_: flag.append(1))
     node = None
     code = 0
     try:
         node = factory()
-        executor = LeanExecutor(node)  # rclpy 7.1's EventsExecutor delivered nothing here
-        while not stop and rclpy.ok():
-            executor.spin_once(0.2)
-        flush_publishers(node)
+        code = body(node, lambda: bool(flag)) or 0
     except ValueError as exc:
         print(f'{name}: {exc}', file=sys.stderr)
         code = 2
@@ -304,6 +303,22 @@ def spin_node(factory, name, args=None):
             node.destroy_node()
         rclpy.try_shutdown()
     sys.exit(code)
+
+
+def _answer_until_stopped(node, stop):
+    executor = LeanExecutor(node)  # rclpy 7.1's EventsExecutor delivered nothing here
+    while not stop() and node.context.ok():
+        executor.spin_once(0.2)
+    flush_publishers(node)
+
+
+def spin_node(factory, name, args=None):
+    """``main()`` of a node that answers messages (:func:`run_node` with a lean spin loop).
+
+    When stopped, the node flushes its publishers, so subscribers that lag, like the recorder,
+    still receive everything.
+    """
+    run_node(factory, name, _answer_until_stopped, args)
 
 
 DOMAIN_LOCK_DIR = '/tmp/heli_feso_smc_domains'
@@ -351,4 +366,4 @@ def status_message(msg_type, data):
 
 __all__ = [n for n in dir() if n.isupper() or n in (
     'graph_qos', 'clock_qos', 'make_publisher', 'make_subscription', 'stamp_ns', 'set_stamp',
-    'copy_answer_fields', 'StepJoin', 'LeanExecutor', 'flush_publishers', 'claim_domain_id', 'spin_node', 'descriptor', 'declare', 'choice_validator', 'status_message', 'Parameter')]
+    'copy_answer_fields', 'StepJoin', 'LeanExecutor', 'flush_publishers', 'claim_domain_id', 'run_node', 'spin_node', 'descriptor', 'declare', 'choice_validator', 'status_message', 'Parameter')]
