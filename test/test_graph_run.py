@@ -6,10 +6,13 @@
 - Ctrl-C in the middle: a readable bag, complete up to the signal, no process left;
 - a controller killed in the middle: the run names it, exits non-zero, leaves a readable bag.
 """
+import json
+import math
 import os
 import pathlib
 import signal
 import subprocess
+import sys
 import time
 
 import pytest
@@ -107,6 +110,26 @@ def test_lockstep_run_records_every_topic_and_repeats_bit_for_bit(ros_env, tmp_p
               for t in meta['rosbag2_bagfile_information']['topics_with_message_count']}
     assert counts == {t: len(v) for t, v in bag_a.items()}, 'metadata.yaml disagrees with the files'
     assert [m.step for m in states(bag_a)] == list(range(201))
+
+    # the analysis of this real-graph bag agrees with an independent recomputation from the bag
+    res = subprocess.run([sys.executable, str(WS / 'scripts' / 'analyze_bag.py'), str(tmp_path / 'a' / 'bag'),
+                          '--out', str(tmp_path / 'a' / 'analysis')], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    metrics = json.loads((tmp_path / 'a' / 'analysis' / 'metrics.json').read_text())
+    for key in ('scenario', 'controller', 'sim_time_s', 'wall_time_s', 'realtime_factor',
+                'attitude_max_abs_error_deg', 'attitude_rms_error_deg', 'position_max_abs_error_m',
+                'position_rms_error_m', 'windows'):
+        assert key in metrics, key
+    assert metrics['scenario'] == 'graph_test' and metrics['controller'] == 'feso_smc'
+    from interfaces_pkg.msg import AttitudeSetpoint
+    from rclpy.serialization import deserialize_message
+    sps = {m.state_step: m for m in (deserialize_message(r, AttitudeSetpoint)
+                                     for r in bag_a['/heli/attitude_setpoint'])}
+    st = states(bag_a)
+    in_window = [m for m in st if 0.3 <= m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 < 1.0]
+    roll_err = max(abs(math.degrees(m.roll - sps[m.step].roll)) for m in in_window)
+    got = metrics['windows']['disturbance']['attitude_max_abs_error_deg']['roll']
+    assert abs(got - roll_err) < 1e-9, (got, roll_err)
 
     code_b, out_b = finish(start_run(ros_env, short_scenario, tmp_path / 'b'))
     assert code_b == 0, out_b

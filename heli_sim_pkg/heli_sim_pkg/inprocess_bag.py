@@ -1,0 +1,96 @@
+"""Record an in-process run (heli_sim_pkg.inprocess) to a rosbag2 bag with the graph's topics.
+
+The messages are built with the same conversions the nodes use (``heli_graph.convert``) and
+stamped as the graph stamps them (every answer carries the state's stamp and step), so
+``scripts/analyze_bag.py`` reads an in-process bag exactly like a graph bag. The bytes come from
+``rclpy.serialization.serialize_message`` (no DDS; rclpy is only the serializer here). They can
+differ from the graph's wire bytes in CDR padding and trailing alignment only (docs/analysis.md,
+"Wire vs serialize_message"); the decoded values are the same.
+
+What differs from a graph bag: ``/heli/sim_status`` is written once, at the end (the graph's
+simulator publishes it every second of wall time), and ``ObserverState.fault_count`` is 0 (the
+loops' fault counters are not passed to the recorder callback; a fault still shows in the run's
+result).
+"""
+import json
+
+from heli_graph import convert
+from heli_graph import copy_answer_fields
+from rclpy.serialization import serialize_message
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import String
+
+from .bag import SplitBagWriter
+
+
+class InProcessBagRecorder:
+    """``recorder`` callback of :func:`heli_sim_pkg.inprocess.run_scenario` writing a bag.
+
+    Parameters
+    ----------
+    bag_dir : str or Path
+        New bag directory.
+    scenario : heli_sim_pkg.scenario.Scenario
+    controller_type : str
+    rates : dict
+        The run's rates (``inprocess.resolve_rates``), for ``/heli/run_info``.
+    storage : {'mcap', 'sqlite3'}
+    """
+
+    def __init__(self, bag_dir, scenario, controller_type, rates, storage='mcap'):
+        self.writer = SplitBagWriter(bag_dir, storage=storage)
+        self.controller_type = controller_type
+        self.info = {'scenario': scenario.to_dict(), 'controller': controller_type,
+                     'mode': 'inprocess', 'rates': rates}
+        self.last_ns = 0
+
+    def _write(self, topic, t_ns, msg):
+        self.writer.write(topic, t_ns, serialize_message(msg))
+
+    def __call__(self, step, out, ref, d, sp, att_tel, pos_tel, cmd):
+        t = out['stamp_ns']
+        self.last_ns = t
+        state = convert.state_msg(out)
+        if step == 0:
+            self._write('/heli/run_info', t, String(data=json.dumps(self.info)))
+        self._write('/heli/state', t, state)
+        self._write('/heli/odom', t, convert.odometry_msg(out))
+        clock = Clock()
+        clock.clock = state.header.stamp
+        self._write('/clock', t, clock)
+        self._write('/heli/reference', t, copy_answer_fields(convert.reference_msg(ref), state))
+        self._write('/heli/disturbance', t, copy_answer_fields(convert.disturbance_msg(d), state))
+        self._write('/heli/attitude_setpoint', t, copy_answer_fields(convert.setpoint_msg(sp), state))
+        self._write('/heli/observer/position', t, copy_answer_fields(
+            convert.observer_state_msg(self.controller_type, pos_tel, 0), state))
+        self._write('/heli/rotor_cmd', t, copy_answer_fields(convert.rotor_command_msg(cmd), state))
+        self._write('/heli/observer/attitude', t, copy_answer_fields(
+            convert.observer_state_msg(self.controller_type, att_tel, 0), state))
+
+    def close(self, result):
+        """Write the final ``/heli/sim_status`` from the RunResult and close the bag."""
+        status = {'node': 'inprocess', 'mode': 'inprocess', 'step': len(result.t_s) - 1,
+                  'sim_time_s': float(result.t_s[-1]), 'wall_time_s': result.wall_time_s,
+                  'realtime_factor': result.real_time_factor, 'finished': result.diverged is None,
+                  'error': result.diverged, 'missed_commands': 0, 'late_commands': 0}
+        status.update(result.sim_counters)
+        self._write('/heli/sim_status', self.last_ns, String(data=json.dumps(status, sort_keys=True)))
+        self.writer.close()
+
+
+def run_to_bag(scenario, controller_type, bag_dir, storage='mcap', **kw):
+    """Run ``scenario`` in process and record it to ``bag_dir``; returns the RunResult."""
+    from .inprocess import resolve_rates, run_scenario
+    from .scenario import Scenario, load_scenario
+
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario)
+    rec = InProcessBagRecorder(bag_dir, scenario, controller_type,
+                               resolve_rates(scenario, kw.get('rates')), storage)
+    try:
+        result = run_scenario(scenario, controller_type, recorder=rec, **kw)
+    except BaseException:
+        rec.writer.close()  # what was recorded stays readable
+        raise
+    rec.close(result)
+    return result
