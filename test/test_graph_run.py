@@ -199,3 +199,36 @@ def test_killed_controller_is_named_and_the_bag_survives(ros_env, tmp_path):
     assert not graph_processes(out), graph_processes(out)
     steps = [m.step for m in states(read_bag(out / 'bag'))]
     assert len(steps) > 200 and steps == list(range(len(steps)))
+
+
+def test_start_graph_and_stop_graph(ros_env, tmp_path, short_scenario):
+    out = tmp_path / 'bg'
+    start = subprocess.run(['bash', str(WS / 'scripts' / 'start_graph.sh'), '--scenario', str(short_scenario),
+                            '--controller', 'smc', '--duration', '0', '--out', str(out)], env=ros_env,
+                           capture_output=True, text=True, timeout=120)
+    assert start.returncode == 0, start.stdout + start.stderr
+    assert 'stop it with: scripts/stop_graph.sh' in start.stdout
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and 'progress: sim 1.' not in (out / 'logs' / 'heli_sim.log').read_text():
+            time.sleep(0.2)
+        assert len(graph_processes(out)) == 6, graph_processes(out)  # every node its own process
+    finally:
+        stop = subprocess.run(['bash', str(WS / 'scripts' / 'stop_graph.sh'), str(out)], env=ros_env,
+                              capture_output=True, text=True, timeout=120)
+    assert stop.returncode == 0, stop.stdout + stop.stderr
+    assert 'killed' not in stop.stdout, stop.stdout  # every node stopped on SIGINT
+    assert not graph_processes(out), graph_processes(out)
+    steps = [m.step for m in states(read_bag(out / 'bag'))]
+    assert len(steps) > 200 and steps == list(range(len(steps)))  # ran past the scenario's 1 s
+
+
+def test_bad_scenario_is_refused_before_any_node_starts(ros_env, tmp_path):
+    bad = scenario_file(tmp_path, 1.0, 'graph_bad')
+    doc = yaml.safe_load(bad.read_text())
+    doc['disturbances'][0]['width_s'] = -1.0
+    bad.write_text(yaml.safe_dump(doc))
+    code, text = finish(start_run(ros_env, bad, tmp_path / 'never'))
+    assert code == 2, text
+    assert 'graph_bad.yaml' in text and 'disturbances[0].width_s' in text, text
+    assert not (tmp_path / 'never').exists(), 'something was started or written'

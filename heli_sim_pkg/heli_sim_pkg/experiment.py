@@ -244,6 +244,91 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
             echo(f'run_experiment: bag: {bag_dir}')
 
 
+def start_background(scenario, controller_type, mode, out_dir, storage='mcap', record=True,
+                     duration_s=None, echo=print):
+    """Start the graph and return at once (scripts/start_graph.sh); :func:`stop_background` stops it.
+
+    Every node runs in a session of its own, so the graph outlives the shell that started it. The
+    process ids go to ``OUT/graph.json``. ``duration_s`` overrides the scenario's (0: the simulator
+    runs until stopped).
+    """
+    import dataclasses
+
+    out_dir = pathlib.Path(out_dir)
+    if (out_dir / 'graph.json').exists():
+        raise ValueError(f'{out_dir / "graph.json"} exists: a graph of that directory may still run '
+                         f'(scripts/stop_graph.sh {out_dir})')
+    bag_dir = out_dir / 'bag'
+    if record and bag_dir.exists() and any(bag_dir.iterdir()):
+        raise ValueError(f'{bag_dir} already exists and is not empty: choose another --out')
+    out_dir.mkdir(parents=True, exist_ok=True)
+    params = node_parameters(scenario, controller_type, mode, bag_dir, storage, record)
+    if duration_s is not None:
+        params['heli_sim']['duration_s'] = float(duration_s)
+    write_params_file(params, out_dir / 'params.yaml')
+    graph = Graph(out_dir, out_dir / 'params.yaml', dict(os.environ))
+    nodes = NODES if record else NODES[1:]
+    for node in nodes:
+        graph.start(node, nice=RECORDER_NICE if node == 'recorder' else 0)
+        if node == 'recorder' and not graph.wait_for_line('recorder', 'recorder ready', 60.0):
+            graph.stop_all()
+            raise RuntimeError(f'the recorder did not start:\n{graph.log_text("recorder")}')
+    (out_dir / 'graph.json').write_text(json.dumps({n: p.pid for n, p in graph.procs.items()}))
+    for proc in graph.procs.values():
+        proc.log_file.close()
+    echo(f'start_graph: {scenario.name} with {controller_type} ({mode}) running in the background '
+         f'(ROS_DOMAIN_ID={os.environ.get("ROS_DOMAIN_ID", "0")}); logs in {out_dir / "logs"}')
+    echo(f'start_graph: stop it with: scripts/stop_graph.sh {out_dir}')
+    return out_dir
+
+
+def _alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    try:  # a zombie (our own child, not yet reaped) counts as gone
+        return pathlib.Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()[0] != 'Z'
+    except OSError:
+        return False
+
+
+def stop_background(out_dir, timeout_s=10.0, echo=print):
+    """Stop a graph started by :func:`start_background`: SIGINT to each node, the recorder last.
+
+    A node still running after ``timeout_s`` gets SIGKILL (its whole process group). Returns the
+    names of the nodes that had to be killed.
+    """
+    out_dir = pathlib.Path(out_dir)
+    path = out_dir / 'graph.json'
+    if not path.exists():
+        raise ValueError(f'{path} not found: no graph was started with --out {out_dir}')
+    pids = json.loads(path.read_text())
+    killed = []
+    for node in reversed(NODES):
+        pid = pids.get(node)
+        if pid is None or not _alive(pid):
+            continue
+        try:
+            os.killpg(pid, signal.SIGINT)
+        except ProcessLookupError:
+            continue
+        deadline = time.monotonic() + timeout_s
+        while _alive(pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        if _alive(pid):
+            killed.append(node)
+        try:
+            os.killpg(pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass
+    path.unlink()
+    echo(f'stop_graph: stopped the graph of {out_dir}' + (f' (killed: {", ".join(killed)})' if killed else ''))
+    return killed
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(
         prog='run_experiment.sh',
@@ -255,7 +340,19 @@ def main(argv=None):
     ap.add_argument('--out', help='output directory (default results/<scenario>_<controller>_<mode>)')
     ap.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
     ap.add_argument('--no-analysis', action='store_true', help='do not run analyze_bag.py on the bag')
+    ap.add_argument('--background', action='store_true',
+                    help='start the graph and return (scripts/start_graph.sh); no analysis')
+    ap.add_argument('--duration', type=float, help='with --background: sim duration, s (0: until stopped)')
+    ap.add_argument('--no-record', action='store_true', help='with --background: no recorder')
+    ap.add_argument('--stop', metavar='DIR', help='stop the background graph of DIR (scripts/stop_graph.sh)')
     opts = ap.parse_args(argv)
+    if opts.stop:
+        try:
+            stop_background(opts.stop)
+        except ValueError as exc:
+            print(f'stop_graph: {exc}', file=sys.stderr)
+            return 2
+        return 0
     if opts.list:
         for name, desc in list_scenarios():
             print(f'{name:28s} {desc}')
@@ -268,6 +365,14 @@ def main(argv=None):
         print(f'run_experiment: invalid scenario: {exc}', file=sys.stderr)
         return 2
     out = opts.out or str(workspace() / 'results' / f'{scenario.name}_{opts.controller}_{opts.mode}')
+    if opts.background:
+        try:
+            start_background(scenario, opts.controller, opts.mode, out, opts.storage,
+                             not opts.no_record, opts.duration)
+        except (ValueError, RuntimeError) as exc:
+            print(f'start_graph: {exc}', file=sys.stderr)
+            return 2
+        return 0
     try:
         status = run(scenario, opts.controller, opts.mode, out, opts.storage)
     except ValueError as exc:
