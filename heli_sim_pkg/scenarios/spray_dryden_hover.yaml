@@ -15,7 +15,7 @@ disturbances:
 initial_state:
   position_ned: [0.0, 0.0, -10.0]
   yaw_deg: 0.0
-gains: table6
+gains: tuned6   # the paper's table6 limit-cycles in hover on this plant (13 m): docs/results.md
 seed: 42
 windows:
   settle: [0.0, 10.0]
