@@ -3,7 +3,7 @@
 
 Reports microseconds per derivative evaluation, per RK4 step, and the plant's
 real-time factor alone at the default physics rate. Runs from a checkout:
-``/tmp/devvenv/bin/python scripts/bench_plant.py``.
+``. scripts/env.sh && python scripts/bench_plant.py`` (or any Python with numpy and scipy).
 """
 
 import os
