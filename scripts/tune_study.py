@@ -247,9 +247,18 @@ def tuner_study(out_dir, scenario='paper_attitude_gust'):
 
 
 PAPER = ('paper_attitude_gust', 'paper_attitude_payload', 'paper_figure8')
-HEADLINE = {'paper_attitude_gust': ('disturbance', 'attitude_deg', 'max_abs'),
-            'paper_attitude_payload': ('payload', 'attitude_deg', 'ptp'),
-            'paper_figure8': ('evaluation', 'position_m', 'max_abs')}
+def headline(metrics):
+    """The (window, error, statistic) a run is judged by, from its own windows (any scenario):
+    position max error over the run when it tracks positions, else attitude max error in the
+    `disturbance` window, else attitude peak-to-peak in the `payload` window."""
+    pos = metrics.get('evaluation', {}).get('position_m', {})
+    if pos and all(math.isfinite(v['max_abs']) for v in pos.values()):
+        return 'evaluation', 'position_m', 'max_abs'
+    if 'disturbance' in metrics:
+        return 'disturbance', 'attitude_deg', 'max_abs'
+    if 'payload' in metrics:
+        return 'payload', 'attitude_deg', 'ptp'
+    return 'evaluation', 'attitude_deg', 'max_abs'
 
 
 def _one(job):
@@ -296,12 +305,12 @@ def write_tables(results, out_dir):
             md.append(f"| {r['scenario']} | {r['controller']} | {r['gains']} | ERROR {r['error']} |"
                       ' | | | | |')
             continue
-        w, e, st = HEADLINE.get(r['scenario'], ('evaluation', 'attitude_deg', 'max_abs'))
+        w, e, st = headline(r['metrics'])
         ax = r['metrics'].get(w, {}).get(e, {})
         vals = [f"{a} {_fmt(v[st])}" for a, v in ax.items()]
         vals += [''] * (3 - len(vals))
         md.append(f"| {r['scenario']} | {r['controller']} | {os.path.basename(r['gains'])} | "
-                  f"{r.get('diverged') or 'no'} | {w}, {e}, {st} | {' | '.join(vals)} | "
+                  f"{(r.get('diverged') or 'no').replace('|', chr(92) + '|')} | {w}, {e}, {st} | {' | '.join(vals)} | "
                   f"{r['rtf']:.1f} |")
     with open(os.path.join(out_dir, 'metrics.md'), 'w', encoding='utf-8') as fh:
         fh.write('\n'.join(md) + '\n')
