@@ -13,7 +13,6 @@
 Runs in a ROS_DOMAIN_ID of its own (default: 90 + pid % 10) with localhost discovery.
 """
 import argparse
-import json
 import os
 import pathlib
 import shutil
@@ -21,21 +20,12 @@ import sys
 import tempfile
 
 
-def sim_status(out):
-    lines = [ln for ln in (pathlib.Path(out) / 'logs' / 'heli_sim.log').read_text().splitlines()
-             if 'finished:' in ln or 'stopped:' in ln]
-    for ln in reversed(lines):
-        if 'finished:' in ln:
-            return json.loads(ln[ln.index('finished:') + len('finished:'):])
-    return None
-
-
 def one(label, scenario, controller, mode, record, root):
-    from heli_sim_pkg.experiment import run
+    from heli_sim_pkg.experiment import final_status, run
     out = pathlib.Path(root) / label
     captured = []
     code = run(scenario, controller, mode, out, record=record, echo=captured.append)
-    st = sim_status(out)
+    st = final_status(out)
     cpu = next((c for c in captured if c.startswith('run_experiment: CPU time per node')), '')
     if code != 0 or st is None:
         print(f'{label}: the run failed (status {code}):\n' + '\n'.join(captured))

@@ -113,6 +113,21 @@ class Graph:
         self.procs[node] = proc
         return proc
 
+    def start_all(self, record=True):
+        """Start the recorder (and wait until it is ready), then every other node, simulator last.
+
+        Raises
+        ------
+        RuntimeError
+            If the recorder did not come up (its log is in the message).
+        """
+        if record:
+            self.start('recorder', nice=RECORDER_NICE)
+            if not self.wait_for_line('recorder', 'recorder ready', 60.0):
+                raise RuntimeError(f'the recorder did not start:\n{self.log_text("recorder")}')
+        for node in NODES[1:]:
+            self.start(node)
+
     def log_text(self, node):
         return (self.out_dir / 'logs' / f'{node}.log').read_text(errors='replace')
 
@@ -166,10 +181,21 @@ class Graph:
             self.stop(node)
 
 
-def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, record=True):
-    """Run the graph; returns the exit status (0: the scenario ran to its end).
+def final_status(out_dir):
+    """The simulator's final status (the JSON of its ``finished:`` log line) of a run, or None."""
+    log = pathlib.Path(out_dir) / 'logs' / 'heli_sim.log'
+    lines = [ln for ln in log.read_text(errors='replace').splitlines() if 'finished:' in ln] \
+        if log.exists() else []
+    if not lines:
+        return None
+    return json.loads(lines[-1][lines[-1].index('finished:') + len('finished:'):])
 
-    ``record=False`` runs without the recorder (benchmarks of the graph alone).
+
+def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', record=True,
+                  duration_s=None):
+    """Check ``out_dir`` (its bag directory must be new), write ``OUT/params.yaml``; a Graph to start.
+
+    ``duration_s`` overrides the scenario's duration for the simulator (0: until stopped).
     """
     out_dir = pathlib.Path(out_dir)
     bag_dir = out_dir / 'bag'
@@ -177,9 +203,20 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
         raise ValueError(f'{bag_dir} already exists and is not empty: choose another --out')
     out_dir.mkdir(parents=True, exist_ok=True)
     params = node_parameters(scenario, controller_type, mode, bag_dir, storage, record)
-    params_file = out_dir / 'params.yaml'
-    write_params_file(params, params_file)
-    graph = Graph(out_dir, params_file, dict(os.environ))
+    if duration_s is not None:
+        params['heli_sim']['duration_s'] = float(duration_s)
+    write_params_file(params, out_dir / 'params.yaml')
+    return Graph(out_dir, out_dir / 'params.yaml', dict(os.environ))
+
+
+def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, record=True):
+    """Run the graph; returns the exit status (0: the scenario ran to its end).
+
+    ``record=False`` runs without the recorder (benchmarks of the graph alone).
+    """
+    out_dir = pathlib.Path(out_dir)
+    bag_dir = out_dir / 'bag'
+    graph = prepare_graph(scenario, controller_type, mode, out_dir, storage, record)
 
     stop = []
 
@@ -190,13 +227,11 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
     wall0 = time.monotonic()
     status = 1
     try:
-        if record:
-            graph.start('recorder', nice=RECORDER_NICE)
-            if not graph.wait_for_line('recorder', 'recorder ready', 60.0):
-                echo(f'run_experiment: the recorder did not start:\n{graph.log_text("recorder")}')
-                return 1
-        for node in NODES[1:]:
-            graph.start(node)
+        try:
+            graph.start_all(record)
+        except RuntimeError as exc:
+            echo(f'run_experiment: {exc}')
+            return 1
         echo(f'run_experiment: {scenario.name} with {controller_type} ({mode}), '
              f'{scenario.duration_s:g} s of sim time; logs in {out_dir / "logs"}')
         sim = graph.procs['heli_sim']
@@ -228,9 +263,8 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
             echo('run_experiment: heli_sim stopped with an error:')
             echo('\n'.join(ln for ln in graph.log_text('heli_sim').splitlines() if 'ERROR' in ln))
         else:
-            tail = [ln for ln in graph.log_text('heli_sim').splitlines() if 'finished:' in ln]
-            if tail:
-                data = json.loads(tail[-1][tail[-1].index('finished:') + len('finished:'):])
+            data = final_status(out_dir)
+            if data:
                 echo(f'run_experiment: finished {data["sim_time_s"]:.2f} s of sim time in '
                      f'{time.monotonic() - wall0:.1f} s wall (graph real-time factor '
                      f'{data["realtime_factor"]:.2f}); missed commands {data["missed_commands"]}, '
@@ -252,27 +286,16 @@ def start_background(scenario, controller_type, mode, out_dir, storage='mcap', r
     process ids go to ``OUT/graph.json``. ``duration_s`` overrides the scenario's (0: the simulator
     runs until stopped).
     """
-    import dataclasses
-
     out_dir = pathlib.Path(out_dir)
     if (out_dir / 'graph.json').exists():
         raise ValueError(f'{out_dir / "graph.json"} exists: a graph of that directory may still run '
                          f'(scripts/stop_graph.sh {out_dir})')
-    bag_dir = out_dir / 'bag'
-    if record and bag_dir.exists() and any(bag_dir.iterdir()):
-        raise ValueError(f'{bag_dir} already exists and is not empty: choose another --out')
-    out_dir.mkdir(parents=True, exist_ok=True)
-    params = node_parameters(scenario, controller_type, mode, bag_dir, storage, record)
-    if duration_s is not None:
-        params['heli_sim']['duration_s'] = float(duration_s)
-    write_params_file(params, out_dir / 'params.yaml')
-    graph = Graph(out_dir, out_dir / 'params.yaml', dict(os.environ))
-    nodes = NODES if record else NODES[1:]
-    for node in nodes:
-        graph.start(node, nice=RECORDER_NICE if node == 'recorder' else 0)
-        if node == 'recorder' and not graph.wait_for_line('recorder', 'recorder ready', 60.0):
-            graph.stop_all()
-            raise RuntimeError(f'the recorder did not start:\n{graph.log_text("recorder")}')
+    graph = prepare_graph(scenario, controller_type, mode, out_dir, storage, record, duration_s)
+    try:
+        graph.start_all(record)
+    except RuntimeError:
+        graph.stop_all()
+        raise
     (out_dir / 'graph.json').write_text(json.dumps({n: p.pid for n, p in graph.procs.items()}))
     for proc in graph.procs.values():
         proc.log_file.close()
