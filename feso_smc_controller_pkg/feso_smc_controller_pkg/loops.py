@@ -14,7 +14,7 @@ Rules (docs/graph.md, lockstep protocol):
 """
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from .core.cascade import (AttitudeController, AttitudeSetpoint, PositionVelocityController,
                            Reference, RotorCommand, VehicleState)
@@ -32,8 +32,7 @@ REFERENCE_KEYS = ('position_ned', 'velocity_ned', 'accel_ned', 'yaw_rad', 'yaw_r
                   'attitude_acc_rad_s2')
 
 
-@dataclass(frozen=True)
-class ChannelTelemetry:
+class ChannelTelemetry(NamedTuple):
     """One channel of a loop, as logged (ObserverChannel message fields).
 
     Attributes

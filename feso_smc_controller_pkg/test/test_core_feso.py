@@ -352,8 +352,18 @@ def test_toy_plant_paper_gains_measured_ratio():
 
 # ---------------------------------------------------------------- import hygiene
 def test_core_imports_no_rclpy_no_scipy_no_yaml():
+    # the core imports numba (its compiled law, core/kernel.py), and numba itself pulls in
+    # scipy and yaml; the core's own imports are checked with numba blocked (its pure-Python
+    # fallback, which must give the same results), and rclpy never comes in either way
     code = ("import sys, feso_smc_controller_pkg.core as c; "
-            "assert 'rclpy' not in sys.modules; assert 'scipy' not in sys.modules; "
-            "assert 'yaml' not in sys.modules; from feso_smc_controller_pkg.core import fal, FuzzyGainTuner")
+            "assert 'rclpy' not in sys.modules; assert c.kernel.HAVE_NUMBA")
     env = dict(os.environ, PYTHONPATH=os.path.abspath(PKG))
     subprocess.run([sys.executable, '-c', code], check=True, env=env)
+    code = ("import sys; sys.modules['numba'] = None; import feso_smc_controller_pkg.core as c; "
+            "assert not c.kernel.HAVE_NUMBA; "
+            "assert 'rclpy' not in sys.modules; assert 'scipy' not in sys.modules; "
+            "assert 'yaml' not in sys.modules; from feso_smc_controller_pkg.core import fal, FuzzyGainTuner; "
+            "print(repr(FuzzyGainTuner().evaluate(0.3, -0.2)))")
+    out = subprocess.run([sys.executable, '-c', code], check=True, env=env, capture_output=True,
+                         text=True).stdout.strip()
+    assert out == repr(FuzzyGainTuner().evaluate(0.3, -0.2))      # fallback == compiled

@@ -12,7 +12,8 @@ from feso_smc_controller_pkg.core import (AttitudeController, AttitudeSetpoint, 
                                           ChannelGains, LoopGains, PositionConfig,
                                           PositionVelocityController, Reference, RotorCommand,
                                           VehicleState)
-from feso_smc_controller_pkg.core.cascade import G_M_S2, _finite
+from feso_smc_controller_pkg.core.cascade import G_M_S2
+from feso_smc_controller_pkg.core.kernel import all_finite
 from feso_smc_controller_pkg.core.gains import AttitudeConfig
 
 HAND = dict(c=2.0, epsilon=0.5, k=3.0, b0=4.0, d_lower=-1.0, d_upper=3.0)
@@ -64,7 +65,7 @@ def test_attitude_bad_input_is_a_fault_holding_the_last_command(bad):
                           bad.get('body_rates', st.body_rates))
     sp = GOOD_SP
     if 'sp' in bad:
-        sp = AttitudeSetpoint(**dict(GOOD_SP.__dict__, **bad['sp']))
+        sp = GOOD_SP._replace(**bad["sp"])
     dt = bad.get('dt', 0.005)
     start = ctl._last
     r0 = ctl.step(st, sp, dt)                      # before any valid step: the trim command
@@ -139,12 +140,22 @@ def test_position_bad_input_is_a_fault_holding_the_last_result(st, ref, dt):
 
 
 def test_finite_helper():
-    assert _finite((1.0, 2.0), 3.0, [4.0]) is True
-    assert _finite((1e308, 1e308), 0.0) is True          # overflowing sum of finite values
-    assert _finite((1.0, math.nan)) is False and _finite(math.inf) is False
-    assert _finite((1.0, None)) is False and _finite(None) is False
-    assert _finite([0.0], (-1e308, -1e308)) is True
-    assert _finite() is True
+    assert all_finite((1.0, 2.0, 3.0, 4.0)) is True
+    assert all_finite((1e308, 1e308, 0.0)) is True          # overflowing sum of finite values
+    assert all_finite((1.0, math.nan)) is False and all_finite((math.inf,)) is False
+    assert all_finite((-math.inf, 0.0)) is False and all_finite((-1e308, -1e308)) is True
+
+
+def test_none_in_any_input_is_a_fault_not_an_exception():
+    a, p = att_ctl(), PositionVelocityController(pos_cfg())
+    st = VehicleState((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, None, 0.0), (0.0, 0.0, 0.0))
+    assert a.step(st, AttitudeSetpoint(), 0.01).fault == ATT_MSG
+    assert a.step(VehicleState((0.0,) * 3, (0.0,) * 3, (0.0,) * 3, (0.0,) * 3),
+                  AttitudeSetpoint(roll=None), 0.01).fault == ATT_MSG
+    assert p.step(st, Reference((0.0, 0.0, 0.0)), 0.01).fault == POS_MSG
+    assert p.step(VehicleState((0.0,) * 3, (0.0,) * 3, (0.0,) * 3, (0.0,) * 3),
+                  Reference((0.0, 0.0, 0.0)), None).fault == POS_MSG
+    assert (a.fault_count, p.fault_count) == (2, 2)
 
 
 @pytest.mark.parametrize('po,vo,big', [('velocity_rate', 'tilt', False),

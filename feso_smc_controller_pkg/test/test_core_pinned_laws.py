@@ -620,64 +620,59 @@ def test_feso_smc_gyro_law_hand_derived():
     assert ch.u == 0.0 and ch.observer.x3_hat == 0.0 and ch.observer.initialised
 
 
+def _toy_loop_without_x3(g, steps):
+    """The toy loop below under eq. 18 with x̂1 = y, x̂2 = ẏ and x̂3 = 0: what a law that threw
+    x̂3 away would do (written out here: the compiled law has no switch to drop it)."""
+    x = v = u_last = 0.0
+    dt, b0, d = 0.005, g.b0, 20.0
+    for _ in range(steps):
+        s = g.c * (0.0 - x) + (0.0 - v)
+        sw = 1.0 if s > 0.0 else (-1.0 if s < 0.0 else 0.0)
+        u = (g.epsilon * sw + g.k * s + g.c * (0.0 - v)) / b0
+        u = min(max(u, u_last - g.u_rate_max * dt), u_last + g.u_rate_max * dt)
+        u = u_last = min(max(u, g.u_min), g.u_max)
+        a = d + b0 * u
+        x += v * dt + 0.5 * a * dt * dt
+        v += a * dt
+    return x
+
+
+def _toy_loop(g, ctype, steps):
+    ch = ChannelController(g, ctype)
+    x = v = 0.0
+    dt, b0, d = 0.005, g.b0, 20.0
+    for _ in range(steps):
+        u, tel = ch.step(0.0, 0.0, 0.0, x, v, dt)
+        a = d + b0 * u
+        x += v * dt + 0.5 * a * dt * dt
+        v += a * dt
+    return x, tel.x3_hat
+
+
 def test_feso_smc_gyro_rejects_a_constant_disturbance_and_feso_without_x3_does_not():
     """Toy plant ẍ = d + b0·u (exact), d = 20, tuned roll gains, 200 Hz: after 1 s the gyro
-    variant's x̂3 is within 1 % of d and |x_g − x| < 2e-4 rad; the same law with x̂3 forced to 0
+    variant's x̂3 is within 1 % of d and |x_g − x| < 2e-4 rad; the same law with x̂3 = 0
     (what a FESO that threw x̂3 away would do) sits at (d − ε)/(k·c) ≈ 3.8e-3 rad."""
     cfg = load_gains(os.path.join(CFG, 'gains_tuned6_feso_smc.yaml'), 'attitude_controller',
                      controller_type='feso_smc_gyro')
     g = cfg.attitude.channels[0]
-
-    def run(drop_x3):
-        ch = ChannelController(g, 'feso_smc_gyro')
-        if drop_x3:
-            ch.observer.update = lambda *a, **k: 0.0
-        x = v = 0.0
-        dt, b0, d = 0.005, g.b0, 20.0
-        for _ in range(200):
-            u, tel = ch.step(0.0, 0.0, 0.0, x, v, dt)
-            a = d + b0 * u
-            x += v * dt + 0.5 * a * dt * dt
-            v += a * dt
-        return x, tel.x3_hat
-    x, x3 = run(False)
+    x, x3 = _toy_loop(g, 'feso_smc_gyro', 200)
     assert abs(x3 - 20.0) < 0.2 and abs(x) < 2e-4
-    x0, _ = run(True)
-    assert abs(x0) > 3e-3
+    assert abs(_toy_loop_without_x3(g, 200)) > 3e-3
 
 
 @pytest.mark.parametrize('ctype', ['feso_smc'])
 def test_full_observer_law_uses_x3_hat_in_closed_loop(ctype):
     """Same toy test with the FESO (tuned roll gains: poles at −100): the estimate reaches d and
-    the error vanishes; zeroing x̂3 leaves the 3.8e-3 rad offset. (eso_smc is not in this test:
-    at nominal β its observer runs one Euler sub-step per 5 ms and this toy loop limit-cycles
-    between the output limits; docs/control.md, "Pinned tests".)"""
+    the error vanishes; without x̂3 the law leaves the 3.8e-3 rad offset. (eso_smc is not in this
+    test: at nominal β its observer runs one Euler sub-step per 5 ms and this toy loop
+    limit-cycles between the output limits; docs/control.md, "Pinned tests".)"""
     cfg = load_gains(os.path.join(CFG, 'gains_tuned6_feso_smc.yaml'), 'attitude_controller',
                      controller_type=ctype)
     g = cfg.attitude.channels[0]
-
-    def run(drop_x3):
-        ch = ChannelController(g, ctype)
-        if drop_x3:
-            inner = ch.observer.update
-
-            def upd(*a, **k):
-                x1, x2, _ = inner(*a, **k)
-                ch.observer.x_hat[2] = 0.0
-                return x1, x2, 0.0
-            ch.observer.update = upd
-        x = v = 0.0
-        dt, b0, d = 0.005, g.b0, 20.0
-        for _ in range(300):
-            u, tel = ch.step(0.0, 0.0, 0.0, x, v, dt)
-            a = d + b0 * u
-            x += v * dt + 0.5 * a * dt * dt
-            v += a * dt
-        return x, tel.x3_hat
-    x, x3 = run(False)
+    x, x3 = _toy_loop(g, ctype, 300)
     assert abs(x3 - 20.0) < 0.4 and abs(x) < 2e-4
-    x0, _ = run(True)
-    assert abs(x0) > 3e-3
+    assert abs(_toy_loop_without_x3(g, 300)) > 3e-3
 
 
 def test_feso_law_hand_checked_from_its_observer_state():

@@ -355,18 +355,6 @@ def test_load_gains_names_the_file_in_errors(tmp_path):
 
 # --- FESO / ReducedESO: the tuner's inputs ---------------------------------------------------
 
-class RecordingTuner(FuzzyGainTuner):
-    """The default tuner, recording the (e, de) it is asked for."""
-
-    def __init__(self):
-        super().__init__()
-        self.calls = []
-
-    def evaluate(self, e, de):
-        self.calls.append((e, de))
-        return super().evaluate(e, de)
-
-
 def _feso(tuner=None):
     # zeta = 1 (fal slopes 1): Hurwitz iff beta1·beta2 > beta3; box corners 2·2 > 3
     return FESO(1.0, 4.0, 4.0, 2.0, 1.0, e_scale=1.0, de_scale=1.0, delta_scale=(1.0, 1.0, 1.0),
@@ -383,6 +371,8 @@ def _reduced(tuner=None):
 # (NS, NB) -> Table 1 NS, Table 2 NB, Table 3 NS = (-0.5, -1, -0.5); (NB, NB) -> all NB (-1).
 TRACK = ((0.0, 0.0), (0.5, 0.0), (1.0, 0.0))          # (y, x_g) per step
 CLIPPED = ((0.0, 0.0), (2.0, 0.0), (-1.5, 0.0), (0.0, 0.5))
+# the tuner's (e, de) of these steps, clipped to the universe [-1, 1]
+CLIPPED_IN = ((0.0, 0.0), (-1.0, -1.0), (1.0, 1.0), (0.5, -1.0))
 
 
 def test_feso_tuner_steps_with_a_repeated_clipped_rate_by_hand():
@@ -395,13 +385,21 @@ def test_feso_tuner_steps_with_a_repeated_clipped_rate_by_hand():
     assert betas == [(4.0, 4.0, 2.0), (3.5, 3.0, 1.5), (2.5, 2.0, 1.0)]
 
 
+def _clip_box(b, lo, hi):
+    return min(max(b, lo), hi)
+
+
 def test_feso_tuner_sees_inputs_clipped_to_the_universe():
-    t = RecordingTuner()
-    f = _feso(t)
-    for y, xg in CLIPPED:
+    f = _feso()
+    tuner = FuzzyGainTuner()
+    want = [4.0, 4.0, 2.0]
+    for (y, xg), clipped in zip(CLIPPED, CLIPPED_IN):
         f.update(y, 0.0, 0.25, x_g=xg)
-    # e = 0, -2, 1.5, 0.5; de = 0, -8, 14, -4 -> clipped to [-1, 1]
-    assert t.calls == [(0.0, 0.0), (-1.0, -1.0), (1.0, 1.0), (0.5, -1.0)]
+        d = tuner.evaluate(*clipped)
+        want = [_clip_box(b + dj, lo, hi) for b, dj, (lo, hi) in zip(want, d, f.beta_box)]
+        assert f.beta == want, (y, xg, clipped)
+    # e = 0, -2, 1.5, 0.5; de = 0, -8, 14, -4 -> clipped to [-1, 1]; unclipped would differ
+    assert tuner.evaluate(0.5, -1.0) != tuner.evaluate(0.5, -4.0 / 14.0)
 
 
 def test_reduced_eso_tuner_steps_with_a_repeated_clipped_rate_by_hand():
@@ -416,11 +414,13 @@ def test_reduced_eso_tuner_steps_with_a_repeated_clipped_rate_by_hand():
 
 
 def test_reduced_eso_tuner_sees_inputs_clipped_to_the_universe():
-    t = RecordingTuner()
-    r = _reduced(t)
-    for y, xg in CLIPPED:
+    r = _reduced()
+    tuner = FuzzyGainTuner()
+    want = 8.0
+    for (y, xg), clipped in zip(CLIPPED, CLIPPED_IN):
         r.update(y, 0.0, 0.0, 0.25, x_g=xg)
-    assert t.calls == [(0.0, 0.0), (-1.0, -1.0), (1.0, 1.0), (0.5, -1.0)]
+        want = _clip_box(want + tuner.evaluate(*clipped)[2], *r.beta_box)
+        assert r.beta3 == want, (y, xg, clipped)
 
 
 def test_feso_reset_defaults_to_the_origin():

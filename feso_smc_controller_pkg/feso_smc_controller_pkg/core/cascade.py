@@ -16,10 +16,13 @@ Channel definitions (see docs/control.md):
 """
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
 
+import numpy as np
+
+from . import kernel as K
 from .gains import AttitudeConfig, PositionConfig
-from .smc import ChannelController
+from .smc import ChannelController, ChannelTelemetry
 
 G_M_S2 = 9.80665  # standard gravity: tilt -> horizontal acceleration at hover (a ≈ g·tilt)
 
@@ -28,8 +31,7 @@ __all__ = ['VehicleState', 'Reference', 'AttitudeSetpoint', 'RotorCommand', 'Att
            'PositionVelocityController', 'Cascade', 'outer_law']
 
 
-@dataclass(frozen=True)
-class VehicleState:
+class VehicleState(NamedTuple):
     """Measured state: NED position (m), NED velocity (m/s), Z-Y-X Euler (φ, θ, ψ) rad,
     FRD body rates (p, q, r) rad/s."""
 
@@ -39,8 +41,7 @@ class VehicleState:
     body_rates: tuple
 
 
-@dataclass(frozen=True)
-class Reference:
+class Reference(NamedTuple):
     """Trajectory reference in NED (m, m/s, m/s²) with yaw (rad) and yaw rate (rad/s)."""
 
     position_ned: tuple
@@ -50,8 +51,7 @@ class Reference:
     yaw_rate_rad_s: float = 0.0
 
 
-@dataclass(frozen=True)
-class AttitudeSetpoint:
+class AttitudeSetpoint(NamedTuple):
     """Attitude loop reference (rad, rad/s, rad/s²) and the collective (rad)."""
 
     roll: float = 0.0
@@ -66,8 +66,7 @@ class AttitudeSetpoint:
     collective_rad: float = 0.0
 
 
-@dataclass(frozen=True)
-class RotorCommand:
+class RotorCommand(NamedTuple):
     """Blade-pitch commands (rad), signs as docs/conventions.md."""
 
     collective_rad: float
@@ -76,8 +75,7 @@ class RotorCommand:
     tail_collective_rad: float
 
 
-@dataclass(frozen=True)
-class AttitudeResult:
+class AttitudeResult(NamedTuple):
     """Output of :meth:`AttitudeController.step`."""
 
     command: RotorCommand
@@ -86,8 +84,7 @@ class AttitudeResult:
     fault_count: int = 0
 
 
-@dataclass(frozen=True)
-class PositionResult:
+class PositionResult(NamedTuple):
     """Output of :meth:`PositionVelocityController.step`.
 
     ``velocity_command`` is (north, east, up) m/s; ``tilt_command_ned`` the
@@ -103,8 +100,7 @@ class PositionResult:
     fault_count: int = 0
 
 
-@dataclass(frozen=True)
-class CascadeResult:
+class CascadeResult(NamedTuple):
     """Output of :meth:`Cascade.step`."""
 
     command: RotorCommand
@@ -115,17 +111,30 @@ class CascadeResult:
 
 def wrap_pi(a):
     """Wrap an angle to [−π, π)."""
-    return (a + math.pi) % (2.0 * math.pi) - math.pi
+    return K.wrap_pi(float(a))
 
 
 def euler_rates(euler_rad, body_rates):
     """Z-Y-X Euler rates (φ̇, θ̇, ψ̇) from body rates (p, q, r), α̇ = E(φ, θ)·ω (eq. 25/29)."""
     phi, theta, _ = euler_rad
     p, q, r = body_rates
-    sp, cp = math.sin(phi), math.cos(phi)
-    ct = math.cos(theta)
-    tt = math.tan(theta)
-    return (p + sp * tt * q + cp * tt * r, cp * q - sp * r, (sp * q + cp * r) / ct)
+    return K.euler_rates(float(phi), float(theta), float(p), float(q), float(r))
+
+
+def _rows(channels_gains, law, substep_safety):
+    """Channel controllers whose compiled-law rows are the rows of stacked (P, S, C) arrays."""
+    n = len(channels_gains)
+    P, S = np.zeros((n, K.N_PARAMS)), np.zeros((n, K.N_STATE))
+    C = np.zeros((n, 4, 4, 3, 4), dtype=np.int64)
+    chans = []
+    for i, g in enumerate(channels_gains):
+        ch = ChannelController(g, law, substep_safety, rows=(P[i], S[i]))
+        C[i] = ch._cells
+        chans.append(ch)
+    return tuple(chans), P, S, C
+
+
+_BAD = 'non-finite or invalid input'
 
 
 def outer_law(controller_type):
@@ -136,23 +145,6 @@ def outer_law(controller_type):
     Every other type runs the same law in all loops.
     """
     return 'feso_smc' if controller_type == 'feso_smc_gyro' else controller_type
-
-
-def _finite(*groups):
-    # fast path: one float sum (NaN/inf propagate); the per-value loop only if it is not finite
-    try:
-        tot = 0.0
-        for g in groups:
-            tot += sum(g) if isinstance(g, (tuple, list)) else g
-        if math.isfinite(tot):
-            return True
-    except TypeError:
-        pass
-    for g in groups:
-        for v in (g if isinstance(g, (tuple, list)) else (g,)):
-            if v is None or not math.isfinite(v):
-                return False
-    return True
 
 
 class AttitudeController:
@@ -172,14 +164,26 @@ class AttitudeController:
         self.config = config
         loop = config.attitude
         self.controller_type = loop.controller_type
-        self.channels = tuple(ChannelController(g, loop.controller_type, substep_safety)
-                              for g in loop.channels)
+        self.channels, self._P, self._S, self._C = _rows(loop.channels, loop.controller_type,
+                                                         substep_safety)
+        self._A = np.zeros(K.N_ATT_PARAMS)
+        self._A[K.A_K0:K.A_K2 + 1] = config.output_to_blade_pitch
+        self._A[K.A_TRIM0:K.A_TRIM2 + 1] = config.trim_rad
+        self._AS = np.zeros(K.N_ATT_STATE)
         self.fault_count = 0
-        self._yaw_raw = None
-        self._yaw_cont = 0.0
         t = config.trim_rad
         self._last = AttitudeResult(RotorCommand(0.0, t[1], t[0], t[2]),
                                     tuple(c.telemetry for c in self.channels))
+
+    @property
+    def _yaw_cont(self):
+        """The continuous (unwrapped) yaw measurement of the last step (rad)."""
+        return float(self._AS[K.AS_YAW_CONT])
+
+    @property
+    def _yaw_raw(self):
+        """The last raw yaw measurement (None before the first step)."""
+        return float(self._AS[K.AS_YAW_RAW]) if self._AS[K.AS_HAS_YAW] else None
 
     def step(self, state, setpoint, dt):
         """One attitude step.
@@ -198,39 +202,42 @@ class AttitudeController:
             On non-finite input: the last valid command, ``fault`` set, counter up.
         """
         sp = setpoint
-        ref = (sp.roll, sp.pitch, sp.yaw, sp.roll_rate, sp.pitch_rate, sp.yaw_rate,
-               sp.roll_acc, sp.pitch_acc, sp.yaw_acc, sp.collective_rad)
-        if not (_finite(state.euler_rad, state.body_rates, ref, dt) and dt > 0.0):
+        try:
+            (phi, theta, psi), (p, q, r) = state.euler_rad, state.body_rates
+            ok = K.attitude_step(
+                self._P, self._S, self._C, self._A, self._AS, float(phi), float(theta),
+                float(psi), float(p), float(q), float(r), float(sp.roll), float(sp.pitch),
+                float(sp.yaw), float(sp.roll_rate), float(sp.pitch_rate), float(sp.yaw_rate),
+                float(sp.roll_acc), float(sp.pitch_acc), float(sp.yaw_acc),
+                float(sp.collective_rad), float(dt))
+        except TypeError:          # None (or a non-number) in the input
+            ok = False
+        if not ok:
             self.fault_count += 1
             r = self._last
             self._last = AttitudeResult(r.command, r.telemetry,
-                                        'attitude: non-finite or invalid input (state, setpoint or dt)',
+                                        f'attitude: {_BAD} (state, setpoint or dt)',
                                         self.fault_count)
             return self._last
-        phi, theta, psi = state.euler_rad
-        rates = euler_rates(state.euler_rad, state.body_rates)
-        # continuous yaw: unwrap the measurement, bring the reference next to it
-        if self._yaw_raw is None:
-            self._yaw_cont = psi
-        else:
-            self._yaw_cont += wrap_pi(psi - self._yaw_raw)
-        self._yaw_raw = psi
-        yaw_g = self._yaw_cont + wrap_pi(sp.yaw - self._yaw_cont)
-        ys = (phi, theta, self._yaw_cont)
-        goals = ((sp.roll, sp.roll_rate, sp.roll_acc), (sp.pitch, sp.pitch_rate, sp.pitch_acc),
-                 (yaw_g, sp.yaw_rate, sp.yaw_acc))
-        us, tel = [], []
-        for ch, (xg, xdg, xddg), y, yd in zip(self.channels, goals, ys, rates):
-            u, t = ch.step(xg, xdg, xddg, y, yd, dt)
-            us.append(u)
-            tel.append(t)
-        K, trim = self.config.output_to_blade_pitch, self.config.trim_rad
-        cmd = RotorCommand(collective_rad=sp.collective_rad,
-                           lon_cyclic_rad=trim[1] + K[1] * us[1],
-                           lat_cyclic_rad=trim[0] + K[0] * us[0],
-                           tail_collective_rad=trim[2] + K[2] * us[2])
-        self._last = AttitudeResult(cmd, tuple(tel), '', self.fault_count)
+        AS = self._AS
+        cmd = RotorCommand(collective_rad=sp.collective_rad, lon_cyclic_rad=float(AS[K.AS_LON]),
+                           lat_cyclic_rad=float(AS[K.AS_LAT]),
+                           tail_collective_rad=float(AS[K.AS_TAIL]))
+        self._last = AttitudeResult(cmd, telemetry_rows(self.channels, self._S), '',
+                                    self.fault_count)
         return self._last
+
+
+def telemetry_rows(channels, S):
+    """The channels' ChannelTelemetry after a compiled step (their state rows ``S``)."""
+    out = []
+    for ch, row in zip(channels, S[:, K.S_T_X1:K.S_T_BAD + 1].tolist()):
+        bad = int(row[8])
+        t = ChannelTelemetry(row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7],
+                             ch.fault_text(bad) if bad else '')
+        ch.telemetry = t
+        out.append(t)
+    return tuple(out)
 
 
 class PositionVelocityController:
@@ -259,32 +266,58 @@ class PositionVelocityController:
             raise ValueError(f'PositionVelocityController: config must be PositionConfig, '
                              f'got {type(config)}')
         self.config = config
-        self.position = tuple(ChannelController(g, outer_law(config.position.controller_type),
-                                                substep_safety)
-                              for g in config.position.channels)
-        self.velocity = tuple(ChannelController(g, outer_law(config.velocity.controller_type),
-                                                substep_safety)
-                              for g in config.velocity.channels)
+        law = outer_law(config.position.controller_type)
+        if outer_law(config.velocity.controller_type) != law:
+            raise ValueError('PositionVelocityController: the position and velocity loops must '
+                             f'run one law, got {config.position.controller_type!r} and '
+                             f'{config.velocity.controller_type!r}')
+        chans, self._P, self._S, self._C = _rows(config.position.channels
+                                                 + config.velocity.channels, law, substep_safety)
+        self.position, self.velocity = chans[:3], chans[3:]
         self.fault_count = 0
-        self._v_prev = None
         # integrated commands of the rate modes (docs/control.md, "Cascade options")
         self.position_rate_mode = config.position_output == 'velocity_rate'
         self.velocity_rate_mode = config.velocity_output == 'tilt_rate'
-        self.v_cmd = [0.0, 0.0, 0.0]        # m/s (north, east, up), position_output velocity_rate
-        self.tilt_ned = [0.0, 0.0]          # rad, velocity_output tilt_rate
-        self.collective_offset_rad = 0.0    # rad, velocity_output tilt_rate
+        Q = self._Q = np.zeros(K.N_POS_PARAMS)
+        Q[K.Q_POS_RATE_MODE] = 1.0 if self.position_rate_mode else 0.0
+        Q[K.Q_VEL_RATE_MODE] = 1.0 if self.velocity_rate_mode else 0.0
+        Q[K.Q_PLIM0:K.Q_PLIM2 + 1] = config.position_command_limit
+        Q[K.Q_VLIM0:K.Q_VLIM2 + 1] = config.velocity_command_limit
+        Q[K.Q_KK0], Q[K.Q_KK1] = (self.velocity[0].gains.b0 / G_M_S2,
+                                  self.velocity[1].gains.b0 / G_M_S2)
+        Q[K.Q_COL_PER_U] = config.collective_per_u
+        Q[K.Q_COL_TRIM] = config.collective_trim_rad
+        self._QS = np.zeros(K.N_POS_STATE)
         sp = AttitudeSetpoint(collective_rad=config.collective_trim_rad)
         self._last = PositionResult(sp, (0.0, 0.0, 0.0), (0.0, 0.0),
                                     tuple(c.telemetry for c in self.position),
                                     tuple(c.telemetry for c in self.velocity))
 
+    @property
+    def v_cmd(self):
+        """[north, east, up] m/s: the integrated command of position_output velocity_rate."""
+        return self._QS[K.QS_VCMD0:K.QS_VCMD2 + 1].tolist()
+
+    @property
+    def tilt_ned(self):
+        """[north, east] rad: the integrated tilt of velocity_output tilt_rate."""
+        return self._QS[K.QS_TILT0:K.QS_TILT1 + 1].tolist()
+
+    @property
+    def collective_offset_rad(self):
+        """rad: the integrated collective offset of velocity_output tilt_rate."""
+        return float(self._QS[K.QS_COL_OFFSET])
+
+    @property
+    def _v_prev(self):
+        """(north, east, up) velocity of the previous step (None before the first)."""
+        QS = self._QS
+        return QS[K.QS_VPREV0:K.QS_VPREV2 + 1].tolist() if QS[K.QS_HAS_VPREV] else None
+
     @staticmethod
     def tilt_to_attitude(u_x, u_y, yaw_rad):
         """NED tilt demand (rad) -> (roll, pitch) commands (rad) at heading ψ."""
-        c, s = math.cos(yaw_rad), math.sin(yaw_rad)
-        u_f = c * u_x + s * u_y
-        u_r = -s * u_x + c * u_y
-        return u_r, -u_f
+        return K.tilt_to_attitude(float(u_x), float(u_y), float(yaw_rad))
 
     def step(self, state, reference, dt):
         """One position+velocity step.
@@ -302,77 +335,32 @@ class PositionVelocityController:
             On non-finite input: the last valid result, ``fault`` set, counter up.
         """
         r = reference
-        if not (_finite(state.position_ned, state.velocity_ned, state.euler_rad, r.position_ned,
-                        r.velocity_ned, r.accel_ned, r.yaw_rad, r.yaw_rate_rad_s, dt) and dt > 0.0):
+        try:
+            (pn, pe, pd), (vn, ve, vd), (phi, theta, psi) = (state.position_ned,
+                                                            state.velocity_ned, state.euler_rad)
+            (rpn, rpe, rpd), (rvn, rve, rvd), (ran, rae, rad) = (r.position_ned, r.velocity_ned,
+                                                                r.accel_ned)
+            ok = K.position_step(
+                self._P, self._S, self._C, self._Q, self._QS, float(pn), float(pe), float(pd),
+                float(vn), float(ve), float(vd), float(phi), float(theta), float(psi),
+                float(rpn), float(rpe), float(rpd), float(rvn), float(rve), float(rvd),
+                float(ran), float(rae), float(rad), float(r.yaw_rad), float(r.yaw_rate_rad_s),
+                float(dt))
+        except TypeError:          # None (or a non-number) in the input
+            ok = False
+        if not ok:
             self.fault_count += 1
             L = self._last
             self._last = PositionResult(L.setpoint, L.velocity_command, L.tilt_command_ned,
                                         L.position_telemetry, L.velocity_telemetry,
-                                        'position: non-finite or invalid input (state, reference or dt)',
+                                        f'position: {_BAD} (state, reference or dt)',
                                         self.fault_count)
             return self._last
-        up = (1.0, 1.0, -1.0)  # NED -> (north, east, up)
-        p = [up[i] * state.position_ned[i] for i in range(3)]
-        v = [up[i] * state.velocity_ned[i] for i in range(3)]
-        pr = [up[i] * r.position_ned[i] for i in range(3)]
-        vr = [up[i] * r.velocity_ned[i] for i in range(3)]
-        ar = [up[i] * r.accel_ned[i] for i in range(3)]
-        acc = ([0.0] * 3 if self._v_prev is None
-               else [(v[i] - self._v_prev[i]) / dt for i in range(3)])
-        self._v_prev = v
-        cfg = self.config
-        v_cmd, vd_cmd, tp = [], [], []
-        for i, ch in enumerate(self.position):
-            u, t = ch.step(pr[i], vr[i], ar[i], p[i], v[i], dt)
-            tp.append(t)
-            if self.position_rate_mode:
-                # velocity_rate: v̇_cmd = b0·u (b_real = 1: p̈ = v̇ ≈ v̇_cmd), so p̈ = x3 + b0·u (eq. 2)
-                b0, lim = ch.gains.b0, cfg.position_command_limit[i]
-                old = self.v_cmd[i]
-                new = min(max(old + b0 * u * dt, -lim), lim)
-                self.v_cmd[i] = new
-                ch.set_applied((new - old) / (b0 * dt))    # the observer sees the clipped rate
-                v_cmd.append(new)
-                vd_cmd.append((new - old) / dt)
-            else:
-                v_cmd.append(u)
-                vd_cmd.append(ar[i])     # paper reading: a_ref as ẋ_g (true dv_cmd/dt unknown)
-        uv, tv = [], []
-        for i, ch in enumerate(self.velocity):
-            u, t = ch.step(v_cmd[i], vd_cmd[i], 0.0, v[i], acc[i], dt)
-            uv.append(u)
-            tv.append(t)
-        psi = state.euler_rad[2]
-        if self.velocity_rate_mode:
-            # tilt_rate: tilt rate = (b0/g)·u, so v̈ ≈ g·(tilt rate) = b0·u (eq. 2);
-            # collective rate = K_col·u_z, so v̈_z ≈ b_real,vert·K_col·u_z = b0_z·u_z.
-            rates = []
-            for i in range(2):
-                ch = self.velocity[i]
-                kk, lim = ch.gains.b0 / G_M_S2, cfg.velocity_command_limit[i]
-                old = self.tilt_ned[i]
-                new = min(max(old + kk * uv[i] * dt, -lim), lim)
-                self.tilt_ned[i] = new
-                ch.set_applied((new - old) / (kk * dt))
-                rates.append((new - old) / dt)
-            kc, lim = cfg.collective_per_u, cfg.velocity_command_limit[2]
-            old = self.collective_offset_rad
-            new = min(max(old + kc * uv[2] * dt, -lim), lim)
-            self.collective_offset_rad = new
-            self.velocity[2].set_applied((new - old) / (kc * dt))
-            roll, pitch = self.tilt_to_attitude(self.tilt_ned[0], self.tilt_ned[1], psi)
-            roll_rate, pitch_rate = self.tilt_to_attitude(rates[0], rates[1], psi)
-            tilt = (self.tilt_ned[0], self.tilt_ned[1])
-            collective = cfg.collective_trim_rad + new
-        else:
-            roll, pitch = self.tilt_to_attitude(uv[0], uv[1], psi)
-            roll_rate = pitch_rate = 0.0
-            tilt = (uv[0], uv[1])
-            collective = cfg.collective_trim_rad + cfg.collective_per_u * uv[2]
-        sp = AttitudeSetpoint(roll=roll, pitch=pitch, yaw=r.yaw_rad, roll_rate=roll_rate,
-                              pitch_rate=pitch_rate, yaw_rate=r.yaw_rate_rad_s,
-                              collective_rad=collective)
-        self._last = PositionResult(sp, tuple(v_cmd), tilt, tuple(tp), tuple(tv), '',
+        o = self._QS[K.QS_ROLL:K.QS_OUT_TILT1 + 1].tolist()
+        sp = AttitudeSetpoint(roll=o[0], pitch=o[1], yaw=r.yaw_rad, roll_rate=o[2],
+                              pitch_rate=o[3], yaw_rate=r.yaw_rate_rad_s, collective_rad=o[4])
+        tel = telemetry_rows(self.position + self.velocity, self._S)
+        self._last = PositionResult(sp, (o[5], o[6], o[7]), (o[8], o[9]), tel[:3], tel[3:], '',
                                     self.fault_count)
         return self._last
 

@@ -9,6 +9,11 @@ FESO's job (see :class:`feso_smc_controller_pkg.core.observer.FESO`).
 
 import math
 
+import numpy as np
+
+from .kernel import (METHOD_CENTROID, METHOD_WEIGHTED, _centroid5, fuzzy_evaluate,
+                     level_degrees, locate)
+
 __all__ = ['LEVELS', 'LEVEL_VALUES', 'RULE_TABLES', 'FuzzyGainTuner']
 
 #: Linguistic levels, in order.
@@ -45,17 +50,7 @@ RULE_TABLES = (
 _METHODS = ('weighted_average', 'centroid')
 
 
-def _locate(x):
-    """Clip x to [-1, 1]; return (lower level index i in 0..3, weight t of level i+1)."""
-    if x <= -1.0:
-        return 0, 0.0
-    if x >= 1.0:
-        return 3, 1.0
-    p = (x + 1.0) * 2.0
-    i = int(p)
-    if i > 3:
-        i = 3
-    return i, p - i
+_locate = locate     # clip to [-1, 1]; (lower level index 0..3, weight of the next level)
 
 
 class FuzzyGainTuner:
@@ -89,6 +84,9 @@ class FuzzyGainTuner:
         self._cells = [[tuple((tab[i][j], tab[i][j + 1], tab[i + 1][j], tab[i + 1][j + 1])
                               for tab in self.rule_tables)
                         for j in range(4)] for i in range(4)]
+        # the same as an int64 array (4, 4, 3, 4) for the compiled tuner (core/kernel.py)
+        self.cells = np.array(self._cells, dtype=np.int64)
+        self.method_code = METHOD_CENTROID if method == 'centroid' else METHOD_WEIGHTED
 
     @staticmethod
     def _validate_tables(tables):
@@ -145,20 +143,8 @@ class FuzzyGainTuner:
         tuple of three lists of 5 floats
             S for Δβ1, Δβ2, Δβ3.
         """
-        i, t = _locate(float(e))
-        j, u = _locate(float(de))
-        t0 = 1.0 - t
-        u0 = 1.0 - u
-        w = (min(t0, u0), min(t0, u), min(t, u0), min(t, u))  # AND = min
-        out = []
-        for levels in self._cells[i][j]:
-            s = [0.0] * 5
-            for k in range(4):
-                lv = levels[k]
-                if w[k] > s[lv]:
-                    s[lv] = w[k]
-            out.append(s)
-        return tuple(out)
+        e, de = float(e), float(de)
+        return tuple([float(v) for v in level_degrees(self.cells, e, de, k)] for k in range(3))
 
     def evaluate(self, e, de):
         """Normalised gain changes (Δβ1, Δβ2, Δβ3), each in [-1, 1].
@@ -177,53 +163,10 @@ class FuzzyGainTuner:
         """
         if not (math.isfinite(e) and math.isfinite(de)):
             raise ValueError(f'FuzzyGainTuner.evaluate: inputs must be finite, got e={e!r}, de={de!r}')
-        if self.method == 'centroid':
-            return tuple(_centroid(s) for s in self.level_degrees(e, de))
-        i, t = _locate(e)
-        j, u = _locate(de)
-        t0 = 1.0 - t
-        u0 = 1.0 - u
-        w0 = t0 if t0 < u0 else u0
-        w1 = t0 if t0 < u else u
-        w2 = t if t < u0 else u0
-        w3 = t if t < u else u
-        res = []
-        for l0, l1, l2, l3 in self._cells[i][j]:
-            s = [0.0, 0.0, 0.0, 0.0, 0.0]
-            s[l0] = w0
-            if w1 > s[l1]:
-                s[l1] = w1
-            if w2 > s[l2]:
-                s[l2] = w2
-            if w3 > s[l3]:
-                s[l3] = w3
-            # eq. 17 with g = (-1, -0.5, 0, 0.5, 1)
-            res.append((-s[0] - 0.5 * s[1] + 0.5 * s[3] + s[4]) / (s[0] + s[1] + s[2] + s[3] + s[4]))
-        return res[0], res[1], res[2]
+        d1, d2, d3 = fuzzy_evaluate(self.cells, self.method_code, float(e), float(de))
+        return float(d1), float(d2), float(d3)
 
 
 def _centroid(s):
-    """Exact area centroid of max_i min(S_i, tri_i(y)) on y in [-1, 1]."""
-    area = 0.0
-    moment = 0.0
-    for m in range(4):
-        sa = s[m]
-        sb = s[m + 1]
-        if sa == 0.0 and sb == 0.0:
-            continue
-        g = LEVEL_VALUES[m]
-        cand = sorted({0.0, 1.0, 0.5, 1.0 - sa, sb, sa, 1.0 - sb})
-        prev_y = prev_mu = None
-        for tt in cand:
-            if tt < 0.0 or tt > 1.0:
-                continue
-            a = sa if sa < 1.0 - tt else 1.0 - tt
-            b = sb if sb < tt else tt
-            mu = a if a > b else b
-            y = g + 0.5 * tt
-            if prev_y is not None:
-                h = y - prev_y
-                area += 0.5 * h * (prev_mu + mu)
-                moment += h / 6.0 * (prev_mu * (2.0 * prev_y + y) + mu * (prev_y + 2.0 * y))
-            prev_y, prev_mu = y, mu
-    return moment / area
+    """Exact area centroid of max_i min(S_i, tri_i(y)) on y in [-1, 1] (the compiled one)."""
+    return _centroid5(float(s[0]), float(s[1]), float(s[2]), float(s[3]), float(s[4]))

@@ -12,7 +12,17 @@ import math
 
 import numpy as np
 
+from . import kernel as K
 from .fuzzy import FuzzyGainTuner
+
+_NO_CELLS = np.zeros((4, 4, 3, 4), dtype=np.int64)    # the plain ESO has no tuner
+
+
+def _rows(rows):
+    """(P, S) rows of the compiled law: the given pair (views of a controller's arrays) or new."""
+    if rows is None:
+        return np.zeros(K.N_PARAMS), np.zeros(K.N_STATE)
+    return rows
 
 __all__ = ['eso_linear_matrix', 'euler_step_limit', 'euler_spectral_radius', 'ESO', 'FESO',
            'TUNER_ERRORS', 'ReducedESO', 'reduced_eso_bandwidth']
@@ -114,16 +124,18 @@ class ESO:
     """
 
     def __init__(self, b0, beta1, beta2, beta3, zeta, lambda1=0.5, lambda2=0.25,
-                 substep_safety=0.5, beta_box=None):
+                 substep_safety=0.5, beta_box=None, rows=None):
         for name, v in (('b0', b0), ('beta1', beta1), ('beta2', beta2), ('beta3', beta3),
                         ('zeta', zeta), ('lambda1', lambda1), ('lambda2', lambda2)):
             if not (math.isfinite(v) and v > 0.0):
                 raise ValueError(f'ESO: {name} must be finite and > 0, got {v!r}')
         if not 0.0 < substep_safety < 1.0:
             raise ValueError(f'ESO: substep_safety must be in (0, 1), got {substep_safety!r}')
+        # parameter and state rows of the compiled law (core/kernel.py); a ChannelController
+        # passes its own rows, so the observer and the channel share one state
+        self._p, self._s = _rows(rows)
         self.b0 = float(b0)
         self.beta_nominal = (float(beta1), float(beta2), float(beta3))
-        self.beta = list(self.beta_nominal)
         self.zeta = float(zeta)
         self.lambda1 = float(lambda1)
         self.lambda2 = float(lambda2)
@@ -132,6 +144,7 @@ class ESO:
         if beta_box is None:
             beta_box = [(b, b) for b in self.beta_nominal]
         self.beta_box = tuple((float(lo), float(hi)) for lo, hi in beta_box)
+        self.beta = list(self.beta_nominal)
         limits = [(euler_step_limit(self.linear_matrix(c)), c) for c in self.corners()]
         limit, worst = min(limits)
         if limit <= 0.0:
@@ -139,10 +152,56 @@ class ESO:
                              f'beta = {tuple(round(b, 6) for b in worst)} (zeta={zeta!r}); '
                              'narrow the beta bounds (beta_lo_ratio/beta_hi_ratio)')
         self.euler_limit_s = limit
+        P = self._p
         self.max_substep_s = substep_safety * limit
-        self._n_dt, self._n_sub = None, 1
-        self.x_hat = [0.0, 0.0, 0.0]
-        self.initialised = False
+        P[K.P_B0] = self.b0
+        P[K.P_ZETA] = self.zeta
+        P[K.P_LIN1], P[K.P_LIN2] = self._lin1, self._lin2
+        P[K.P_A1], P[K.P_A2] = self.lambda1, self.lambda2
+        P[K.P_BN1], P[K.P_BN2], P[K.P_BN3] = self.beta_nominal
+        for j, (lo, hi) in enumerate(self.beta_box):
+            P[K.P_LO1 + 2 * j], P[K.P_HI1 + 2 * j] = lo, hi
+        self._s[K.S_X1:K.S_X3 + 1] = 0.0
+        self._s[K.S_INIT] = 0.0
+
+    # the state lives in the kernel's row; these give it the Python view it always had
+    @property
+    def x_hat(self):
+        """[x̂1, x̂2, x̂3] (a new list; assign a sequence of 3 to set)."""
+        s = self._s
+        return [float(s[K.S_X1]), float(s[K.S_X2]), float(s[K.S_X3])]
+
+    @x_hat.setter
+    def x_hat(self, v):
+        self._s[K.S_X1], self._s[K.S_X2], self._s[K.S_X3] = (float(x) for x in v)
+
+    @property
+    def beta(self):
+        """[β1, β2, β3], the current gains (a new list; assign a sequence of 3 to set)."""
+        s = self._s
+        return [float(s[K.S_B1]), float(s[K.S_B2]), float(s[K.S_B3])]
+
+    @beta.setter
+    def beta(self, v):
+        self._s[K.S_B1], self._s[K.S_B2], self._s[K.S_B3] = (float(x) for x in v)
+
+    @property
+    def max_substep_s(self):
+        """h_max (s): the longest Euler sub-step (substep_safety · the stability limit)."""
+        return float(self._p[K.P_HMAX])
+
+    @max_substep_s.setter
+    def max_substep_s(self, v):
+        self._p[K.P_HMAX] = float(v)
+
+    @property
+    def initialised(self):
+        """False until the first update (or reset)."""
+        return bool(self._s[K.S_INIT])
+
+    @initialised.setter
+    def initialised(self, v):
+        self._s[K.S_INIT] = 1.0 if v else 0.0
 
     def corners(self):
         """All corners of the β box (tuples of β1, β2, β3)."""
@@ -155,11 +214,7 @@ class ESO:
 
     def substeps_for(self, dt):
         """Number of Euler sub-steps used for a period ``dt`` (s)."""
-        if dt == self._n_dt:        # the period is constant in a run: cache the last answer
-            return self._n_sub
-        n = max(1, int(math.ceil(dt / self.max_substep_s - 1e-9)))
-        self._n_dt, self._n_sub = dt, n
-        return n
+        return K.substeps(self._p, float(dt))
 
     def spectral_radius(self, dt, betas=None):
         """Spectral radius of the linearised sub-step map at period ``dt``."""
@@ -167,33 +222,10 @@ class ESO:
 
     def reset(self, y=0.0, ydot=0.0):
         """Set the estimates to (y, ydot, 0) and the gains to nominal."""
-        self.x_hat = [float(y), float(ydot), 0.0]
-        self.beta = list(self.beta_nominal)
-        self.initialised = True
+        K.eso_reset(self._p, self._s, float(y), float(ydot))
 
     def _integrate(self, y, u, dt):
-        x1, x2, x3 = self.x_hat
-        b1, b2, b3 = self.beta
-        z, l1, l2, a1, a2 = self.zeta, self._lin1, self._lin2, self.lambda1, self.lambda2
-        bu = self.b0 * u
-        n = self.substeps_for(dt)
-        h = dt / n
-        for _ in range(n):
-            e = x1 - y                                    # eq. 13
-            ae = abs(e)
-            if ae <= z:                                   # eq. 14
-                f1 = e * l1
-                f2 = e * l2
-            else:
-                f1 = math.copysign(ae ** a1, e)
-                f2 = math.copysign(ae ** a2, e)
-            d1 = x2 - b1 * e
-            d2 = x3 - b2 * f1 + bu
-            d3 = -b3 * f2
-            x1 += h * d1
-            x2 += h * d2
-            x3 += h * d3
-        self.x_hat = [x1, x2, x3]
+        K.eso_integrate(self._p, self._s, float(y), float(u), float(dt))
 
     def update(self, y, u, dt):
         """Advance the observer over one period.
@@ -212,9 +244,7 @@ class ESO:
         tuple of float
             (x̂1, x̂2, x̂3).
         """
-        if not self.initialised:
-            self.reset(y)
-        self._integrate(y, u, dt)
+        K.feso_update(self._p, self._s, _NO_CELLS, float(y), float(u), float(dt), 0.0, False)
         return tuple(self.x_hat)
 
 
@@ -249,13 +279,13 @@ class FESO(ESO):
 
     def __init__(self, b0, beta1, beta2, beta3, zeta, e_scale, de_scale, delta_scale,
                  lambda1=0.5, lambda2=0.25, beta_lo_ratio=0.7, beta_hi_ratio=1.5,
-                 tuner=None, enabled=True, substep_safety=0.5, error='innovation'):
+                 tuner=None, enabled=True, substep_safety=0.5, error='innovation', rows=None):
         if error not in TUNER_ERRORS:
             raise ValueError(f'FESO: error must be one of {TUNER_ERRORS}, got {error!r}')
         self.error = error
         box = [(beta_lo_ratio * b, beta_hi_ratio * b) for b in (beta1, beta2, beta3)]
         super().__init__(b0, beta1, beta2, beta3, zeta, lambda1, lambda2, substep_safety,
-                         beta_box=box if enabled else None)
+                         beta_box=box if enabled else None, rows=rows)
         for name, v in (('e_scale', e_scale), ('de_scale', de_scale)):
             if not (math.isfinite(v) and v > 0.0):
                 raise ValueError(f'FESO: {name} must be finite and > 0, got {v!r}')
@@ -266,40 +296,34 @@ class FESO(ESO):
         self.delta_scale = tuple(float(d) for d in delta_scale)
         self.tuner = tuner or FuzzyGainTuner()
         self.enabled = bool(enabled)
+        P = self._p
+        P[K.P_ESC], P[K.P_DESC] = self.e_scale, self.de_scale
+        P[K.P_DS1], P[K.P_DS2], P[K.P_DS3] = self.delta_scale
+        P[K.P_ERROR] = TUNER_ERRORS.index(error)
+        P[K.P_ENABLED] = 1.0 if self.enabled else 0.0
+        P[K.P_METHOD] = self.tuner.method_code
         self._e_prev = None
-        self._last_in, self._last_d = (None, None), None
 
-    def reset(self, y=0.0, ydot=0.0):
-        super().reset(y, ydot)
-        self._e_prev = None
+    @property
+    def _e_prev(self):
+        """The tuner's previous e (None before the first tuned update)."""
+        return float(self._s[K.S_EPREV]) if self._s[K.S_HAS_EPREV] else None
+
+    @_e_prev.setter
+    def _e_prev(self, v):
+        self._s[K.S_EPREV] = 0.0 if v is None else float(v)
+        self._s[K.S_HAS_EPREV] = 0.0 if v is None else 1.0
 
     def update(self, y, u, dt, x_g=None):
         """As :meth:`ESO.update`; ``x_g`` (the reference) is used by ``error='tracking'``."""
-        if not self.initialised:
-            self.reset(y)
-        if self.enabled:
-            if self.error == 'innovation':
-                e = self.x_hat[0] - y
-            elif self.error == 'negative_innovation':
-                e = y - self.x_hat[0]
-            else:
-                if x_g is None:
-                    raise ValueError("FESO.update: x_g is required with error='tracking'")
-                e = x_g - y
-            de = 0.0 if self._e_prev is None else (e - self._e_prev) / dt
-            self._e_prev = e
-            en = max(-1.0, min(1.0, e / self.e_scale))
-            den = max(-1.0, min(1.0, de / self.de_scale))
-            if en == self._last_in[0] and den == self._last_in[1]:
-                d = self._last_d           # same (clipped) inputs: same eq. 17 output, exactly
-            else:
-                d = self.tuner.evaluate(en, den)
-                self._last_in, self._last_d = (en, den), d
-            for j in range(3):
-                lo, hi = self.beta_box[j]
-                b = self.beta[j] + self.delta_scale[j] * d[j]     # eq. 16
-                self.beta[j] = lo if b < lo else (hi if b > hi else b)
-        self._integrate(y, u, dt)
+        if x_g is None:
+            if self.enabled and self.error == 'tracking':
+                raise ValueError("FESO.update: x_g is required with error='tracking'")
+            x_g = 0.0
+        P = self._p
+        P[K.P_METHOD] = self.tuner.method_code
+        K.feso_update(P, self._s, self.tuner.cells, float(y), float(u), float(dt), float(x_g),
+                      self.enabled)
         return tuple(self.x_hat)
 
 
@@ -368,7 +392,7 @@ class ReducedESO:
 
     def __init__(self, b0, beta3, zeta, lambda2=0.25, e_scale=1.0, de_scale=1.0,
                  delta_scale3=0.0, beta_lo_ratio=0.7, beta_hi_ratio=1.5, tuner=None,
-                 enabled=True, error='innovation'):
+                 enabled=True, error='innovation', rows=None):
         for name, v in (('b0', b0), ('e_scale', e_scale), ('de_scale', de_scale),
                         ('beta_lo_ratio', beta_lo_ratio), ('beta_hi_ratio', beta_hi_ratio)):
             if not (math.isfinite(v) and v > 0.0):
@@ -381,9 +405,9 @@ class ReducedESO:
         if error not in TUNER_ERRORS:
             raise ValueError(f'ReducedESO: error must be one of {TUNER_ERRORS}, got {error!r}')
         self.bandwidth_nominal = reduced_eso_bandwidth(beta3, zeta, lambda2)
+        self._p, self._s = _rows(rows)       # the compiled law's rows (core/kernel.py)
         self.b0 = float(b0)
         self.beta3_nominal = float(beta3)
-        self.beta3 = self.beta3_nominal
         self._l3_per_beta3 = float(zeta) ** (float(lambda2) - 1.0)
         self.beta_box = (beta_lo_ratio * self.beta3_nominal, beta_hi_ratio * self.beta3_nominal)
         self.e_scale = float(e_scale)
@@ -396,18 +420,41 @@ class ReducedESO:
         self.tuner = tuner or FuzzyGainTuner()
         self.enabled = bool(enabled)
         self.error = error
-        self.x3_hat = 0.0
-        self.innovation = 0.0
-        self.initialised = False
-        self._x2_prev = None
-        self._e_prev = None
-        self._gain_key, self._gain = None, None
-        self._last_in, self._last_d3 = (None, None), None
+        P = self._p
+        P[K.P_B0] = self.b0
+        P[K.P_BN3] = self.beta3_nominal
+        P[K.P_L3B] = self._l3_per_beta3
+        P[K.P_LO3], P[K.P_HI3] = self.beta_box
+        P[K.P_RESC], P[K.P_RDESC] = self._en_scale, self._den_scale
+        P[K.P_DS3] = self.delta_scale3
+        P[K.P_ERROR] = TUNER_ERRORS.index(error)
+        P[K.P_ENABLED] = 1.0 if self.enabled else 0.0
+        P[K.P_METHOD] = self.tuner.method_code
+        K.reduced_reset(P, self._s, 0.0, False)
+
+    def _flag(self, value, has):
+        return float(self._s[value]) if self._s[has] else None
+
+    x3_hat = property(lambda self: float(self._s[K.S_X3]),
+                      lambda self, v: self._s.__setitem__(K.S_X3, float(v)),
+                      doc='x̂3, the disturbance estimate.')
+    innovation = property(lambda self: float(self._s[K.S_INNOV]),
+                          lambda self, v: self._s.__setitem__(K.S_INNOV, float(v)),
+                          doc='ν of the last update (the rate prediction\'s innovation).')
+    beta3 = property(lambda self: float(self._s[K.S_B3]),
+                     lambda self, v: self._s.__setitem__(K.S_B3, float(v)),
+                     doc='The current (tuned) β3.')
+    initialised = property(lambda self: bool(self._s[K.S_INIT]),
+                           doc='False until the first update (or a reset with ẏ).')
+    _x2_prev = property(lambda self: self._flag(K.S_X2PREV, K.S_HAS_X2PREV),
+                        doc='ẏ of the previous update (None before the first).')
+    _e_prev = property(lambda self: self._flag(K.S_EPREV, K.S_HAS_EPREV),
+                       doc="The tuner's previous e (None before the first tuned update).")
 
     @property
     def bandwidth(self):
         """Current gain L (rad/s) = (β3·ζ^(λ2−1))^(1/3)."""
-        return (self.beta3 * self._l3_per_beta3) ** (1.0 / 3.0)
+        return K.reduced_bandwidth(self._p, self.beta3)
 
     @property
     def beta(self):
@@ -416,12 +463,7 @@ class ReducedESO:
 
     def reset(self, ydot=None):
         """x̂3 = 0, gain nominal; the next update records ``ydot`` (or uses this one)."""
-        self.x3_hat = 0.0
-        self.innovation = 0.0
-        self.beta3 = self.beta3_nominal
-        self._x2_prev = None if ydot is None else float(ydot)
-        self._e_prev = None
-        self.initialised = ydot is not None
+        K.reduced_reset(self._p, self._s, 0.0 if ydot is None else float(ydot), ydot is not None)
 
     def update(self, y, ydot, u, dt, x_g=None):
         """Advance over one period.
@@ -444,37 +486,11 @@ class ReducedESO:
         float
             x̂3.
         """
-        if not self.initialised:
-            self.reset(ydot)
-            nu = 0.0
-        else:
-            nu = self._x2_prev + dt * (self.x3_hat + self.b0 * u) - ydot
-        self.innovation = nu
-        if self.enabled:
-            if self.error == 'innovation':
-                e = nu
-            elif self.error == 'negative_innovation':
-                e = -nu
-            else:
-                if x_g is None:
-                    raise ValueError("ReducedESO.update: x_g is required with error='tracking'")
-                e = x_g - y
-            de = 0.0 if self._e_prev is None else (e - self._e_prev) / dt
-            self._e_prev = e
-            en = max(-1.0, min(1.0, e / self._en_scale))
-            den = max(-1.0, min(1.0, de / self._den_scale))
-            if en == self._last_in[0] and den == self._last_in[1]:
-                d3 = self._last_d3         # same (clipped) inputs: same eq. 17 output, exactly
-            else:
-                d3 = self.tuner.evaluate(en, den)[2]                # Table 3 (the x̂3 gain)
-                self._last_in, self._last_d3 = (en, den), d3
-            lo, hi = self.beta_box
-            b = self.beta3 + self.delta_scale3 * d3                 # eq. 16
-            self.beta3 = lo if b < lo else (hi if b > hi else b)
-        key = (self.beta3, dt)
-        if key != self._gain_key:
-            self._gain_key = key
-            self._gain = (1.0 - math.exp(-self.bandwidth * dt)) / dt
-        self.x3_hat -= self._gain * nu
-        self._x2_prev = float(ydot)
-        return self.x3_hat
+        if x_g is None:
+            if self.enabled and self.error == 'tracking':
+                raise ValueError("ReducedESO.update: x_g is required with error='tracking'")
+            x_g = 0.0
+        P = self._p
+        P[K.P_METHOD] = self.tuner.method_code
+        return K.reduced_update(P, self._s, self.tuner.cells, float(y), float(ydot), float(u),
+                                float(dt), float(x_g))

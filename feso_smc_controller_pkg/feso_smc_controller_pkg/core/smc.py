@@ -2,16 +2,19 @@
 (eq. 5-19) and FESO-SMC with the measured rate and a reduced-order ESO (docs/control.md)."""
 
 import math
-from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+
+from . import kernel as K
 
 from .gains import BOUND_TYPES, CONTROLLER_TYPES, ChannelGains
-from .observer import ESO, FESO, ReducedESO
+from .observer import _NO_CELLS, ESO, FESO, ReducedESO
 
 __all__ = ['ChannelTelemetry', 'switching', 'OutputLimiter', 'ChannelController']
 
 
-@dataclass(frozen=True)
-class ChannelTelemetry:
+class ChannelTelemetry(NamedTuple):
     """One channel's internals for logging.
 
     For ``smc`` and ``smc_bl``: x1_hat, x2_hat are the measured y, ẏ, x3_hat is the switched
@@ -33,10 +36,7 @@ class ChannelTelemetry:
 
 def switching(s, boundary_layer=0.0):
     """sgn(s) (0 at 0), or sat(s/φ) if ``boundary_layer`` φ > 0."""
-    if boundary_layer > 0.0:
-        v = s / boundary_layer
-        return -1.0 if v < -1.0 else (1.0 if v > 1.0 else v)
-    return 1.0 if s > 0.0 else (-1.0 if s < 0.0 else 0.0)
+    return K.switching(float(s), float(boundary_layer))
 
 
 class OutputLimiter:
@@ -48,15 +48,30 @@ class OutputLimiter:
         Bounds (±inf allowed).
     rate_max : float
         Rate bound per second (inf allowed).
+    rows : (P, S) arrays, optional
+        The compiled law's rows to keep the bounds and the last output in (a channel's own).
     """
 
-    def __init__(self, u_min=-math.inf, u_max=math.inf, rate_max=math.inf):
+    def __init__(self, u_min=-math.inf, u_max=math.inf, rate_max=math.inf, rows=None):
         if not u_min < u_max:
             raise ValueError(f'OutputLimiter: u_min {u_min!r} must be below u_max {u_max!r}')
         if not rate_max > 0.0:
             raise ValueError(f'OutputLimiter: rate_max must be > 0, got {rate_max!r}')
         self.u_min, self.u_max, self.rate_max = float(u_min), float(u_max), float(rate_max)
+        self._p, self._s = (np.zeros(K.N_PARAMS), np.zeros(K.N_STATE)) if rows is None else rows
+        self._p[K.P_UMIN], self._p[K.P_UMAX], self._p[K.P_RATE] = (self.u_min, self.u_max,
+                                                                   self.rate_max)
         self.last = None
+
+    @property
+    def last(self):
+        """The last output (None before the first)."""
+        return float(self._s[K.S_LAST]) if self._s[K.S_HAS_LAST] else None
+
+    @last.setter
+    def last(self, u):
+        self._s[K.S_LAST] = 0.0 if u is None else float(u)
+        self._s[K.S_HAS_LAST] = 0.0 if u is None else 1.0
 
     def reset(self, u=None):
         """Forget (or set) the last output."""
@@ -64,10 +79,9 @@ class OutputLimiter:
 
     def apply(self, u, dt):
         """Limit ``u`` given the period ``dt`` (s); returns the limited value."""
-        if self.last is not None and math.isfinite(self.rate_max):
-            step = self.rate_max * dt
-            u = min(max(u, self.last - step), self.last + step)
-        u = min(max(u, self.u_min), self.u_max)
+        s = self._s
+        u = K.limiter_apply(float(u), float(dt), s[K.S_LAST], s[K.S_HAS_LAST] != 0.0,
+                            self.u_min, self.u_max, self.rate_max)
         self.last = u
         return u
 
@@ -97,39 +111,58 @@ class ChannelController:
     The limited u is what the observer sees at the next step.
     """
 
-    def __init__(self, gains, controller_type, substep_safety=0.5):
+    def __init__(self, gains, controller_type, substep_safety=0.5, rows=None):
         if not isinstance(gains, ChannelGains):
             raise ValueError(f'ChannelController: gains must be ChannelGains, got {type(gains)}')
         gains.require(controller_type)
         self.gains = gains
         self.controller_type = controller_type
-        self.limiter = OutputLimiter(gains.u_min, gains.u_max, gains.u_rate_max)
+        # the compiled law's rows (core/kernel.py): this channel's parameters and state, shared
+        # with its observer and limiter (and views of a cascade's arrays when it passes them)
+        self._p, self._s = (np.zeros(K.N_PARAMS), np.zeros(K.N_STATE)) if rows is None else rows
+        rows = (self._p, self._s)
+        self.limiter = OutputLimiter(gains.u_min, gains.u_max, gains.u_rate_max, rows=rows)
         g = gains
         # the measured ẏ is an input of the law (checked for finiteness) for these types
         self.uses_rate = controller_type in BOUND_TYPES or controller_type == 'feso_smc_gyro'
         self.gyro = controller_type == 'feso_smc_gyro'
+        self._dm = self._dr = 0.0
         if controller_type in BOUND_TYPES:
             self.observer = None
             self._dm = 0.5 * (g.d_upper + g.d_lower)
             self._dr = 0.5 * (g.d_upper - g.d_lower)
         elif controller_type == 'eso_smc':
             self.observer = ESO(g.b0, g.beta1, g.beta2, g.beta3, g.zeta, g.lambda1, g.lambda2,
-                                substep_safety)
-        else:
+                                substep_safety, rows=rows)
+        elif not self.gyro:
             f = g.fuzzy
             self.observer = FESO(g.b0, g.beta1, g.beta2, g.beta3, g.zeta, f.e_scale, f.de_scale,
                                  f.delta_scale, g.lambda1, g.lambda2, f.beta_lo_ratio,
                                  f.beta_hi_ratio, enabled=True, substep_safety=substep_safety,
-                                 error=f.error)
-        if self.gyro:
+                                 error=f.error, rows=rows)
+        else:
             f = g.fuzzy
             self.observer = ReducedESO(g.b0, g.beta3, g.zeta, g.lambda2, f.e_scale, f.de_scale,
                                        f.delta_scale[2], f.beta_lo_ratio, f.beta_hi_ratio,
-                                       enabled=True, error=f.error)
+                                       enabled=True, error=f.error, rows=rows)
+        P = self._p
+        P[K.P_LAW] = K.LAW_CODES[controller_type]
+        P[K.P_C], P[K.P_EPS], P[K.P_K], P[K.P_B0] = g.c, g.epsilon, g.k, g.b0
+        P[K.P_PHI] = g.boundary_layer
+        P[K.P_DM], P[K.P_DR] = self._dm, self._dr
+        self._cells = (self.observer.tuner.cells if getattr(self.observer, 'tuner', None)
+                       is not None else _NO_CELLS)
         self.u = 0.0
         self.limiter.reset(0.0)  # the output starts at 0: the rate limit applies from step 1
         self.telemetry = ChannelTelemetry(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         self.fault_count = 0
+
+    u = property(lambda self: float(self._s[K.S_U]),
+                 lambda self, v: self._s.__setitem__(K.S_U, float(v)),
+                 doc='The last output (limited, channel unit).')
+    fault_count = property(lambda self: int(self._s[K.S_FAULTS]),
+                           lambda self, v: self._s.__setitem__(K.S_FAULTS, float(v)),
+                           doc='Steps refused for a bad input.')
 
     def reset(self, y=None, ydot=0.0):
         """Zero the output; re-initialise the observer at y (or on the next step)."""
@@ -151,6 +184,18 @@ class ChannelController:
         """
         self.u = float(u)
         self.limiter.last = self.u
+
+    def fault_text(self, bad):
+        """The fault message of :func:`~.kernel.channel_step`'s bad-input mask ``bad``."""
+        names = [n for i, n in enumerate(K.BAD_NAMES) if bad & (1 << i)]
+        return f'{self.gains.name}: non-finite ' + ','.join(names)
+
+    def telemetry_from_state(self, fault=''):
+        """The ChannelTelemetry of the state row (after :func:`~.kernel.channel_step`)."""
+        s = self._s
+        return ChannelTelemetry(float(s[K.S_T_X1]), float(s[K.S_T_X2]), float(s[K.S_T_X3]),
+                                float(s[K.S_T_B1]), float(s[K.S_T_B2]), float(s[K.S_T_B3]),
+                                float(s[K.S_T_S]), float(s[K.S_T_U]), fault)
 
     def step(self, x_g, xd_g, xdd_g, y, ydot, dt):
         """Compute the channel output.
@@ -174,50 +219,21 @@ class ChannelController:
         telemetry : ChannelTelemetry
             ``fault`` names the bad input, if any.
         """
-        # fast path: a finite sum means every term is finite (NaN/inf propagate); anything
-        # else (None, a non-finite value, an overflowing sum) takes the per-input check
-        try:
-            ok = math.isfinite(x_g + xd_g + xdd_g + y + dt
-                               + (ydot if self.uses_rate else 0.0)) and dt > 0.0
-        except TypeError:
-            ok = False
-        bad = None
-        if not ok:
-            vals = (x_g, xd_g, xdd_g, y, dt) + ((ydot,) if self.uses_rate else ())
-            bad = [n for n, v in zip(('x_g', 'xd_g', 'xdd_g', 'y', 'dt', 'ydot'), vals)
-                   if v is None or not math.isfinite(v)]
-            if not bad and not dt > 0.0:
-                bad = ['dt']
-        if bad:
+        vals = (x_g, xd_g, xdd_g, y, dt, ydot if self.uses_rate else 0.0)
+        if any(v is None for v in vals):     # None is a bad input too (named like a NaN)
+            bad = sum(1 << i for i, v in enumerate(vals) if v is None
+                      or not math.isfinite(v))
             self.fault_count += 1
             t = self.telemetry
             self.telemetry = ChannelTelemetry(t.x1_hat, t.x2_hat, t.x3_hat, t.beta1, t.beta2,
-                                              t.beta3, t.s, self.u,
-                                              fault=f'{self.gains.name}: non-finite ' + ','.join(bad))
+                                              t.beta3, t.s, self.u, fault=self.fault_text(bad))
             return self.u, self.telemetry
-        g = self.gains
-        if self.observer is None:
-            x1, x2 = y, ydot
-            s = g.c * (x_g - x1) + (xd_g - x2)                       # eq. 5
-            sw = switching(s, g.boundary_layer)
-            x3 = self._dm - self._dr * sw                            # d̂ from [dL, dU]
-            b = (0.0, 0.0, 0.0)
-        elif self.gyro:
-            x3 = self.observer.update(y, ydot, self.u, dt, x_g)     # reduced-order ESO
-            x1, x2 = y, ydot                                         # measured angle and rate
-            s = g.c * (x_g - x1) + (xd_g - x2)                       # eq. 19, x̂1 = y, x̂2 = ẏ
-            sw = switching(s, g.boundary_layer)
-            b = self.observer.beta
-        else:
-            if self.controller_type == 'feso_smc':
-                x1, x2, x3 = self.observer.update(y, self.u, dt, x_g)   # eq. 13 / 16
-            else:
-                x1, x2, x3 = self.observer.update(y, self.u, dt)        # eq. 13
-            s = g.c * (x_g - x1) + (xd_g - x2)                       # eq. 19
-            sw = switching(s, g.boundary_layer)
-            b = tuple(self.observer.beta)
-        u_raw = (g.epsilon * sw + g.k * s + xdd_g + g.c * (xd_g - x2) - x3) / g.b0  # eq. 12/18
-        u = self.limiter.apply(u_raw, dt)
-        self.u = u
-        self.telemetry = ChannelTelemetry(x1, x2, x3, b[0], b[1], b[2], s, u)
-        return u, self.telemetry
+        bad = K.channel_step(self._p, self._s, self._cells, float(x_g), float(xd_g),
+                             float(xdd_g), float(y), float(vals[5]), float(dt))
+        if bad:
+            t = self.telemetry
+            self.telemetry = ChannelTelemetry(t.x1_hat, t.x2_hat, t.x3_hat, t.beta1, t.beta2,
+                                              t.beta3, t.s, self.u, fault=self.fault_text(bad))
+            return self.u, self.telemetry
+        self.telemetry = self.telemetry_from_state()
+        return self.telemetry.u, self.telemetry
