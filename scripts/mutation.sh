@@ -62,7 +62,7 @@ run_target() {
   # The plant's hot path is a numba kernel (heli_sim_pkg/plant/kernel.py): mutants run as Python
   # (the same source; compiling every mutant would take longer than the tests). mutmut does not
   # mutate decorated functions, hence the kernel is compiled by a call, not a decorator.
-  if [ "$target" = plant ]; then local -x NUMBA_DISABLE_JIT=1; fi
+  local -x NUMBA_DISABLE_JIT=1     # both cores have a numba kernel: mutants run as Python
   local work
   work="$(mktemp -d "${TMPDIR:-/tmp}/heli_mutation_${target}.XXXXXX")"
   WORKDIRS+=("$work")

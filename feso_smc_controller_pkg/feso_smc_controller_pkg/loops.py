@@ -1,6 +1,6 @@
 """Loop answerers: the per-step logic the controller nodes and the in-process runner share.
 
-Pure Python (no rclpy, no ROS messages): plain dicts/tuples in, plain dataclasses out, so a
+Pure Python (no rclpy, no ROS messages): plain dicts/tuples in, plain named tuples out, so a
 lockstep graph run and an in-process run execute exactly the same code (docs/graph.md,
 docs/control.md).
 
@@ -123,18 +123,19 @@ def _vec(d, key, where):
         v = d[key]
     except KeyError:
         raise ValueError(f'{where}: missing key {key!r}') from None
-    return tuple(float(x) for x in v)
+    return tuple(map(float, v))
+
+
+_NAN6 = (NAN,) * 6
 
 
 def _tel(names, refs, meas, core_tel, observer):
-    out = []
-    for n, r, m, t in zip(names, refs, meas, core_tel):
-        if observer:
-            out.append(ChannelTelemetry(n, r, m, t.x1_hat, t.x2_hat, t.x3_hat, t.beta1, t.beta2,
-                                        t.beta3, t.s, t.u, t.fault))
-        else:
-            out.append(ChannelTelemetry(n, r, m, NAN, NAN, NAN, NAN, NAN, NAN, t.s, t.u, t.fault))
-    return out
+    # core ChannelTelemetry = (x̂1, x̂2, x̂3, β1, β2, β3, s, u, fault); ours prepends name,
+    # reference and measurement (and has NaN observer fields for the bound types)
+    make = ChannelTelemetry._make
+    if observer:
+        return [make((n, r, m) + t) for n, r, m, t in zip(names, refs, meas, core_tel)]
+    return [make((n, r, m) + _NAN6 + t[6:]) for n, r, m, t in zip(names, refs, meas, core_tel)]
 
 
 class PositionLoop:

@@ -14,12 +14,13 @@ out as CPython's did. Tests: ``test_core_kernel.py`` compares the compiled funct
 own Python source (``.py_func``) bit for bit on random inputs, and the pinned tests of the law
 are unchanged.
 
-``@njit(cache=True)``: the machine code is cached in ``__pycache__`` beside this file, so only
+Compiled with ``njit(cache=True)`` (at the end of this file): the machine code is cached in ``__pycache__`` beside this file, so only
 the first start after a clone or an edit compiles. With ``NUMBA_DISABLE_JIT=1`` (mutation
 testing, ``scripts/mutation.sh core``), or without numba, the same functions run as Python.
 """
 
 import math
+import warnings
 
 import numpy as np
 
@@ -80,27 +81,23 @@ N_POS_STATE = 20
 BAD_NAMES = ('x_g', 'xd_g', 'xdd_g', 'y', 'dt', 'ydot')
 
 
-@njit(cache=True)
-def pmin(a, b):
+def _pmin(a, b):
     """Python's ``min(a, b)``: ``b`` only if ``b < a``."""
     return b if b < a else a
 
 
-@njit(cache=True)
-def pmax(a, b):
+def _pmax(a, b):
     """Python's ``max(a, b)``: ``b`` only if ``b > a``."""
     return b if b > a else a
 
 
-@njit(cache=True)
-def clip_unit(v):
+def _clip_unit(v):
     """``max(-1.0, min(1.0, v))`` as Python evaluates it (NaN gives 1.0)."""
     return pmax(-1.0, pmin(1.0, v))
 
 
 # Fuzzy tuner (eq. 17 and the max-min centroid) --------------------------------------------------
-@njit(cache=True)
-def locate(x):
+def _locate(x):
     """Clip x to [-1, 1]; return (lower level index i in 0..3, weight t of level i+1)."""
     if x <= -1.0:
         return 0, 0.0
@@ -113,8 +110,7 @@ def locate(x):
     return i, p - i
 
 
-@njit(cache=True)
-def _centroid5(s0, s1, s2, s3, s4):
+def __centroid5(s0, s1, s2, s3, s4):
     """Exact area centroid of max_i min(S_i, tri_i(y)) on y in [-1, 1] (fuzzy._centroid)."""
     s = (s0, s1, s2, s3, s4)
     area = 0.0
@@ -164,8 +160,7 @@ def _centroid5(s0, s1, s2, s3, s4):
     return moment / area
 
 
-@njit(cache=True)
-def level_degrees(cells, e, de, table):
+def _level_degrees(cells, e, de, table):
     """Output-level degrees S_0..S_4 of rule table ``table`` (0..2) for clipped inputs e, de.
 
     ``cells[i, j, table]`` holds the output levels of the rules (i, j), (i, j+1), (i+1, j),
@@ -194,8 +189,7 @@ def level_degrees(cells, e, de, table):
     return s
 
 
-@njit(cache=True)
-def fuzzy_output(cells, method, e, de, table):
+def _fuzzy_output(cells, method, e, de, table):
     """Normalised gain change of rule table ``table`` (0..2): eq. 17 or the centroid."""
     s = level_degrees(cells, e, de, table)
     if method == METHOD_CENTROID:
@@ -204,22 +198,19 @@ def fuzzy_output(cells, method, e, de, table):
     return (-s[0] - 0.5 * s[1] + 0.5 * s[3] + s[4]) / (s[0] + s[1] + s[2] + s[3] + s[4])
 
 
-@njit(cache=True)
-def fuzzy_evaluate(cells, method, e, de):
+def _fuzzy_evaluate(cells, method, e, de):
     """(Δβ1, Δβ2, Δβ3) for clipped, finite inputs (FuzzyGainTuner.evaluate)."""
     return (fuzzy_output(cells, method, e, de, 0), fuzzy_output(cells, method, e, de, 1),
             fuzzy_output(cells, method, e, de, 2))
 
 
 # Observers ----------------------------------------------------------------------------------------
-@njit(cache=True)
-def substeps(P, dt):
+def _substeps(P, dt):
     """Euler sub-steps N for a period dt: ceil(dt / h_max), at least 1 (ESO.substeps_for)."""
     return max(1, int(math.ceil(dt / P[P_HMAX] - 1e-9)))
 
 
-@njit(cache=True)
-def eso_reset(P, S, y, ydot):
+def _eso_reset(P, S, y, ydot):
     """x̂ = (y, ẏ, 0), gains nominal, initialised; the tuner's ė history cleared (FESO.reset)."""
     S[S_X1] = y
     S[S_X2] = ydot
@@ -232,8 +223,7 @@ def eso_reset(P, S, y, ydot):
     S[S_HAS_EPREV] = 0.0
 
 
-@njit(cache=True)
-def eso_integrate(P, S, y, u, dt):
+def _eso_integrate(P, S, y, u, dt):
     """Eq. 13 with fal (eq. 14), N forward-Euler sub-steps, y and u held (ESO._integrate)."""
     x1 = S[S_X1]
     x2 = S[S_X2]
@@ -269,8 +259,7 @@ def eso_integrate(P, S, y, u, dt):
     S[S_X3] = x3
 
 
-@njit(cache=True)
-def feso_update(P, S, cells, y, u, dt, x_g, tune):
+def _feso_update(P, S, cells, y, u, dt, x_g, tune):
     """One observer period: eq. 16 gain update (``tune``), then eq. 13 (FESO.update, ESO.update).
 
     The tuner's e: x̂1 − y, y − x̂1 or x_g − y (P_ERROR); ė the backward difference (0 first).
@@ -300,8 +289,7 @@ def feso_update(P, S, cells, y, u, dt, x_g, tune):
     eso_integrate(P, S, y, u, dt)
 
 
-@njit(cache=True)
-def reduced_reset(P, S, ydot, have_ydot):
+def _reduced_reset(P, S, ydot, have_ydot):
     """x̂3 = 0, β3 nominal; the next update records ẏ (or this one, ``have_ydot``)."""
     S[S_X3] = 0.0
     S[S_INNOV] = 0.0
@@ -313,14 +301,12 @@ def reduced_reset(P, S, ydot, have_ydot):
     S[S_INIT] = 1.0 if have_ydot else 0.0
 
 
-@njit(cache=True)
-def reduced_bandwidth(P, beta3):
+def _reduced_bandwidth(P, beta3):
     """L = (β3·ζ^(λ2−1))^(1/3) (ReducedESO.bandwidth)."""
     return (beta3 * P[P_L3B]) ** (1.0 / 3.0)
 
 
-@njit(cache=True)
-def reduced_update(P, S, cells, y, ydot, u, dt, x_g):
+def _reduced_update(P, S, cells, y, ydot, u, dt, x_g):
     """One period of the reduced-order ESO (ReducedESO.update); returns x̂3."""
     if S[S_INIT] == 0.0:
         reduced_reset(P, S, ydot, True)
@@ -354,8 +340,7 @@ def reduced_update(P, S, cells, y, ydot, u, dt, x_g):
 
 
 # The channel law -------------------------------------------------------------------------------
-@njit(cache=True)
-def limiter_apply(u, dt, last, has_last, u_min, u_max, rate_max):
+def _limiter_apply(u, dt, last, has_last, u_min, u_max, rate_max):
     """Rate limit |du/dt| <= rate_max from ``last`` (if any), then clip (OutputLimiter.apply)."""
     if has_last and math.isfinite(rate_max):
         step = rate_max * dt
@@ -363,8 +348,7 @@ def limiter_apply(u, dt, last, has_last, u_min, u_max, rate_max):
     return pmin(pmax(u, u_min), u_max)
 
 
-@njit(cache=True)
-def switching(s, boundary_layer):
+def _switching(s, boundary_layer):
     """sgn(s) (0 at 0), or sat(s/φ) if φ > 0 (smc.switching)."""
     if boundary_layer > 0.0:
         v = s / boundary_layer
@@ -372,8 +356,7 @@ def switching(s, boundary_layer):
     return 1.0 if s > 0.0 else (-1.0 if s < 0.0 else 0.0)
 
 
-@njit(cache=True)
-def channel_step(P, S, cells, x_g, xd_g, xdd_g, y, ydot, dt):
+def _channel_step(P, S, cells, x_g, xd_g, xdd_g, y, ydot, dt):
     """One step of a channel's law (ChannelController.step); returns the bad-input mask.
 
     0: u is in S[S_U], the telemetry in S[S_T_X1:S_T_U + 1]. Otherwise bit k names
@@ -452,14 +435,12 @@ def channel_step(P, S, cells, x_g, xd_g, xdd_g, y, ydot, dt):
 
 
 # The cascade --------------------------------------------------------------------------------------
-@njit(cache=True)
-def wrap_pi(a):
+def _wrap_pi(a):
     """Wrap an angle to [−π, π) (Python's float %: the sign of the divisor)."""
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
-@njit(cache=True)
-def euler_rates(phi, theta, p, q, r):
+def _euler_rates(phi, theta, p, q, r):
     """Z-Y-X Euler rates (φ̇, θ̇, ψ̇) from body rates (p, q, r), α̇ = E(φ, θ)·ω (eq. 25/29)."""
     sp = math.sin(phi)
     cp = math.cos(phi)
@@ -468,8 +449,7 @@ def euler_rates(phi, theta, p, q, r):
     return (p + sp * tt * q + cp * tt * r, cp * q - sp * r, (sp * q + cp * r) / ct)
 
 
-@njit(cache=True)
-def all_finite(values):
+def _all_finite(values):
     """True if every value is finite."""
     for v in values:
         if not math.isfinite(v):
@@ -477,8 +457,7 @@ def all_finite(values):
     return True
 
 
-@njit(cache=True)
-def attitude_step(P, S, C, A, AS, phi, theta, psi, p, q, r, roll, pitch, yaw, roll_rate,
+def _attitude_step(P, S, C, A, AS, phi, theta, psi, p, q, r, roll, pitch, yaw, roll_rate,
                   pitch_rate, yaw_rate, roll_acc, pitch_acc, yaw_acc, collective, dt):
     """One attitude step (AttitudeController.step): False (nothing done) on a non-finite input
     or dt <= 0; else the three channels stepped and the blade-pitch command in AS."""
@@ -504,8 +483,7 @@ def attitude_step(P, S, C, A, AS, phi, theta, psi, p, q, r, roll, pitch, yaw, ro
     return True
 
 
-@njit(cache=True)
-def tilt_to_attitude(u_x, u_y, yaw_rad):
+def _tilt_to_attitude(u_x, u_y, yaw_rad):
     """NED tilt demand (rad) -> (roll, pitch) commands (rad) at heading ψ."""
     c = math.cos(yaw_rad)
     s = math.sin(yaw_rad)
@@ -514,15 +492,13 @@ def tilt_to_attitude(u_x, u_y, yaw_rad):
     return u_r, -u_f
 
 
-@njit(cache=True)
-def _set_applied(S, u):
+def __set_applied(S, u):
     S[S_U] = u
     S[S_LAST] = u
     S[S_HAS_LAST] = 1.0
 
 
-@njit(cache=True)
-def position_step(P, S, C, Q, QS, pn, pe, pd, vn, ve, vd, phi, theta, psi, rpn, rpe, rpd, rvn,
+def _position_step(P, S, C, Q, QS, pn, pe, pd, vn, ve, vd, phi, theta, psi, rpn, rpe, rpd, rvn,
                   rve, rvd, ran, rae, rad, ryaw, ryaw_rate, dt):
     """One position + velocity step (PositionVelocityController.step): False (nothing done) on
     a non-finite input or dt <= 0; else the six channels stepped and the setpoint in QS."""
@@ -608,3 +584,51 @@ def position_step(P, S, C, Q, QS, pn, pe, pd, vn, ve, vd, phi, theta, psi, rpn, 
     QS[QS_OUT_TILT0] = tilt0
     QS[QS_OUT_TILT1] = tilt1
     return True
+
+
+def _compile(py_func):
+    """njit(cache=True), or njit without a cache when no cache directory is writable.
+
+    numba caches in ``__pycache__`` beside this file, else in ``NUMBA_CACHE_DIR`` / the user's
+    cache directory; when none is writable it refuses ``cache=True`` with a RuntimeError: then
+    the kernel is compiled at each start (a few seconds, same code). Not mutated: mutation
+    testing runs with the JIT disabled, where this function cannot act.
+    """
+    # pragma: no mutate block
+    try:
+        return njit(cache=True)(py_func)
+    except RuntimeError as exc:
+        warnings.warn(f'feso_smc_controller_pkg.core.kernel: numba cannot cache '
+                      f'{py_func.__name__} ({exc}); it is compiled at each start',
+                      RuntimeWarning, stacklevel=2)
+        return njit(py_func)
+
+
+# Compiled here, not with a decorator: mutmut (scripts/mutation.sh core) does not mutate
+# decorated functions, and with NUMBA_DISABLE_JIT=1 (set there) njit returns the Python function
+# itself. The functions call each other through these names (compiled calls inside numba).
+pmin = _compile(_pmin)
+pmax = _compile(_pmax)
+clip_unit = _compile(_clip_unit)
+locate = _compile(_locate)
+_centroid5 = _compile(__centroid5)
+level_degrees = _compile(_level_degrees)
+fuzzy_output = _compile(_fuzzy_output)
+fuzzy_evaluate = _compile(_fuzzy_evaluate)
+substeps = _compile(_substeps)
+eso_reset = _compile(_eso_reset)
+eso_integrate = _compile(_eso_integrate)
+feso_update = _compile(_feso_update)
+reduced_reset = _compile(_reduced_reset)
+reduced_bandwidth = _compile(_reduced_bandwidth)
+reduced_update = _compile(_reduced_update)
+limiter_apply = _compile(_limiter_apply)
+switching = _compile(_switching)
+channel_step = _compile(_channel_step)
+wrap_pi = _compile(_wrap_pi)
+euler_rates = _compile(_euler_rates)
+all_finite = _compile(_all_finite)
+attitude_step = _compile(_attitude_step)
+tilt_to_attitude = _compile(_tilt_to_attitude)
+_set_applied = _compile(__set_applied)
+position_step = _compile(_position_step)
