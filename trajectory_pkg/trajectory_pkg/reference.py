@@ -25,6 +25,14 @@ def reference_at(trajectory, t_s):
                 'yaw_acc_rad_s2': float(a.accels_rad_s2[2]), 'attitude_mode': True,
                 'attitude_rad': att, 'attitude_rate_rad_s': _t3(a.rates_rad_s),
                 'attitude_acc_rad_s2': _t3(a.accels_rad_s2)}
+    fast = getattr(trajectory, 'sample_floats', None)
+    if fast is not None:             # the same numbers as sample(), without numpy arrays
+        pos, vel, acc, yaw, yaw_rate, yaw_acc = fast(t_s)
+        return {'position_ned': pos, 'velocity_ned': vel, 'accel_ned': acc,
+                'yaw_rad': float(yaw), 'yaw_rate_rad_s': float(yaw_rate),
+                'yaw_acc_rad_s2': float(yaw_acc), 'attitude_mode': False,
+                'attitude_rad': _ZERO3, 'attitude_rate_rad_s': _ZERO3,
+                'attitude_acc_rad_s2': _ZERO3}
     r = trajectory.sample(t_s)
     return {'position_ned': _t3(r.position_ned), 'velocity_ned': _t3(r.velocity_ned),
             'accel_ned': _t3(r.accel_ned), 'yaw_rad': float(r.yaw_rad),

@@ -266,20 +266,28 @@ class Figure8Climb:
 
     def sample(self, t_s: float) -> ReferenceSample:
         """Reference at time ``t_s`` (s)."""
+        pos, vel, acc, yaw, yaw_rate, yaw_acc = self.sample_floats(t_s)
+        return ReferenceSample(np.array(pos), np.array(vel), np.array(acc), yaw, yaw_rate,
+                               yaw_acc)
+
+    def sample_floats(self, t_s: float):
+        """:meth:`sample` as plain floats: (position, velocity, acceleration 3-tuples, yaw,
+        yaw rate, yaw acceleration); the same numbers, without building arrays."""
         tau, tau_d, tau_dd = self.progress(t_s)
         w, a, b = self.omega_rad_s, self._a, self._b
         phi = w * tau
         sp, cp = math.sin(phi), math.cos(phi)
         s2p, c2p = math.sin(2.0 * phi), math.cos(2.0 * phi)
         # derivatives of the path with respect to tau
-        p = np.array([a * sp, b * s2p, -self.climb_rate_m_s * tau])
-        dp = np.array([a * w * cp, 2.0 * b * w * c2p, -self.climb_rate_m_s])
-        ddp = np.array([-a * w * w * sp, -4.0 * b * w * w * s2p, 0.0])
-        pos = self.start_ned + p
-        vel = dp * tau_d
-        acc = ddp * tau_d * tau_d + dp * tau_dd
+        p = (a * sp, b * s2p, -self.climb_rate_m_s * tau)
+        dp = (a * w * cp, 2.0 * b * w * c2p, -self.climb_rate_m_s)
+        ddp = (-a * w * w * sp, -4.0 * b * w * w * s2p, 0.0)
+        s0, s1, s2 = self.start_ned.tolist()
+        pos = (s0 + p[0], s1 + p[1], s2 + p[2])
+        vel = (dp[0] * tau_d, dp[1] * tau_d, dp[2] * tau_d)
+        acc = tuple(ddp[i] * tau_d * tau_d + dp[i] * tau_dd for i in range(3))
         if self.yaw_mode == 'fixed':
-            return ReferenceSample(pos, vel, acc, wrap_angle_rad(self.yaw_rad), 0.0, 0.0)
+            return pos, vel, acc, wrap_angle_rad(self.yaw_rad), 0.0, 0.0
         # heading of the horizontal tangent, derivatives with respect to phi
         x1, y1 = a * cp, 2.0 * b * c2p             # d/dphi
         x2, y2 = -a * sp, -4.0 * b * s2p           # d2/dphi2
@@ -295,7 +303,7 @@ class Figure8Climb:
         yaw = wrap_angle_rad(math.atan2(y1, x1) + self.yaw_rad)
         yaw_rate = dpsi * phi_d
         yaw_acc = ddpsi * phi_d * phi_d + dpsi * phi_dd
-        return ReferenceSample(pos, vel, acc, yaw, yaw_rate, yaw_acc)
+        return pos, vel, acc, yaw, yaw_rate, yaw_acc
 
 
 class _Segments:

@@ -233,11 +233,12 @@ def telemetry_rows(channels, S):
     out = []
     for ch, row in zip(channels, S[:, K.S_T_X1:K.S_T_BAD + 1].tolist()):
         bad = int(row[8])
-        t = ChannelTelemetry(row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7],
-                             ch.fault_text(bad) if bad else '')
-        ch.telemetry = t
-        out.append(t)
+        row[8] = ch.fault_text(bad) if bad else ''
+        out.append(_new_tuple(ChannelTelemetry, row))
     return tuple(out)
+
+
+_new_tuple = tuple.__new__     # builds a NamedTuple from a sequence without its Python __new__
 
 
 class PositionVelocityController:

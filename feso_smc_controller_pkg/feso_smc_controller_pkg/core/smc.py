@@ -11,6 +11,8 @@ from . import kernel as K
 from .gains import BOUND_TYPES, CONTROLLER_TYPES, ChannelGains
 from .observer import _NO_CELLS, ESO, FESO, ReducedESO
 
+_new_tuple = tuple.__new__     # builds a NamedTuple from a sequence without its Python __new__
+
 __all__ = ['ChannelTelemetry', 'switching', 'OutputLimiter', 'ChannelController']
 
 
@@ -154,7 +156,6 @@ class ChannelController:
                        is not None else _NO_CELLS)
         self.u = 0.0
         self.limiter.reset(0.0)  # the output starts at 0: the rate limit applies from step 1
-        self.telemetry = ChannelTelemetry(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
         self.fault_count = 0
 
     u = property(lambda self: float(self._s[K.S_U]),
@@ -190,12 +191,13 @@ class ChannelController:
         names = [n for i, n in enumerate(K.BAD_NAMES) if bad & (1 << i)]
         return f'{self.gains.name}: non-finite ' + ','.join(names)
 
-    def telemetry_from_state(self, fault=''):
-        """The ChannelTelemetry of the state row (after :func:`~.kernel.channel_step`)."""
-        s = self._s
-        return ChannelTelemetry(float(s[K.S_T_X1]), float(s[K.S_T_X2]), float(s[K.S_T_X3]),
-                                float(s[K.S_T_B1]), float(s[K.S_T_B2]), float(s[K.S_T_B3]),
-                                float(s[K.S_T_S]), float(s[K.S_T_U]), fault)
+    @property
+    def telemetry(self):
+        """ChannelTelemetry of the last step (from the state row; zeros before the first)."""
+        row = self._s[K.S_T_X1:K.S_T_BAD + 1].tolist()
+        bad = int(row[8])
+        row[8] = self.fault_text(bad) if bad else ''
+        return _new_tuple(ChannelTelemetry, row)
 
     def step(self, x_g, xd_g, xdd_g, y, ydot, dt):
         """Compute the channel output.
@@ -221,19 +223,12 @@ class ChannelController:
         """
         vals = (x_g, xd_g, xdd_g, y, dt, ydot if self.uses_rate else 0.0)
         if any(v is None for v in vals):     # None is a bad input too (named like a NaN)
-            bad = sum(1 << i for i, v in enumerate(vals) if v is None
-                      or not math.isfinite(v))
-            self.fault_count += 1
-            t = self.telemetry
-            self.telemetry = ChannelTelemetry(t.x1_hat, t.x2_hat, t.x3_hat, t.beta1, t.beta2,
-                                              t.beta3, t.s, self.u, fault=self.fault_text(bad))
-            return self.u, self.telemetry
-        bad = K.channel_step(self._p, self._s, self._cells, float(x_g), float(xd_g),
-                             float(xdd_g), float(y), float(vals[5]), float(dt))
-        if bad:
-            t = self.telemetry
-            self.telemetry = ChannelTelemetry(t.x1_hat, t.x2_hat, t.x3_hat, t.beta1, t.beta2,
-                                              t.beta3, t.s, self.u, fault=self.fault_text(bad))
-            return self.u, self.telemetry
-        self.telemetry = self.telemetry_from_state()
-        return self.telemetry.u, self.telemetry
+            st = self._s
+            st[K.S_FAULTS] += 1.0
+            st[K.S_T_U] = st[K.S_U]
+            st[K.S_T_BAD] = sum(1 << i for i, v in enumerate(vals)
+                                if v is None or not math.isfinite(v))
+        else:
+            K.channel_step(self._p, self._s, self._cells, float(x_g), float(xd_g),
+                           float(xdd_g), float(y), float(vals[5]), float(dt))
+        return self.u, self.telemetry
