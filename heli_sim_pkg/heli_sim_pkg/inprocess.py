@@ -16,6 +16,8 @@ No rclpy, no DDS. Step k (exactly the graph's order):
 The loops are :mod:`feso_smc_controller_pkg.loops`, the same code the controller nodes run.
 """
 
+import gc
+import itertools
 import math
 import time
 from dataclasses import dataclass, field
@@ -123,6 +125,13 @@ def _message_floats(out):
             'velocity_body_m_s': (float(vb[0]), float(vb[1]), float(vb[2])),
             'euler_rad': (float(e[0]), float(e[1]), float(e[2])),
             'body_rates_rad_s': (float(w[0]), float(w[1]), float(w[2]))}
+
+
+def _rows_array(rows, width):
+    """(len(rows), width) float array of equal-length rows (np.fromiter: ~10x faster than
+    np.array on a list of tuples, the same values)."""
+    return np.fromiter(itertools.chain.from_iterable(rows), dtype=float,
+                       count=len(rows) * width).reshape(-1, width)
 
 
 def _wrap(a):
@@ -240,6 +249,21 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
     -------
     RunResult
     """
+    # A run allocates ~20 small containers per step into growing record lists and makes no
+    # reference cycles: the cyclic garbage collector, which would rescan those lists every few
+    # hundred allocations (30-40 % of a 60-s run measured), is paused for the run, then restored.
+    gc_was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates,
+                             params, plant_overrides, profile, seed)
+    finally:
+        if gc_was_enabled:
+            gc.enable()
+
+
+def _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates, params,
+                  plant_overrides, profile, seed):
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
     r = _rates(scenario, rates)
@@ -339,14 +363,14 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
             break
     wall = time.perf_counter() - wall0
     cpu = time.process_time() - cpu0
-    S = np.array(rec_s, dtype=float).reshape(-1, 12)
-    E = np.array(rec_e, dtype=float).reshape(-1, 12) if sensing else S
-    R = np.array(rec_r, dtype=float).reshape(-1, 6)
-    C = np.array(rec_c, dtype=float).reshape(-1, 8)
+    S = _rows_array(rec_s, 12)
+    E = _rows_array(rec_e, 12) if sensing else S
+    R = _rows_array(rec_r, 6)
+    C = _rows_array(rec_c, 8)
     nan_row = (math.nan,) * len(TEL_FIELDS)
-    tel = {n: np.array([nan_row if ch is None else
-                        (ch.reference, ch.measurement, ch.x1_hat, ch.x2_hat, ch.x3_hat, ch.beta1,
-                         ch.beta2, ch.beta3, ch.s, ch.u) for ch in v[:k_done]], dtype=float)
+    # loops.ChannelTelemetry = (name, *TEL_FIELDS, fault): fields 1..10 in TEL_FIELDS order
+    tel = {n: _rows_array([nan_row if ch is None else ch[1:11] for ch in v[:k_done]],
+                          len(TEL_FIELDS))
            for n, v in tel_rows.items()}
     res = RunResult(scenario.name, controller_type, str(gains), np.array(rec_t, dtype=float),
                     S[:, 0:3], S[:, 3:6], S[:, 6:9], S[:, 9:12], R[:, 0:3], R[:, 3:6],
