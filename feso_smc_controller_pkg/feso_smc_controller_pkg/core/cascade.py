@@ -121,13 +121,13 @@ def euler_rates(euler_rad, body_rates):
     return K.euler_rates(float(phi), float(theta), float(p), float(q), float(r))
 
 
-def _rows(channels_gains, law, substep_safety):
+def _rows(channels_gains, laws, substep_safety):
     """Channel controllers whose compiled-law rows are the rows of stacked (P, S, C) arrays."""
     n = len(channels_gains)
     P, S = np.zeros((n, K.N_PARAMS)), np.zeros((n, K.N_STATE))
     C = np.zeros((n, 4, 4, 3, 4), dtype=np.int64)
     chans = []
-    for i, g in enumerate(channels_gains):
+    for i, (g, law) in enumerate(zip(channels_gains, laws)):
         ch = ChannelController(g, law, substep_safety, rows=(P[i], S[i]))
         C[i] = ch._cells
         chans.append(ch)
@@ -164,8 +164,8 @@ class AttitudeController:
         self.config = config
         loop = config.attitude
         self.controller_type = loop.controller_type
-        self.channels, self._P, self._S, self._C = _rows(loop.channels, loop.controller_type,
-                                                         substep_safety)
+        self.channels, self._P, self._S, self._C = _rows(
+            loop.channels, [loop.controller_type] * len(loop.channels), substep_safety)
         self._A = np.zeros(K.N_ATT_PARAMS)
         self._A[K.A_K0:K.A_K2 + 1] = config.output_to_blade_pitch
         self._A[K.A_TRIM0:K.A_TRIM2 + 1] = config.trim_rad
@@ -267,13 +267,10 @@ class PositionVelocityController:
             raise ValueError(f'PositionVelocityController: config must be PositionConfig, '
                              f'got {type(config)}')
         self.config = config
-        law = outer_law(config.position.controller_type)
-        if outer_law(config.velocity.controller_type) != law:
-            raise ValueError('PositionVelocityController: the position and velocity loops must '
-                             f'run one law, got {config.position.controller_type!r} and '
-                             f'{config.velocity.controller_type!r}')
+        laws = ([outer_law(config.position.controller_type)] * len(config.position.channels)
+                + [outer_law(config.velocity.controller_type)] * len(config.velocity.channels))
         chans, self._P, self._S, self._C = _rows(config.position.channels
-                                                 + config.velocity.channels, law, substep_safety)
+                                                 + config.velocity.channels, laws, substep_safety)
         self.position, self.velocity = chans[:3], chans[3:]
         self.fault_count = 0
         # integrated commands of the rate modes (docs/control.md, "Cascade options")

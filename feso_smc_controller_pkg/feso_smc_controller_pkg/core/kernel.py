@@ -122,7 +122,7 @@ def __centroid5(s0, s1, s2, s3, s4):
         if sa == 0.0 and sb == 0.0:
             continue
         g = -1.0 + 0.5 * m
-        # sorted(set(...)) of the seven break points
+        # the seven break points of the two clipped triangles, sorted (insertion sort)
         cand[0] = 0.0
         cand[1] = 1.0
         cand[2] = 0.5
@@ -137,26 +137,24 @@ def __centroid5(s0, s1, s2, s3, s4):
                 cand[b + 1] = cand[b]
                 b -= 1
             cand[b + 1] = v
-        have_prev = False
-        prev_y = 0.0
-        prev_mu = 0.0
-        for c in range(7):
+        # every break point is in [0, 1] (S_i in [0, 1]); a repeated one makes a zero-width
+        # segment that adds exactly 0.0, so neither the range check nor the set of the Python
+        # version (sorted(set(...))) is needed for the same bits
+        prev_y = g + 0.5 * cand[0]
+        a1 = sa if sa < 1.0 - cand[0] else 1.0 - cand[0]
+        b1 = sb if sb < cand[0] else cand[0]
+        prev_mu = a1 if a1 > b1 else b1
+        for c in range(1, 7):
             tt = cand[c]
-            if c > 0 and tt == cand[c - 1]:
-                continue
-            if tt < 0.0 or tt > 1.0:
-                continue
             a1 = sa if sa < 1.0 - tt else 1.0 - tt
             b1 = sb if sb < tt else tt
             mu = a1 if a1 > b1 else b1
             y = g + 0.5 * tt
-            if have_prev:
-                h = y - prev_y
-                area += 0.5 * h * (prev_mu + mu)
-                moment += h / 6.0 * (prev_mu * (2.0 * prev_y + y) + mu * (prev_y + 2.0 * y))
+            h = y - prev_y
+            area += 0.5 * h * (prev_mu + mu)
+            moment += h / 6.0 * (prev_mu * (2.0 * prev_y + y) + mu * (prev_y + 2.0 * y))
             prev_y = y
             prev_mu = mu
-            have_prev = True
     return moment / area
 
 
@@ -224,7 +222,7 @@ def _eso_reset(P, S, y, ydot):
 
 
 def _eso_integrate(P, S, y, u, dt):
-    """Eq. 13 with fal (eq. 14), N forward-Euler sub-steps, y and u held (ESO._integrate)."""
+    """Eq. 13 with fal (eq. 14), N forward-Euler sub-steps, y and u held (the ESO's period)."""
     x1 = S[S_X1]
     x2 = S[S_X2]
     x3 = S[S_X3]

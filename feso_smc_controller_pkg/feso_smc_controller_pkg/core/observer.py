@@ -224,9 +224,6 @@ class ESO:
         """Set the estimates to (y, ydot, 0) and the gains to nominal."""
         K.eso_reset(self._p, self._s, float(y), float(ydot))
 
-    def _integrate(self, y, u, dt):
-        K.eso_integrate(self._p, self._s, float(y), float(u), float(dt))
-
     def update(self, y, u, dt):
         """Advance the observer over one period.
 
