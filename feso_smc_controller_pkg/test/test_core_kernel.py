@@ -139,17 +139,47 @@ def test_position_step_compiled_equals_python(modes, ctype):
             _same(a, b, (modes, ctype, k))
 
 
-@needs_jit
 def test_small_helpers_keep_pythons_tie_and_nan_rules():
+    # runs compiled and with the JIT disabled (mutation testing): the helpers themselves
     # min/max: the first argument wins a tie (signed zeros), NaN comparisons are False
     for f, pf in ((K.pmin, min), (K.pmax, max)):
         for a, b in ((0.0, -0.0), (-0.0, 0.0), (1.0, 2.0), (2.0, 1.0), (math.nan, 1.0),
                      (1.0, math.nan)):
             _same(f(a, b), pf(a, b), (f, a, b))
-            _same(f.py_func(a, b), pf(a, b), (f, a, b))
+            _same(getattr(f, 'py_func', f)(a, b), pf(a, b), (f, a, b))
     assert K.clip_unit(math.nan) == 1.0 and K.clip_unit(-7.0) == -1.0
-    for a in (-7.0, -math.pi, -1e-300, 0.0, -0.0, 3.0, 4.0, math.pi, 1e6):
+    assert K.clip_unit(7.0) == 1.0 and K.clip_unit(-0.25) == -0.25
+    for a in (-7.0, -math.pi, -1e-300, 0.0, -0.0, 3.0, 4.0, math.pi, 1e6, 2.5, -2.5):
         _same(K.wrap_pi(a), (a + math.pi) % (2.0 * math.pi) - math.pi, a)
+
+
+@pytest.mark.parametrize('kind', ['feso', 'reduced'])
+def test_observers_use_their_tuners_method(kind):
+    """A centroid tuner changes the β steps (the method reaches the compiled tuner)."""
+    from feso_smc_controller_pkg.core.observer import FESO, ReducedESO
+    out = {}
+    for method in ('weighted_average', 'centroid'):
+        t = FuzzyGainTuner(method=method)
+        if kind == 'feso':
+            o = FESO(1.0, 4.0, 4.0, 2.0, 1.0, e_scale=1.0, de_scale=1.0,
+                     delta_scale=(1.0, 1.0, 1.0), beta_lo_ratio=0.5, beta_hi_ratio=1.5,
+                     tuner=t, error='tracking')
+        else:
+            o = ReducedESO(1.0, 8.0, 1.0, e_scale=1.0, de_scale=1.0, delta_scale3=1.0,
+                           beta_lo_ratio=0.5, beta_hi_ratio=1.5, tuner=t, error='tracking')
+        betas = []
+        for y, xg in ((0.0, 0.0), (0.3, 0.0), (0.1, 0.0)):
+            o.update(y, 0.0, 0.0, 0.25, x_g=xg) if kind == 'reduced' else o.update(y, 0.0, 0.25, x_g=xg)
+            betas.append(tuple(o.beta))
+        out[method] = betas
+        # the first tuned step by hand: e = x_g − y = −0.3, ė = −1.2 → clipped (−0.3, −1)
+        d = t.evaluate(-0.3, -1.0)
+        if kind == 'feso':
+            assert betas[1] == tuple(min(max(b + dj, lo), hi) for b, dj, (lo, hi)
+                                     in zip(betas[0], d, o.beta_box)), method
+        else:
+            assert betas[1][2] == min(max(betas[0][2] + d[2], o.beta_box[0]), o.beta_box[1])
+    assert out['weighted_average'] != out['centroid']
 
 
 _RUN = '''
