@@ -160,3 +160,21 @@ def test_every_bad_input_is_named_at_once(ctype):
     assert ch.fault_count == 5 and ch.u == 0.0
     u, t = ch.step(0.1, 0.0, 0.0, 0.0, 0.0, 0.01)
     assert t.fault == '' and ch.fault_count == 5 and u == t.u
+
+
+@pytest.mark.parametrize('error', ['innovation', 'tracking'])
+def test_disabled_tuners_keep_the_nominal_gains(error):
+    from feso_smc_controller_pkg.core import ESO, FESO, FuzzyGainTuner, ReducedESO
+    r = ReducedESO(1.0, 8.0, 1.0, e_scale=0.5, de_scale=0.5, delta_scale3=2.0, enabled=False,
+                   error=error)
+    on = ReducedESO(1.0, 8.0, 1.0, e_scale=0.5, de_scale=0.5, delta_scale3=2.0, error=error)
+    f = FESO(1.0, 4.0, 4.0, 2.0, 1.0, e_scale=0.5, de_scale=0.5, delta_scale=(1.0, 1.0, 1.0),
+             enabled=False, error=error)
+    e = ESO(1.0, 4.0, 4.0, 2.0, 1.0)
+    for k, y in enumerate((0.0, 0.4, -0.3, 0.9)):
+        r.update(y, 0.2 * k, 0.1, 0.05, x_g=0.0)
+        on.update(y, 0.2 * k, 0.1, 0.05, x_g=0.0)
+        assert f.update(y, 0.1, 0.05, x_g=0.0) == e.update(y, 0.1, 0.05)
+    assert r.beta3 == 8.0 and on.beta3 != 8.0 and f.beta == [4.0, 4.0, 2.0]
+    assert FuzzyGainTuner(method='centroid').method == 'centroid'
+    assert FuzzyGainTuner().method == 'weighted_average'

@@ -115,36 +115,33 @@ def __centroid5(s0, s1, s2, s3, s4):
     s = (s0, s1, s2, s3, s4)
     area = 0.0
     moment = 0.0
-    cand = np.empty(7)
+    cand = np.empty(6)
     for m in range(4):
         sa = s[m]
         sb = s[m + 1]
         if sa == 0.0 and sb == 0.0:
             continue
         g = -1.0 + 0.5 * m
-        # the seven break points of the two clipped triangles, sorted (insertion sort)
-        cand[0] = 0.0
-        cand[1] = 1.0
-        cand[2] = 0.5
-        cand[3] = 1.0 - sa
-        cand[4] = sb
-        cand[5] = sa
-        cand[6] = 1.0 - sb
-        for a in range(1, 7):
+        # the break points of the two clipped triangles on t in [0, 1]: t = 0 first (every other
+        # one is >= 0, as S_i is in [0, 1]), the other six sorted (insertion sort); a repeated
+        # one makes a zero-width segment that adds exactly 0.0, so the set of the Python
+        # version (sorted(set(...))) is not needed for the same bits
+        cand[0] = 1.0
+        cand[1] = 0.5
+        cand[2] = 1.0 - sa
+        cand[3] = sb
+        cand[4] = sa
+        cand[5] = 1.0 - sb
+        for a in range(1, 6):
             v = cand[a]
             b = a - 1
             while b >= 0 and cand[b] > v:
                 cand[b + 1] = cand[b]
                 b -= 1
             cand[b + 1] = v
-        # every break point is in [0, 1] (S_i in [0, 1]); a repeated one makes a zero-width
-        # segment that adds exactly 0.0, so neither the range check nor the set of the Python
-        # version (sorted(set(...))) is needed for the same bits
-        prev_y = g + 0.5 * cand[0]
-        a1 = sa if sa < 1.0 - cand[0] else 1.0 - cand[0]
-        b1 = sb if sb < cand[0] else cand[0]
-        prev_mu = a1 if a1 > b1 else b1
-        for c in range(1, 7):
+        prev_y = g               # t = 0: mu = max(min(sa, 1), min(sb, 0)) = sa
+        prev_mu = sa
+        for c in range(6):
             tt = cand[c]
             a1 = sa if sa < 1.0 - tt else 1.0 - tt
             b1 = sb if sb < tt else tt

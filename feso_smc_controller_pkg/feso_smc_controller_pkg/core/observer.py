@@ -297,8 +297,7 @@ class FESO(ESO):
         P[K.P_ESC], P[K.P_DESC] = self.e_scale, self.de_scale
         P[K.P_DS1], P[K.P_DS2], P[K.P_DS3] = self.delta_scale
         P[K.P_ERROR] = TUNER_ERRORS.index(error)
-        P[K.P_ENABLED] = 1.0 if self.enabled else 0.0
-        P[K.P_METHOD] = self.tuner.method_code
+        P[K.P_METHOD] = self.tuner.method_code      # (enabled is an argument of feso_update)
         self._e_prev = None
 
     @property
