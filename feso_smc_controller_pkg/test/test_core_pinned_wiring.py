@@ -178,3 +178,38 @@ def test_disabled_tuners_keep_the_nominal_gains(error):
     assert r.beta3 == 8.0 and on.beta3 != 8.0 and f.beta == [4.0, 4.0, 2.0]
     assert FuzzyGainTuner(method='centroid').method == 'centroid'
     assert FuzzyGainTuner().method == 'weighted_average'
+
+
+def test_a_channel_fault_inside_the_cascade_is_named_and_counted():
+    """A rate that overflows to inf in the Euler-rate map (θ near 90°, q = 1e308) is a fault of
+    the channels that read it (smc reads ẏ), named in their telemetry; the loop itself is fine."""
+    chans = tuple(_gains(f'attitude.{n}', i, 'smc', 20.0) for i, n in enumerate(('roll', 'pitch',
+                                                                                 'yaw')))
+    cfg = AttitudeConfig(LoopGains('attitude', 'smc', chans), (1.0, 1.0, 1.0), (0.0, 0.0, 0.0))
+    ctl = AttitudeController(cfg)
+    assert ctl.config is cfg
+    r = ctl.step(VehicleState((0.0,) * 3, (0.0,) * 3, (0.0, 1.5, 0.0), (0.0, 1e308, 1e308)),
+                 AttitudeSetpoint(), 0.005)
+    assert r.fault == ''
+    faults = [t.fault for t in r.telemetry]
+    assert faults[0] == 'attitude.roll: non-finite ydot' and faults[2] == 'attitude.yaw: non-finite ydot'
+    assert [c.fault_count for c in ctl.channels] == [1, faults[1] != '', 1]
+    assert ctl.channels[0].telemetry.fault == faults[0]
+    r = ctl.step(VehicleState((0.0,) * 3, (0.0,) * 3, (0.0, 0.1, 0.0), (0.0, 0.1, 0.0)),
+                 AttitudeSetpoint(), 0.005)
+    assert [t.fault for t in r.telemetry] == ['', '', '']
+
+
+def test_none_inputs_count_once_each_and_hold_the_output():
+    ch = ChannelController(_gains('attitude.roll', 0, 'feso_smc', 20.0), 'feso_smc')
+    u, t = ch.step(0.1, 0.0, 0.0, 0.05, None, 0.01)       # ydot unused by feso_smc: fine
+    assert t.fault == '' and ch.fault_count == 0
+    for n in (1, 2):
+        u2, t2 = ch.step(None, 0.0, 0.0, 0.05, None, 0.01)
+        assert (u2, t2.u, ch.fault_count) == (u, u, n)
+        assert t2.fault == 'attitude.roll: non-finite x_g'
+    cfg = PositionConfig(LoopGains('position', 'smc', tuple(_gains(f'position.{n}', i, 'smc', 1.0)
+                                                             for i, n in enumerate('xyz'))),
+                         LoopGains('velocity', 'smc', tuple(_gains(f'velocity.{n}', i, 'smc', 9.0)
+                                                             for i, n in enumerate('xyz'))))
+    assert PositionVelocityController(cfg).config is cfg
