@@ -51,14 +51,22 @@ def _same(a, b, what):
     assert np.asarray(a, dtype=float).tobytes() == np.asarray(b, dtype=float).tobytes(), what
 
 
+def _both_ways(kernel, rows, copies, *args):
+    """One step compiled on ``rows`` and as Python (``.py_func``) on ``copies``: the same return
+    value and the same bytes in every row afterwards."""
+    assert kernel(*rows, *args) == kernel.py_func(*copies, *args), args
+    for a, b in zip(rows, copies):
+        _same(a, b, args)
+
+
 @needs_jit
 @pytest.mark.parametrize('ctype', ['smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'])
 def test_channel_step_compiled_equals_python(ctype):
     rng = np.random.default_rng(hash(ctype) % 2**32)
     for trial in range(6):
         ch = ChannelController(_gains(rng, f'ch{trial}', ctype), ctype)
-        P, S, C = ch._p, ch._s, ch._cells
-        S2 = S.copy()
+        rows = (ch._p, ch._s, ch._cells)
+        copies = (ch._p, ch._s.copy(), ch._cells)      # only S is written
         for k in range(120):
             args = [float(v) for v in rng.normal(0.0, 0.3, 6)]
             dt = float(rng.choice([0.005, 0.01, 0.0123]))
@@ -66,10 +74,7 @@ def test_channel_step_compiled_equals_python(ctype):
                 args[int(rng.integers(0, 6))] = float(rng.choice([math.nan, math.inf]))
             if k % 53 == 52:
                 dt = float(rng.choice([0.0, -0.005]))
-            bad1 = K.channel_step(P, S, C, *args[:5], dt)
-            bad2 = K.channel_step.py_func(P, S2, C, *args[:5], dt)
-            assert bad1 == bad2
-            _same(S, S2, (ctype, trial, k))
+            _both_ways(K.channel_step, rows, copies, *args[:5], dt)
 
 
 @needs_jit
@@ -105,11 +110,7 @@ def test_attitude_step_compiled_equals_python(ctype):
         x[2] = float(rng.uniform(-4, 4))        # yaw crosses ±π: the unwrap is exercised
         if k % 41 == 40:
             x[int(rng.integers(0, 16))] = math.nan
-        ok1 = K.attitude_step(*rows, *x, 0.005)
-        ok2 = K.attitude_step.py_func(*copies, *x, 0.005)
-        assert ok1 == ok2
-        for a, b in zip(rows, copies):
-            _same(a, b, (ctype, k))
+        _both_ways(K.attitude_step, rows, copies, *x, 0.005)
 
 
 @needs_jit
@@ -132,11 +133,7 @@ def test_position_step_compiled_equals_python(modes, ctype):
         x = [float(v) for v in rng.normal(0.0, 1.0, 20)]
         if k % 29 == 28:
             x[int(rng.integers(0, 20))] = math.inf
-        ok1 = K.position_step(*rows, *x, 0.01)
-        ok2 = K.position_step.py_func(*copies, *x, 0.01)
-        assert ok1 == ok2
-        for a, b in zip(rows, copies):
-            _same(a, b, (modes, ctype, k))
+        _both_ways(K.position_step, rows, copies, *x, 0.01)
 
 
 def test_small_helpers_keep_pythons_tie_and_nan_rules():

@@ -28,14 +28,11 @@ def reference_at(trajectory, t_s):
     fast = getattr(trajectory, 'sample_floats', None)
     if fast is not None:             # the same numbers as sample(), without numpy arrays
         pos, vel, acc, yaw, yaw_rate, yaw_acc = fast(t_s)
-        return {'position_ned': pos, 'velocity_ned': vel, 'accel_ned': acc,
-                'yaw_rad': float(yaw), 'yaw_rate_rad_s': float(yaw_rate),
-                'yaw_acc_rad_s2': float(yaw_acc), 'attitude_mode': False,
-                'attitude_rad': _ZERO3, 'attitude_rate_rad_s': _ZERO3,
-                'attitude_acc_rad_s2': _ZERO3}
-    r = trajectory.sample(t_s)
-    return {'position_ned': _t3(r.position_ned), 'velocity_ned': _t3(r.velocity_ned),
-            'accel_ned': _t3(r.accel_ned), 'yaw_rad': float(r.yaw_rad),
-            'yaw_rate_rad_s': float(r.yaw_rate_rad_s), 'yaw_acc_rad_s2': float(r.yaw_acc_rad_s2),
-            'attitude_mode': False, 'attitude_rad': _ZERO3, 'attitude_rate_rad_s': _ZERO3,
-            'attitude_acc_rad_s2': _ZERO3}
+    else:
+        r = trajectory.sample(t_s)
+        pos, vel, acc = _t3(r.position_ned), _t3(r.velocity_ned), _t3(r.accel_ned)
+        yaw, yaw_rate, yaw_acc = r.yaw_rad, r.yaw_rate_rad_s, r.yaw_acc_rad_s2
+    return {'position_ned': pos, 'velocity_ned': vel, 'accel_ned': acc,
+            'yaw_rad': float(yaw), 'yaw_rate_rad_s': float(yaw_rate),
+            'yaw_acc_rad_s2': float(yaw_acc), 'attitude_mode': False,
+            'attitude_rad': _ZERO3, 'attitude_rate_rad_s': _ZERO3, 'attitude_acc_rad_s2': _ZERO3}

@@ -22,7 +22,7 @@ import numpy as np
 
 from . import kernel as K
 from .gains import AttitudeConfig, PositionConfig
-from .smc import ChannelController, ChannelTelemetry
+from .smc import ChannelController
 
 G_M_S2 = 9.80665  # standard gravity: tilt -> horizontal acceleration at hover (a ≈ g·tilt)
 
@@ -229,16 +229,10 @@ class AttitudeController:
 
 
 def telemetry_rows(channels, S):
-    """The channels' ChannelTelemetry after a compiled step (their state rows ``S``)."""
-    out = []
-    for ch, row in zip(channels, S[:, K.S_T_X1:K.S_T_BAD + 1].tolist()):
-        bad = int(row[8])
-        row[8] = ch.fault_text(bad) if bad else ''
-        out.append(_new_tuple(ChannelTelemetry, row))
-    return tuple(out)
-
-
-_new_tuple = tuple.__new__     # builds a NamedTuple from a sequence without its Python __new__
+    """The channels' ChannelTelemetry after a compiled step (their state rows ``S``, read in
+    one ``tolist``)."""
+    return tuple(ch.telemetry_of(row)
+                 for ch, row in zip(channels, S[:, K.S_T_X1:K.S_T_BAD + 1].tolist()))
 
 
 class PositionVelocityController:

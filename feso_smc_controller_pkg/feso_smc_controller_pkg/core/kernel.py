@@ -254,6 +254,15 @@ def _eso_integrate(P, S, y, u, dt):
     S[S_X3] = x3
 
 
+def _tuner_inputs(S, e, dt, e_scale, de_scale):
+    """The tuner's clipped inputs (e/e_scale, ė/de_scale) for the error e of this period;
+    ė is the backward difference of e (0 at the first tuned update), e is kept for the next."""
+    de = 0.0 if S[S_HAS_EPREV] == 0.0 else (e - S[S_EPREV]) / dt
+    S[S_EPREV] = e
+    S[S_HAS_EPREV] = 1.0
+    return clip_unit(e / e_scale), clip_unit(de / de_scale)
+
+
 def _feso_update(P, S, cells, y, u, dt, x_g, tune):
     """One observer period: eq. 16 gain update (``tune``), then eq. 13 (FESO.update, ESO.update).
 
@@ -269,11 +278,7 @@ def _feso_update(P, S, cells, y, u, dt, x_g, tune):
             e = y - S[S_X1]
         else:
             e = x_g - y
-        de = 0.0 if S[S_HAS_EPREV] == 0.0 else (e - S[S_EPREV]) / dt
-        S[S_EPREV] = e
-        S[S_HAS_EPREV] = 1.0
-        en = clip_unit(e / P[P_ESC])
-        den = clip_unit(de / P[P_DESC])
+        en, den = tuner_inputs(S, e, dt, P[P_ESC], P[P_DESC])
         method = int(P[P_METHOD])
         for j in range(3):
             d = fuzzy_output(cells, method, en, den, j)
@@ -317,11 +322,7 @@ def _reduced_update(P, S, cells, y, ydot, u, dt, x_g):
             e = -nu
         else:
             e = x_g - y
-        de = 0.0 if S[S_HAS_EPREV] == 0.0 else (e - S[S_EPREV]) / dt
-        S[S_EPREV] = e
-        S[S_HAS_EPREV] = 1.0
-        en = clip_unit(e / P[P_RESC])
-        den = clip_unit(de / P[P_RDESC])
+        en, den = tuner_inputs(S, e, dt, P[P_RESC], P[P_RDESC])
         d3 = fuzzy_output(cells, int(P[P_METHOD]), en, den, 2)      # Table 3 (the x̂3 gain)
         lo = P[P_LO3]
         hi = P[P_HI3]
@@ -613,6 +614,7 @@ fuzzy_evaluate = _compile(_fuzzy_evaluate)
 substeps = _compile(_substeps)
 eso_reset = _compile(_eso_reset)
 eso_integrate = _compile(_eso_integrate)
+tuner_inputs = _compile(_tuner_inputs)
 feso_update = _compile(_feso_update)
 reduced_reset = _compile(_reduced_reset)
 reduced_bandwidth = _compile(_reduced_bandwidth)

@@ -24,6 +24,18 @@ def _rows(rows):
         return np.zeros(K.N_PARAMS), np.zeros(K.N_STATE)
     return rows
 
+
+def _optional_slot(value, has, doc):
+    """A property over the state row for a float that may be None: the value at S[value], set
+    when S[has] is non-zero (assigning None clears it)."""
+    def get(self):
+        return float(self._s[value]) if self._s[has] else None
+
+    def set_(self, v):
+        self._s[value] = 0.0 if v is None else float(v)
+        self._s[has] = 0.0 if v is None else 1.0
+    return property(get, set_, doc=doc)
+
 __all__ = ['eso_linear_matrix', 'euler_step_limit', 'euler_spectral_radius', 'ESO', 'FESO',
            'TUNER_ERRORS', 'ReducedESO', 'reduced_eso_bandwidth']
 
@@ -300,15 +312,8 @@ class FESO(ESO):
         P[K.P_METHOD] = self.tuner.method_code      # (enabled is an argument of feso_update)
         self._e_prev = None
 
-    @property
-    def _e_prev(self):
-        """The tuner's previous e (None before the first tuned update)."""
-        return float(self._s[K.S_EPREV]) if self._s[K.S_HAS_EPREV] else None
-
-    @_e_prev.setter
-    def _e_prev(self, v):
-        self._s[K.S_EPREV] = 0.0 if v is None else float(v)
-        self._s[K.S_HAS_EPREV] = 0.0 if v is None else 1.0
+    _e_prev = _optional_slot(K.S_EPREV, K.S_HAS_EPREV,
+                             "The tuner's previous e (None before the first tuned update).")
 
     def update(self, y, u, dt, x_g=None):
         """As :meth:`ESO.update`; ``x_g`` (the reference) is used by ``error='tracking'``."""
@@ -428,9 +433,6 @@ class ReducedESO:
         P[K.P_METHOD] = self.tuner.method_code
         K.reduced_reset(P, self._s, 0.0, False)
 
-    def _flag(self, value, has):
-        return float(self._s[value]) if self._s[has] else None
-
     x3_hat = property(lambda self: float(self._s[K.S_X3]),
                       lambda self, v: self._s.__setitem__(K.S_X3, float(v)),
                       doc='x̂3, the disturbance estimate.')
@@ -442,10 +444,10 @@ class ReducedESO:
                      doc='The current (tuned) β3.')
     initialised = property(lambda self: bool(self._s[K.S_INIT]),
                            doc='False until the first update (or a reset with ẏ).')
-    _x2_prev = property(lambda self: self._flag(K.S_X2PREV, K.S_HAS_X2PREV),
-                        doc='ẏ of the previous update (None before the first).')
-    _e_prev = property(lambda self: self._flag(K.S_EPREV, K.S_HAS_EPREV),
-                       doc="The tuner's previous e (None before the first tuned update).")
+    _x2_prev = _optional_slot(K.S_X2PREV, K.S_HAS_X2PREV,
+                              'ẏ of the previous update (None before the first).')
+    _e_prev = _optional_slot(K.S_EPREV, K.S_HAS_EPREV,
+                             "The tuner's previous e (None before the first tuned update).")
 
     @property
     def bandwidth(self):

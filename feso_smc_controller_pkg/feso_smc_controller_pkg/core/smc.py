@@ -4,14 +4,12 @@
 import math
 from typing import NamedTuple
 
-import numpy as np
-
 from . import kernel as K
-
 from .gains import BOUND_TYPES, CONTROLLER_TYPES, ChannelGains
-from .observer import _NO_CELLS, ESO, FESO, ReducedESO
+from .observer import _NO_CELLS, ESO, FESO, ReducedESO, _optional_slot, _rows
 
 _new_tuple = tuple.__new__     # builds a NamedTuple from a sequence without its Python __new__
+_NAN = float('nan')
 
 __all__ = ['ChannelTelemetry', 'switching', 'OutputLimiter', 'ChannelController']
 
@@ -60,20 +58,12 @@ class OutputLimiter:
         if not rate_max > 0.0:
             raise ValueError(f'OutputLimiter: rate_max must be > 0, got {rate_max!r}')
         self.u_min, self.u_max, self.rate_max = float(u_min), float(u_max), float(rate_max)
-        self._p, self._s = (np.zeros(K.N_PARAMS), np.zeros(K.N_STATE)) if rows is None else rows
+        self._p, self._s = _rows(rows)
         self._p[K.P_UMIN], self._p[K.P_UMAX], self._p[K.P_RATE] = (self.u_min, self.u_max,
                                                                    self.rate_max)
         self.last = None
 
-    @property
-    def last(self):
-        """The last output (None before the first)."""
-        return float(self._s[K.S_LAST]) if self._s[K.S_HAS_LAST] else None
-
-    @last.setter
-    def last(self, u):
-        self._s[K.S_LAST] = 0.0 if u is None else float(u)
-        self._s[K.S_HAS_LAST] = 0.0 if u is None else 1.0
+    last = _optional_slot(K.S_LAST, K.S_HAS_LAST, 'The last output (None before the first).')
 
     def reset(self, u=None):
         """Forget (or set) the last output."""
@@ -121,18 +111,17 @@ class ChannelController:
         self.controller_type = controller_type
         # the compiled law's rows (core/kernel.py): this channel's parameters and state, shared
         # with its observer and limiter (and views of a cascade's arrays when it passes them)
-        self._p, self._s = (np.zeros(K.N_PARAMS), np.zeros(K.N_STATE)) if rows is None else rows
-        rows = (self._p, self._s)
+        self._p, self._s = rows = _rows(rows)
         self.limiter = OutputLimiter(gains.u_min, gains.u_max, gains.u_rate_max, rows=rows)
         g = gains
         # the measured ẏ is an input of the law (checked for finiteness) for these types
         self.uses_rate = controller_type in BOUND_TYPES or controller_type == 'feso_smc_gyro'
         self.gyro = controller_type == 'feso_smc_gyro'
-        self._dm = self._dr = 0.0
+        P = self._p
         if controller_type in BOUND_TYPES:
             self.observer = None
-            self._dm = 0.5 * (g.d_upper + g.d_lower)
-            self._dr = 0.5 * (g.d_upper - g.d_lower)
+            P[K.P_DM] = 0.5 * (g.d_upper + g.d_lower)        # d̂ = dM − dR·sgn(s)
+            P[K.P_DR] = 0.5 * (g.d_upper - g.d_lower)
         elif controller_type == 'eso_smc':
             self.observer = ESO(g.b0, g.beta1, g.beta2, g.beta3, g.zeta, g.lambda1, g.lambda2,
                                 substep_safety, rows=rows)
@@ -147,11 +136,9 @@ class ChannelController:
             self.observer = ReducedESO(g.b0, g.beta3, g.zeta, g.lambda2, f.e_scale, f.de_scale,
                                        f.delta_scale[2], f.beta_lo_ratio, f.beta_hi_ratio,
                                        enabled=True, error=f.error, rows=rows)
-        P = self._p
         P[K.P_LAW] = K.LAW_CODES[controller_type]
         P[K.P_C], P[K.P_EPS], P[K.P_K], P[K.P_B0] = g.c, g.epsilon, g.k, g.b0
         P[K.P_PHI] = g.boundary_layer
-        P[K.P_DM], P[K.P_DR] = self._dm, self._dr
         self._cells = (self.observer.tuner.cells if getattr(self.observer, 'tuner', None)
                        is not None else _NO_CELLS)
         self.u = 0.0
@@ -191,13 +178,16 @@ class ChannelController:
         names = [n for i, n in enumerate(K.BAD_NAMES) if bad & (1 << i)]
         return f'{self.gains.name}: non-finite ' + ','.join(names)
 
-    @property
-    def telemetry(self):
-        """ChannelTelemetry of the last step (from the state row; zeros before the first)."""
-        row = self._s[K.S_T_X1:K.S_T_BAD + 1].tolist()
+    def telemetry_of(self, row):
+        """ChannelTelemetry of a telemetry row ``S[S_T_X1:S_T_BAD + 1]`` as a list (reused)."""
         bad = int(row[8])
         row[8] = self.fault_text(bad) if bad else ''
         return _new_tuple(ChannelTelemetry, row)
+
+    @property
+    def telemetry(self):
+        """ChannelTelemetry of the last step (from the state row; zeros before the first)."""
+        return self.telemetry_of(self._s[K.S_T_X1:K.S_T_BAD + 1].tolist())
 
     def step(self, x_g, xd_g, xdd_g, y, ydot, dt):
         """Compute the channel output.
@@ -221,14 +211,8 @@ class ChannelController:
         telemetry : ChannelTelemetry
             ``fault`` names the bad input, if any.
         """
-        vals = (x_g, xd_g, xdd_g, y, dt, ydot if self.uses_rate else 0.0)
-        if any(v is None for v in vals):     # None is a bad input too (named like a NaN)
-            st = self._s
-            st[K.S_FAULTS] += 1.0
-            st[K.S_T_U] = st[K.S_U]
-            st[K.S_T_BAD] = sum(1 << i for i, v in enumerate(vals)
-                                if v is None or not math.isfinite(v))
-        else:
-            K.channel_step(self._p, self._s, self._cells, float(x_g), float(xd_g),
-                           float(xdd_g), float(y), float(vals[5]), float(dt))
+        # None is a bad input too, named like a NaN: the kernel's fault path takes both
+        x = [_NAN if v is None else float(v)
+             for v in (x_g, xd_g, xdd_g, y, ydot if self.uses_rate else 0.0, dt)]
+        K.channel_step(self._p, self._s, self._cells, x[0], x[1], x[2], x[3], x[4], x[5])
         return self.u, self.telemetry
