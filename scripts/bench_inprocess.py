@@ -19,6 +19,10 @@ temporary directory, imported through PYTHONPATH), interleaved with the working 
 (baseline, current, baseline, current, ...), and prints the ratio current / baseline. The machine
 is shared: trust the ratio of one invocation, not one absolute figure.
 
+``--loops python,auto`` measures the working tree's two implementations of the lockstep
+loop side by side (``run_scenario(loop=...)``; each line says which loop ran: a non-ideal profile
+always runs the Python one).
+
 ``--profile`` prints a cProfile of one working-tree run per case instead (in this process).
 """
 import argparse
@@ -40,6 +44,8 @@ def _worker(spec):
     """Run one measurement in this process; print one JSON line."""
     from heli_sim_pkg.inprocess import run_scenario
     kw = dict(gains=spec['gains'], profile=spec['profile'])
+    if spec.get('loop'):
+        kw['loop'] = spec['loop']
     run_scenario(spec['scenario'], spec['controller'], duration_s=2.0, **kw)      # warm-up
     cpu0 = time.process_time()
     r = run_scenario(spec['scenario'], spec['controller'], duration_s=spec['duration'], **kw)
@@ -48,7 +54,8 @@ def _worker(spec):
     loop_cpu = getattr(r, 'cpu_time_s', 0.0)
     print(json.dumps({'rtf': r.real_time_factor, 'wall_s': r.wall_time_s, 'cpu_s': cpu,
                       'cpu_rtf': sim_s / cpu, 'loop_cpu_rtf': sim_s / loop_cpu if loop_cpu else 0.0,
-                      'sim_s': sim_s, 'diverged': r.diverged}))
+                      'sim_s': sim_s, 'diverged': r.diverged,
+                      'loop': getattr(r, 'loop', 'python')}))
 
 
 def _measure(spec, src_root):
@@ -77,6 +84,9 @@ def main(argv=None):
     ap.add_argument('--profiles', default='ideal,realistic')
     ap.add_argument('--baseline', default=None, metavar='REV',
                     help='also measure the code of this git revision, interleaved')
+    ap.add_argument('--loops', default='auto',
+                    help="run_scenario loop(s) of the working tree, e.g. 'python,auto' "
+                         "(one variant each; a baseline runs its own code's loop)")
     ap.add_argument('--repeats', type=int, default=2, help='measurements per variant (best kept)')
     ap.add_argument('--profile', action='store_true', help='cProfile one run per case instead')
     ap.add_argument('--worker', default=None, help=argparse.SUPPRESS)
@@ -98,37 +108,40 @@ def main(argv=None):
             print(f'{a.scenario} {c} {prof}: real-time factor {r.real_time_factor:.1f}x (profiled)')
         return 0
     with tempfile.TemporaryDirectory(prefix='bench_inprocess_') as tmp:
-        variants = [('current', ROOT)]
+        loops = a.loops.split(',')
+        variants = [('current' if len(loops) == 1 else f'current {lp}', ROOT, lp) for lp in loops]
         if a.baseline:
             _extract(a.baseline, tmp)
-            variants.insert(0, (f'baseline {a.baseline}', tmp))
+            variants.insert(0, (f'baseline {a.baseline}', tmp, None))
         print(f'{a.scenario}, gains {gains or "(scenario)"}, {a.duration:g} s, best of {a.repeats} '
               f'per variant, each in a fresh process; load average {os.getloadavg()[0]:.2f}')
         for c, prof in cases:
             spec = {'scenario': a.scenario, 'controller': c, 'gains': gains, 'profile': prof,
                     'duration': a.duration}
-            best, best_cpu, best_loop = {}, {}, {}
+            best, best_cpu, best_loop, ran = {}, {}, {}, {}
             for _ in range(a.repeats):
-                for name, root in variants:
-                    m = _measure(spec, root)
+                for name, root, lp in variants:
+                    m = _measure(dict(spec, loop=lp), root)
+                    ran[name] = m.get('loop', 'python')
                     if m['diverged']:
                         print(f'  {name}: diverged {m["diverged"]}')
                     best[name] = max(best.get(name, 0.0), m['rtf'])
                     best_cpu[name] = max(best_cpu.get(name, 0.0), m['cpu_rtf'])
                     best_loop[name] = max(best_loop.get(name, 0.0), m['loop_cpu_rtf'])
             target = TARGETS.get(prof)
-            for name, _ in variants:
+            for name, _, _ in variants:
                 mark = '' if target is None else (
                     f'  (target >= {target:g}x on one core: '
                     f'{"met" if max(best_cpu[name], best_loop[name]) >= target else "NOT met"})')
                 loop = f' [loop {best_loop[name]:.1f}x CPU]' if best_loop[name] else ''
                 print(f'{c:10s} {prof:10s} {name:22s} real-time factor {best[name]:6.1f}x wall, '
-                      f'{best_cpu[name]:6.1f}x CPU{loop}{mark}')
+                      f'{best_cpu[name]:6.1f}x CPU{loop}, {ran[name]} loop{mark}')
             if a.baseline:
                 b = variants[0][0]
-                cpu_ratio = f'x{best_cpu["current"] / best_cpu[b]:.2f} CPU'
-                print(f'{c:10s} {prof:10s} {"speed-up":22s} x{best["current"] / best[b]:.2f} wall, '
-                      f'{cpu_ratio} (current / baseline, same invocation)')
+                for name, _, _ in variants[1:]:
+                    cpu_ratio = f'x{best_cpu[name] / best_cpu[b]:.2f} CPU'
+                    print(f'{c:10s} {prof:10s} {"speed-up":22s} x{best[name] / best[b]:.2f} wall, '
+                          f'{cpu_ratio} ({name} / baseline, same invocation)')
         print(f'load average at the end {os.getloadavg()[0]:.2f}')
     return 0
 

@@ -19,23 +19,27 @@ The loops are :mod:`feso_smc_controller_pkg.loops`, the same code the controller
 import gc
 import itertools
 import math
+import os
 import time
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
+from feso_smc_controller_pkg.core.gains import BOUND_TYPES
 from feso_smc_controller_pkg.loops import load_loops
 from trajectory_pkg.reference import reference_at
 
 from .aircraft.layer import resolve_params
 from .analysis.activity import activity_limits, command_activity
 from .aircraft.profile import Profile, load_profile
-from .plant import load_params
+from .plant import check_envelope, load_params
 from .scenario import Scenario, load_scenario
 from .simulator import SimulationDiverged, Simulator
 
 __all__ = ['RunResult', 'run_scenario', 'compute_metrics', 'DEFAULT_RATES', 'TEL_FIELDS']
 
+LOOPS = ('auto', 'compiled', 'python')
 DEFAULT_RATES = {'state_rate_hz': 200.0, 'physics_rate_hz': 1000.0, 'attitude_rate_hz': 200.0,
                  'position_rate_hz': 100.0}
 TEL_FIELDS = ('reference', 'measurement', 'x1_hat', 'x2_hat', 'x3_hat', 'beta1', 'beta2', 'beta3',
@@ -113,6 +117,7 @@ class RunResult:
     profile: str = 'ideal'
     estimate: dict = field(default_factory=dict)
     command_activity: dict = field(default_factory=dict)
+    loop: str = 'python'
     cpu_time_s = 0.0            # not a field (no annotation): set by run_scenario
 
 
@@ -215,7 +220,8 @@ def resolve_rates(scenario, overrides=None):
 
 
 def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_s=None,
-                 rates=None, params=None, plant_overrides=None, profile=None, seed=None):
+                 rates=None, params=None, plant_overrides=None, profile=None, seed=None,
+                 loop=None):
     """Run a scenario closed loop in process.
 
     Parameters
@@ -244,6 +250,13 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
         Aircraft profile (default: the scenario's ``plant.profile``).
     seed : int, optional
         Sensor-noise seed (default: the scenario's ``seed``).
+    loop : {'auto', 'compiled', 'python'}, optional
+        Which implementation of the lockstep loop runs (``RunResult.loop`` says which did):
+        ``compiled`` (:mod:`heli_sim_pkg.closed_loop`, the whole run in one numba call; a
+        ValueError says why when it cannot serve the run), ``python`` (the loop below, the
+        graph's code path step by step), ``auto`` (compiled where it can, else Python: a
+        recorder callback or a non-ideal aircraft profile). Both give the same numbers bit for
+        bit (test_closed_loop_compiled.py). Default: ``$HELI_INPROCESS_LOOP``, else ``auto``.
 
     Returns
     -------
@@ -256,16 +269,16 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
     gc.disable()
     try:
         return _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates,
-                             params, plant_overrides, profile, seed)
+                             params, plant_overrides, profile, seed,
+                             loop or os.environ.get('HELI_INPROCESS_LOOP') or 'auto')
     finally:
         if gc_was_enabled:
             gc.enable()
 
 
-def _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates, params,
-                  plant_overrides, profile, seed):
-    if not isinstance(scenario, Scenario):
-        scenario = load_scenario(scenario)
+def _setup(scenario, controller_type, gains, duration_s, rates, params, plant_overrides, profile,
+           seed):
+    """Everything a run needs before its first step (a fresh simulator and fresh loops)."""
     r = _rates(scenario, rates)
     if params is None:
         params = load_params(scenario.plant.aircraft)
@@ -280,14 +293,93 @@ def _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates,
     sim = Simulator(params, r['state_rate_hz'], r['physics_rate_hz'],
                     scenario.initial_state.position_ned, scenario.initial_state.yaw_rad,
                     profile=profile, seed=scenario.seed if seed is None else int(seed))
-    sensing = sim.layer is not None
-    traj = scenario.make_trajectory()
-    sched = scenario.make_disturbance_schedule()
-    attitude_mode = scenario.mode == 'attitude'
     dur = scenario.duration_s if duration_s is None else min(float(duration_s), scenario.duration_s)
-    n_steps = int(round(dur * r['state_rate_hz']))
+    return _Run(r, params, profile, gains, pos_loop, att_loop, sim, scenario.make_trajectory(),
+                scenario.make_disturbance_schedule(), scenario.mode == 'attitude', dur,
+                int(round(dur * r['state_rate_hz'])) + 1)
 
-    N = n_steps + 1
+
+class _Run(NamedTuple):
+    rates: dict
+    params: object
+    profile: object
+    gains: object
+    pos_loop: object
+    att_loop: object
+    sim: Simulator
+    traj: object
+    sched: object
+    attitude_mode: bool
+    dur: float
+    N: int              # states recorded: steps 0 .. N - 1
+
+
+class _Records(NamedTuple):
+    """What a loop recorded: k_done steps of t, truth S (12), estimate E (12, None = truth),
+    reference R (6), setpoint + command C (8), telemetry name -> (k_done, 10)."""
+    t: np.ndarray
+    S: np.ndarray
+    E: object
+    R: np.ndarray
+    C: np.ndarray
+    tel: dict
+    k_done: int
+    diverged: object
+    wall_s: float
+    cpu_s: float
+    loop: str
+
+
+def _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates, params,
+                  plant_overrides, profile, seed, loop):
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario)
+    if loop not in LOOPS:
+        raise ValueError(f'loop: must be one of {LOOPS}, got {loop!r}')
+    args = (scenario, controller_type, gains, duration_s, rates, params, plant_overrides, profile,
+            seed)
+    run = _setup(*args)
+    rec = None
+    if loop != 'python':
+        why = _compiled_unsupported(run, recorder)
+        if why is None:
+            rec = _compiled_loop(run)
+            if rec is None:
+                why = 'the run met a case the compiled loop leaves to Python (a bad input)'
+                run = _setup(*args)          # from the start: the loops' state has moved on
+        if why is not None and loop == 'compiled':
+            raise ValueError(f'loop: compiled loop not usable for this run: {why}')
+    if rec is None:
+        rec = _python_loop(run, scenario, recorder)
+    return _result(run, rec, scenario, controller_type, duration_s)
+
+
+def _compiled_unsupported(run, recorder):
+    """Why the compiled loop cannot run this one (None: it can)."""
+    if recorder is not None:
+        return 'a recorder callback is given (it is called with the Python objects of each step)'
+    if run.sim.layer is not None:
+        return f'the aircraft profile {run.profile.name!r} has sensors/servos (a Python layer)'
+    if run.pos_loop.core is None and not run.attitude_mode:
+        return 'a trajectory reference with an attitude-only gain set'
+    return None
+
+
+def _disturbance_args(d):
+    """The sample's simulator arguments as floats (the Disturbance message's fields) and its key."""
+    # tolist(): Python floats, compared by value as the array elements would be
+    d_key = (tuple(d.force_body_n.tolist()), tuple(d.moment_body_nm.tolist()),
+             tuple(d.wind_ned_m_s.tolist()), d.mass_override_kg,
+             None if d.inertia_override_kg_m2 is None else tuple(d.inertia_override_kg_m2))
+    return d_key
+
+
+def _python_loop(run, scenario, recorder):
+    """The lockstep loop in Python (the module docstring's steps, the graph's code path)."""
+    r, sim, traj, sched, attitude_mode, N = (run.rates, run.sim, run.traj, run.sched,
+                                             run.attitude_mode, run.N)
+    pos_loop, att_loop = run.pos_loop, run.att_loop
+    sensing = sim.layer is not None
     rec_t, rec_s, rec_r, rec_c, rec_e = [], [], [], [], []
     tel_rows = {}
     nan3 = (math.nan, math.nan, math.nan)
@@ -313,18 +405,10 @@ def _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates,
             est, state = out, truth
         ref = reference_at(traj, tk)
         d = sched.sample(tk)
-        # tolist(): Python floats, compared by value as the array elements would be
-        d_key = (tuple(d.force_body_n.tolist()), tuple(d.moment_body_nm.tolist()),
-                 tuple(d.wind_ned_m_s.tolist()), d.mass_override_kg,
-                 None if d.inertia_override_kg_m2 is None else tuple(d.inertia_override_kg_m2))
+        d_key = _disturbance_args(d)
         if d_key != last_d_key:
             last_d_key = d_key
-            d_args = (tuple(float(x) for x in d_key[0]), tuple(float(x) for x in d_key[1]),
-                      tuple(float(x) for x in d_key[2]))
-            d_kw = {}
-            if d.mass_override_kg is not None:
-                d_kw = {'mass_kg': float(d.mass_override_kg),
-                        'inertia_diag': tuple(float(x) for x in d.inertia_override_kg_m2)}
+            d_args, d_kw = _sim_disturbance(d_key)
         sim.apply_disturbance(*d_args, **d_kw)
         sp, pos_tel, _ = pos_answer(k, state, ref)
         cmd, att_tel, _ = att_answer(k, state, sp)
@@ -364,7 +448,7 @@ def _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates,
     wall = time.perf_counter() - wall0
     cpu = time.process_time() - cpu0
     S = _rows_array(rec_s, 12)
-    E = _rows_array(rec_e, 12) if sensing else S
+    E = _rows_array(rec_e, 12) if sensing else None
     R = _rows_array(rec_r, 6)
     C = _rows_array(rec_c, 8)
     nan_row = (math.nan,) * len(TEL_FIELDS)
@@ -372,15 +456,132 @@ def _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates,
     tel = {n: _rows_array([nan_row if ch is None else ch[1:11] for ch in v[:k_done]],
                           len(TEL_FIELDS))
            for n, v in tel_rows.items()}
-    res = RunResult(scenario.name, controller_type, str(gains), np.array(rec_t, dtype=float),
+    return _Records(np.array(rec_t, dtype=float), S, E, R, C, tel, k_done, diverged, wall, cpu,
+                    'python')
+
+
+def _sim_disturbance(d_key):
+    """Simulator.apply_disturbance arguments (floats) of a disturbance key."""
+    d_args = (tuple(float(x) for x in d_key[0]), tuple(float(x) for x in d_key[1]),
+              tuple(float(x) for x in d_key[2]))
+    d_kw = {}
+    if d_key[3] is not None:
+        d_kw = {'mass_kg': float(d_key[3]), 'inertia_diag': tuple(float(x) for x in d_key[4])}
+    return d_args, d_kw
+
+
+def _compiled_loop(run):
+    """The lockstep loop as one compiled call (:mod:`heli_sim_pkg.closed_loop`); None when the
+    run meets a case that loop leaves to Python (the caller then runs :func:`_python_loop`)."""
+    from . import closed_loop as CL
+    r, sim, traj, sched, N = run.rates, run.sim, run.traj, run.sched, run.N
+    pos_loop, att_loop, attitude_mode = run.pos_loop, run.att_loop, run.attitude_mode
+    wall0 = time.perf_counter()
+    cpu0 = time.process_time()
+    plant = sim.plant
+    # reference and disturbance tables: the trajectory and the schedule, sampled step by step
+    # (the Python loop's calls, in its order); a disturbance the simulator rejects -> Python
+    t = np.arange(N, dtype=np.int64) * sim.step_ns * 1e-9
+    Rt = np.empty((N, CL.N_REF))
+    D = np.empty((N, 9))
+    kidx = np.empty(N, dtype=np.int64)
+    kt = [plant._k]
+    last_d_key = None
+    row = D[0]
+    for k in range(N):
+        tk = k * sim.step_ns * 1e-9
+        ref = reference_at(traj, tk)
+        if bool(ref['attitude_mode']) != attitude_mode:
+            return None
+        Rt[k] = (ref['position_ned'] + ref['velocity_ned'] + ref['accel_ned']
+                 + (ref['yaw_rad'], ref['yaw_rate_rad_s'], ref['yaw_acc_rad_s2'])
+                 + ref['attitude_rad'] + ref['attitude_rate_rad_s'] + ref['attitude_acc_rad_s2'])
+        d_key = _disturbance_args(sched.sample(tk))
+        if d_key != last_d_key:
+            last_d_key = d_key
+            d_args, d_kw = _sim_disturbance(d_key)
+            if sim.apply_disturbance(*d_args, **d_kw) is not None:
+                return None
+            if plant._k is not kt[-1]:
+                kt.append(plant._k)
+            row = sim.wind_ned_m_s + sim.force_body_n + sim.moment_body_nm
+        D[k] = row
+        kidx[k] = len(kt) - 1
+    pc, ac = pos_loop.core, att_loop.core
+    if pc is None:      # attitude-only gain set (attitude mode): position rows are not used
+        from feso_smc_controller_pkg.core import kernel as CK
+        pP, pS = np.zeros((6, CK.N_PARAMS)), np.zeros((6, CK.N_STATE))
+        pC, pQ, pQS = (np.zeros((6, 4, 4, 3, 4), dtype=np.int64), np.zeros(CK.N_POS_PARAMS),
+                       np.zeros(CK.N_POS_STATE))
+    else:
+        pP, pS, pC, pQ, pQS = pc._P, pc._S, pc._C, pc._Q, pc._QS
+    lim = sim._limits + (sim.reject_limit_rad,)
+    s = np.array(plant.state, dtype=float)
+    u1 = np.zeros((1, 13))
+    vel0 = np.array(sim.outputs()['velocity_ned_m_s'], dtype=float)
+    Srec, Crec = np.empty((N, 12)), np.empty((N, 8))
+    Tatt, Tpos = np.empty((N, 3, 10)), np.empty((N, 6, 10))
+    hold, hA, hP = np.zeros(14), np.zeros((3, 10)), np.zeros((6, 10))
+    counters = np.zeros(2, dtype=np.int64)
+    kt_table = np.array(kt)
+    n_sub = sim.substeps
+    dt_sub = sim.dt_s / n_sub
+    observer = pos_loop.controller_type not in BOUND_TYPES
+    att_observer = att_loop.controller_type not in BOUND_TYPES
+    k, diverged = 0, None
+    while True:
+        k, status = CL.closed_loop(
+            k, N, s, u1, kt_table, kidx, D, dt_sub, n_sub, vel0, Rt, attitude_mode,
+            pP, pS, pC, pQ, pQS, pos_loop.decimation, pos_loop.dt_s, observer,
+            pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS,
+            att_loop.decimation, att_loop.dt_s, att_observer, np.array(lim), Srec, Crec, Tatt,
+            Tpos, hold, hA, hP, counters)
+        if status == CL.FALLBACK:
+            return None
+        if status == CL.FINISHED:
+            break
+        # the plant kernel's conservative flag: the full envelope check, as Simulator.advance
+        reason = check_envelope(s.tolist())
+        if reason is not None:
+            diverged = f't = {k / r["state_rate_hz"]:.3f} s: {reason}'
+            break
+    k_done = k
+    wall = time.perf_counter() - wall0
+    cpu = time.process_time() - cpu0
+    c = sim.counters
+    c['commands'], c['saturated_commands'] = int(counters[0]), int(counters[1])
+    c['disturbances'] = k_done
+    nan3 = np.full((k_done, 3), np.nan)
+    if attitude_mode:
+        R = np.hstack([nan3, Rt[:k_done, 12:15]])
+    else:
+        R = np.hstack([Rt[:k_done, 0:3], nan3[:, :2], Rt[:k_done, 9:10]])
+    names = ('roll', 'pitch', 'yaw')
+    tel = {n: Tatt[:k_done, i].copy() for i, n in enumerate(names)}
+    if not attitude_mode:
+        tel.update({n: Tpos[:k_done, i].copy()
+                    for i, n in enumerate(('x', 'y', 'z', 'vx', 'vy', 'vz'))})
+    return _Records(t[:k_done], Srec[:k_done], None, R, Crec[:k_done], tel, k_done, diverged,
+                    wall, cpu, 'compiled')
+
+
+def _result(run, rec, scenario, controller_type, duration_s):
+    """RunResult and metrics from a loop's records."""
+    r, params, profile, dur, sim = run.rates, run.params, run.profile, run.dur, run.sim
+    S, k_done, wall, attitude_mode = rec.S, rec.k_done, rec.wall_s, run.attitude_mode
+    E = S if rec.E is None else rec.E
+    R, C = rec.R, rec.C
+    pos_loop, att_loop = run.pos_loop, run.att_loop
+    res = RunResult(scenario.name, controller_type, str(run.gains), rec.t,
                     S[:, 0:3], S[:, 3:6], S[:, 6:9], S[:, 9:12], R[:, 0:3], R[:, 3:6],
-                    C[:, 0:4], C[:, 4:8], tel, wall_time_s=wall,
+                    C[:, 0:4], C[:, 4:8], rec.tel, wall_time_s=wall,
                     real_time_factor=(k_done - 1) / r['state_rate_hz'] / wall if wall > 0 else 0.0,
-                    diverged=diverged,
+                    diverged=rec.diverged,
                     fault_counts={'position': pos_loop.fault_count, 'attitude': att_loop.fault_count},
                     sim_counters=dict(sim.counters), profile=profile.name,
                     estimate={'position_ned_m': E[:, 0:3], 'velocity_ned_m_s': E[:, 3:6],
-                              'euler_rad': E[:, 6:9], 'body_rates_rad_s': E[:, 9:12]})
+                              'euler_rad': E[:, 6:9], 'body_rates_rad_s': E[:, 9:12]},
+                    loop=rec.loop)
     att_err = res.euler_rad - res.setpoint[:, :3]
     att_err[:, 2] = _wrap(att_err[:, 2])
     errors = {'attitude_deg': (np.degrees(att_err), AXES_ATT)}
@@ -389,7 +590,7 @@ def _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates,
     windows = {k: (float(a), float(b)) for k, (a, b) in scenario.windows.items()}
     if duration_s is not None:
         windows = {k: (a, min(b, dur + 1e-9)) for k, (a, b) in windows.items() if a < dur}
-    res.cpu_time_s = cpu
+    res.cpu_time_s = rec.cpu_s
     res.metrics = compute_metrics(res.t_s, errors, windows)
     lower, upper, rate, source = activity_limits(params, profile, with_source=True)
     res.command_activity = command_activity(res.t_s, res.command, lower, upper, rate, windows,

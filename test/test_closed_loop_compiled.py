@@ -1,0 +1,195 @@
+"""The compiled lockstep loop (heli_sim_pkg.closed_loop) against the Python loop, bit for bit.
+
+The compiled loop is a second implementation of the runner's per-step bookkeeping (loops'
+decimation and hold, setpoint and telemetry rows, the simulator's command intake and counters)
+around the same compiled plant and law. It may only be used where it gives the Python loop's
+numbers exactly: these tests compare every field of the RunResult (arrays by their bytes, so
+-0.0 against 0.0 or a NaN payload would show) over every controller type, both scenario modes,
+every disturbance kind, decimated loops and a divergence; and they check that what it does not
+cover runs in Python and says so.
+"""
+import dataclasses
+import math
+import os
+
+import numpy as np
+import pytest
+
+from heli_sim_pkg import closed_loop as CL
+from heli_sim_pkg.inprocess import run_scenario
+from heli_sim_pkg.scenario import load_scenario
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+CAMPAIGN_SCENARIOS = os.path.join(os.path.dirname(HERE), 'heli_sim_pkg', 'campaigns', 'scenarios')
+# fields that depend on the machine or name the implementation, not on the run
+NOT_COMPARED = ('wall_time_s', 'real_time_factor', 'loop')
+
+
+def _assert_bits(a, b, where):
+    """Recursive equality; arrays compared as bytes (dtype and shape too)."""
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        a, b = np.asarray(a), np.asarray(b)
+        assert a.dtype == b.dtype and a.shape == b.shape, (where, a.dtype, b.dtype, a.shape, b.shape)
+        if a.tobytes() != b.tobytes():
+            bad = np.argwhere(~((a == b) | (np.isnan(a) & np.isnan(b))))
+            raise AssertionError(f'{where}: {len(bad)} elements differ, first at {bad[:1].tolist()}')
+    elif isinstance(a, dict):
+        assert isinstance(b, dict) and a.keys() == b.keys(), (where, set(a) ^ set(b))
+        for k in a:
+            _assert_bits(a[k], b[k], f'{where}.{k}')
+    elif isinstance(a, (list, tuple)):
+        assert type(a) is type(b) and len(a) == len(b), where
+        for i, (x, y) in enumerate(zip(a, b)):
+            _assert_bits(x, y, f'{where}[{i}]')
+    elif isinstance(a, float) and math.isnan(a):
+        assert isinstance(b, float) and math.isnan(b), where
+    else:
+        assert type(a) is type(b) and a == b, (where, a, b)
+
+
+def _assert_same_run(py, co):
+    assert py.loop == 'python' and co.loop == 'compiled'
+    names = [f.name for f in dataclasses.fields(py) if f.name not in NOT_COMPARED]
+    assert {'t_s', 'command', 'telemetry', 'metrics', 'sim_counters', 'estimate'} <= set(names)
+    for name in names:
+        _assert_bits(getattr(py, name), getattr(co, name), name)
+    assert py.cpu_time_s > 0 and co.cpu_time_s > 0
+
+
+CASES = [
+    # every controller type on the cascade (trajectory mode: pulse, then the payload step at 20 s)
+    *[pytest.param('tuned_figure8', t, dict(duration_s=22.0), id=f'tuned_figure8-{t}')
+      for t in ('smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro')],
+    # attitude mode, an attitude-only gain set (no position rows), a payload step
+    pytest.param('paper_attitude_payload', 'feso_smc', {}, id='attitude-payload-table5'),
+    pytest.param('tuned_attitude_gust', 'smc_bl', {}, id='attitude-pulse-smc_bl'),
+    # 1-cos wind gust (wind changes every step)
+    pytest.param(os.path.join(CAMPAIGN_SCENARIOS, 'attitude_wind_gust.yaml'), 'feso_smc_gyro', {},
+                 id='gust_1cos-gyro'),
+    # steady wind + Dryden turbulence + a payload ramp (new mass properties every step)
+    pytest.param('spray_dryden_hover', 'eso_smc', dict(duration_s=14.0), id='dryden-ramp'),
+    # decimated loops (position at 50 Hz, attitude at 100 Hz) and a divergence (pitch at 7.5 s)
+    pytest.param('paper_figure8', 'feso_smc',
+                 dict(duration_s=10.0, rates={'position_rate_hz': 50.0, 'attitude_rate_hz': 100.0}),
+                 id='decimated-diverging'),
+]
+
+
+@pytest.mark.parametrize('scenario, controller, kw', CASES)
+def test_compiled_loop_gives_the_python_loops_result_bit_for_bit(scenario, controller, kw):
+    py = run_scenario(scenario, controller, loop='python', **kw)
+    co = run_scenario(scenario, controller, loop='compiled', **kw)
+    _assert_same_run(py, co)
+    assert py.fault_counts == {'position': 0, 'attitude': 0}
+    assert py.sim_counters['commands'] == len(py.t_s)
+
+
+def test_the_divergence_case_really_diverges_and_the_payload_cases_change_the_mass():
+    """The cases above cover what they claim (else a bit-for-bit match would prove less)."""
+    r = run_scenario('paper_figure8', 'feso_smc', duration_s=10.0, loop='compiled',
+                     rates={'position_rate_hz': 50.0, 'attitude_rate_hz': 100.0})
+    assert r.diverged and r.diverged.startswith('t = ') and 'beyond' in r.diverged
+    assert len(r.t_s) < 2001
+    sc = load_scenario('spray_dryden_hover')
+    sched = sc.make_disturbance_schedule()
+    masses = {sched.sample(t).mass_override_kg for t in np.arange(10.0, 14.0, 0.005)}
+    assert len(masses) > 500
+    wind = [tuple(sched.sample(t).wind_ned_m_s) for t in (1.0, 1.005)]
+    assert wind[0] != wind[1]
+
+
+def test_auto_takes_the_compiled_loop_for_an_ideal_run_and_python_where_it_cannot():
+    assert run_scenario('short_gust_test', 'feso_smc', duration_s=0.5).loop == 'compiled'
+    seen = []
+    rec = run_scenario('short_gust_test', 'feso_smc', duration_s=0.5,
+                       recorder=lambda k, *a: seen.append(k))
+    assert rec.loop == 'python' and seen == list(range(len(rec.t_s))) and len(seen) > 100
+    real = run_scenario('realistic_attitude_gust', 'feso_smc', duration_s=0.5)
+    assert real.loop == 'python'
+    with pytest.raises(ValueError, match="loop: compiled loop not usable for this run: the "
+                                         "aircraft profile 'realistic'"):
+        run_scenario('realistic_attitude_gust', 'feso_smc', duration_s=0.5, loop='compiled')
+    with pytest.raises(ValueError, match='loop: compiled loop not usable.*recorder'):
+        run_scenario('short_gust_test', 'feso_smc', duration_s=0.5, loop='compiled',
+                     recorder=lambda *a: None)
+    with pytest.raises(ValueError, match=r"loop: must be one of \('auto', 'compiled', "
+                                         r"'python'\), got 'fast'"):
+        run_scenario('short_gust_test', 'feso_smc', duration_s=0.5, loop='fast')
+
+
+def test_the_environment_chooses_the_default_loop(monkeypatch):
+    monkeypatch.setenv('HELI_INPROCESS_LOOP', 'python')
+    assert run_scenario('short_gust_test', 'smc', duration_s=0.2).loop == 'python'
+    assert run_scenario('short_gust_test', 'smc', duration_s=0.2, loop='auto').loop == 'compiled'
+
+
+class _NaNAfter:
+    """A trajectory that turns non-finite at ``t_bad`` (a corrupted reference stream)."""
+
+    def __init__(self, inner, t_bad):
+        self.inner, self.t_bad = inner, t_bad
+
+    def sample_floats(self, t):
+        pos, vel, acc, yaw, yr, ya = self.inner.sample_floats(t)
+        if t >= self.t_bad:
+            pos = (math.nan, pos[1], pos[2])
+        return pos, vel, acc, yaw, yr, ya
+
+
+def test_a_bad_reference_makes_the_run_fall_back_to_python_with_the_same_result():
+    sc = load_scenario('tuned_figure8')
+    make = sc.make_trajectory
+    object.__setattr__(sc, 'make_trajectory', lambda: _NaNAfter(make(), 1.0))
+    auto = run_scenario(sc, 'feso_smc', duration_s=2.0)
+    py = run_scenario(sc, 'feso_smc', duration_s=2.0, loop='python')
+    assert auto.loop == 'python'
+    assert py.fault_counts['position'] == 101    # every position period of 1 s .. 2 s (both ends)
+    names = [f.name for f in dataclasses.fields(py) if f.name not in NOT_COMPARED]
+    for name in names:
+        _assert_bits(getattr(py, name), getattr(auto, name), name)
+    with pytest.raises(ValueError, match='compiled loop not usable for this run: the run met a '
+                                         'case the compiled loop leaves to Python'):
+        run_scenario(sc, 'feso_smc', duration_s=2.0, loop='compiled')
+
+
+def test_the_kernel_returns_fallback_at_the_step_of_a_non_finite_reference():
+    """closed_loop itself: the step it stops at, and that it records nothing beyond it."""
+    from heli_sim_pkg.inprocess import _setup
+    sc = load_scenario('tuned_figure8')
+    run = _setup(sc, 'feso_smc', None, 1.0, None, None, None, None, None)
+    pc, ac, sim = run.pos_loop.core, run.att_loop.core, run.sim
+    N = 50
+    R = np.zeros((N, CL.N_REF))
+    R[:, 2] = -10.0
+    R[7, 0] = math.inf                  # odd step: the position loop (every 2nd) does not read it
+    R[12, 4] = math.nan                 # read at step 12
+    S, C = np.full((N, 12), -1.0), np.full((N, 8), -1.0)
+    Ta, Tp = np.full((N, 3, 10), -1.0), np.full((N, 6, 10), -1.0)
+    counters = np.zeros(2, dtype=np.int64)
+    k, status = CL.closed_loop(
+        0, N, np.array(sim.plant.state), np.zeros((1, 13)), np.array([sim.plant._k]),
+        np.zeros(N, dtype=np.int64), np.zeros((N, 9)), sim.dt_s / sim.substeps, sim.substeps,
+        np.zeros(3), R, False, pc._P, pc._S, pc._C, pc._Q, pc._QS, 2, 0.01, True,
+        run.pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS, 1, 0.005, True,
+        np.array(sim._limits + (sim.reject_limit_rad,)), S, C, Ta, Tp, np.zeros(14),
+        np.zeros((3, 10)), np.zeros((6, 10)), counters)
+    assert (k, status) == (12, CL.FALLBACK)
+    assert counters[0] == 12 and np.all(C[12:] == -1.0) and np.all(C[:12] != -1.0)
+    assert np.all(np.isfinite(S[:13]))
+
+
+def test_stale_compiled_code_is_dropped_when_a_kernel_source_changes(tmp_path):
+    cache = tmp_path / '__pycache__'
+    cache.mkdir()
+    files = [cache / 'closed_loop._closed_loop-85.py311.nbi',
+             cache / 'closed_loop._closed_loop-85.py311.1.nbc']
+    other = cache / 'kernel._advance-371.py311.nbi'
+    for f in files + [other]:
+        f.write_text('x')
+    assert CL.fresh_cache(str(cache), 'aaa') == sorted(str(f) for f in files)
+    assert not any(f.exists() for f in files) and other.exists()
+    assert (cache / 'closed_loop.sources.sha256').read_text() == 'aaa\n'
+    files[0].write_text('x')
+    assert CL.fresh_cache(str(cache), 'aaa') == [] and files[0].exists()
+    assert CL.fresh_cache(str(cache), 'bbb') == [str(files[0])]
+    assert len(CL.sources_digest()) == 64
