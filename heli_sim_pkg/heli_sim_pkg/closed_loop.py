@@ -50,17 +50,15 @@ from feso_smc_controller_pkg.core import kernel as CK
 from feso_smc_controller_pkg.core.kernel import (QS_COLLECTIVE, QS_OUT_VCMD0, QS_PITCH,
                                                  QS_PITCH_RATE, QS_ROLL, QS_ROLL_RATE,
                                                  AS_LAT, AS_LON, AS_TAIL, AS_YAW_CONT, S_T_X1)
+from trajectory_pkg.reference import ROW_FIELDS
+
 from .plant import kernel as PK
 
-__all__ = ['closed_loop', 'FINISHED', 'ENVELOPE', 'FALLBACK', 'N_REF', 'REF_FIELDS']
+__all__ = ['closed_loop', 'FINISHED', 'ENVELOPE', 'FALLBACK', 'N_REF']
 
 FINISHED, ENVELOPE, FALLBACK = 0, 1, 2
 
-#: Columns of the reference table (one row per state step), in reference_at's units.
-REF_FIELDS = ('pn', 'pe', 'pd', 'vn', 've', 'vd', 'an', 'ae', 'ad', 'yaw', 'yaw_rate', 'yaw_acc',
-              'roll_a', 'pitch_a', 'yaw_a', 'roll_rate_a', 'pitch_rate_a', 'yaw_rate_a',
-              'roll_acc_a', 'pitch_acc_a', 'yaw_acc_a')
-N_REF = len(REF_FIELDS)
+N_REF = len(ROW_FIELDS)     # the reference table's columns (trajectory_pkg.reference_rows)
 _PI = np.pi
 
 advance_kernel = PK.advance_kernel
@@ -90,7 +88,7 @@ def _closed_loop(k0, n_steps, s, u1, kt, kidx, D, dt_sub, nsub, vel0, R, attitud
 
     s, u1, kt[kidx[k]], work-free: the plant kernel's state (14), input row (1 x 13) and the
     constants of step k; D (n x 9): wind NED, force, moment of step k (the u1 columns 4..12);
-    R (n x N_REF): reference_at(t_k); L: collective min/max, lon max, lat max, tail min/max,
+    R (n x N_REF): reference_rows (reference_at(t_k) flattened); L: collective min/max, lon max, lat max, tail min/max,
     reject limit. Records: Srec (n x 12) truth, Crec (n x 8) setpoint and command, Tatt/Tpos
     (n x 3/6 x 10) telemetry. hold (14): the held setpoint (10) and command (4); hA, hP the held
     telemetry; counters: commands, saturated commands. work is kt-independent scratch (vel0

@@ -571,6 +571,49 @@ class DisturbanceSchedule:
                 mass, inertia = ev.mass_properties(t)
         return DisturbanceSample(force, moment, wind, mass, inertia)
 
+    def sample_table(self, times_s):
+        """:meth:`sample` at every time of ``times_s``, as arrays (the same numbers, bit for bit).
+
+        Returns
+        -------
+        wind, force, moment : ndarray (N, 3)
+            NED wind (m/s), body force (N) and moment (N m): the same sums in the same order as
+            :meth:`sample` (from zero, event by event), so equal to its arrays element for element.
+        mass : ndarray (N,)
+            The mass override (kg), NaN where :meth:`sample` gives None.
+        inertia : ndarray (N, 3)
+            The inertia override (kg m²), NaN where :meth:`sample` gives None.
+
+        Pulses and steady winds are evaluated on the whole array (the same comparisons and
+        additions); gusts, turbulence and ramps call their own ``wind`` / ``mass_properties`` at
+        each time, as :meth:`sample` does.
+        """
+        t = np.asarray(times_s, dtype=float)
+        n = len(t)
+        force, moment, wind = np.zeros((n, 3)), np.zeros((n, 3)), np.zeros((n, 3))
+        for p in self._pulses:
+            on = ((p.start_s <= t) & (t < p.end_s))[:, None]
+            # an inactive pulse adds nothing in sample(): adding 0.0 would turn a -0.0 into 0.0
+            force = np.where(on, force + p.force_body_n, force)
+            moment = np.where(on, moment + p.moment_body_nm, moment)
+        for w in self._winds:
+            if isinstance(w, SteadyWind):
+                on = (t >= w.start_s) & (True if w.end_s is None else t < w.end_s)
+                wind = wind + np.where(np.asarray(on)[:, None], w.wind_ned_m_s, 0.0)
+            else:
+                wind = wind + np.array([w.wind(float(x)) for x in t]).reshape(n, 3)
+        mass = np.full(n, np.nan)
+        inertia = np.full((n, 3), np.nan)
+        for _, ev in self._payloads:
+            on = t >= ev.start_s
+            if isinstance(ev, PayloadStep):
+                mass[on] = ev.mass_kg
+                inertia[on] = ev.inertia_kg_m2
+            else:
+                for k in np.flatnonzero(on):
+                    mass[k], inertia[k] = ev.mass_properties(float(t[k]))
+        return wind, force, moment, mass, inertia
+
 
 # --------------------------------------------------------------------------------------
 # Specs (scenario `disturbances` list items) -> events

@@ -28,14 +28,15 @@ import numpy as np
 
 from feso_smc_controller_pkg.core.gains import BOUND_TYPES
 from feso_smc_controller_pkg.loops import load_loops
-from trajectory_pkg.reference import reference_at
+from trajectory_pkg.reference import reference_at, reference_rows
 
 from .aircraft.layer import resolve_params
 from .analysis.activity import activity_limits, command_activity
 from .aircraft.profile import Profile, load_profile
 from .plant import check_envelope, load_params
 from .scenario import Scenario, load_scenario
-from .simulator import SimulationDiverged, Simulator
+from .simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
+                        SimulationDiverged, Simulator)
 
 __all__ = ['RunResult', 'run_scenario', 'compute_metrics', 'DEFAULT_RATES', 'TEL_FIELDS']
 
@@ -479,34 +480,34 @@ def _compiled_loop(run):
     wall0 = time.perf_counter()
     cpu0 = time.process_time()
     plant = sim.plant
-    # reference and disturbance tables: the trajectory and the schedule, sampled step by step
-    # (the Python loop's calls, in its order); a disturbance the simulator rejects -> Python
+    # reference and disturbance tables: the trajectory's and the schedule's numbers at every
+    # step (reference_rows / sample_table: bit for bit those of reference_at / sample)
     t = np.arange(N, dtype=np.int64) * sim.step_ns * 1e-9
-    Rt = np.empty((N, CL.N_REF))
-    D = np.empty((N, 9))
-    kidx = np.empty(N, dtype=np.int64)
+    Rt, modes = reference_rows(traj, t)
+    if not np.all(modes == attitude_mode):
+        return None
+    wind, force, moment, mass, inertia = sched.sample_table(t)
+    D = np.hstack([wind, force, moment])      # the plant kernel's input columns 4..12
+    # a disturbance the simulator would reject: the Python loop (it counts and holds)
+    if not (np.all(np.isfinite(D)) and np.abs(force).max() <= MAX_DISTURBANCE_FORCE_N
+            and np.abs(moment).max() <= MAX_DISTURBANCE_MOMENT_NM
+            and np.abs(wind).max() <= MAX_WIND_M_S):
+        return None
+    # mass properties: the simulator takes each new override (its checks, the plant's new
+    # constants), in step order; kidx[k] = the constants in force over step k
+    kidx = np.zeros(N, dtype=np.int64)
     kt = [plant._k]
-    last_d_key = None
-    row = D[0]
-    for k in range(N):
-        tk = k * sim.step_ns * 1e-9
-        ref = reference_at(traj, tk)
-        if bool(ref['attitude_mode']) != attitude_mode:
+    has = ~np.isnan(mass)
+    new = np.flatnonzero(has & ~(np.r_[False, has[:-1]] & np.r_[True, mass[1:] == mass[:-1]]
+                                 & np.r_[True, np.all(inertia[1:] == inertia[:-1], axis=1)]))
+    for k in new:
+        if sim.apply_disturbance(tuple(force[k].tolist()), tuple(moment[k].tolist()),
+                                 tuple(wind[k].tolist()), mass_kg=float(mass[k]),
+                                 inertia_diag=tuple(inertia[k].tolist())) is not None:
             return None
-        Rt[k] = (ref['position_ned'] + ref['velocity_ned'] + ref['accel_ned']
-                 + (ref['yaw_rad'], ref['yaw_rate_rad_s'], ref['yaw_acc_rad_s2'])
-                 + ref['attitude_rad'] + ref['attitude_rate_rad_s'] + ref['attitude_acc_rad_s2'])
-        d_key = _disturbance_args(sched.sample(tk))
-        if d_key != last_d_key:
-            last_d_key = d_key
-            d_args, d_kw = _sim_disturbance(d_key)
-            if sim.apply_disturbance(*d_args, **d_kw) is not None:
-                return None
-            if plant._k is not kt[-1]:
-                kt.append(plant._k)
-            row = sim.wind_ned_m_s + sim.force_body_n + sim.moment_body_nm
-        D[k] = row
-        kidx[k] = len(kt) - 1
+        if plant._k is not kt[-1]:
+            kt.append(plant._k)
+        kidx[k:] = len(kt) - 1
     pc, ac = pos_loop.core, att_loop.core
     if pc is None:      # attitude-only gain set (attitude mode): position rows are not used
         from feso_smc_controller_pkg.core import kernel as CK

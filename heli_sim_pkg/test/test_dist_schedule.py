@@ -140,3 +140,42 @@ def test_event_spec_errors_name_the_field(spec, path):
         make_event(spec, index=3)
     assert info.value.path == path
     assert str(info.value).startswith(path)
+
+
+def _bits_equal(a, b):
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return a.shape == b.shape and a.tobytes() == b.tobytes()
+
+
+def test_sample_table_is_sample_at_every_time_bit_for_bit():
+    """The compiled runner's disturbance table: every event kind, overlapping pulses, negative
+    amplitudes, a payload step after a ramp, times on the events' edges."""
+    events = [make_event(s, i) for i, s in enumerate([
+        {'type': 'pulse', 'start_s': 0.5, 'width_s': 1.0, 'moment_nm': [10.0, -3.0, 0.0]},
+        {'type': 'pulse', 'start_s': 1.0, 'width_s': 0.25, 'force_n': -7.5, 'axes': ['x', 'z']},
+        {'type': 'steady_wind', 'wind_ned_m_s': [-2.0, 1.0, 0.0], 'start_s': 0.2, 'end_s': 2.0},
+        {'type': 'gust_1cos', 'amplitude_ned_m_s': [-4.0, 0.0, 1.5], 'start_s': 0.3,
+         'duration_s': 0.6, 'shape': 'ramp'},
+        {'type': 'dryden', 'airspeed_m_s': 5.0, 'altitude_m': 10.0, 'wind_speed_20ft_m_s': 7.7,
+         'start_s': 0.1, 'end_s': 2.2},
+        {'type': 'payload_ramp', 'start_s': 0.4, 'flow_rate_kg_s': 10.0},
+        {'type': 'payload_step', 'start_s': 2.5, 'mass_kg': 20.0},
+    ])]
+    sched = DisturbanceSchedule(events, seed=3, horizon_s=3.0)
+    t = np.arange(601, dtype=np.int64) * 5_000_000 * 1e-9
+    t = np.concatenate([t, [0.5, 1.5, 1.25, 2.0, 0.9, 2.5]])
+    wind, force, moment, mass, inertia = sched.sample_table(t)
+    for k, tk in enumerate(t):
+        d = sched.sample(float(tk))
+        assert _bits_equal(wind[k], d.wind_ned_m_s), tk
+        assert _bits_equal(force[k], d.force_body_n), tk
+        assert _bits_equal(moment[k], d.moment_body_nm), tk
+        if d.mass_override_kg is None:
+            assert np.isnan(mass[k]) and np.all(np.isnan(inertia[k])), tk
+        else:
+            assert _bits_equal(mass[k], d.mass_override_kg), tk
+            assert _bits_equal(inertia[k], d.inertia_override_kg_m2), tk
+    # the table covers what it claims: both pulses on together, the ramp, then the step
+    assert np.any((force[:, 0] != 0.0) & (moment[:, 0] != 0.0))
+    assert len(np.unique(mass[~np.isnan(mass)])) > 50 and mass[-1] == 20.0
+    assert np.all(wind[:20, 0] == 0.0) and np.any(wind[:, 0] < -2.0)

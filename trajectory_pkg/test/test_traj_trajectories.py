@@ -161,3 +161,28 @@ def test_make_trajectory_errors_name_the_field(spec, field):
         make_trajectory(spec)
     assert info.value.field == field
     assert field in str(info.value)
+
+
+def test_reference_rows_are_reference_at_flattened_bit_for_bit():
+    import numpy as np
+    from trajectory_pkg.reference import ROW_FIELDS, reference_at, reference_rows
+    from trajectory_pkg.trajectories import make_trajectory
+    keys = ('position_ned', 'velocity_ned', 'accel_ned', 'yaw_rad', 'yaw_rate_rad_s',
+            'yaw_acc_rad_s2', 'attitude_rad', 'attitude_rate_rad_s', 'attitude_acc_rad_s2')
+    t = np.arange(0, 4001, 7, dtype=np.int64) * 5_000_000 * 1e-9
+    for spec, mode in (({'type': 'figure8_climb', 'size_x_m': 40.0, 'size_y_m': 20.0,
+                         'period_s': 40.0, 'climb_rate_m_s': 0.3, 'ramp_s': 5.0,
+                         'yaw_mode': 'path'}, False),
+                       ({'type': 'attitude_step', 'target_deg': [5.0, -5.0, 30.0]}, True),
+                       ({'type': 'hover_hold'}, False)):
+        traj = make_trajectory(spec, (0.0, 0.0, -10.0), 0.0)
+        rows, modes = reference_rows(traj, t)
+        assert rows.shape == (len(t), len(ROW_FIELDS)) and np.all(modes == mode)
+        for k, tk in enumerate(t):
+            ref = reference_at(traj, float(tk))
+            flat = []
+            for key in keys:
+                v = ref[key]
+                flat.extend(v if isinstance(v, tuple) else (v,))
+            assert rows[k].tobytes() == np.array(flat).tobytes(), (spec['type'], tk)
+            assert ref['attitude_mode'] is mode

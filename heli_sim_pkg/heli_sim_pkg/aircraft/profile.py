@@ -38,6 +38,8 @@ from typing import Any, List, Mapping, NamedTuple, Optional, Tuple, Union
 
 import yaml
 
+from ..filememo import FileMemo
+
 __all__ = ['ProfileError', 'ServoSpec', 'NoiseSpec', 'ImuSpec', 'GnssSpec', 'AltimeterSpec',
            'Profile', 'load_profile', 'list_profiles', 'profile_from_dict', 'profile_dirs',
            'MAX_PROFILE_BYTES', 'SERVO_GROUPS']
@@ -696,7 +698,14 @@ def load_profile(name_or_path: Union[str, Path]) -> Profile:
         (with a hint, naming the expected field when only the unit differs), non-finite or
         out-of-bound value, sensors without an estimator, a GNSS/altimeter without an IMU.
     """
-    path = _resolve(name_or_path)
+    return _PROFILES.get(_resolve(name_or_path), _load_file)
+
+
+# loaded profiles, kept while their file is unchanged (a campaign's runs share a few files)
+_PROFILES = FileMemo()
+
+
+def _load_file(path: Path) -> Profile:
     file = str(path)
     try:
         size = path.stat().st_size

@@ -10,6 +10,8 @@ import os
 
 import yaml
 
+from ..filememo import FileMemo
+
 #: Default parameter file (ALIGN E1 PLUS, paper Table 4 + our choices).
 DEFAULT_PARAMS_PATH = os.path.normpath(os.path.join(
     os.path.dirname(os.path.abspath(__file__)), '..', '..', 'config', 'align_e1_plus.yaml'))
@@ -208,7 +210,14 @@ def load_params(path=None):
         If the file is missing or not YAML, or a field is unknown, missing or
         invalid; the message names the file and the field.
     """
-    path = DEFAULT_PARAMS_PATH if path is None else str(path)
+    return _PARAMS.get(DEFAULT_PARAMS_PATH if path is None else str(path), _load_file)
+
+
+# loaded parameter files, kept while the file is unchanged (a campaign's runs share one)
+_PARAMS = FileMemo()
+
+
+def _load_file(path):
     try:
         with open(path, 'r', encoding='utf-8') as stream:
             data = yaml.safe_load(stream)
