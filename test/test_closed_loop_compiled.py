@@ -72,6 +72,12 @@ CASES = [
     pytest.param('paper_figure8', 'feso_smc',
                  dict(duration_s=10.0, rates={'position_rate_hz': 50.0, 'attitude_rate_hz': 100.0}),
                  id='decimated-diverging'),
+    # the realistic aircraft: delay line and servos compiled, sensors and estimator in Python
+    *[pytest.param('tuned_figure8', t, dict(duration_s=6.0, profile='realistic'),
+                   id=f'realistic-figure8-{t}') for t in ('smc', 'feso_smc_gyro')],
+    pytest.param('realistic_figure8', 'eso_smc', dict(duration_s=22.0, gains='optuna6r'),
+                 id='realistic-payload-optuna6r'),
+    pytest.param('realistic_attitude_gust', 'smc_bl', dict(duration_s=4.0), id='realistic-attitude'),
 ]
 
 
@@ -98,17 +104,51 @@ def test_the_divergence_case_really_diverges_and_the_payload_cases_change_the_ma
     assert wind[0] != wind[1]
 
 
-def test_auto_takes_the_compiled_loop_for_an_ideal_run_and_python_where_it_cannot():
+# profiles that exercise each branch of the compiled actuation: a delay line alone (the command
+# clipped, no servos), servos without sensors (the controllers read the truth), sensors without
+# servos; each against the Python loop
+_PROFILES = {
+    'delay_only': {'timing': {'command_delay_s': 0.02}},
+    'servos_only': {'servos': {'swashplate': {'speed_s_per_60deg': 0.08,
+                                              'blade_pitch_per_servo_arm': 0.30,
+                                              'bandwidth_hz': 12.0, 'deadband_rad': 0.00047,
+                                              'resolution_rad': 0.00047},
+                               'tail': {'speed_s_per_60deg': 0.04, 'blade_pitch_per_servo_arm': 0.5,
+                                        'bandwidth_hz': 20.0, 'deadband_rad': 0.0,
+                                        'resolution_rad': 0.0}}},
+    'sensors_no_servos': 'realistic-without-servos',
+}
+
+
+@pytest.mark.parametrize('name', sorted(_PROFILES))
+def test_every_layer_branch_matches_the_python_loop(name, tmp_path):
+    import yaml
+    from heli_sim_pkg.aircraft.profile import load_profile
+    spec = _PROFILES[name]
+    if spec == 'realistic-without-servos':
+        doc = load_profile('realistic').to_dict()
+        doc.pop('servos')
+        doc['timing'] = {'command_delay_s': 0.015}
+    else:
+        doc = dict(spec)
+    doc.update(name=name, description=name)
+    path = tmp_path / f'{name}.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    py = run_scenario('tuned_figure8', 'feso_smc', duration_s=3.0, profile=str(path), loop='python')
+    co = run_scenario('tuned_figure8', 'feso_smc', duration_s=3.0, profile=str(path),
+                      loop='compiled')
+    _assert_same_run(py, co)
+    ideal = run_scenario('tuned_figure8', 'feso_smc', duration_s=3.0)
+    assert not np.array_equal(ideal.command, co.command)          # the layer did act
+
+
+def test_auto_takes_the_compiled_loop_where_it_can_and_python_for_a_recorder():
     assert run_scenario('short_gust_test', 'feso_smc', duration_s=0.5).loop == 'compiled'
+    assert run_scenario('realistic_attitude_gust', 'feso_smc', duration_s=0.5).loop == 'compiled'
     seen = []
     rec = run_scenario('short_gust_test', 'feso_smc', duration_s=0.5,
                        recorder=lambda k, *a: seen.append(k))
     assert rec.loop == 'python' and seen == list(range(len(rec.t_s))) and len(seen) > 100
-    real = run_scenario('realistic_attitude_gust', 'feso_smc', duration_s=0.5)
-    assert real.loop == 'python'
-    with pytest.raises(ValueError, match="loop: compiled loop not usable for this run: the "
-                                         "aircraft profile 'realistic'"):
-        run_scenario('realistic_attitude_gust', 'feso_smc', duration_s=0.5, loop='compiled')
     with pytest.raises(ValueError, match='loop: compiled loop not usable.*recorder'):
         run_scenario('short_gust_test', 'feso_smc', duration_s=0.5, loop='compiled',
                      recorder=lambda *a: None)
@@ -159,6 +199,7 @@ def test_the_kernel_returns_fallback_at_the_step_of_a_non_finite_reference():
     run = _setup(sc, 'feso_smc', None, 1.0, None, None, None, None, None)
     pc, ac, sim = run.pos_loop.core, run.att_loop.core, run.sim
     N = 50
+    E = np.zeros((N, 12))
     R = np.zeros((N, CL.N_REF))
     R[:, 2] = -10.0
     R[7, 0] = math.inf                  # odd step: the position loop (every 2nd) does not read it
@@ -167,9 +208,10 @@ def test_the_kernel_returns_fallback_at_the_step_of_a_non_finite_reference():
     Ta, Tp = np.full((N, 3, 10), -1.0), np.full((N, 6, 10), -1.0)
     counters = np.zeros(2, dtype=np.int64)
     k, status = CL.closed_loop(
-        0, N, np.array(sim.plant.state), np.zeros((1, 13)), np.array([sim.plant._k]),
-        np.zeros(N, dtype=np.int64), np.zeros((N, 9)), sim.dt_s / sim.substeps, sim.substeps,
-        np.zeros(3), R, False, pc._P, pc._S, pc._C, pc._Q, pc._QS, 2, 0.01, True,
+        0, N, N, np.array(sim.plant.state), np.zeros((sim.substeps, 13)),
+        np.array([sim.plant._k]), np.zeros(N, dtype=np.int64), np.zeros((N, 9)),
+        sim.dt_s / sim.substeps, sim.substeps, np.zeros(3), R, False, E, False, 0,
+        np.zeros((1, 4)), np.zeros(2, dtype=np.int64), np.zeros((4, 7)), np.zeros((3, 4)), pc._P, pc._S, pc._C, pc._Q, pc._QS, 2, 0.01, True,
         run.pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS, 1, 0.005, True,
         np.array(sim._limits + (sim.reject_limit_rad,)), S, C, Ta, Tp, np.zeros(14),
         np.zeros((3, 10)), np.zeros((6, 10)), counters)
@@ -193,3 +235,40 @@ def test_stale_compiled_code_is_dropped_when_a_kernel_source_changes(tmp_path):
     assert CL.fresh_cache(str(cache), 'aaa') == [] and files[0].exists()
     assert CL.fresh_cache(str(cache), 'bbb') == [str(files[0])]
     assert len(CL.sources_digest()) == 64
+
+
+def test_the_compiled_servo_update_is_servobank_update_bit_for_bit():
+    """Random demands through both, over lags (tau 0 and > 0), deadbands, resolutions, rate
+    limits and travel limits, with repeated and out-of-travel demands (ties at the edges)."""
+    from types import SimpleNamespace as NS
+
+    from heli_sim_pkg.aircraft.servos import ServoBank
+    rng = np.random.default_rng(7)
+    specs = (NS(rate_limit_rad_s=2.0, time_constant_s=0.0, deadband_rad=0.0, resolution_rad=0.0),
+             NS(rate_limit_rad_s=5.0, time_constant_s=0.013, deadband_rad=0.001,
+                resolution_rad=0.0005),
+             None,
+             NS(rate_limit_rad_s=0.7, time_constant_s=0.004, deadband_rad=0.0,
+                resolution_rad=0.002))
+    lo, hi = (-0.1, -0.2, -0.2, -0.3), (0.3, 0.2, 0.2, 0.3)
+    bank = ServoBank(specs, lo, hi, (0.05, 0.0, -0.01, 0.1), 0.001)
+    SV, SS = np.zeros((4, 7)), np.zeros((3, 4))
+    for i, l, h, ideal, db, res, alpha, m in bank._chan:
+        SV[i] = (l, h, 1.0 if ideal else 0.0, db, res, alpha, m)
+    SS[0], SS[1] = bank._pos, bank._target
+    row = np.zeros(13)
+    limited = 0
+    demand = np.array([0.05, 0.0, -0.01, 0.1])
+    for k in range(3000):
+        if k % 37 == 0:
+            demand = rng.uniform(-0.5, 0.5, 4)
+            if k % 111 == 0:
+                demand[:] = (hi[0], lo[1], 0.2, -0.3)        # exactly at the travel limits
+        expected = bank.update(tuple(demand.tolist()))
+        assert CL.servo_update(SV, SS, demand, row)
+        assert row[:4].tobytes() == np.array(expected).tobytes(), k
+        assert SS[1].tolist() == list(bank.targets), k
+        assert [bool(x) for x in SS[2]] == list(bank.at_rate_limit), k
+        limited += sum(bank.at_rate_limit)
+    assert limited > 100
+    assert not CL.servo_update(SV, SS, np.array([0.0, 0.0, np.nan, 0.0]), row)   # bank raises

@@ -54,9 +54,9 @@ from trajectory_pkg.reference import ROW_FIELDS
 
 from .plant import kernel as PK
 
-__all__ = ['closed_loop', 'FINISHED', 'ENVELOPE', 'FALLBACK', 'N_REF']
+__all__ = ['closed_loop', 'FINISHED', 'ENVELOPE', 'FALLBACK', 'STEPPED', 'N_REF']
 
-FINISHED, ENVELOPE, FALLBACK = 0, 1, 2
+FINISHED, ENVELOPE, FALLBACK, STEPPED = 0, 1, 2, 3
 
 N_REF = len(ROW_FIELDS)     # the reference table's columns (trajectory_pkg.reference_rows)
 _PI = np.pi
@@ -80,14 +80,70 @@ def _tel_row(T, row, reference, measurement, S, observer):
             T[row, 2 + j] = np.nan
 
 
-def _closed_loop(k0, n_steps, s, u1, kt, kidx, D, dt_sub, nsub, vel0, R, attitude_mode,
+def _servo_update(SV, SS, demand, row):
+    """One physics sub-step of the servo bank (ServoBank.update, the same operations) towards
+    ``demand`` (4); the positions go to ``row[0:4]``. False on a NaN demand (the bank raises).
+
+    SV (4 x 7) per channel: lower, upper, ideal (1.0/0.0), deadband, resolution, alpha, max
+    step; SS (3 x 4): positions, targets, rate-limited flags."""
+    for i in range(4):
+        lo = SV[i, 0]
+        hi = SV[i, 1]
+        d = demand[i]
+        d = lo if lo > d else d
+        d = hi if hi < d else d
+        if SV[i, 2] != 0.0:
+            if d != d:
+                return False
+            SS[0, i] = d
+            row[i] = d
+            continue
+        db = SV[i, 3]
+        res = SV[i, 4]
+        alpha = SV[i, 5]
+        m = SV[i, 6]
+        t = SS[1, i]
+        e = d - t
+        if e > db or e < -db:
+            if res > 0.0:
+                d = round(d / res) * res
+                d = lo if lo > d else d
+                d = hi if hi < d else d
+            SS[1, i] = d
+            t = d
+        elif d != d:
+            return False
+        x = SS[0, i]
+        step = (t - x) * alpha
+        if step > m:
+            SS[0, i] = x + m
+            SS[2, i] = 1.0
+        elif step < -m:
+            SS[0, i] = x - m
+            SS[2, i] = 1.0
+        else:
+            SS[0, i] = t if alpha == 1.0 else x + step
+            SS[2, i] = 0.0
+        row[i] = SS[0, i]
+    return True
+
+
+def _closed_loop(k0, k_end, n_steps, s, U, kt, kidx, D, dt_sub, nsub, vel0, R, attitude_mode,
+                 E, sensing, layer_mode, DB, dstate, SV, SS,
                  pP, pS, pC, pQ, pQS, pos_dec, pos_dt, pos_observer, collective_trim,
                  aP, aS, aC, aA, aAS, att_dec, att_dt, att_observer, L,
                  Srec, Crec, Tatt, Tpos, hold, hA, hP, counters):
-    """Steps ``k0 .. n_steps - 1`` of a lockstep run; returns (next step, status).
+    """Steps ``k0 .. k_end - 1`` of a lockstep run of ``n_steps`` states; returns (next step,
+    status): FINISHED after the last state, STEPPED at ``k_end`` (advanced to it), ENVELOPE or
+    FALLBACK as the module docstring says.
 
-    s, u1, kt[kidx[k]], work-free: the plant kernel's state (14), input row (1 x 13) and the
-    constants of step k; D (n x 9): wind NED, force, moment of step k (the u1 columns 4..12);
+    s, U, kt[kidx[k]]: the plant kernel's state (14), input rows (nsub x 13) and the constants
+    of step k; D (n x 9): wind NED, force, moment of step k (the U columns 4..12);
+    E (n x 12): the estimate of step k (position, NED velocity, Euler, body rates), read by the
+    controllers when ``sensing`` (else they read the truth); layer_mode 0: the plant alone
+    (the command clipped, held over the period), 1: the aircraft layer without servos (the
+    delayed command clipped), 2: with servos (SV, SS as _servo_update, one row per sub-step);
+    DB (d x 4) and dstate (d, index): the command delay line (d = 0: none);
     R (n x N_REF): reference_rows (reference_at(t_k) flattened); L: collective min/max, lon max, lat max, tail min/max,
     reject limit. Records: Srec (n x 12) truth, Crec (n x 8) setpoint and command, Tatt/Tpos
     (n x 3/6 x 10) telemetry. hold (14): the held setpoint (10) and command (4); hA, hP the held
@@ -97,25 +153,28 @@ def _closed_loop(k0, n_steps, s, u1, kt, kidx, D, dt_sub, nsub, vel0, R, attitud
     work = np.zeros((5, 14 + PK.N_BREAKDOWN))
     vel = np.empty(3)
     vel[:] = vel0
-    for k in range(k0, n_steps):
+    demand = np.empty(4)
+    for k in range(k0, k_end):
         if k > k0:
             vel[:] = work[4, 14:17]
-        pn, pe, pd = s[0], s[1], s[2]
-        vn, ve, vd = vel[0], vel[1], vel[2]
-        phi, theta, psi = s[6], s[7], s[8]
-        p, q, r = s[9], s[10], s[11]
-        Srec[k, 0] = pn
-        Srec[k, 1] = pe
-        Srec[k, 2] = pd
-        Srec[k, 3] = vn
-        Srec[k, 4] = ve
-        Srec[k, 5] = vd
-        Srec[k, 6] = phi
-        Srec[k, 7] = theta
-        Srec[k, 8] = psi
-        Srec[k, 9] = p
-        Srec[k, 10] = q
-        Srec[k, 11] = r
+        Srec[k, 0] = s[0]
+        Srec[k, 1] = s[1]
+        Srec[k, 2] = s[2]
+        Srec[k, 3] = vel[0]
+        Srec[k, 4] = vel[1]
+        Srec[k, 5] = vel[2]
+        Srec[k, 6] = s[6]
+        Srec[k, 7] = s[7]
+        Srec[k, 8] = s[8]
+        Srec[k, 9] = s[9]
+        Srec[k, 10] = s[10]
+        Srec[k, 11] = s[11]
+        # what the controllers read: the flight computer's estimate, or the truth
+        x = E[k] if sensing else Srec[k]
+        pn, pe, pd = x[0], x[1], x[2]
+        vn, ve, vd = x[3], x[4], x[5]
+        phi, theta, psi = x[6], x[7], x[8]
+        p, q, r = x[9], x[10], x[11]
         # position loop (PositionLoop.answer: a new period every pos_dec-th step, else held)
         if k % pos_dec == 0:
             if attitude_mode:
@@ -196,19 +255,59 @@ def _closed_loop(k0, n_steps, s, u1, kt, kidx, D, dt_sub, nsub, vel0, R, attitud
         counters[0] += 1
         if k == n_steps - 1:
             return n_steps, FINISHED
-        # advance (Simulator.advance -> HeliPlant._set_inputs, which clips again: a no-op on
-        # clipped values, written out so the row holds exactly what the plant would put there)
-        u1[0, 0] = pmin(pmax(ca, L[0]), L[1])
-        u1[0, 1] = pmin(pmax(cb, -L[2]), L[2])
-        u1[0, 2] = pmin(pmax(cc, -L[3]), L[3])
-        u1[0, 3] = pmin(pmax(cd, L[4]), L[5])
-        for j in range(9):
-            u1[0, 4 + j] = D[k, j]
-        inside = advance_kernel(s, u1, kt[kidx[k]], dt_sub, nsub, work)
+        # advance (Simulator.advance; HeliPlant._set_inputs clips each row again: a no-op on
+        # clipped values, written out so the rows hold exactly what the plant would put there)
+        if layer_mode == 0:
+            a, b, c, d = ca, cb, cc, cd
+        else:
+            a, b, c, d = hold[10], hold[11], hold[12], hold[13]
+            # AircraftLayer.begin_period: the held (valid, unclipped) command enters the delay
+            # line; what leaves it is the demand of this period
+            if dstate[0] > 0:
+                i = dstate[1]
+                for j in range(4):
+                    demand[j] = DB[i, j]
+                DB[i, 0] = a
+                DB[i, 1] = b
+                DB[i, 2] = c
+                DB[i, 3] = d
+                dstate[1] = i + 1 if i + 1 < dstate[0] else 0
+            else:
+                demand[0] = a
+                demand[1] = b
+                demand[2] = c
+                demand[3] = d
+            a, b, c, d = demand[0], demand[1], demand[2], demand[3]
+        rows = 1
+        if layer_mode == 2:
+            rows = nsub
+            for j in range(nsub):
+                if not servo_update(SV, SS, demand, U[j]):
+                    return k, FALLBACK
+        elif layer_mode == 1:
+            # AircraftLayer.actuate without servos: clip_inputs of the demand
+            U[0, 0] = pmin(pmax(a, L[0]), L[1])
+            U[0, 1] = pmin(pmax(b, -L[2]), L[2])
+            U[0, 2] = pmin(pmax(c, -L[3]), L[3])
+            U[0, 3] = pmin(pmax(d, L[4]), L[5])
+        else:
+            U[0, 0] = a         # the command as Simulator.apply_command clipped it
+            U[0, 1] = b
+            U[0, 2] = c
+            U[0, 3] = d
+        for j in range(rows):   # HeliPlant._set_inputs (a second clip: a no-op, written out)
+            U[j, 0] = pmin(pmax(U[j, 0], L[0]), L[1])
+            U[j, 1] = pmin(pmax(U[j, 1], -L[2]), L[2])
+            U[j, 2] = pmin(pmax(U[j, 2], -L[3]), L[3])
+            U[j, 3] = pmin(pmax(U[j, 3], L[4]), L[5])
+            for i in range(9):
+                U[j, 4 + i] = D[k, i]
+        inside = advance_kernel(s, U[0:rows], kt[kidx[k]], dt_sub, nsub, work)
         if not inside:
             vel0[:] = work[4, 14:17]
             return k + 1, ENVELOPE
-    return n_steps, FINISHED
+    vel0[:] = work[4, 14:17]
+    return k_end, STEPPED
 
 
 def sources_digest():
@@ -263,4 +362,5 @@ try:
 except OSError:       # a read-only install: numba then caches elsewhere or not (see _compile)
     pass
 tel_row = _compile(_tel_row)
+servo_update = _compile(_servo_update)
 closed_loop = _compile(_closed_loop)

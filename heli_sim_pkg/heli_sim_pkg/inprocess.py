@@ -34,6 +34,7 @@ from .aircraft.layer import resolve_params
 from .analysis.activity import activity_limits, command_activity
 from .aircraft.profile import Profile, load_profile
 from .plant import check_envelope, load_params
+from .plant import kernel as PK
 from .scenario import Scenario, load_scenario
 from .simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
                         SimulationDiverged, Simulator)
@@ -359,8 +360,6 @@ def _compiled_unsupported(run, recorder):
     """Why the compiled loop cannot run this one (None: it can)."""
     if recorder is not None:
         return 'a recorder callback is given (it is called with the Python objects of each step)'
-    if run.sim.layer is not None:
-        return f'the aircraft profile {run.profile.name!r} has sensors/servos (a Python layer)'
     if run.pos_loop.core is None and not run.attitude_mode:
         return 'a trajectory reference with an attitude-only gain set'
     return None
@@ -516,36 +515,73 @@ def _compiled_loop(run):
                        np.zeros(CK.N_POS_STATE))
     else:
         pP, pS, pC, pQ, pQS = pc._P, pc._S, pc._C, pc._Q, pc._QS
-    lim = sim._limits + (sim.reject_limit_rad,)
+    lim = np.array(sim._limits + (sim.reject_limit_rad,))
     s = np.array(plant.state, dtype=float)
-    u1 = np.zeros((1, 13))
+    n_sub = sim.substeps
+    dt_sub = sim.dt_s / n_sub
+    U = np.zeros((n_sub, 13))
     vel0 = np.array(sim.outputs()['velocity_ned_m_s'], dtype=float)
-    Srec, Crec = np.empty((N, 12)), np.empty((N, 8))
+    Srec, Crec, E = np.empty((N, 12)), np.empty((N, 8)), np.empty((N, 12))
     Tatt, Tpos = np.empty((N, 3, 10)), np.empty((N, 6, 10))
     hold, hA, hP = np.zeros(14), np.zeros((3, 10)), np.zeros((6, 10))
     counters = np.zeros(2, dtype=np.int64)
     kt_table = np.array(kt)
-    n_sub = sim.substeps
-    dt_sub = sim.dt_s / n_sub
     observer = pos_loop.controller_type not in BOUND_TYPES
     att_observer = att_loop.controller_type not in BOUND_TYPES
+    # the aircraft layer (docs/aircraft.md): its delay line and servos run compiled, from the
+    # Python objects' own state; its sensors and estimator stay Python (AircraftLayer.sense
+    # after every step, the graph's code), so a run with sensors is stepped one state at a time
+    layer = sim.layer
+    layer_mode, DB, dstate = 0, np.zeros((1, 4)), np.zeros(2, dtype=np.int64)
+    SV, SS = np.zeros((4, 7)), np.zeros((3, 4))
+    sensing = layer is not None and layer.imu is not None
+    if layer is not None:
+        layer_mode = 1 if layer.servos is None else 2
+        if layer._delay is not None:
+            DB = np.array(layer._delay._buf, dtype=float).reshape(-1, 4)
+            dstate[:] = (layer._delay.d_steps, layer._delay._i)
+        if layer.servos is not None:
+            bank = layer.servos
+            for i, lo, hi, ideal, db, res, alpha, m in bank._chan:
+                SV[i] = (lo, hi, 1.0 if ideal else 0.0, db, res, alpha, m)
+            SS[0], SS[1], SS[2] = bank._pos, bank._target, [float(x) for x in bank._limited]
+    if sensing:
+        E[0] = _flat_state(sim.estimate())
+    k_end = 1 if sensing else N
+    ds, bd = np.empty(14), np.empty(PK.N_BREAKDOWN)
     k, diverged = 0, None
     while True:
         k, status = CL.closed_loop(
-            k, N, s, u1, kt_table, kidx, D, dt_sub, n_sub, vel0, Rt, attitude_mode,
+            k, k_end, N, s, U, kt_table, kidx, D, dt_sub, n_sub, vel0, Rt, attitude_mode,
+            E, sensing, layer_mode, DB, dstate, SV, SS,
             pP, pS, pC, pQ, pQS, pos_loop.decimation, pos_loop.dt_s, observer,
             pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS,
-            att_loop.decimation, att_loop.dt_s, att_observer, np.array(lim), Srec, Crec, Tatt,
+            att_loop.decimation, att_loop.dt_s, att_observer, lim, Srec, Crec, Tatt,
             Tpos, hold, hA, hP, counters)
         if status == CL.FALLBACK:
             return None
         if status == CL.FINISHED:
             break
-        # the plant kernel's conservative flag: the full envelope check, as Simulator.advance
-        reason = check_envelope(s.tolist())
-        if reason is not None:
-            diverged = f't = {k / r["state_rate_hz"]:.3f} s: {reason}'
-            break
+        if status == CL.ENVELOPE:
+            # the plant kernel's conservative flag: the full envelope check, as Simulator.advance
+            reason = check_envelope(s.tolist())
+            if reason is not None:
+                diverged = f't = {k / r["state_rate_hz"]:.3f} s: {reason}'
+                break
+        if sensing:
+            # Simulator._sense at the new state k: the derivative with the inputs of the last
+            # sub-step and the disturbance of step k - 1, the truth's outputs; then the estimate
+            PK.derivative_kernel(s, U[(n_sub if layer_mode == 2 else 1) - 1], kt_table[kidx[k - 1]],
+                                 ds, bd)
+            state = s.tolist()
+            out = {'position_ned_m': (state[0], state[1], state[2]),
+                   'velocity_ned_m_s': tuple(vel0.tolist()),
+                   'euler_rad': (state[6], state[7], state[8]),
+                   'body_rates_rad_s': (state[9], state[10], state[11])}
+            E[k] = _flat_state(layer.sense(k, state, tuple(ds.tolist()), out))
+            k_end = k + 1
+        elif status == CL.ENVELOPE:
+            k_end = N
     k_done = k
     wall = time.perf_counter() - wall0
     cpu = time.process_time() - cpu0
@@ -562,8 +598,14 @@ def _compiled_loop(run):
     if not attitude_mode:
         tel.update({n: Tpos[:k_done, i].copy()
                     for i, n in enumerate(('x', 'y', 'z', 'vx', 'vy', 'vz'))})
-    return _Records(t[:k_done], Srec[:k_done], None, R, Crec[:k_done], tel, k_done, diverged,
-                    wall, cpu, 'compiled')
+    return _Records(t[:k_done], Srec[:k_done], E[:k_done] if sensing else None, R,
+                    Crec[:k_done], tel, k_done, diverged, wall, cpu, 'compiled')
+
+
+def _flat_state(est):
+    """The 12 values the controllers read, from an estimate/outputs dict (as _message_floats)."""
+    m = _message_floats(est)
+    return m['position_ned_m'] + m['velocity_ned_m_s'] + m['euler_rad'] + m['body_rates_rad_s']
 
 
 def _result(run, rec, scenario, controller_type, duration_s):
