@@ -578,7 +578,10 @@ def _compiled_loop(run):
                    'velocity_ned_m_s': tuple(vel0.tolist()),
                    'euler_rad': (state[6], state[7], state[8]),
                    'body_rates_rad_s': (state[9], state[10], state[11])}
-            E[k] = _flat_state(layer.sense(k, state, tuple(ds.tolist()), out))
+            e = layer.sense(k, state, tuple(ds.tolist()), out)
+            row = E[k]      # float64 fields, as _message_floats gives them to the Python loop
+            row[0:3], row[3:6] = e['position_ned_m'], e['velocity_ned_m_s']
+            row[6:9], row[9:12] = e['euler_rad'], e['body_rates_rad_s']
             k_end = k + 1
         elif status == CL.ENVELOPE:
             k_end = N
