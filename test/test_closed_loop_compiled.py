@@ -81,6 +81,53 @@ CASES = [
 ]
 
 
+def _scenario(name, trajectory, disturbances, duration_s=8.0, **extra):
+    from heli_sim_pkg.scenario import scenario_from_dict
+    doc = {'name': name, 'description': name, 'duration_s': duration_s, 'mode': 'trajectory',
+           'trajectory': trajectory, 'disturbances': disturbances,
+           'initial_state': {'position_ned': [0.0, 0.0, -10.0], 'yaw_deg': 30.0},
+           'gains': 'tuned6', 'seed': 5, 'windows': {'all': [0.0, 'end']}}
+    doc.update(extra)
+    return scenario_from_dict(doc)
+
+
+# shapes no shipped scenario has (the verdicts are also checked on unseen ones): yaw steps
+# across ±180 deg (the reported yaw wraps), waypoints, a wind that ends, a ramped gust on the cascade, a 500 Hz state rate
+UNSEEN = [
+    pytest.param(lambda: _scenario(
+        'yaw_steps', {'type': 'step_sequence', 'smoothing_s': 0.5, 'steps': [
+            {'t_s': 1.0, 'position_ned': [2.0, -1.0, -11.0], 'yaw_deg': 170.0},
+            {'t_s': 4.0, 'position_ned': [0.0, 0.0, -10.0], 'yaw_deg': 190.0}]},
+        [{'type': 'steady_wind', 'wind_ned_m_s': [0.0, -3.0, 0.5], 'start_s': 2.0, 'end_s': 5.0}]),
+        'feso_smc', id='step_sequence-yaw-wrap-wind-end'),
+    pytest.param(lambda: _scenario(
+        'waypoints', {'type': 'waypoints', 'waypoints': [
+            {'t_s': 0.0, 'position_ned': [0.0, 0.0, -10.0]},
+            {'t_s': 3.0, 'position_ned': [6.0, 2.0, -12.0], 'yaw_deg': 45.0},
+            {'t_s': 7.0, 'position_ned': [6.0, 8.0, -12.0], 'yaw_deg': 90.0}]},
+        [{'type': 'gust_1cos', 'amplitude_ned_m_s': [-5.0, 3.0, 0.0], 'start_s': 2.0,
+          'duration_s': 1.5, 'shape': 'ramp'},
+         {'type': 'pulse', 'start_s': 3.0, 'width_s': 0.5, 'force_n': [20.0, 0.0, -10.0]}]),
+        'smc_bl', id='waypoints-ramp-gust-force'),
+    pytest.param(lambda: _scenario(
+        'fast_state', {'type': 'hover_hold'},
+        [{'type': 'payload_ramp', 'start_s': 1.0, 'flow_rate_kg_s': 2.0}], duration_s=4.0,
+        rates={'state_rate_hz': 500.0, 'attitude_rate_hz': 500.0, 'position_rate_hz': 100.0}),
+        'eso_smc', id='500Hz-decimation-5'),
+]
+
+
+@pytest.mark.parametrize('make, controller', UNSEEN)
+def test_compiled_loop_matches_on_unseen_shapes(make, controller):
+    sc = make()
+    py = run_scenario(sc, controller, loop='python')
+    co = run_scenario(sc, controller, loop='compiled')
+    _assert_same_run(py, co)
+    assert py.diverged is None and py.fault_counts == {'position': 0, 'attitude': 0}
+    if sc.name == 'yaw_steps':          # the reported yaw reference wrapped through ±180 deg
+        assert np.max(np.abs(np.diff(co.reference_attitude_rad[:, 2]))) > 6.0
+
+
 @pytest.mark.parametrize('scenario, controller, kw', CASES)
 def test_compiled_loop_gives_the_python_loops_result_bit_for_bit(scenario, controller, kw):
     py = run_scenario(scenario, controller, loop='python', **kw)

@@ -379,7 +379,9 @@ class StepSequence:
     a step is not fed forward). With ``smoothing_s > 0`` each step is a quintic
     minimum-jerk transition from the previous value, starting at ``t_step`` and lasting
     ``smoothing_s``, with analytic velocity and acceleration (so the step reaches its value
-    at ``t_step + smoothing_s``). Steps must be at least ``smoothing_s`` apart.
+    at ``t_step + smoothing_s``). Steps must be at least ``smoothing_s`` apart. Yaw moves
+    between the values as given, as in :class:`Waypoints` (170 -> -170 deg turns 340 deg; 190
+    deg is the 20-deg turn), and is reported wrapped to (-pi, pi].
 
     Parameters
     ----------
