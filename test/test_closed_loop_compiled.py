@@ -19,8 +19,9 @@ from heli_sim_pkg import closed_loop as CL
 from heli_sim_pkg.inprocess import run_scenario
 from heli_sim_pkg.scenario import load_scenario
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-CAMPAIGN_SCENARIOS = os.path.join(os.path.dirname(HERE), 'heli_sim_pkg', 'campaigns', 'scenarios')
+from heli_sim_pkg.campaign.spec import spec_dir
+
+CAMPAIGN_SCENARIOS = os.path.join(spec_dir(), 'scenarios')
 # fields that depend on the machine or name the implementation, not on the run
 NOT_COMPARED = ('wall_time_s', 'real_time_factor', 'loop')
 
@@ -257,7 +258,7 @@ def test_the_kernel_returns_fallback_at_the_step_of_a_non_finite_reference():
     k, status = CL.closed_loop(
         0, N, N, np.array(sim.plant.state), np.zeros((sim.substeps, 13)),
         np.array([sim.plant._k]), np.zeros(N, dtype=np.int64), np.zeros((N, 9)),
-        sim.dt_s / sim.substeps, sim.substeps, np.zeros(3), R, False, E, False, 0,
+        sim.dt_s / sim.substeps, sim.substeps, np.zeros(3), R, False, E, False, np.zeros(14), 0,
         np.zeros((1, 4)), np.zeros(2, dtype=np.int64), np.zeros((4, 7)), np.zeros((3, 4)), pc._P, pc._S, pc._C, pc._Q, pc._QS, 2, 0.01, True,
         run.pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS, 1, 0.005, True,
         np.array(sim._limits + (sim.reject_limit_rad,)), S, C, Ta, Tp, np.zeros(14),

@@ -62,6 +62,7 @@ N_REF = len(ROW_FIELDS)     # the reference table's columns (trajectory_pkg.refe
 _PI = np.pi
 
 advance_kernel = PK.advance_kernel
+derivative_kernel = PK.derivative_kernel
 position_step = CK.position_step
 attitude_step = CK.attitude_step
 pmin = CK.pmin
@@ -129,7 +130,7 @@ def _servo_update(SV, SS, demand, row):
 
 
 def _closed_loop(k0, k_end, n_steps, s, U, kt, kidx, D, dt_sub, nsub, vel0, R, attitude_mode,
-                 E, sensing, layer_mode, DB, dstate, SV, SS,
+                 E, sensing, ds, layer_mode, DB, dstate, SV, SS,
                  pP, pS, pC, pQ, pQS, pos_dec, pos_dt, pos_observer, collective_trim,
                  aP, aS, aC, aA, aAS, att_dec, att_dt, att_observer, L,
                  Srec, Crec, Tatt, Tpos, hold, hA, hP, counters):
@@ -140,7 +141,8 @@ def _closed_loop(k0, k_end, n_steps, s, U, kt, kidx, D, dt_sub, nsub, vel0, R, a
     s, U, kt[kidx[k]]: the plant kernel's state (14), input rows (nsub x 13) and the constants
     of step k; D (n x 9): wind NED, force, moment of step k (the U columns 4..12);
     E (n x 12): the estimate of step k (position, NED velocity, Euler, body rates), read by the
-    controllers when ``sensing`` (else they read the truth); layer_mode 0: the plant alone
+    controllers when ``sensing`` (else they read the truth), and then ``ds`` (14) holds the
+    plant derivative at the new state after each advance; layer_mode 0: the plant alone
     (the command clipped, held over the period), 1: the aircraft layer without servos (the
     delayed command clipped), 2: with servos (SV, SS as _servo_update, one row per sub-step);
     DB (d x 4) and dstate (d, index): the command delay line (d = 0: none);
@@ -157,18 +159,11 @@ def _closed_loop(k0, k_end, n_steps, s, U, kt, kidx, D, dt_sub, nsub, vel0, R, a
     for k in range(k0, k_end):
         if k > k0:
             vel[:] = work[4, 14:17]
-        Srec[k, 0] = s[0]
-        Srec[k, 1] = s[1]
-        Srec[k, 2] = s[2]
-        Srec[k, 3] = vel[0]
-        Srec[k, 4] = vel[1]
-        Srec[k, 5] = vel[2]
-        Srec[k, 6] = s[6]
-        Srec[k, 7] = s[7]
-        Srec[k, 8] = s[8]
-        Srec[k, 9] = s[9]
-        Srec[k, 10] = s[10]
-        Srec[k, 11] = s[11]
+        for j in range(3):          # the truth: position, NED velocity, Euler, body rates
+            Srec[k, j] = s[j]
+            Srec[k, 3 + j] = vel[j]
+            Srec[k, 6 + j] = s[6 + j]
+            Srec[k, 9 + j] = s[9 + j]
         # what the controllers read: the flight computer's estimate, or the truth
         x = E[k] if sensing else Srec[k]
         pn, pe, pd = x[0], x[1], x[2]
@@ -303,6 +298,10 @@ def _closed_loop(k0, k_end, n_steps, s, U, kt, kidx, D, dt_sub, nsub, vel0, R, a
             for i in range(9):
                 U[j, 4 + i] = D[k, i]
         inside = advance_kernel(s, U[0:rows], kt[kidx[k]], dt_sub, nsub, work)
+        if sensing:
+            # the accelerometer's derivative at the new state (Simulator._sense): the inputs of
+            # the last sub-step, the disturbance of this step
+            derivative_kernel(s, U[rows - 1], kt[kidx[k]], ds, work[1, 14:])
         if not inside:
             vel0[:] = work[4, 14:17]
             return k + 1, ENVELOPE

@@ -34,7 +34,6 @@ from .aircraft.layer import resolve_params
 from .analysis.activity import activity_limits, command_activity
 from .aircraft.profile import Profile, load_profile
 from .plant import check_envelope, load_params
-from .plant import kernel as PK
 from .scenario import Scenario, load_scenario
 from .simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
                         SimulationDiverged, Simulator)
@@ -548,12 +547,12 @@ def _compiled_loop(run):
     if sensing:
         E[0] = _flat_state(sim.estimate())
     k_end = 1 if sensing else N
-    ds, bd = np.empty(14), np.empty(PK.N_BREAKDOWN)
+    ds = np.zeros(14)
     k, diverged = 0, None
     while True:
         k, status = CL.closed_loop(
             k, k_end, N, s, U, kt_table, kidx, D, dt_sub, n_sub, vel0, Rt, attitude_mode,
-            E, sensing, layer_mode, DB, dstate, SV, SS,
+            E, sensing, ds, layer_mode, DB, dstate, SV, SS,
             pP, pS, pC, pQ, pQS, pos_loop.decimation, pos_loop.dt_s, observer,
             pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS,
             att_loop.decimation, att_loop.dt_s, att_observer, lim, Srec, Crec, Tatt,
@@ -569,10 +568,8 @@ def _compiled_loop(run):
                 diverged = f't = {k / r["state_rate_hz"]:.3f} s: {reason}'
                 break
         if sensing:
-            # Simulator._sense at the new state k: the derivative with the inputs of the last
-            # sub-step and the disturbance of step k - 1, the truth's outputs; then the estimate
-            PK.derivative_kernel(s, U[(n_sub if layer_mode == 2 else 1) - 1], kt_table[kidx[k - 1]],
-                                 ds, bd)
+            # Simulator._sense at the new state k: the truth's outputs and the plant derivative
+            # (ds, computed in the compiled step); then the estimate
             state = s.tolist()
             out = {'position_ned_m': (state[0], state[1], state[2]),
                    'velocity_ned_m_s': tuple(vel0.tolist()),
