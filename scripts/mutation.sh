@@ -4,7 +4,9 @@
 #   scripts/mutation.sh plant            # heli_sim_pkg/heli_sim_pkg/plant/, with heli_sim_pkg/test/test_plant_*.py
 #   scripts/mutation.sh core             # feso_smc_controller_pkg/feso_smc_controller_pkg/core/, with
 #                                        #   feso_smc_controller_pkg/test/test_core_*.py
-#   scripts/mutation.sh all              # both, one after the other
+#   scripts/mutation.sh loop             # heli_sim_pkg/heli_sim_pkg/closed_loop.py (the runner's compiled
+#                                        #   loop), with test/test_closed_loop_compiled.py
+#   scripts/mutation.sh all              # plant, core and loop, one after the other
 #   MUTATION_JOBS=2 scripts/mutation.sh plant     # parallel mutant workers (default 1)
 #   MUTATION_KEEP=1 scripts/mutation.sh plant     # keep the work dir (then `cd DIR && mutmut show NAME`)
 #   MUTATION_TIMEOUT_S=1800 scripts/mutation.sh core   # stop after 30 min: the score then says how
@@ -33,7 +35,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export MPLBACKEND=Agg
 JOBS="${MUTATION_JOBS:-1}"
 targets=("${@:-plant}")
-[ "${targets[0]}" = all ] && targets=(plant core)
+[ "${targets[0]}" = all ] && targets=(plant core loop)
 
 WORKDIRS=()
 cleanup() {
@@ -57,12 +59,14 @@ run_target() {
            # 33 s per run (scikit-fuzzy's centroid over a fine universe, an external cross-check of
            # the tuner): rerun per tuner mutant it would dominate; the pinned tests cover the tuner
            deselect="--deselect=tests/test_core_feso.py::test_tuner_centroid_against_skfuzzy_mamdani" ;;
-    *) echo "mutation.sh: unknown target '$target' (plant, core, all)" >&2; return 2 ;;
+    loop)  pkg_root=heli_sim_pkg; pkg=heli_sim_pkg; module=heli_sim_pkg.closed_loop
+           only="heli_sim_pkg/closed_loop.py"; tests=("$ROOT"/test/test_closed_loop_compiled.py) ;;
+    *) echo "mutation.sh: unknown target '$target' (plant, core, loop, all)" >&2; return 2 ;;
   esac
   # The plant's hot path is a numba kernel (heli_sim_pkg/plant/kernel.py): mutants run as Python
   # (the same source; compiling every mutant would take longer than the tests). mutmut does not
   # mutate decorated functions, hence the kernel is compiled by a call, not a decorator.
-  local -x NUMBA_DISABLE_JIT=1     # both cores have a numba kernel: mutants run as Python
+  local -x NUMBA_DISABLE_JIT=1     # every target is numba-compiled: mutants run as Python
   local work
   work="$(mktemp -d "${TMPDIR:-/tmp}/heli_mutation_${target}.XXXXXX")"
   WORKDIRS+=("$work")

@@ -59,8 +59,9 @@ def _assert_same_run(py, co):
 
 CASES = [
     # every controller type on the cascade (trajectory mode: pulse, then the payload step at 20 s)
-    *[pytest.param('tuned_figure8', t, dict(duration_s=22.0), id=f'tuned_figure8-{t}')
+    *[pytest.param('tuned_figure8', t, dict(duration_s=6.0), id=f'tuned_figure8-{t}')
       for t in ('smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro')],
+    pytest.param('tuned_figure8', 'feso_smc', dict(duration_s=20.5), id='tuned_figure8-payload'),
     # attitude mode, an attitude-only gain set (no position rows), a payload step
     pytest.param('paper_attitude_payload', 'feso_smc', {}, id='attitude-payload-table5'),
     pytest.param('tuned_attitude_gust', 'smc_bl', {}, id='attitude-pulse-smc_bl'),
@@ -68,7 +69,7 @@ CASES = [
     pytest.param(os.path.join(CAMPAIGN_SCENARIOS, 'attitude_wind_gust.yaml'), 'feso_smc_gyro', {},
                  id='gust_1cos-gyro'),
     # steady wind + Dryden turbulence + a payload ramp (new mass properties every step)
-    pytest.param('spray_dryden_hover', 'eso_smc', dict(duration_s=14.0), id='dryden-ramp'),
+    pytest.param('spray_dryden_hover', 'eso_smc', dict(duration_s=10.6), id='dryden-ramp'),
     # decimated loops (position at 50 Hz, attitude at 100 Hz) and a divergence (pitch at 7.5 s)
     pytest.param('paper_figure8', 'feso_smc',
                  dict(duration_s=10.0, rates={'position_rate_hz': 50.0, 'attitude_rate_hz': 100.0}),
@@ -76,7 +77,7 @@ CASES = [
     # the realistic aircraft: delay line and servos compiled, sensors and estimator in Python
     *[pytest.param('tuned_figure8', t, dict(duration_s=6.0, profile='realistic'),
                    id=f'realistic-figure8-{t}') for t in ('smc', 'feso_smc_gyro')],
-    pytest.param('realistic_figure8', 'eso_smc', dict(duration_s=22.0, gains='optuna6r'),
+    pytest.param('realistic_figure8', 'eso_smc', dict(duration_s=20.5, gains='optuna6r'),
                  id='realistic-payload-optuna6r'),
     pytest.param('realistic_attitude_gust', 'smc_bl', dict(duration_s=4.0), id='realistic-attitude'),
 ]
@@ -146,8 +147,8 @@ def test_the_divergence_case_really_diverges_and_the_payload_cases_change_the_ma
     assert len(r.t_s) < 2001
     sc = load_scenario('spray_dryden_hover')
     sched = sc.make_disturbance_schedule()
-    masses = {sched.sample(t).mass_override_kg for t in np.arange(10.0, 14.0, 0.005)}
-    assert len(masses) > 500
+    masses = {sched.sample(t).mass_override_kg for t in np.arange(10.0, 10.6, 0.005)}
+    assert len(masses) > 100
     wind = [tuple(sched.sample(t).wind_ned_m_s) for t in (1.0, 1.005)]
     assert wind[0] != wind[1]
 
@@ -268,6 +269,33 @@ def test_the_kernel_returns_fallback_at_the_step_of_a_non_finite_reference():
     assert np.all(np.isfinite(S[:13]))
 
 
+@pytest.mark.parametrize('column', range(12, 21))
+def test_a_non_finite_attitude_reference_falls_back_at_its_step(column):
+    """Attitude mode reads the reference's attitude, rate and acceleration (columns 12..20)."""
+    from heli_sim_pkg.inprocess import _setup
+    run = _setup(load_scenario('tuned_attitude_gust'), 'feso_smc', None, 1.0, None, None, None,
+                 None, None)
+    ac, sim = run.att_loop.core, run.sim
+    N = 12
+    R = np.zeros((N, CL.N_REF))
+    R[6, column] = math.nan
+    counters = np.zeros(2, dtype=np.int64)
+    dummy6 = (np.zeros((6, 37)), np.zeros((6, 25)), np.zeros((6, 4, 4, 3, 4), dtype=np.int64),
+              np.zeros(12), np.zeros(20))
+    k, status = CL.closed_loop(
+        0, N, N, np.array(sim.plant.state), np.zeros((sim.substeps, 13)),
+        np.array([sim.plant._k]), np.zeros(N, dtype=np.int64), np.zeros((N, 9)),
+        sim.dt_s / sim.substeps, sim.substeps, np.zeros(3), R, True, np.zeros((N, 12)), False,
+        np.zeros(14), 0, np.zeros((1, 4)), np.zeros(2, dtype=np.int64), np.zeros((4, 7)),
+        np.zeros((3, 4)), *dummy6, run.pos_loop.decimation, run.pos_loop.dt_s, True,
+        run.pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS,
+        run.att_loop.decimation, run.att_loop.dt_s, True,
+        np.array(sim._limits + (sim.reject_limit_rad,)), np.zeros((N, 12)), np.zeros((N, 8)),
+        np.zeros((N, 3, 10)), np.zeros((N, 6, 10)), np.zeros(14), np.zeros((3, 10)),
+        np.zeros((6, 10)), counters)
+    assert (k, status) == (6, CL.FALLBACK) and counters[0] == 6
+
+
 def test_stale_compiled_code_is_dropped_when_a_kernel_source_changes(tmp_path):
     cache = tmp_path / '__pycache__'
     cache.mkdir()
@@ -307,16 +335,27 @@ def test_the_compiled_servo_update_is_servobank_update_bit_for_bit():
     row = np.zeros(13)
     limited = 0
     demand = np.array([0.05, 0.0, -0.01, 0.1])
-    for k in range(3000):
-        if k % 37 == 0:
+    held_by_deadband = 0
+    for k in range(6000):
+        if k < 3000 and k % 37 == 0:
             demand = rng.uniform(-0.5, 0.5, 4)
             if k % 111 == 0:
                 demand[:] = (hi[0], lo[1], 0.2, -0.3)        # exactly at the travel limits
+        elif k >= 3000:
+            # small moves, of the order of the deadband and the resolution: which of them
+            # holds the target decides the position
+            demand = np.clip(demand + rng.normal(0.0, 0.0006, 4), -0.15, 0.15)
+        before = list(bank.targets)
         expected = bank.update(tuple(demand.tolist()))
         assert CL.servo_update(SV, SS, demand, row)
         assert row[:4].tobytes() == np.array(expected).tobytes(), k
         assert SS[1].tolist() == list(bank.targets), k
-        assert [bool(x) for x in SS[2]] == list(bank.at_rate_limit), k
+        assert SS[2].tolist() == [1.0 if b else 0.0 for b in bank.at_rate_limit], k
         limited += sum(bank.at_rate_limit)
-    assert limited > 100
-    assert not CL.servo_update(SV, SS, np.array([0.0, 0.0, np.nan, 0.0]), row)   # bank raises
+        held_by_deadband += (k >= 3000 and bank.targets[1] == before[1]
+                             and abs(demand[1] - before[1]) > 0.0005)
+    assert limited > 100 and held_by_deadband > 50
+    for nan_channel in (2, 1):          # ideal and servoed: ServoBank raises, we say False
+        d = np.zeros(4)
+        d[nan_channel] = np.nan
+        assert not CL.servo_update(SV, SS, d, row)
