@@ -20,8 +20,7 @@ temporary directory, imported through PYTHONPATH), interleaved with the working 
 is shared: trust the ratio of one invocation, not one absolute figure.
 
 ``--loops python,auto`` measures the working tree's two implementations of the lockstep
-loop side by side (``run_scenario(loop=...)``; each line says which loop ran: a non-ideal profile
-always runs the Python one).
+loop side by side (``run_scenario(loop=...)``; each line says which loop ran).
 
 ``--profile`` prints a cProfile of one working-tree run per case instead (in this process).
 """

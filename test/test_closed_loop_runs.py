@@ -3,33 +3,15 @@
 These assert what was measured with the paper's gains (docs/results.md), not the paper's claims.
 """
 import dataclasses
-import math
 
 import numpy as np
 import pytest
 
 from heli_sim_pkg.inprocess import TEL_FIELDS, run_scenario
+from test_closed_loop_compiled import _assert_bits   # bytes, dtypes and types compared
 
 # the only fields of a RunResult that depend on the machine, not on the run
 WALL_CLOCK_FIELDS = ('wall_time_s', 'real_time_factor')
-
-
-def _assert_same(a, b, where):
-    """Recursive bit-for-bit equality (NaN equal to NaN) of arrays, dicts, sequences, floats."""
-    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
-        assert np.array_equal(np.asarray(a), np.asarray(b), equal_nan=True), where
-    elif isinstance(a, dict):
-        assert isinstance(b, dict) and a.keys() == b.keys(), where
-        for k in a:
-            _assert_same(a[k], b[k], f'{where}.{k}')
-    elif isinstance(a, (list, tuple)):
-        assert type(a) is type(b) and len(a) == len(b), where
-        for i, (x, y) in enumerate(zip(a, b)):
-            _assert_same(x, y, f'{where}[{i}]')
-    elif isinstance(a, float) and math.isnan(a):
-        assert isinstance(b, float) and math.isnan(b), where
-    else:
-        assert a == b, where
 
 
 def test_in_process_repeat_is_bit_identical_in_every_field_of_the_result():
@@ -38,7 +20,7 @@ def test_in_process_repeat_is_bit_identical_in_every_field_of_the_result():
     names = [f.name for f in dataclasses.fields(a) if f.name not in WALL_CLOCK_FIELDS]
     assert {'t_s', 'command', 'telemetry', 'metrics', 'sim_counters'} <= set(names)
     for name in names:
-        _assert_same(getattr(a, name), getattr(b, name), name)
+        _assert_bits(getattr(a, name), getattr(b, name), name)
 
 
 @pytest.mark.parametrize('scenario', ['paper_attitude_gust', 'paper_attitude_payload'])

@@ -12,23 +12,26 @@ runs the same step sequence for a whole run in one compiled call, on the same co
 - the control law: :func:`feso_smc_controller_pkg.core.kernel.position_step` and
   ``attitude_step`` on the loops' own state rows (``PositionVelocityController._P/_S/...``);
 - around them, written out here, the bookkeeping of :class:`~feso_smc_controller_pkg.loops.
-  PositionLoop` / ``AttitudeLoop`` (decimation and hold, the setpoint, the telemetry rows) and
-  of :class:`~heli_sim_pkg.simulator.Simulator` (command checks, clip, counters, the envelope
-  flag). The reference and the disturbance are sampled in Python beforehand (the trajectory and
-  disturbance code itself, one call per step) and handed over as tables.
+  PositionLoop` / ``AttitudeLoop`` (decimation and hold, the setpoint, the telemetry rows), of
+  :class:`~heli_sim_pkg.simulator.Simulator` (command checks, clip, counters, the envelope
+  flag) and of the aircraft layer's actuation (the command delay line, ``ServoBank.update``).
+  The reference and the disturbance are sampled in Python beforehand (the trajectory and
+  disturbance code itself) and handed over as tables; with sensors, the runner calls
+  ``AircraftLayer.sense`` (Python) between compiled steps of one state each.
 
 It is a second implementation of that bookkeeping, so it is held to the first one: it is used
 only where it gives the Python loop's results bit for bit, and ``test_closed_loop_compiled.py``
 compares every recorded array, metric and counter of both paths over every controller type,
-both scenario modes, payload steps and ramps, gusts, decimated loops and a divergence. Anything
-the compiled loop does not cover returns ``FALLBACK`` before it is used, and the runner then
-runs the Python loop from the start (runs are deterministic, so the result is the same):
+both scenario modes, every disturbance kind, decimated loops, a divergence and every branch of
+the aircraft layer. Anything the compiled loop does not cover returns ``FALLBACK`` before it is
+used, and the runner then runs the Python loop from the start (runs are deterministic, so the
+result is the same):
 
 - a bad input (non-finite state, reference or setpoint; a command the simulator would reject);
 - a change of scenario mode within a run, or a trajectory reference without position gains.
 
-The runner itself keeps the Python loop for a recorder callback and for a non-ideal aircraft
-profile (sensors, servos, estimator: the aircraft layer is Python).
+The runner itself keeps the Python loop for a recorder callback (it is handed the Python
+objects of each step).
 
 ``ENVELOPE`` stops the loop after a step whose new state the plant kernel's conservative flag
 did not clear; the runner makes the full :func:`~heli_sim_pkg.plant.check_envelope` (and its
@@ -79,6 +82,15 @@ def _tel_row(T, row, reference, measurement, S, observer):
             T[row, 2 + j] = S[S_T_X1 + j]
         else:
             T[row, 2 + j] = np.nan
+
+
+def _clip4(x, L):
+    """Blade pitch ``x[0:4]`` clipped to the travel in place, as plant.clip_inputs does
+    (``min(max(v, lo), hi)`` per channel; L: collective min/max, lon max, lat max, tail min/max)."""
+    x[0] = pmin(pmax(x[0], L[0]), L[1])
+    x[1] = pmin(pmax(x[1], -L[2]), L[2])
+    x[2] = pmin(pmax(x[2], -L[3]), L[3])
+    x[3] = pmin(pmax(x[3], L[4]), L[5])
 
 
 def _servo_update(SV, SS, demand, row):
@@ -156,6 +168,7 @@ def _closed_loop(k0, k_end, n_steps, s, U, kt, kidx, D, dt_sub, nsub, vel0, R, a
     vel = np.empty(3)
     vel[:] = vel0
     demand = np.empty(4)
+    clipped = np.empty(4)
     for k in range(k0, k_end):
         if k > k0:
             vel[:] = work[4, 14:17]
@@ -241,38 +254,28 @@ def _closed_loop(k0, k_end, n_steps, s, U, kt, kidx, D, dt_sub, nsub, vel0, R, a
         if not (all_finite((a, b, c, d))
                 and pmax(pmax(pmax(abs(a), abs(b)), abs(c)), abs(d)) <= L[6]):
             return k, FALLBACK
-        ca = pmin(pmax(a, L[0]), L[1])
-        cb = pmin(pmax(b, -L[2]), L[2])
-        cc = pmin(pmax(c, -L[3]), L[3])
-        cd = pmin(pmax(d, L[4]), L[5])
-        if ca != a or cb != b or cc != c or cd != d:
+        for j in range(4):
+            clipped[j] = hold[10 + j]
+        clip4(clipped, L)
+        if clipped[0] != a or clipped[1] != b or clipped[2] != c or clipped[3] != d:
             counters[1] += 1
         counters[0] += 1
         if k == n_steps - 1:
             return n_steps, FINISHED
         # advance (Simulator.advance; HeliPlant._set_inputs clips each row again: a no-op on
         # clipped values, written out so the rows hold exactly what the plant would put there)
-        if layer_mode == 0:
-            a, b, c, d = ca, cb, cc, cd
-        else:
-            a, b, c, d = hold[10], hold[11], hold[12], hold[13]
+        if layer_mode != 0:
             # AircraftLayer.begin_period: the held (valid, unclipped) command enters the delay
             # line; what leaves it is the demand of this period
             if dstate[0] > 0:
                 i = dstate[1]
                 for j in range(4):
                     demand[j] = DB[i, j]
-                DB[i, 0] = a
-                DB[i, 1] = b
-                DB[i, 2] = c
-                DB[i, 3] = d
+                    DB[i, j] = hold[10 + j]
                 dstate[1] = i + 1 if i + 1 < dstate[0] else 0
             else:
-                demand[0] = a
-                demand[1] = b
-                demand[2] = c
-                demand[3] = d
-            a, b, c, d = demand[0], demand[1], demand[2], demand[3]
+                for j in range(4):
+                    demand[j] = hold[10 + j]
         rows = 1
         if layer_mode == 2:
             rows = nsub
@@ -281,20 +284,12 @@ def _closed_loop(k0, k_end, n_steps, s, U, kt, kidx, D, dt_sub, nsub, vel0, R, a
                     return k, FALLBACK
         elif layer_mode == 1:
             # AircraftLayer.actuate without servos: clip_inputs of the demand
-            U[0, 0] = pmin(pmax(a, L[0]), L[1])
-            U[0, 1] = pmin(pmax(b, -L[2]), L[2])
-            U[0, 2] = pmin(pmax(c, -L[3]), L[3])
-            U[0, 3] = pmin(pmax(d, L[4]), L[5])
+            U[0, 0:4] = demand
+            clip4(U[0], L)
         else:
-            U[0, 0] = a         # the command as Simulator.apply_command clipped it
-            U[0, 1] = b
-            U[0, 2] = c
-            U[0, 3] = d
+            U[0, 0:4] = clipped     # the command as Simulator.apply_command clipped it
         for j in range(rows):   # HeliPlant._set_inputs (a second clip: a no-op, written out)
-            U[j, 0] = pmin(pmax(U[j, 0], L[0]), L[1])
-            U[j, 1] = pmin(pmax(U[j, 1], -L[2]), L[2])
-            U[j, 2] = pmin(pmax(U[j, 2], -L[3]), L[3])
-            U[j, 3] = pmin(pmax(U[j, 3], L[4]), L[5])
+            clip4(U[j], L)
             for i in range(9):
                 U[j, 4 + i] = D[k, i]
         inside = advance_kernel(s, U[0:rows], kt[kidx[k]], dt_sub, nsub, work)
@@ -361,5 +356,6 @@ try:
 except OSError:       # a read-only install: numba then caches elsewhere or not (see _compile)
     pass
 tel_row = _compile(_tel_row)
+clip4 = _compile(_clip4)
 servo_update = _compile(_servo_update)
 closed_loop = _compile(_closed_loop)

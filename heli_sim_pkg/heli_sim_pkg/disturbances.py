@@ -130,9 +130,9 @@ class Pulse:
         """First instant at which the pulse is off again (s)."""
         return self.start_s + self.width_s
 
-    def active(self, t_s: float) -> bool:
-        """True while the pulse is on (half-open interval)."""
-        return self.start_s <= t_s < self.end_s
+    def active(self, t_s):
+        """True while the pulse is on (half-open interval); elementwise on an array of times."""
+        return (self.start_s <= t_s) & (t_s < self.end_s)
 
 
 class PayloadStep:
@@ -236,10 +236,13 @@ class SteadyWind:
         if self.end_s is not None and self.end_s <= self.start_s:
             raise DisturbanceSpecError('end_s', f'must be > start_s={self.start_s}, got {end_s!r}')
 
+    def active(self, t_s):
+        """True while the wind blows (half-open interval); elementwise on an array of times."""
+        return (t_s >= self.start_s) & (True if self.end_s is None else t_s < self.end_s)
+
     def wind(self, t_s: float) -> np.ndarray:
         """Wind (NED, m/s) at ``t_s``."""
-        on = t_s >= self.start_s and (self.end_s is None or t_s < self.end_s)
-        return self.wind_ned_m_s.copy() if on else np.zeros(3)
+        return self.wind_ned_m_s.copy() if self.active(t_s) else np.zeros(3)
 
 
 class Gust1Cos:
@@ -592,25 +595,23 @@ class DisturbanceSchedule:
         n = len(t)
         force, moment, wind = np.zeros((n, 3)), np.zeros((n, 3)), np.zeros((n, 3))
         for p in self._pulses:
-            on = ((p.start_s <= t) & (t < p.end_s))[:, None]
+            on = p.active(t)[:, None]
             # an inactive pulse adds nothing in sample(): adding 0.0 would turn a -0.0 into 0.0
             force = np.where(on, force + p.force_body_n, force)
             moment = np.where(on, moment + p.moment_body_nm, moment)
         for w in self._winds:
-            if isinstance(w, SteadyWind):
-                on = (t >= w.start_s) & (True if w.end_s is None else t < w.end_s)
-                wind = wind + np.where(np.asarray(on)[:, None], w.wind_ned_m_s, 0.0)
+            if isinstance(w, SteadyWind):      # wind() adds its value or zeros(3): so here
+                wind = wind + np.where(w.active(t)[:, None], w.wind_ned_m_s, 0.0)
             else:
                 wind = wind + np.array([w.wind(float(x)) for x in t]).reshape(n, 3)
         mass = np.full(n, np.nan)
         inertia = np.full((n, 3), np.nan)
         for _, ev in self._payloads:
-            on = t >= ev.start_s
-            if isinstance(ev, PayloadStep):
-                mass[on] = ev.mass_kg
-                inertia[on] = ev.inertia_kg_m2
+            on = np.flatnonzero(t >= ev.start_s)
+            if isinstance(ev, PayloadStep) and len(on):    # the same properties at every time
+                mass[on], inertia[on] = ev.mass_properties(float(t[on[0]]))
             else:
-                for k in np.flatnonzero(on):
+                for k in on:
                     mass[k], inertia[k] = ev.mass_properties(float(t[k]))
         return wind, force, moment, mass, inertia
 

@@ -256,7 +256,7 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
         ``compiled`` (:mod:`heli_sim_pkg.closed_loop`, the whole run in one numba call; a
         ValueError says why when it cannot serve the run), ``python`` (the loop below, the
         graph's code path step by step), ``auto`` (compiled where it can, else Python: a
-        recorder callback or a non-ideal aircraft profile). Both give the same numbers bit for
+        recorder callback, or a run that meets a bad input). Both give the same numbers bit for
         bit (test_closed_loop_compiled.py). Default: ``$HELI_INPROCESS_LOOP``, else ``auto``.
 
     Returns
@@ -364,8 +364,9 @@ def _compiled_unsupported(run, recorder):
     return None
 
 
-def _disturbance_args(d):
-    """The sample's simulator arguments as floats (the Disturbance message's fields) and its key."""
+def _disturbance_key(d):
+    """A DisturbanceSample as a comparable key of Python floats (the Disturbance message's
+    fields); :func:`_sim_disturbance` turns it into the simulator's arguments."""
     # tolist(): Python floats, compared by value as the array elements would be
     d_key = (tuple(d.force_body_n.tolist()), tuple(d.moment_body_nm.tolist()),
              tuple(d.wind_ned_m_s.tolist()), d.mass_override_kg,
@@ -404,7 +405,7 @@ def _python_loop(run, scenario, recorder):
             est, state = out, truth
         ref = reference_at(traj, tk)
         d = sched.sample(tk)
-        d_key = _disturbance_args(d)
+        d_key = _disturbance_key(d)
         if d_key != last_d_key:
             last_d_key = d_key
             d_args, d_kw = _sim_disturbance(d_key)
@@ -545,7 +546,7 @@ def _compiled_loop(run):
                 SV[i] = (lo, hi, 1.0 if ideal else 0.0, db, res, alpha, m)
             SS[0], SS[1], SS[2] = bank._pos, bank._target, [float(x) for x in bank._limited]
     if sensing:
-        E[0] = _flat_state(sim.estimate())
+        _state_row(E[0], sim.estimate())
     k_end = 1 if sensing else N
     ds = np.zeros(14)
     k, diverged = 0, None
@@ -575,10 +576,7 @@ def _compiled_loop(run):
                    'velocity_ned_m_s': tuple(vel0.tolist()),
                    'euler_rad': (state[6], state[7], state[8]),
                    'body_rates_rad_s': (state[9], state[10], state[11])}
-            e = layer.sense(k, state, tuple(ds.tolist()), out)
-            row = E[k]      # float64 fields, as _message_floats gives them to the Python loop
-            row[0:3], row[3:6] = e['position_ned_m'], e['velocity_ned_m_s']
-            row[6:9], row[9:12] = e['euler_rad'], e['body_rates_rad_s']
+            _state_row(E[k], layer.sense(k, state, tuple(ds.tolist()), out))
             k_end = k + 1
         elif status == CL.ENVELOPE:
             k_end = N
@@ -602,10 +600,11 @@ def _compiled_loop(run):
                     Crec[:k_done], tel, k_done, diverged, wall, cpu, 'compiled')
 
 
-def _flat_state(est):
-    """The 12 values the controllers read, from an estimate/outputs dict (as _message_floats)."""
-    m = _message_floats(est)
-    return m['position_ned_m'] + m['velocity_ned_m_s'] + m['euler_rad'] + m['body_rates_rad_s']
+def _state_row(row, est):
+    """The 12 values the controllers read, from an estimate/outputs dict, into a float64 row
+    (the values _message_floats gives the Python loop)."""
+    row[0:3], row[3:6] = est['position_ned_m'], est['velocity_ned_m_s']
+    row[6:9], row[9:12] = est['euler_rad'], est['body_rates_rad_s']
 
 
 def _result(run, rec, scenario, controller_type, duration_s):
