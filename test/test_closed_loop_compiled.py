@@ -359,3 +359,32 @@ def test_the_compiled_servo_update_is_servobank_update_bit_for_bit():
         d = np.zeros(4)
         d[nan_channel] = np.nan
         assert not CL.servo_update(SV, SS, d, row)
+
+
+def test_tables_kept_between_runs_give_a_fresh_runs_bytes_and_no_run_changes_another():
+    """The per-step tables (reference, disturbance, mass constants) are kept per scenario
+    (inprocess._TABLES): a run that takes them from another run's must give the bytes of a run
+    that computes them, and writing into one run's result must not reach the next run."""
+    from heli_sim_pkg import inprocess
+    memo = inprocess._TABLES
+    sc = load_scenario('spray_dryden_hover')        # Dryden, steady wind, a payload ramp
+    kw = dict(loop='compiled', duration_s=12.0)     # the ramp starts at 10 s
+    memo.clear()
+    n0 = memo.computes
+    a = run_scenario(sc, 'feso_smc', **kw)
+    assert memo.computes == n0 + 3                  # reference, disturbance, mass constants
+    a.reference_position_ned_m[:] = 1e3             # a caller writing into its result
+    a.command[:] = 0.0
+    b = run_scenario(sc, 'smc', **kw)
+    assert memo.computes == n0 + 3                  # all three taken from run a's
+    memo.clear()
+    fresh = run_scenario(sc, 'smc', **kw)
+    assert memo.computes == n0 + 6
+    for f in dataclasses.fields(b):
+        if f.name not in NOT_COMPARED + ('cpu_time_s',):
+            _assert_bits(getattr(fresh, f.name), getattr(b, f.name), f.name)
+    assert len(b.t_s) == 2401 and b.diverged is None
+    # another draw: a new disturbance (seed) keeps the reference, computes the other two
+    other = run_scenario(dataclasses.replace(sc, seed=sc.seed + 1), 'smc', **kw)
+    assert memo.computes == n0 + 8
+    assert other.position_ned_m.tobytes() != b.position_ned_m.tobytes()

@@ -18,9 +18,11 @@ The loops are :mod:`feso_smc_controller_pkg.loops`, the same code the controller
 
 import gc
 import itertools
+import json
 import math
 import os
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -33,6 +35,7 @@ from trajectory_pkg.reference import reference_at, reference_rows
 from .aircraft.layer import resolve_params
 from .analysis.activity import activity_limits, command_activity
 from .aircraft.profile import Profile, load_profile
+from .memo import ValueMemo
 from .plant import check_envelope, load_params
 from .scenario import Scenario, load_scenario
 from .simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
@@ -297,7 +300,18 @@ def _setup(scenario, controller_type, gains, duration_s, rates, params, plant_ov
     dur = scenario.duration_s if duration_s is None else min(float(duration_s), scenario.duration_s)
     return _Run(r, params, profile, gains, pos_loop, att_loop, sim, scenario.make_trajectory(),
                 scenario.make_disturbance_schedule(), scenario.mode == 'attitude', dur,
-                int(round(dur * r['state_rate_hz'])) + 1)
+                int(round(dur * r['state_rate_hz'])) + 1, _table_keys(scenario))
+
+
+def _table_keys(scenario):
+    """(reference key, disturbance key): every input of make_trajectory and of
+    make_disturbance_schedule, by value (JSON of the sections; floats written exactly)."""
+    def js(obj):        # the sections are read-only mappings and tuples
+        return json.dumps(obj, sort_keys=True,
+                          default=lambda o: dict(o) if isinstance(o, Mapping) else repr(o))
+    ini = scenario.initial_state
+    return ((js(scenario.trajectory), tuple(ini.position_ned), ini.yaw_deg),
+            (js(scenario.disturbances), scenario.seed, scenario.duration_s))
 
 
 class _Run(NamedTuple):
@@ -313,6 +327,7 @@ class _Run(NamedTuple):
     attitude_mode: bool
     dur: float
     N: int              # states recorded: steps 0 .. N - 1
+    keys: tuple         # (reference, disturbance): what the per-step tables depend on
 
 
 class _Records(NamedTuple):
@@ -482,11 +497,17 @@ def _compiled_loop(run):
     # reference and disturbance tables: the trajectory's and the schedule's numbers at every
     # step (reference_rows / sample_table: bit for bit those of reference_at / sample)
     t = np.arange(N, dtype=np.int64) * sim.step_ns * 1e-9
-    Rt, modes = reference_rows(traj, t)
+    # kept per scenario (a campaign's controllers share a draw, a study's trials its training
+    # set): pure functions of the keys; copied out, so no run can change another's
+    grid = (N, sim.step_ns)
+    Rt, modes = _TABLES.get(('reference', run.keys[0], grid),
+                            lambda: reference_rows(traj, t))
     if not np.all(modes == attitude_mode):
         return None
-    wind, force, moment, mass, inertia = sched.sample_table(t)
-    D = np.hstack([wind, force, moment])      # the plant kernel's input columns 4..12
+    Rt = Rt.copy()
+    wind, force, moment, mass, inertia, D = _TABLES.get(
+        ('disturbance', run.keys[1], grid), lambda: _disturbance_table(sched, t))
+    D = D.copy()
     # a disturbance the simulator would reject: the Python loop (it counts and holds)
     if not (np.all(np.isfinite(D)) and np.abs(force).max() <= MAX_DISTURBANCE_FORCE_N
             and np.abs(moment).max() <= MAX_DISTURBANCE_MOMENT_NM
@@ -494,19 +515,17 @@ def _compiled_loop(run):
         return None
     # mass properties: the simulator takes each new override (its checks, the plant's new
     # constants), in step order; kidx[k] = the constants in force over step k
-    kidx = np.zeros(N, dtype=np.int64)
-    kt = [plant._k]
-    has = ~np.isnan(mass)
-    new = np.flatnonzero(has & ~(np.r_[False, has[:-1]] & np.r_[True, mass[1:] == mass[:-1]]
-                                 & np.r_[True, np.all(inertia[1:] == inertia[:-1], axis=1)]))
-    for k in new:
-        if sim.apply_disturbance(tuple(force[k].tolist()), tuple(moment[k].tolist()),
-                                 tuple(wind[k].tolist()), mass_kg=float(mass[k]),
-                                 inertia_diag=tuple(inertia[k].tolist())) is not None:
-            return None
-        if plant._k is not kt[-1]:
-            kt.append(plant._k)
-        kidx[k:] = len(kt) - 1
+    mass_key = ('mass', run.keys[1], grid, run.params, plant.mass_kg,
+                tuple(plant.inertia_diag_kg_m2), plant.rotors_on)
+    k0 = plant._k                   # the constants before any override (this run's own)
+    masses = _TABLES.get(mass_key, lambda: _mass_table(sim, wind, force, moment, mass, inertia))
+    if masses is None:
+        return None
+    kt, kidx, final = masses
+    kt, kidx = [k0] + kt[1:], kidx.copy()
+    if final is not None and (final[0], final[1]) != (plant.mass_kg,
+                                                       tuple(plant.inertia_diag_kg_m2)):
+        plant.set_mass_properties(*final)          # where the overrides leave the plant
     pc, ac = pos_loop.core, att_loop.core
     if pc is None:      # attitude-only gain set (attitude mode): position rows are not used
         from feso_smc_controller_pkg.core import kernel as CK
@@ -598,6 +617,42 @@ def _compiled_loop(run):
                     for i, n in enumerate(('x', 'y', 'z', 'vx', 'vy', 'vz'))})
     return _Records(t[:k_done], Srec[:k_done], E[:k_done] if sensing else None, R,
                     Crec[:k_done], tel, k_done, diverged, wall, cpu, 'compiled')
+
+
+#: Tables kept between runs (heli_sim_pkg.memo.ValueMemo): reference, disturbance, mass rows.
+_TABLES = ValueMemo(max_bytes=96 << 20)
+
+
+def _disturbance_table(sched, t):
+    """(wind, force, moment, mass, inertia, D) at the times ``t``: the schedule's sample_table and
+    the plant kernel's input columns 4..12 (D)."""
+    wind, force, moment, mass, inertia = sched.sample_table(t)
+    return wind, force, moment, mass, inertia, np.hstack([wind, force, moment])
+
+
+def _mass_table(sim, wind, force, moment, mass, inertia):
+    """The plant constants in force over each step: (constants list, kidx, final (mass,
+    inertia) or None); None when the simulator rejects an override (the Python loop counts it).
+
+    The simulator takes each new override (its checks, the plant's new constants), in step
+    order; kidx[k] = the index of the constants in force over step k."""
+    plant = sim.plant
+    kidx = np.zeros(len(mass), dtype=np.int64)
+    kt = [plant._k]
+    has = ~np.isnan(mass)
+    new = np.flatnonzero(has & ~(np.r_[False, has[:-1]] & np.r_[True, mass[1:] == mass[:-1]]
+                                 & np.r_[True, np.all(inertia[1:] == inertia[:-1], axis=1)]))
+    final = None
+    for k in new:
+        if sim.apply_disturbance(tuple(force[k].tolist()), tuple(moment[k].tolist()),
+                                 tuple(wind[k].tolist()), mass_kg=float(mass[k]),
+                                 inertia_diag=tuple(inertia[k].tolist())) is not None:
+            return None
+        if plant._k is not kt[-1]:
+            kt.append(plant._k)
+        kidx[k:] = len(kt) - 1
+        final = (plant.mass_kg, tuple(plant.inertia_diag_kg_m2))
+    return kt, kidx, final
 
 
 def _state_row(row, est):

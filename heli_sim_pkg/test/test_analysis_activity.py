@@ -209,6 +209,25 @@ def test_activity_a_bin_exactly_at_the_cutoff_is_not_above_it():
     assert hf_power_fraction(T, y) == pytest.approx(1.0, rel=1e-9)
 
 
+@pytest.mark.parametrize('n', [2, 3, 64, 799, 800, 3001])
+def test_activity_the_periodogram_is_scipys_up_to_its_scale(n):
+    """_periodogram is written out for speed: it must give scipy.signal.periodogram's bins
+    (frequencies exactly, powers up to the density scale 1 / (fs sum(w^2))), odd and even n."""
+    from scipy.signal import get_window, periodogram
+    rng = np.random.default_rng(n)
+    x = np.cumsum(rng.normal(size=n)) + 0.3 * rng.normal(size=n)
+    f_ref, p_ref = periodogram(x, fs=RATE_HZ, window='hann', detrend='constant',
+                               return_onesided=True, scaling='density')
+    f, p = activity._periodogram(x, RATE_HZ)
+    scale = 1.0 / (RATE_HZ * np.sum(get_window('hann', n) ** 2))
+    np.testing.assert_allclose(f, f_ref, rtol=1e-15, atol=0)
+    np.testing.assert_allclose(p * scale, p_ref, rtol=1e-9, atol=1e-12 * p_ref.max())
+    if n >= 64:
+        edge = 10.0 * (1 + 1e-9)
+        assert hf_power_fraction(np.arange(n) / RATE_HZ, x) == pytest.approx(
+            p_ref[f_ref > edge].sum() / p_ref.sum(), rel=1e-12)
+
+
 # ----------------------------------------------------------------------------- from a bag
 BAG_N = 400        # 2 s at 200 Hz
 BAG_RATE_HZ = 200

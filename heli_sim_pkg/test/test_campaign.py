@@ -89,6 +89,21 @@ def test_spec_expands_to_paired_draws(spec):
         [r.params for r in spec.runs if r.controller == 'smc']
 
 
+def test_dask_tasks_are_draws_and_keep_every_run_once_in_order(spec):
+    """One Dask task per draw (its controllers share the drawn scenario's tables), capped so
+    that every worker gets two tasks or more."""
+    from heli_sim_pkg.campaign.runner import draw_chunks
+    runs = list(spec.runs)                       # 10 draws x (smc, feso_smc)
+    for workers, size in ((1, 2), (2, 2), (8, 2), (20, 1)):
+        chunks = draw_chunks(runs, workers)
+        assert [r.run_id for c in chunks for r in c] == [r.run_id for r in runs]
+        assert {len(c) for c in chunks} == {size}
+        for c in chunks:
+            assert len({(r.replicate, r.label) for r in c}) == 1
+    assert [len(c) for c in draw_chunks(runs[1:], 1)] == [1] + [2] * 9     # a resumed todo
+    assert draw_chunks([], 2) == []
+
+
 def test_distributed_table_equals_the_serial_table(spec, serial_dir, client, tmp_path):
     t_serial = read_table(serial_dir)
     assert t_serial.num_rows == 20

@@ -38,7 +38,7 @@ from typing import Any, List, Mapping, NamedTuple, Optional, Tuple, Union
 
 import yaml
 
-from ..filememo import FileMemo
+from ..memo import FileMemo
 
 __all__ = ['ProfileError', 'ServoSpec', 'NoiseSpec', 'ImuSpec', 'GnssSpec', 'AltimeterSpec',
            'Profile', 'load_profile', 'list_profiles', 'profile_from_dict', 'profile_dirs',

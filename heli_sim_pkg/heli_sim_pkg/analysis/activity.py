@@ -1,6 +1,6 @@
 """Command activity ("effort"): how hard a controller works its four blade-pitch commands.
 
-Pure: numpy + scipy.signal; no rclpy. One function for the bag analysis and the in-process
+Pure: numpy; no rclpy. One function for the bag analysis and the in-process
 runner (:func:`command_activity`), and the limits it is measured against
 (:func:`activity_limits`). Definitions (docs/analysis.md, "Command activity"), per channel
 (``collective``, ``lon``, ``lat``, ``tail``) over the N samples of a span (the whole run, or a
@@ -13,7 +13,7 @@ window ``[start_s, end_s)``), command u_k at sim time t_k (the command answering
 - ``at_rate_limit_fraction`` = share of the N - 1 steps with |u_k - u_{k-1}| / (t_k - t_{k-1})
   >= rate limit (a real servo could not follow that step);
 - ``hf_power_fraction`` = share of the command's power above ``hf_cutoff_hz``: a Hann-windowed
-  periodogram (:func:`scipy.signal.periodogram`, mean removed) of the uniformly sampled command,
+  periodogram (that of :func:`scipy.signal.periodogram`, mean removed) of the uniformly sampled command,
   sum of the one-sided PSD over the bins f > cutoff divided by the sum over all bins.
 
 A span with fewer than 2 finite samples gives None for every field; a constant command (it
@@ -118,17 +118,30 @@ def hf_power_fraction(t_s, u, cutoff_hz=HF_CUTOFF_HZ) -> Optional[float]:
         return None
     if float(np.ptp(x)) <= CONSTANT_RAD:
         return 0.0
-    from scipy.signal import periodogram  # lazy: scipy.signal costs ~0.3 s to import
     x, fs = _uniform(t, x)
     edge_hz = cutoff_hz * (1.0 + _FREQ_REL_TOL)  # fs = 1/median(dt) carries rounding
     if not fs / 2.0 > edge_hz:
         return None
-    f, pxx = periodogram(x, fs=fs, window='hann', detrend='constant', return_onesided=True,
-                         scaling='density')
+    f, pxx = _periodogram(x, fs)
     total = float(np.sum(pxx))
     if not total > 0.0:
         return 0.0
     return float(np.sum(pxx[f > edge_hz]) / total)
+
+
+def _periodogram(x, fs):
+    """(f, one-sided power per bin) of ``x``: mean removed, periodic Hann window, rfft.
+
+    :func:`scipy.signal.periodogram` (``window='hann', detrend='constant', scaling='density'``)
+    up to its constant scale 1 / (fs sum(w^2)), which a power share does not see; written out
+    because scipy's general path cost ~1.5 ms a call, 20 ms of a campaign run's 130 (the shares
+    agree to ~1e-15: heli_sim_pkg/test/test_analysis_activity.py)."""
+    n = len(x)
+    w = 0.5 - 0.5 * np.cos((2.0 * math.pi / n) * np.arange(n))
+    X = np.fft.rfft(w * (x - np.mean(x)))
+    p = X.real * X.real + X.imag * X.imag
+    p[1:(n + 1) // 2] *= 2.0          # one-sided: the Nyquist bin of an even n is not doubled
+    return np.arange(len(p)) * (fs / n), p
 
 
 def channel_activity(t_s, u, lower, upper, rate_limit_rad_s, hf_cutoff_hz=HF_CUTOFF_HZ,

@@ -2,9 +2,10 @@
 
 A run is a pure function of its :class:`~heli_sim_pkg.campaign.spec.Run` (drawn scenario,
 controller, gain file, profile) returning one row (:func:`run_one`); the scheduler only
-schedules (``client.map`` + ``as_completed``). Rows land on disk as they arrive, one small
-Parquet file per row in ``DIR/parts/`` (written to a temporary name, then renamed: a killed
-driver leaves whole files only), and are merged, sorted by ``run_index``, into
+schedules (``client.map`` + ``as_completed``, one task per draw: :func:`draw_chunks`). Rows
+land on disk as they arrive, one small Parquet file per task (per row in the plain loop) in
+``DIR/parts/`` (written to a temporary name, then renamed: a killed driver leaves whole files
+only), and are merged, sorted by ``run_index``, into
 ``DIR/results.parquet`` at the end (and when interrupted). A resumed campaign skips every
 ``run_id`` already in the table or the parts; a row of a run lost with its worker
 (``status == 'lost'``) is run again.
@@ -29,7 +30,7 @@ import numpy as np
 
 from .spec import CampaignSpec, Run, load_spec
 
-__all__ = ['run_one', 'run_campaign', 'preflight', 'read_table', 'table_schema', 'METRIC_COLUMNS',
+__all__ = ['run_one', 'run_many', 'draw_chunks', 'run_campaign', 'preflight', 'read_table', 'table_schema', 'METRIC_COLUMNS',
            'IDENTITY_COLUMNS', 'VOLATILE_COLUMNS', 'CHANNELS', 'AXES_ATT', 'AXES_POS']
 
 AXES_ATT = ('roll', 'pitch', 'yaw')
@@ -383,11 +384,13 @@ def run_campaign(spec, out_dir, scheduler=None, workers=None, progress=True,
            f'{len(todo)} to run')
     print(msg, file=sys.stderr, flush=True)
 
-    def write(row):
-        tab = pa.Table.from_pylist([row], schema=schema)
-        _write_atomic(tab, out_dir / 'parts' / f'{row["run_index"]:06d}-{row["run_hash"][:10]}.parquet')
+    def write(rows):
+        tab = pa.Table.from_pylist(rows, schema=schema)
+        first = rows[0]
+        _write_atomic(tab, out_dir / 'parts' / f'{first["run_index"]:06d}-{first["run_hash"][:10]}.parquet')
         if on_row is not None:
-            on_row(row)
+            for row in rows:
+                on_row(row)
 
     bar = None
     if progress:
@@ -411,7 +414,7 @@ def run_campaign(spec, out_dir, scheduler=None, workers=None, progress=True,
         elif serial:
             for r in todo:
                 row = run_one(r, spec.name)
-                write(row)
+                write([row])
                 tick(row)
         else:
             _run_dask(spec, todo, scheduler, workers, write, tick)
@@ -425,22 +428,46 @@ def run_campaign(spec, out_dir, scheduler=None, workers=None, progress=True,
     return out_dir / 'results.parquet'
 
 
+def run_many(runs, campaign: str = '') -> list:
+    """:func:`run_one` of each run, in order (one Dask task: a draw's runs together)."""
+    return [run_one(r, campaign) for r in runs]
+
+
+def draw_chunks(todo, n_workers):
+    """``todo`` in consecutive chunks, one per draw: the runs of a (family, label, replicate,
+    profile) fly the same drawn scenario (every controller and gain set), so one task on one
+    worker computes its per-step tables once (heli_sim_pkg.inprocess keeps them) and writes
+    one part file. A chunk has at most ceil(len(todo) / (2 n_workers)) runs, so every worker
+    gets at least two chunks."""
+    cap = max(1, math.ceil(len(todo) / (2 * max(1, n_workers))))
+    chunks, key = [], None
+    for r in todo:
+        k = (r.family, r.label, r.replicate, r.profile)
+        if not chunks or k != key or len(chunks[-1]) >= cap:
+            chunks.append([])
+        chunks[-1].append(r)
+        key = k
+    return chunks
+
+
 def _run_dask(spec, todo, scheduler, workers, write, tick):
     from distributed import as_completed
     client, close = _open_client(scheduler, workers)
     token = uuid.uuid4().hex[:8]
     futures = []
     try:
-        keys = [f'heli-run-{token}-{r.index}' for r in todo]
-        futures = client.map(run_one, todo, campaign=spec.name, key=keys, pure=False)
-        by_key = {f.key: r for f, r in zip(futures, todo)}
+        chunks = draw_chunks(todo, sum(client.nthreads().values()))
+        keys = [f'heli-runs-{token}-{c[0].index}' for c in chunks]
+        futures = client.map(run_many, chunks, campaign=spec.name, key=keys, pure=False)
+        by_key = {f.key: c for f, c in zip(futures, chunks)}
         for fut in as_completed(futures):
             try:
-                row = fut.result()
-            except Exception as exc:  # noqa: BLE001 - KilledWorker, lost scheduler: a lost row
-                row = _lost_row(by_key[fut.key], spec.name, exc)
-            write(row)
-            tick(row)
+                rows = fut.result()
+            except Exception as exc:  # noqa: BLE001 - KilledWorker, lost scheduler: lost rows
+                rows = [_lost_row(r, spec.name, exc) for r in by_key[fut.key]]
+            write(rows)
+            for row in rows:
+                tick(row)
             fut.release()
     finally:
         for f in futures:

@@ -1,11 +1,13 @@
-"""FileMemo: a loaded parameter or profile file is parsed once while it is unchanged."""
+"""FileMemo: a loaded parameter or profile file is parsed once while it is unchanged.
+ValueMemo: a computed value is kept under its key, within a byte budget."""
 import os
 import shutil
 
+import numpy as np
 import pytest
 
 from heli_sim_pkg.aircraft.profile import ProfileError, load_profile, profile_dirs
-from heli_sim_pkg.filememo import FileMemo
+from heli_sim_pkg.memo import FileMemo, ValueMemo
 from heli_sim_pkg.plant import load_params
 from heli_sim_pkg.plant.params import DEFAULT_PARAMS_PATH
 
@@ -72,3 +74,33 @@ def test_parameter_and_profile_files_are_parsed_once_and_again_after_an_edit(tmp
     p.write_text('not: [valid')
     with pytest.raises(ValueError, match='not valid YAML'):
         load_params(str(p))
+
+
+def test_a_value_is_computed_once_per_key_and_a_failure_is_not_kept():
+    memo = ValueMemo()
+    a = memo.get(('k', 1.0), lambda: np.arange(3.0))
+    assert memo.get(('k', 1.0), lambda: np.zeros(3)) is a and memo.computes == 1
+    assert memo.get(('k', 1.0 + 2 ** -52), lambda: np.zeros(3)).sum() == 0 and memo.computes == 2
+
+    def bad():
+        raise ValueError('no')
+    for _ in range(2):
+        with pytest.raises(ValueError, match='no'):
+            memo.get('bad', bad)
+    assert memo.computes == 4
+
+
+def test_values_are_kept_within_the_byte_budget_least_recently_used_first():
+    memo = ValueMemo(max_bytes=3 * 800)
+    for i in range(3):
+        memo.get(i, lambda: (np.zeros(50), np.zeros(50)))        # 800 bytes each
+    memo.get(0, lambda: None)                                     # 0 is now the newest
+    memo.get(3, lambda: np.zeros(100))                            # drops 1, the oldest
+    n = memo.computes
+    memo.get(0, lambda: None), memo.get(2, lambda: None), memo.get(3, lambda: None)
+    assert memo.computes == n
+    memo.get(1, lambda: np.zeros(100))
+    assert memo.computes == n + 1
+    memo.get('huge', lambda: np.zeros(1000))                      # over the budget: not kept
+    memo.get('huge', lambda: np.zeros(1000))
+    assert memo.computes == n + 3 and memo._bytes <= memo.max_bytes
