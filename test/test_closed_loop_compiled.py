@@ -388,3 +388,27 @@ def test_tables_kept_between_runs_give_a_fresh_runs_bytes_and_no_run_changes_ano
     other = run_scenario(dataclasses.replace(sc, seed=sc.seed + 1), 'smc', **kw)
     assert memo.computes == n0 + 8
     assert other.position_ned_m.tobytes() != b.position_ned_m.tobytes()
+
+
+def test_kept_gain_configs_follow_the_file_content(tmp_path):
+    """The runner keeps a gain file's parsed configs per content: an edit (even one of the same
+    size within the same mtime tick) is read, and the run flies the new gains."""
+    from feso_smc_controller_pkg.loops import gain_file
+    src = gain_file('tuned6', 'feso_smc')
+    path = tmp_path / 'g.yaml'
+    text = open(src, encoding='utf-8').read()
+    path.write_text(text)
+    st = os.stat(path)
+    a = run_scenario('tuned_attitude_gust', 'feso_smc', gains=str(path), duration_s=1.0)
+    # the same gains again: the same bytes; one attitude gain changed in a digit: same size
+    i = text.index('attitude:')
+    j = text.index('.', text.index('[', i)) + 1          # first decimal of a list in attitude
+    new = text[:j] + ('1' if text[j] != '1' else '2') + text[j + 1:]
+    assert len(new) == len(text) and new != text
+    path.write_text(new)
+    os.utime(path, ns=(st.st_atime_ns, st.st_mtime_ns))   # the same stat as before
+    b = run_scenario('tuned_attitude_gust', 'feso_smc', gains=str(path), duration_s=1.0)
+    assert b.command.tobytes() != a.command.tobytes()
+    path.write_text(text)
+    c = run_scenario('tuned_attitude_gust', 'feso_smc', gains=str(path), duration_s=1.0)
+    assert c.command.tobytes() == a.command.tobytes()

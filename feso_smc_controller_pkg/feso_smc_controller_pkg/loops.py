@@ -21,7 +21,8 @@ from .core.cascade import (AttitudeController, AttitudeSetpoint, PositionVelocit
 from .core.gains import (BOUND_TYPES, CONTROLLER_TYPES, AttitudeConfig, PositionConfig,
                          gains_from_doc, read_gain_doc)
 
-__all__ = ['ChannelTelemetry', 'PositionLoop', 'AttitudeLoop', 'load_loops', 'gain_file',
+__all__ = ['ChannelTelemetry', 'PositionLoop', 'AttitudeLoop', 'load_loops', 'loop_configs',
+           'loops_from_configs', 'gain_path', 'gain_file',
            'STATE_KEYS', 'REFERENCE_KEYS']
 
 NAN = float('nan')
@@ -412,10 +413,23 @@ def load_loops(gain_file_or_table, controller_type, state_rate_hz=200.0, attitud
     -------
     (PositionLoop, AttitudeLoop)
     """
+    return loops_from_configs(*loop_configs(gain_file_or_table, controller_type), controller_type,
+                              state_rate_hz, attitude_rate_hz, position_rate_hz)
+
+
+def gain_path(gain_file_or_table, controller_type):
+    """The YAML path :func:`load_loops` reads for ``gain_file_or_table``."""
     _check_type(controller_type)
     path = str(gain_file_or_table)
     if not (path.endswith('.yaml') or '/' in path):
         path = gain_file(path, controller_type)
+    return path
+
+
+def loop_configs(gain_file_or_table, controller_type):
+    """The validated configs :func:`load_loops` builds its loops from: (AttitudeConfig,
+    PositionConfig or None, collective trim or None); frozen, so they may be kept and shared."""
+    path = gain_path(gain_file_or_table, controller_type)
     doc = read_gain_doc(path)          # parsed once (libyaml when available)
     att = gains_from_doc(doc, path, 'attitude_controller', controller_type)
     pc = (doc.get('position_controller') or {}).get('ros__parameters') or {}
@@ -428,5 +442,11 @@ def load_loops(gain_file_or_table, controller_type, state_rate_hz=200.0, attitud
         if trim is None:
             raise ValueError(f'{path}: position_controller.collective.trim_rad missing '
                              '(needed by an attitude-only gain file)')
+    return att, pos_cfg, trim
+
+
+def loops_from_configs(att, pos_cfg, trim, controller_type, state_rate_hz=200.0,
+                       attitude_rate_hz=200.0, position_rate_hz=100.0):
+    """Fresh (PositionLoop, AttitudeLoop) from :func:`loop_configs`' configs."""
     return (PositionLoop(pos_cfg, controller_type, state_rate_hz, position_rate_hz, trim),
             AttitudeLoop(att, controller_type, state_rate_hz, attitude_rate_hz))

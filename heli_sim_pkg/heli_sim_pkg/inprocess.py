@@ -17,6 +17,7 @@ The loops are :mod:`feso_smc_controller_pkg.loops`, the same code the controller
 """
 
 import gc
+import hashlib
 import itertools
 import json
 import math
@@ -29,7 +30,7 @@ from typing import NamedTuple
 import numpy as np
 
 from feso_smc_controller_pkg.core.gains import BOUND_TYPES
-from feso_smc_controller_pkg.loops import load_loops
+from feso_smc_controller_pkg.loops import gain_path, loop_configs, loops_from_configs
 from trajectory_pkg.reference import reference_at, reference_rows
 
 from .aircraft.layer import resolve_params
@@ -292,8 +293,9 @@ def _setup(scenario, controller_type, gains, duration_s, rates, params, plant_ov
     if plant_overrides:
         params = params.replace(**plant_overrides)
     gains = gains or scenario.gains
-    pos_loop, att_loop = load_loops(gains, controller_type, r['state_rate_hz'],
-                                    r['attitude_rate_hz'], r['position_rate_hz'])
+    pos_loop, att_loop = loops_from_configs(*_loop_configs(gains, controller_type),
+                                            controller_type, r['state_rate_hz'],
+                                            r['attitude_rate_hz'], r['position_rate_hz'])
     sim = Simulator(params, r['state_rate_hz'], r['physics_rate_hz'],
                     scenario.initial_state.position_ned, scenario.initial_state.yaw_rad,
                     profile=profile, seed=scenario.seed if seed is None else int(seed))
@@ -301,6 +303,23 @@ def _setup(scenario, controller_type, gains, duration_s, rates, params, plant_ov
     return _Run(r, params, profile, gains, pos_loop, att_loop, sim, scenario.make_trajectory(),
                 scenario.make_disturbance_schedule(), scenario.mode == 'attitude', dur,
                 int(round(dur * r['state_rate_hz'])) + 1, _table_keys(scenario))
+
+
+def _loop_configs(gains, controller_type):
+    """loops.loop_configs, kept per gain-file content (real path and SHA-1 of the bytes: a
+    tuner rewriting a file within one mtime tick still gets its new gains); the configs are
+    frozen, and each run builds its own fresh loops from them."""
+    path = gain_path(gains, controller_type)
+    try:
+        with open(path, 'rb') as fh:
+            digest = hashlib.sha1(fh.read()).digest()
+    except OSError:
+        return loop_configs(gains, controller_type)      # its error names the file
+    return _CONFIGS.get((os.path.realpath(path), digest, controller_type),
+                        lambda: loop_configs(path, controller_type))
+
+
+_CONFIGS = ValueMemo(max_bytes=256 * 64)     # ~256 entries (64 bytes counted per value)
 
 
 def _table_keys(scenario):
