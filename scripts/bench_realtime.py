@@ -10,7 +10,9 @@ Runs the real node graph (every node its own process, no recorder) in realtime t
 process (bounded: it ends by itself after the run's time plus a margin, and is killed after
 the run). Prints, per run: commands applied, late commands (answers to an older state than the
 last published) and their rate, watchdog-missed steps, the failsafe state, the real-time factor
-and whether the flight diverged. Not a test: the figures depend on the machine and its load.
+and whether the flight diverged, and once the priority every node got (docs/graph.md, "Realtime
+protocol": SCHED_FIFO tiers where allowed; ``HELI_REALTIME_PRIORITY=nice|none`` asks for less).
+Not a test: the figures depend on the machine and its load.
 """
 import argparse
 import json
@@ -36,6 +38,7 @@ def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy)
         graph = prepare_graph(scenario, controller, 'realtime', out_dir, record=False,
                               duration_s=duration_s)
         graph.start_all(record=False)
+        priorities = dict(graph.priorities)
         sim = graph.procs['heli_sim']
         deadline = time.monotonic() + duration_s * 5 + 180.0   # hang guard
         while sim.poll() is None and time.monotonic() < deadline and not graph.dead():
@@ -59,6 +62,7 @@ def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy)
                 status.update(sim_time_s=float(m.group(1)), realtime_factor=float(m.group(2)),
                               missed_commands=int(m.group(3)), late_commands=int(m.group(4)),
                               commands=round(float(m.group(1)) * 200))
+    status['priorities'] = priorities
     return status
 
 
@@ -116,6 +120,9 @@ def main(argv=None):
         cmds = st.get('commands', 0) or 0   # after an error: ~ the steps flown (200 Hz)
         late = st.get('late_commands', 0) or 0
         rows.append((controller, busy, st))
+        if k == 0:
+            print('  realtime priorities: ' + ', '.join(f'{n} {p}' for n, p in
+                                                       st['priorities'].items()), flush=True)
         print(f'  {controller:14s} {"one core busy" if busy else "idle         "}: commands '
               f'{cmds}, late {late} ({100.0 * late / max(cmds, 1):.2f} %), missed '
               f'{st.get("missed_commands")}, failsafe {st.get("failsafe")}, real-time factor '

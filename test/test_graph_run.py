@@ -308,3 +308,52 @@ def test_a_shared_memory_port_abandoned_by_a_killed_node_does_not_hang_the_next_
     assert f'removed 1 abandoned Fast DDS shared-memory file(s) left by a killed process ({port.name})' in out \
         or f'({port.name}, ' in out, out
     assert 'finished 1.00 s of sim time' in out
+
+
+def _may_use_fifo():
+    import resource
+    soft, _ = resource.getrlimit(resource.RLIMIT_RTPRIO)
+    try:
+        with open('/proc/self/status', encoding='ascii') as fh:
+            caps = next(int(ln.split()[1], 16) for ln in fh if ln.startswith('CapEff:'))
+    except (OSError, StopIteration, ValueError):
+        caps = 0
+    return bool(caps & (1 << 23)) or soft == resource.RLIM_INFINITY or soft >= 70
+
+
+def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env, tmp_path,
+                                                                         short_scenario):
+    """run_experiment.sh --mode realtime: every node gets its realtime priority (SCHED_FIFO
+    where the system allows it: the simulator, then the attitude loop, the position loop, the
+    reference and disturbance streams; else the same order as nice values), the processes really
+    run at it, and the run flies to its end; a bad HELI_REALTIME_PRIORITY is refused before any
+    node starts."""
+    from heli_sim_pkg.experiment import REALTIME_FIFO, process_priority
+    out = tmp_path / 'rt'
+    proc = start_run(ros_env, short_scenario, out, extra=('--mode', 'realtime'))
+    seen = {}
+    deadline = time.monotonic() + RUN_TIMEOUT_S
+    while proc.poll() is None and time.monotonic() < deadline and len(seen) < 5:
+        for line in graph_processes(out):             # read each node's policy while it runs
+            pid, cmd = line.split(': ', 1)
+            for node in REALTIME_FIFO:
+                if f'node.sh {node} ' in cmd or any(w.endswith(f'/{node}') for w in cmd.split(' ')):
+                    got = process_priority(int(pid))
+                    if got is not None:
+                        seen[node] = got
+        time.sleep(0.1)
+    code, text = finish(proc)
+    assert code == 0 and 'finished 1.00 s of sim time' in text, text + run_logs(proc)
+    line = next(ln for ln in text.splitlines() if 'realtime priorities:' in ln)
+    if _may_use_fifo():
+        for node, level in REALTIME_FIFO.items():
+            assert f'{node} SCHED_FIFO {level}' in line, line
+            assert seen.get(node) == f'SCHED_FIFO {level}', (node, seen)
+        assert 'less than the asked' not in text
+    else:
+        assert 'less than the asked realtime priority' in text, text
+    assert not graph_processes(out)
+    env = dict(ros_env, HELI_REALTIME_PRIORITY='highest')
+    code, text = finish(start_run(env, short_scenario, tmp_path / 'never', extra=('--mode', 'realtime')))
+    assert code == 2 and 'HELI_REALTIME_PRIORITY: must be one of fifo, nice, none' in text, text
+    assert not (tmp_path / 'never').exists(), 'something was started or written'

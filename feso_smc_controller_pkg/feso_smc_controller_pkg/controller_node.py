@@ -136,13 +136,15 @@ class ControllerNode(Node):
             self.faults_logged = faults
             self.get_logger().warning(f'step {step}: non-finite input, output held '
                                       f'({faults} fault(s) so far)', throttle_duration_sec=1.0)
-        obs = convert.observer_state_msg(self.controller_type, telemetry, faults)
-        return graph.copy_answer_fields(out, state), graph.copy_answer_fields(obs, state)
+        return graph.copy_answer_fields(out, state), (state, telemetry, faults)
 
     def _publish(self, answer):
         if answer is not None:
+            # the answer first; the telemetry message is built after it has gone
             self.pub_answer.publish(answer[0])
-            self.pub_observer.publish(answer[1])
+            state, telemetry, faults = answer[1]
+            obs = convert.observer_state_msg(self.controller_type, telemetry, faults)
+            self.pub_observer.publish(graph.copy_answer_fields(obs, state))
 
 
 class PositionControllerNode(ControllerNode):

@@ -125,30 +125,67 @@ def write_params_file(params, path):
     pathlib.Path(path).write_text(yaml.dump(doc, Dumper=_NoAliasDumper, sort_keys=False, width=1000))
 
 
-# Realtime: the graph's nodes run at nice -10 where the system allows it, as a flight computer's
-# control tasks run above whatever else the computer does (docs/graph.md, "Realtime protocol":
-# with one core kept busy by a nice-0 process, a 60-s tuned_figure8 flew to its end at -10 and
-# diverged at 29 s at 0). Lockstep needs no priority: a busy machine only makes it slower.
-REALTIME_NICE = -10
+# Realtime priorities (docs/graph.md, "Realtime protocol", decision): a flight computer runs its
+# control tasks under a fixed-priority real-time scheduler, above everything else on the
+# computer, the inner loop above the outer. Here: the simulator (the world and its clock) first,
+# the attitude loop, the position loop, then the reference and disturbance streams, all
+# SCHED_FIFO; the recorder stays a normal process at nice 10. Measured (bench_realtime, 20 s,
+# tuned_figure8, feso_smc, 2026-12-15 21:4x): late commands idle 23-41 % at nice -10 for every
+# node, 0.2-0.3 % with these levels; one core kept busy: diverged at 5-16 s at nice -10, flew
+# with 0.2-1 % late here. The same levels at one priority for all gave 9 % (idle): the order
+# matters, not only being above the rest. Where SCHED_FIFO is not allowed (no root,
+# CAP_SYS_NICE or RLIMIT_RTPRIO), the same order as nice values; where neither is, the default.
+# Lockstep needs no priority: a busy machine only makes it slower.
+REALTIME_FIFO = {'heli_sim': 70, 'attitude_controller': 60, 'position_controller': 50,
+                 'trajectory': 40, 'disturbance': 40}
+REALTIME_NICE = {'heli_sim': -15, 'attitude_controller': -15, 'position_controller': -10,
+                 'trajectory': -5, 'disturbance': -5}
+#: ``HELI_REALTIME_PRIORITY``: ``fifo`` (the default: SCHED_FIFO, else nice, else none), ``nice``
+#: (the nice levels only), ``none`` (every node at the default priority).
+PRIORITY_POLICIES = ('fifo', 'nice', 'none')
 
 
-def _may_raise_priority(nice):
-    """True if this process may start children at ``nice`` (< 0): root or CAP_SYS_NICE."""
+def realtime_priority_policy(env=None):
+    """The realtime priority policy asked for by ``HELI_REALTIME_PRIORITY`` (default ``fifo``).
+
+    Raises
+    ------
+    ValueError
+        Naming the variable, for a value not in :data:`PRIORITY_POLICIES`.
+    """
+    value = (os.environ if env is None else env).get('HELI_REALTIME_PRIORITY', '') or 'fifo'
+    if value not in PRIORITY_POLICIES:
+        raise ValueError(f'HELI_REALTIME_PRIORITY: must be one of {", ".join(PRIORITY_POLICIES)}, '
+                         f'got {value!r}')
+    return value
+
+
+def _set_priority(fifo, nice):
+    """In a child before exec: SCHED_FIFO at ``fifo`` if given and allowed, else ``nice`` if
+    allowed, else nothing (the parent reads what the child got: :func:`process_priority`)."""
+    if fifo:
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(fifo))
+            return
+        except OSError:
+            pass
+    if nice:
+        try:
+            os.nice(nice)
+        except OSError:
+            pass
+
+
+def process_priority(pid):
+    """What process ``pid`` runs at: ``'SCHED_FIFO 60'``, ``'nice -10'`` or ``'default'``
+    (None when it cannot be read)."""
     try:
-        import resource
-        soft, _hard = resource.getrlimit(resource.RLIMIT_NICE)
-        if soft != resource.RLIM_INFINITY and 20 - nice <= soft:
-            return True
-    except (ImportError, OSError, ValueError):
-        pass
-    if os.geteuid() == 0:
-        return True
-    try:
-        with open('/proc/self/status', encoding='ascii') as fh:
-            caps = next(int(ln.split()[1], 16) for ln in fh if ln.startswith('CapEff:'))
-        return bool(caps & (1 << 23))   # CAP_SYS_NICE
-    except (OSError, StopIteration, ValueError):
-        return False
+        if os.sched_getscheduler(pid) == os.SCHED_FIFO:
+            return f'SCHED_FIFO {os.sched_getparam(pid).sched_priority}'
+        nice = os.getpriority(os.PRIO_PROCESS, pid)
+    except OSError:
+        return None
+    return f'nice {nice}' if nice else 'default'
 
 
 class Graph:
@@ -161,25 +198,30 @@ class Graph:
         self.mode = mode
         self.procs = {}
         self.priority_refused = []
+        self.priorities = {}
         self.shm_removed = []
         (self.out_dir / 'logs').mkdir(parents=True, exist_ok=True)
 
-    def start(self, node, nice=0):
-        """Start ``node``; ``nice`` > 0 lowers its CPU priority (the recorder: see docs/graph.md),
-        ``nice`` < 0 raises it where the system allows (root or CAP_SYS_NICE; else it runs at the
-        default priority, and :attr:`priority_refused` lists it)."""
+    def start(self, node, nice=0, fifo=None):
+        """Start ``node``; ``nice`` > 0 lowers its CPU priority (the recorder: see docs/graph.md);
+        ``fifo`` (a SCHED_FIFO level) or ``nice`` < 0 raise it where the system allows (else the
+        next of them, else the default priority). :attr:`priorities` records what the process
+        got, and :attr:`priority_refused` the nodes that got less than asked."""
         log = open(self.out_dir / 'logs' / f'{node}.log', 'wb')
         cmd = ['bash', str(workspace() / 'scripts' / 'node.sh'), node, '--ros-args',
                '--params-file', str(self.params_file)]
-        if nice < 0 and not _may_raise_priority(nice):
-            self.priority_refused.append(node)
-            nice = 0
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                 env=self.env, start_new_session=True,
                                 pass_fds=tuple(fh.fileno() for fh in _DOMAIN_LOCK),
-                                preexec_fn=(lambda: os.nice(nice)) if nice else None)
+                                preexec_fn=(lambda: _set_priority(fifo, nice))
+                                if (nice or fifo) else None)
         proc.log_file = log
         self.procs[node] = proc
+        got = process_priority(proc.pid)      # set before exec: Popen returns after the exec
+        self.priorities[node] = got
+        asked = f'SCHED_FIFO {fifo}' if fifo else (f'nice {nice}' if nice < 0 else None)
+        if asked is not None and got != asked:
+            self.priority_refused.append(node)
         return proc
 
     def start_all(self, record=True):
@@ -196,8 +238,10 @@ class Graph:
         self.shm_removed = remove_abandoned_shm_ports()
         if record:
             self._start_recorder()
+        policy = realtime_priority_policy(self.env) if self.mode == 'realtime' else 'none'
         for node in NODES[1:]:
-            self.start(node, nice=REALTIME_NICE if self.mode == 'realtime' else 0)
+            self.start(node, nice=REALTIME_NICE[node] if policy != 'none' else 0,
+                       fifo=REALTIME_FIFO[node] if policy == 'fifo' else None)
 
     def start_notes(self, prog):
         """What the user should know about how :meth:`start_all` went (lines to print)."""
@@ -205,10 +249,14 @@ class Graph:
         if self.shm_removed:
             notes.append(f'{prog}: removed {len(self.shm_removed)} abandoned Fast DDS shared-memory '
                          f'file(s) left by a killed process ({", ".join(self.shm_removed)})')
+        if self.mode == 'realtime':
+            got = ', '.join(f'{n} {self.priorities.get(n)}' for n in NODES[1:] if n in self.procs)
+            notes.append(f'{prog}: realtime priorities: {got}')
         if self.priority_refused:
-            notes.append(f'{prog}: realtime nodes run at the default priority (raising it to nice '
-                         f'{REALTIME_NICE} needs root or CAP_SYS_NICE): deadlines may slip on a '
-                         'busy machine')
+            notes.append(f'{prog}: {", ".join(self.priority_refused)}: less than the asked '
+                         'realtime priority (SCHED_FIFO needs root, CAP_SYS_NICE or RLIMIT_RTPRIO; '
+                         'a negative nice root or CAP_SYS_NICE): deadlines may slip on a busy '
+                         'machine (docs/graph.md)')
         return notes
 
     def _start_recorder(self):
@@ -309,6 +357,8 @@ def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', reco
     bag_dir = out_dir / 'bag'
     if bag_dir.exists() and any(bag_dir.iterdir()):
         raise ValueError(f'{bag_dir} already exists and is not empty: choose another --out')
+    if mode == 'realtime':
+        realtime_priority_policy()          # a bad HELI_REALTIME_PRIORITY: refused before any node
     out_dir.mkdir(parents=True, exist_ok=True)
     params = node_parameters(scenario, controller_type, mode, bag_dir, storage, record, run_id)
     if duration_s is not None:

@@ -237,14 +237,20 @@ class HeliSimNode(Node):
         out = self.sim.outputs()
         state = messages.state_msg(out)
         state.header.frame_id = self.frame_id
-        self.pub_state.publish(state)
         layer = self.sim.layer
         if layer is None:
-            self.pub_estimate.publish(state)  # ideal profile: the controllers see the truth
+            estimate = state                  # ideal profile: the controllers see the truth
         else:
             estimate = messages.state_msg(self.sim.estimate())
             estimate.header.frame_id = self.frame_id
+        if self.mode == 'realtime':
+            # what the controllers read first: the inner loop's hop starts at once
             self.pub_estimate.publish(estimate)
+            self.pub_state.publish(state)
+        else:
+            self.pub_state.publish(state)
+            self.pub_estimate.publish(estimate)
+        if layer is not None:
             if self.pub_imu is not None:
                 gyro, accel = layer.last_imu
                 self.pub_imu.publish(messages.imu_msg(out['stamp_ns'], gyro, accel, *self.imu_sigma))
