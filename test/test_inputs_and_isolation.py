@@ -189,6 +189,75 @@ def test_every_input_topic_accepts_the_default_qos(ros_env, procs, tmp_path, nod
     assert 'incompatible QoS' not in procs.output(proc)
 
 
+# a slower loop in realtime publishes its own periods only
+PERIODS = '''
+import sys, time
+import rclpy
+from interfaces_pkg.msg import AttitudeSetpoint, HeliState, ObserverState, TrajectoryReference
+from rclpy.node import Node
+
+rclpy.init()
+node = Node('period_feeder')
+got = {'sp': [], 'obs': []}
+node.create_subscription(AttitudeSetpoint, '/heli/attitude_setpoint', lambda m: got['sp'].append(m.state_step), 100)
+node.create_subscription(ObserverState, '/heli/observer/position', lambda m: got['obs'].append(m.state_step), 100)
+pub_s = node.create_publisher(HeliState, '/heli/state_estimate', 10)
+pub_r = node.create_publisher(TrajectoryReference, '/heli/reference', 10)
+
+def state(k):
+    m = HeliState()
+    m.header.frame_id = 'ned'
+    m.step = k
+    m.header.stamp.nanosec = 5000000 * k
+    m.mass = 30.0
+    m.inertia.x = m.inertia.y = m.inertia.z = 1.0
+    m.position.z = -10.0
+    return m
+
+ref = TrajectoryReference()
+ref.header.frame_id = 'ned'
+ref.position.z = -10.0
+
+def spin(s):
+    end = time.monotonic() + s
+    while time.monotonic() < end:
+        rclpy.spin_once(node, timeout_sec=0.01)
+
+deadline = time.monotonic() + 120.0
+while not got['sp'] and time.monotonic() < deadline:      # until matched: state 0 again and again
+    pub_r.publish(ref)
+    pub_s.publish(state(0))
+    spin(0.3)
+for k in range(1, 21):
+    ref.state_step = k
+    pub_r.publish(ref)
+    spin(0.02)
+    pub_s.publish(state(k))
+    spin(0.05)
+spin(1.0)
+print('SETPOINTS', sorted(set(got['sp'])), flush=True)
+print('OBSERVER', sorted(set(got['obs'])), flush=True)
+'''
+
+
+def test_in_realtime_a_slower_loop_publishes_only_its_own_periods(ros_env, procs, tmp_path):
+    """position_controller at 100 Hz on 200 Hz states, realtime: a setpoint (and its telemetry)
+    for every second state only, the states that start a loop period; the held repeats between
+    them are not sent (docs/graph.md). Lockstep answers every state (the graph tests count 201
+    setpoints for 201 states)."""
+    proc = procs.start('pos', ['bash', SCRIPTS / 'node.sh', 'position_controller', '--ros-args',
+                               '-p', 'gains:=tuned6', '-p', 'mode:=realtime'], ros_env)
+    feeder = procs.python('feeder', [_script(tmp_path, 'periods', PERIODS)], ros_env)
+    feeder.wait(timeout=HANG_GUARD_S)
+    text = procs.output(feeder)
+    lines = {ln.split(' ', 1)[0]: json.loads(ln.split(' ', 1)[1]) for ln in text.splitlines()
+             if ln.startswith(('SETPOINTS', 'OBSERVER'))}
+    assert set(lines) == {'SETPOINTS', 'OBSERVER'}, text + procs.output(proc)
+    for name, steps in lines.items():
+        assert steps and all(k % 2 == 0 for k in steps), (name, steps)
+        assert len(steps) >= 8, (name, steps)          # of the 11 periods 0, 2, ..., 20
+
+
 # ---------------------------------------------------------------------------- echo --once
 LATE_ECHO = '''
 import json, time

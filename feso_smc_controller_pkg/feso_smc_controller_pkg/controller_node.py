@@ -51,6 +51,7 @@ class ControllerNode(Node):
         self.gain_path = path
         self.gain_values = self._declare_gains(path)
         self.loop = self.make_loop()
+        self._last_tick = None
         self.add_on_set_parameters_callback(self._validate)
         self.faults_logged = 0
 
@@ -125,6 +126,7 @@ class ControllerNode(Node):
             else:
                 continue
             self.loop = self.make_loop()
+            self._last_tick = None
             self.get_logger().warning(f'{p.name} set to {p.value}: loop rebuilt, observers restarted')
         return SetParametersResult(successful=True)
 
@@ -136,10 +138,16 @@ class ControllerNode(Node):
             self.faults_logged = faults
             self.get_logger().warning(f'step {step}: non-finite input, output held '
                                       f'({faults} fault(s) so far)', throttle_duration_sec=1.0)
-        return graph.copy_answer_fields(out, state), (state, telemetry, faults)
+        # a new loop period (step // decimation moved on: loops._loop_period's rule); in realtime
+        # only those are published (docs/graph.md): a held repeat tells the newest-value join of
+        # the next node nothing, and every message costs each reader's CPU
+        tick = step // self.loop.decimation
+        new_period = tick != self._last_tick
+        self._last_tick = tick
+        return graph.copy_answer_fields(out, state), (state, telemetry, faults), new_period
 
     def _publish(self, answer):
-        if answer is not None:
+        if answer is not None and (answer[2] or self.mode != 'realtime'):
             # the answer first; the telemetry message is built after it has gone
             self.pub_answer.publish(answer[0])
             state, telemetry, faults = answer[1]
