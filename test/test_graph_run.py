@@ -311,14 +311,10 @@ def test_a_shared_memory_port_abandoned_by_a_killed_node_does_not_hang_the_next_
 
 
 def _may_use_fifo():
-    import resource
-    soft, _ = resource.getrlimit(resource.RLIMIT_RTPRIO)
-    try:
-        with open('/proc/self/status', encoding='ascii') as fh:
-            caps = next(int(ln.split()[1], 16) for ln in fh if ln.startswith('CapEff:'))
-    except (OSError, StopIteration, ValueError):
-        caps = 0
-    return bool(caps & (1 << 23)) or soft == resource.RLIM_INFINITY or soft >= 70
+    """Whether this machine lets a child of ours run under SCHED_FIFO 70 (tried, not guessed:
+    a container may refuse it even to root)."""
+    code = 'import os; os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(70))'
+    return subprocess.run([sys.executable, '-c', code], capture_output=True).returncode == 0
 
 
 def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env, tmp_path,
