@@ -20,6 +20,20 @@ from .core.gains import CONTROLLER_TYPES, config_from_params, flatten_params
 from .loops import AttitudeLoop, PositionLoop, gain_file
 
 
+# A hover, for warm_up: the first call of the compiled law loads numba's cached code (~0.5-0.7 s
+# measured in a fresh clone). A throwaway loop makes that call while the node starts, not at the
+# first state it answers: in realtime that would be the first half second of flight without
+# commands (seen: a clean-clone realtime run diverged at 0.72 s, its attitude controller silent).
+HOVER_STATE = {'position_ned_m': (0.0, 0.0, -10.0), 'velocity_ned_m_s': (0.0, 0.0, 0.0),
+               'velocity_body_m_s': (0.0, 0.0, 0.0), 'euler_rad': (0.0, 0.0, 0.0),
+               'body_rates_rad_s': (0.0, 0.0, 0.0)}
+HOVER_REFERENCE = {'position_ned': (0.0, 0.0, -10.0), 'velocity_ned': (0.0, 0.0, 0.0),
+                   'accel_ned': (0.0, 0.0, 0.0), 'yaw_rad': 0.0, 'yaw_rate_rad_s': 0.0,
+                   'yaw_acc_rad_s2': 0.0, 'attitude_mode': False,
+                   'attitude_rad': (0.0, 0.0, 0.0), 'attitude_rate_rad_s': (0.0, 0.0, 0.0),
+                   'attitude_acc_rad_s2': (0.0, 0.0, 0.0)}
+
+
 class ControllerNode(Node):
     """Common shell: parameters, gains, the step join and the publishing of answers."""
 
@@ -52,6 +66,7 @@ class ControllerNode(Node):
         self.gain_values = self._declare_gains(path)
         self.loop = self.make_loop()
         self._last_tick = None
+        self.warm_up(self.make_loop())
         self.add_on_set_parameters_callback(self._validate)
         self.faults_logged = 0
 
@@ -179,6 +194,9 @@ class PositionControllerNode(ControllerNode):
         sp, tel, faults = self.loop.answer(step, state, convert.reference_from_msg(msgs['reference']))
         return convert.setpoint_msg(sp), tel, faults
 
+    def warm_up(self, loop):
+        loop.answer(0, HOVER_STATE, dict(HOVER_REFERENCE, attitude_mode=loop.core is None))
+
 
 class AttitudeControllerNode(ControllerNode):
     node_name = 'attitude_controller'
@@ -198,6 +216,9 @@ class AttitudeControllerNode(ControllerNode):
         sp = CoreSetpoint(**convert.setpoint_fields(msgs['setpoint']))
         cmd, tel, faults = self.loop.answer(step, state, sp)
         return convert.rotor_command_msg(cmd), tel, faults
+
+    def warm_up(self, loop):
+        loop.answer(0, HOVER_STATE, CoreSetpoint(collective_rad=0.1))
 
 
 def main_position(args=None):
