@@ -65,7 +65,6 @@ class ControllerNode(Node):
         self.gain_path = path
         self.gain_values = self._declare_gains(path)
         self.loop = self.make_loop()
-        self._last_tick = None
         self.warm_up(self.make_loop())
         self.add_on_set_parameters_callback(self._validate)
         self.faults_logged = 0
@@ -141,24 +140,22 @@ class ControllerNode(Node):
             else:
                 continue
             self.loop = self.make_loop()
-            self._last_tick = None
             self.get_logger().warning(f'{p.name} set to {p.value}: loop rebuilt, observers restarted')
         return SetParametersResult(successful=True)
 
     # ------------------------------------------------------------------ answers
     def _answer(self, step, msgs):
         state = msgs['state']
+        tick = self.loop._tick          # loops._loop_period moves it when a loop period starts
         out, telemetry, faults = self.compute(step, convert.state_from_msg(state), msgs)
         if faults > self.faults_logged:
             self.faults_logged = faults
             self.get_logger().warning(f'step {step}: non-finite input, output held '
                                       f'({faults} fault(s) so far)', throttle_duration_sec=1.0)
-        # a new loop period (step // decimation moved on: loops._loop_period's rule); in realtime
-        # only those are published (docs/graph.md): a held repeat tells the newest-value join of
-        # the next node nothing, and every message costs each reader's CPU
-        tick = step // self.loop.decimation
-        new_period = tick != self._last_tick
-        self._last_tick = tick
+        # a new loop period (the loop's own tick moved on); in realtime only those are published
+        # (docs/graph.md): a held repeat tells the newest-value join of the next node nothing,
+        # and every message costs each reader's CPU
+        new_period = self.loop._tick != tick
         return graph.copy_answer_fields(out, state), (state, telemetry, faults), new_period
 
     def _publish(self, answer):

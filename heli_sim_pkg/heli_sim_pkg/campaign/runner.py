@@ -30,8 +30,8 @@ import numpy as np
 
 from .spec import CampaignSpec, Run, load_spec
 
-__all__ = ['run_one', 'run_many', 'draw_chunks', 'run_campaign', 'preflight', 'read_table', 'table_schema', 'METRIC_COLUMNS',
-           'IDENTITY_COLUMNS', 'VOLATILE_COLUMNS', 'CHANNELS', 'AXES_ATT', 'AXES_POS']
+__all__ = ['run_one', 'run_many', 'draw_chunks', 'run_campaign', 'preflight', 'read_table',
+           'table_schema', 'METRIC_COLUMNS', 'IDENTITY_COLUMNS', 'VOLATILE_COLUMNS', 'CHANNELS', 'AXES_ATT', 'AXES_POS']
 
 AXES_ATT = ('roll', 'pitch', 'yaw')
 AXES_POS = ('x', 'y', 'z')
