@@ -317,22 +317,23 @@ def _may_use_fifo():
     return subprocess.run([sys.executable, '-c', code], capture_output=True).returncode == 0
 
 
-def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env, tmp_path):
+def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env, tmp_path,
+                                                                         short_scenario):
     """run_experiment.sh --mode realtime: every node gets its realtime priority (SCHED_FIFO
     where the system allows it: the simulator, then the attitude loop, the position loop, the
     reference and disturbance streams; else the same order as nice values), the processes really
     run at it, and the run flies to its end; a bad HELI_REALTIME_PRIORITY is refused before any
-    node starts."""
+    node starts.
+
+    The clock starts only once the loop is closed: the simulator holds state 0 (sent again)
+    until its first command came, so the first recorded command answers state 0 and the 0.3-s
+    moment pulse is flown under control (without the hold, a clean-clone run saw the first
+    setpoint at 0.68 s and diverged; and no command can answer state 0, because each controller
+    sees state 0 before its other input)."""
+    from rclpy.serialization import deserialize_message
+    from interfaces_pkg.msg import RotorCommand
+    from std_msgs.msg import String
     from heli_sim_pkg.experiment import REALTIME_FIFO, process_priority
-    # a level hold without disturbance: in realtime the simulator's clock starts once its own
-    # topics are matched, before every pair of the other nodes is (seen in clean-clone runs: the
-    # first setpoint at 0.68 s), and the short scenario's 0.3-s moment pulse flown uncontrolled
-    # diverges; this test is about the priorities, the start-up race is noted in docs/graph.md
-    short_scenario = scenario_file(tmp_path, 1.0, 'graph_rt')
-    doc = yaml.safe_load(short_scenario.read_text())
-    doc.update(disturbances=[], trajectory={'type': 'attitude_step', 'target_deg': [0.0, 0.0, 0.0]},
-               windows={'disturbance': [0.0, 'end']})
-    short_scenario.write_text(yaml.safe_dump(doc))
     out = tmp_path / 'rt'
     proc = start_run(ros_env, short_scenario, out, extra=('--mode', 'realtime'))
     seen = {}
@@ -348,6 +349,12 @@ def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env
         time.sleep(0.1)
     code, text = finish(proc)
     assert code == 0 and 'finished 1.00 s of sim time' in text, text + run_logs(proc)
+    bag = read_bag(out / 'bag')
+    commands = [deserialize_message(raw, RotorCommand) for raw in bag['/heli/rotor_cmd']]
+    assert commands and commands[0].state_step == 0, [c.state_step for c in commands[:5]]
+    final = json.loads(deserialize_message(bag['/heli/sim_status'][-1], String).data)
+    assert final['finished'] and final['error'] is None and final['missed_commands'] == 0, final
+    assert final['startup_hold_s'] > 0 and final['startup_resends'] >= 1, final
     line = next(ln for ln in text.splitlines() if 'realtime priorities:' in ln)
     if _may_use_fifo():
         for node, level in REALTIME_FIFO.items():

@@ -142,7 +142,14 @@ def test_realtime_mode_runs_no_faster_than_the_wall_clock_and_applies_commands(r
     # so there is no upper bound here)
     assert final['wall_time_s'] >= 0.99 * final['sim_time_s'], final
     msgs = _states(topics)
-    assert [m.step for m in msgs] == list(range(201))
+    # the clock started once the commander had answered: state 0 was held and sent again until
+    # then (each resend counted), then every state once, on the 5-ms grid
+    steps = [m.step for m in msgs]
+    repeats = steps.count(0)
+    assert 1 <= repeats <= 1 + final['startup_resends'], (steps[:10], final)
+    assert steps == [0] * repeats + list(range(1, 201)), steps[:10]
+    assert final['startup_hold_s'] > 0, final
+    msgs = msgs[repeats - 1:]
     assert [graph.stamp_ns(m.header.stamp) for m in msgs] == [k * 5_000_000 for k in range(201)]
     # the commander's answers were applied as they came: its wobble reached the plant
     assert final['commands'] >= 1 and final['late_commands'] <= final['commands']

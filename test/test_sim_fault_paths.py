@@ -222,7 +222,7 @@ def test_realtime_answers_to_older_states_are_counted_late_and_still_applied(ros
     machine's timing: late_commands == commands, none missed, none stale (stale is lockstep's)."""
     code, states, status, log = run_sim(
         procs, ros_env, tmp_path, 'late',
-        {'mode': 'realtime', 'duration_s': 1.0, 'controller_wait_s': 30.0,
+        {'mode': 'realtime', 'duration_s': 1.0, 'controller_wait_s': 0.0,
          'command_timeout_s': 30.0},
         [_inline(tmp_path, 'late_commander', LATE_COMMANDER)])
     assert code == 0, log

@@ -32,6 +32,9 @@ MAX_DURATION_S = 86400.0   # one day of sim time (17 M states at 200 Hz): beyond
 # Lockstep startup handshake: state 0 is sent again after this long without its answers, so an
 # input matched a moment late (volatile readers get no history) cannot stall or change a run.
 STARTUP_RESEND_S = 3.0
+# Realtime start: state 0 is sent again this often until the first valid command came (the clock
+# waits; a resend is a few small messages, and the chain needs about three to close).
+REALTIME_RESEND_S = 0.05
 # After the startup gate opens: keep spinning this long (discovery of another simulator on the
 # domain, and the last reader/writer pairings) before state 0.
 STARTUP_SETTLE_S = 0.5
@@ -113,9 +116,10 @@ class HeliSimNode(Node):
                             'Realtime: after this many missed steps the failsafe holds the trim '
                             'inputs (settable).', int_range=(1, 1_000_000))
         self.controller_wait_s = d('controller_wait_s', -1.0, 'Realtime: how long to wait for a '
-                                   'publisher of /heli/rotor_cmd before flying open loop on the trim '
-                                   'inputs, s; negative = startup_timeout_s, 0 = start at once '
-                                   '(lockstep always waits for one).', read_only=True,
+                                   'publisher of /heli/rotor_cmd, then for its first command (state 0 '
+                                   'held and sent again), before flying open loop on the trim inputs, '
+                                   's; negative = startup_timeout_s, 0 = start at once (lockstep '
+                                   'always waits).', read_only=True,
                                    float_range=(-1.0, 3600.0))
         self.status_period_s = d('status_period_s', 1.0, 'Wall-clock period of /heli/sim_status and '
                                  'of the progress log line, s.', float_range=(0.05, 3600.0))
@@ -176,8 +180,9 @@ class HeliSimNode(Node):
         self.failsafe = None      # realtime watchdog: None, 'hold' or 'trim'
         self.last_command_wall = None
         # where a lockstep step's wall time goes: waiting for the graph's answers vs this node
-        self.timing = {'wait_for_answers_s': 0.0, 'own_work_s': 0.0}
+        self.timing = {'wait_for_answers_s': 0.0, 'own_work_s': 0.0, 'startup_hold_s': 0.0}
         self.got_command = False
+        self.got_disturbance = False
         self.wall_start = None
         self.wall_end = None   # set when the stepping ends: the real-time factor excludes shutdown
         self.last_status_wall = 0.0
@@ -231,6 +236,8 @@ class HeliSimNode(Node):
             self.get_logger().warning(f'rejected /heli/disturbance for step {msg.state_step}: {reason} '
                                       f'(rejected so far: {self.sim.counters["rejected_disturbances"]}); '
                                       'the last valid disturbance holds', throttle_duration_sec=1.0)
+        else:
+            self.got_disturbance = True
 
     # ------------------------------------------------------------------ output
     def publish_state(self):
@@ -468,9 +475,11 @@ class HeliSimNode(Node):
             return
         period = self.sim.dt_s
         sub = period / self.sim.substeps
+        state = self.publish_state()
+        if not self.hold_for_first_answers(executor, state, stop):
+            return
         self.wall_start = time.monotonic()
         tick = self.wall_start
-        self.publish_state()
         consecutive = 0
 
         def spin_until(i):  # physics sub-step i of the current period starts at tick + i*sub
@@ -487,6 +496,46 @@ class HeliSimNode(Node):
             consecutive = self.watchdog(consecutive)
             self.publish_state()
             self.publish_status()
+
+    def hold_for_first_answers(self, executor, state, stop):
+        """Realtime start: hold state 0 until the loop is closed, then start the clock.
+
+        The startup gate only knows that this node's own topics are matched; a pair of the other
+        nodes (trajectory -> position controller -> attitude controller) may still be discovering
+        each other, and best-effort messages sent before a match are lost. So, as lockstep's
+        handshake does, state 0 is sent again every ``REALTIME_RESEND_S`` until the first valid
+        rotor command (and, when a disturbance node runs, the first valid disturbance) has come:
+        a command means the whole chain answered (each controller answers only once it has its
+        other input). With no command publisher, or ``controller_wait_s`` = 0, nothing is held;
+        after ``controller_wait_s`` (negative: ``startup_timeout_s``) the clock starts anyway,
+        flying the trim open loop until commands come. Returns False when stopped.
+        """
+        wait_s = self.startup_timeout_s if self.controller_wait_s < 0 else self.controller_wait_s
+        if wait_s == 0 or self.count_publishers(graph.TOPIC_ROTOR_CMD) == 0:
+            return not stop()
+        t0 = time.monotonic()
+
+        def closed():
+            return self.got_command and (self.got_disturbance or
+                                         self.count_publishers(graph.TOPIC_DISTURBANCE) == 0)
+
+        while not closed():
+            if stop() or not rclpy.ok():
+                return False
+            if time.monotonic() - t0 >= wait_s:
+                missing = [t for t, got in ((graph.TOPIC_ROTOR_CMD, self.got_command),
+                                            (graph.TOPIC_DISTURBANCE, self.got_disturbance)) if not got]
+                self.get_logger().warning(
+                    f'realtime start: no valid {" or ".join(missing)} answered state 0 within '
+                    f'controller_wait_s = {wait_s:g} s '
+                    f'({self.counters["startup_resends"]} resends): starting the clock anyway, '
+                    'open loop on the trim inputs until commands come')
+                return True
+            self.wait_for(executor, closed, REALTIME_RESEND_S, stop)
+            if not closed() and not stop():
+                self.resend_state(state)
+        self.timing['startup_hold_s'] = time.monotonic() - t0
+        return not stop()
 
     def watchdog(self, consecutive):
         """Realtime: count a step whose newest command is older than command_timeout_s (missed).
