@@ -365,6 +365,44 @@ def test_integer_for_a_float_parameter_is_accepted_and_the_simulator_alone_flies
     assert final['finished'] and final['commands'] == 0 and final['missed_commands'] == 0
 
 
+MUTE_COMMANDER = '''
+import time
+import heli_graph as graph
+import rclpy
+from interfaces_pkg.msg import RotorCommand
+rclpy.init()
+node = rclpy.create_node('mute_commander')
+pub = graph.make_publisher(node, RotorCommand, graph.TOPIC_ROTOR_CMD)
+print('mute commander ready', flush=True)
+while rclpy.ok():
+    time.sleep(0.2)
+'''
+
+
+def test_realtime_start_holds_state_0_for_a_first_command_then_starts_anyway(ros_env, procs, tmp_path):
+    """Realtime start: with a command publisher that never answers, the simulator holds state 0
+    and sends it again (every 50 ms) for controller_wait_s, says so, then starts the clock and
+    flies the trim open loop to its end; every resend is in the status and on /heli/state."""
+    logger, log_file = _logger(procs, ros_env, tmp_path, 'hold', ['/heli/state:interfaces_pkg/HeliState'])
+    mute = procs.python('mute', [_script(tmp_path, 'mute', MUTE_COMMANDER)], ros_env)
+    sim = _sim(procs, ros_env, 'hold', {'mode': 'realtime', 'duration_s': 0.5, 'min_state_subscribers': 1,
+                                        'controller_wait_s': 1.0})
+    sim.wait(timeout=HANG_GUARD_S)
+    procs.stop(logger)
+    procs.stop(mute)
+    text = procs.output(sim)
+    assert sim.returncode == 0, text
+    assert 'realtime start: no valid /heli/rotor_cmd answered state 0 within controller_wait_s = 1 s' in text, text
+    final = _final_status(text)
+    assert final['finished'] and final['error'] is None and final['commands'] == 0, final
+    assert 1.0 <= final['startup_hold_s'] < 3.0, final
+    assert 10 <= final['startup_resends'] <= 21, final      # one per 50 ms of the 1-s hold
+    steps = [m.step for m in _read(log_file, {'/heli/state': HeliState})['/heli/state']]
+    repeats = steps.count(0)
+    assert 10 <= repeats <= 1 + final['startup_resends'], (repeats, final)
+    assert steps == [0] * repeats + list(range(1, 101)), steps[:30]
+
+
 # ---------------------------------------------------------------------------- isolation
 SPOOF = '''
 import time

@@ -515,21 +515,24 @@ class HeliSimNode(Node):
             return not stop()
         t0 = time.monotonic()
 
+        def need_disturbance():
+            return not self.got_disturbance and self.count_publishers(graph.TOPIC_DISTURBANCE) > 0
+
         def closed():
-            return self.got_command and (self.got_disturbance or
-                                         self.count_publishers(graph.TOPIC_DISTURBANCE) == 0)
+            return self.got_command and not need_disturbance()
 
         while not closed():
             if stop() or not rclpy.ok():
                 return False
             if time.monotonic() - t0 >= wait_s:
-                missing = [t for t, got in ((graph.TOPIC_ROTOR_CMD, self.got_command),
-                                            (graph.TOPIC_DISTURBANCE, self.got_disturbance)) if not got]
+                self.timing['startup_hold_s'] = time.monotonic() - t0
+                missing = [t for t, miss in ((graph.TOPIC_ROTOR_CMD, not self.got_command),
+                                             (graph.TOPIC_DISTURBANCE, need_disturbance())) if miss]
                 self.get_logger().warning(
                     f'realtime start: no valid {" or ".join(missing)} answered state 0 within '
                     f'controller_wait_s = {wait_s:g} s '
-                    f'({self.counters["startup_resends"]} resends): starting the clock anyway, '
-                    'open loop on the trim inputs until commands come')
+                    f'({self.counters["startup_resends"]} resends): starting the clock anyway' +
+                    ('' if self.got_command else ', open loop on the trim inputs until commands come'))
                 return True
             self.wait_for(executor, closed, REALTIME_RESEND_S, stop)
             if not closed() and not stop():
