@@ -31,6 +31,7 @@ setup(
             'heli_sim = heli_sim_pkg.heli_sim_node:main',
             'disturbance = heli_sim_pkg.disturbance_node:main',
             'recorder = heli_sim_pkg.recorder_node:main',
+            'composed = heli_sim_pkg.composed_node:main',
         ],
     },
 )

@@ -8,6 +8,9 @@
    chain sim -> trajectory/disturbance -> position -> attitude -> sim), the CPU each node used per
    step, and the bag's completeness.
 2. Lockstep without the recorder: what recording costs.
+   Both also composed (``--compose``: trajectory+disturbance and the two controllers as two
+   processes), interleaved with the separate-process runs: the ratio of each pair is the figure
+   to trust on a shared machine.
 3. Realtime mode at the scenario's rate: the late-command rate (commands that answered a state
    after the next state was already out).
 Runs in a ROS_DOMAIN_ID of its own (default: 90 + pid % 10) with localhost discovery.
@@ -20,18 +23,19 @@ import sys
 import tempfile
 
 
-def one(label, scenario, controller, mode, record, root):
+def one(label, scenario, controller, mode, record, root, compose=False):
     from heli_sim_pkg.experiment import final_status, run
     out = pathlib.Path(root) / label
     captured = []
-    code = run(scenario, controller, mode, out, record=record, echo=captured.append)
+    code = run(scenario, controller, mode, out, record=record, echo=captured.append, compose=compose)
     st = final_status(out)
-    cpu = next((c for c in captured if c.startswith('run_experiment: CPU time per node')), '')
+    cpu = next((c for c in captured if c.startswith('run_experiment: CPU time per process')), '')
     if code != 0 or st is None:
         print(f'{label}: the run failed (status {code}):\n' + '\n'.join(captured))
         return None
     steps = st['step']
-    print(f'\n== {label}: {scenario.name}, {controller}, {mode}, {"with" if record else "without"} recorder')
+    print(f'\n== {label}: {scenario.name}, {controller}, {mode}, {"with" if record else "without"} recorder'
+          + (', composed' if compose else ''))
     print(f'   {st["sim_time_s"]:.1f} s of sim time ({steps} steps) in {st["wall_time_s"]:.2f} s wall: '
           f'real-time factor {st["realtime_factor"]:.2f}')
     if mode == 'lockstep':
@@ -42,7 +46,7 @@ def one(label, scenario, controller, mode, record, root):
         print(f'   simulator CPU {st["cpu_time_s"] * per:.0f} us/step (incl. start-up)')
         if cpu:
             parts = cpu.split(':', 2)[2].split(',')
-            print('   CPU per step of the other nodes: ' + ', '.join(
+            print('   CPU per step of the other processes: ' + ', '.join(
                 f'{p.split()[0]} {float(p.split()[1]) * per:.0f} us' for p in parts if p.strip()))
     else:
         late = st['late_commands']
@@ -65,6 +69,8 @@ def main():
     ap.add_argument('--controller', default='feso_smc')
     ap.add_argument('--duration', type=float, default=None, help='shorten the scenario to S seconds')
     ap.add_argument('--keep', help='keep the run directories here')
+    ap.add_argument('--pairs', type=int, default=1,
+                    help='lockstep runs per layout (separate / composed), interleaved')
     opts = ap.parse_args()
     os.environ.setdefault('ROS_DOMAIN_ID', str(90 + os.getpid() % 10))
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
@@ -77,8 +83,23 @@ def main():
             e for e in scenario.disturbances if e['start_s'] < d))
     root = opts.keep or tempfile.mkdtemp(prefix='bench_graph_')
     try:
-        one('lockstep_recorded', scenario, opts.controller, 'lockstep', True, root)
-        one('lockstep_unrecorded', scenario, opts.controller, 'lockstep', False, root)
+        factors = {}
+        for record in (True, False):
+            kind = 'recorded' if record else 'unrecorded'
+            for i in range(opts.pairs):
+                for compose in (False, True):
+                    label = f'lockstep_{kind}{"_composed" if compose else ""}_{i + 1}'
+                    st = one(label, scenario, opts.controller, 'lockstep', record, root, compose)
+                    if st is not None:
+                        factors.setdefault((kind, compose), []).append(st['realtime_factor'])
+        print('\n== lockstep real-time factors (separate processes -> composed, each pair interleaved)')
+        for kind in ('recorded', 'unrecorded'):
+            a, b = factors.get((kind, False), []), factors.get((kind, True), [])
+            ratios = [y / x for x, y in zip(a, b) if x > 0]
+            print(f'   {kind:10s}: separate {", ".join(f"{x:.2f}" for x in a)}; composed '
+                  f'{", ".join(f"{x:.2f}" for x in b)}'
+                  + (f'; composed / separate per pair {", ".join(f"{r:.2f}" for r in ratios)}'
+                     if ratios else ''))
         one('realtime', scenario, opts.controller, 'realtime', False, root)
     finally:
         if not opts.keep:

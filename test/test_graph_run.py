@@ -1,7 +1,7 @@
 """The whole graph, as a user runs it: scripts/run_experiment.sh, real processes, real DDS, a bag.
 
-- a short lockstep scenario: every topic in the bag at the expected count, and a second run gives
-  byte-identical /heli/state payloads;
+- a short lockstep scenario: every topic in the bag at the expected count, and a second run,
+  composed (--compose), gives byte-identical payloads on every per-step topic;
 - the same scenario in process (heli_sim_pkg.inprocess) gives the same states, sample for sample;
 - Ctrl-C in the middle: a readable bag, complete up to the signal, no process left;
 - a controller killed in the middle: the run names it, exits non-zero, leaves a readable bag.
@@ -120,6 +120,8 @@ def short_scenario(tmp_path):
 
 def test_lockstep_run_records_every_topic_estimate_is_truth_and_repeats_every_topic_bit_for_bit(
         ros_env, tmp_path, short_scenario):
+    """... and the second run, composed (--compose: the four answering nodes in two processes),
+    repeats the first one's every per-step topic byte for byte."""
     code_a, out_a = finish(start_run(ros_env, short_scenario, tmp_path / 'a'))
     assert code_a == 0, out_a
     assert 'finished 1.00 s of sim time' in out_a
@@ -159,11 +161,15 @@ def test_lockstep_run_records_every_topic_estimate_is_truth_and_repeats_every_to
     got = metrics['windows']['disturbance']['attitude_max_abs_error_deg']['roll']
     assert abs(got - roll_err) < 1e-9, (got, roll_err)
 
-    code_b, out_b = finish(start_run(ros_env, short_scenario, tmp_path / 'b'))
+    code_b, out_b = finish(start_run(ros_env, short_scenario, tmp_path / 'b', extra=('--compose',)))
     assert code_b == 0, out_b
+    assert ('composed: environment (trajectory, disturbance); flight_computer (attitude_controller, '
+            'position_controller)') in out_b, out_b
+    assert sorted(p.name for p in (tmp_path / 'b' / 'logs').glob('*.log')) == [
+        'environment.log', 'flight_computer.log', 'heli_sim.log', 'recorder.log']
     bag_b = read_bag(tmp_path / 'b' / 'bag')
     for topic in PER_STEP_TOPICS + ('/heli/run_info',):
-        assert bag_a[topic] == bag_b[topic], f'two lockstep runs differ on {topic}'
+        assert bag_a[topic] == bag_b[topic], f'the composed run differs from the first on {topic}'
     assert not graph_processes(tmp_path / 'a') and not graph_processes(tmp_path / 'b')
 
 
@@ -218,17 +224,19 @@ def test_ctrl_c_leaves_a_readable_complete_bag_and_no_process(ros_env, tmp_path)
         assert n - 1 <= len(bag[topic]) <= n, (topic, len(bag[topic]), n)
 
 
-def test_killed_controller_is_named_and_the_bag_survives(ros_env, tmp_path):
+@pytest.mark.parametrize('compose', [False, True], ids=['separate', 'composed'])
+def test_killed_controller_is_named_and_the_bag_survives(ros_env, tmp_path, compose):
     scenario = scenario_file(tmp_path, 60.0, 'graph_kill')
     out = tmp_path / 'kill'
-    proc = start_run(ros_env, scenario, out)
+    proc = start_run(ros_env, scenario, out, extra=('--compose',) if compose else ())
     wait_for_progress(proc, 1.0)
-    victims = [p for p in graph_processes(out) if 'attitude_controller' in p]
-    assert victims, graph_processes(out)
+    victims = [p for p in graph_processes(out) if 'attitude_controller' in p and 'bash' not in p]
+    assert len(victims) == 1, graph_processes(out)
     os.kill(int(victims[0].split(':')[0]), signal.SIGKILL)
     code, text = finish(proc, timeout=60)
     assert code != 0, text
-    assert 'node attitude_controller exited' in text
+    assert ('node flight_computer (attitude_controller, position_controller) exited' if compose
+            else 'node attitude_controller exited') in text, text
     assert not graph_processes(out), graph_processes(out)
     steps = [m.step for m in states(read_bag(out / 'bag'))]
     assert len(steps) > 200 and steps == list(range(len(steps)))
@@ -268,6 +276,10 @@ def test_bad_scenario_is_refused_before_any_node_starts(ros_env, tmp_path):
     code, text = finish(start_run(ros_env, scenario_file(tmp_path, 1.0, 'graph_ok'), tmp_path / 'never',
                                   run_id='a;b'))
     assert code == 2 and "--run-id 'a;b': must be 1-64 characters" in text, text
+    assert not (tmp_path / 'never').exists(), 'something was started or written'
+    code, text = finish(start_run(ros_env, scenario_file(tmp_path, 1.0, 'graph_ok'), tmp_path / 'never',
+                                  extra=('--compose', '--mode', 'realtime')))
+    assert code == 2 and '--compose is for lockstep runs' in text, text
     assert not (tmp_path / 'never').exists(), 'something was started or written'
 
 

@@ -8,7 +8,8 @@ from counters, steps and sim stamps; the waits are generous hang guards, never t
   reaches every other node's inputs (each answers);
 - a late "echo --once" of /heli/sim_status and /heli/run_info gets the current value, no replay;
 - every bad parameter is refused with one line naming it, exit 2, no traceback; an integer is
-  accepted for a float parameter;
+  accepted for a float parameter; so is a bad composition (a bad name, or a parameter one of the
+  composed nodes refuses: the line names that node);
 - the simulator alone in realtime publishes state, odometry and clock from trim;
 - a second simulator on the domain is refused (naming the domain and the other node); a spoofed
   /heli/state publisher is reported;
@@ -335,6 +336,31 @@ def test_bad_parameter_is_refused_in_one_line_without_a_traceback(ros_env, procs
     assert 'Traceback' not in text, text
     lines = [ln for ln in text.splitlines() if ln.startswith(f'{node}: ')]
     assert len(lines) == 1 and name in lines[0], text
+
+
+# composition (scripts/node.sh composed A,B): a bad name, or a parameter one of the nodes refuses,
+# is one line that names the node, exit 2, no traceback (nodes already built are destroyed)
+BAD_COMPOSED = [
+    (['trajectory,disturbance', '--ros-args', '-p', 'trajectory:=not-json'], 'composed: trajectory: ', 'trajectory'),
+    (['disturbance,trajectory', '--ros-args', '-p', 'duration_s:=-5'], 'composed: disturbance: ', 'duration_s'),
+    (['trajectory,position_controller', '--ros-args', '-p', 'controller_type:=banana'],
+     'composed: position_controller: ', 'controller_type'),
+    (['trajectory,heli_sim'], "composed: 'heli_sim' is not a composable node", 'recorder run their own loops'),
+    (['trajectory,trajectory'], 'composed: a node is named twice', 'trajectory,trajectory'),
+    ([','], 'composed: no node given', 'separated by commas'),
+]
+
+
+@pytest.mark.parametrize('args,head,name', BAD_COMPOSED, ids=[a[0] + (a[-1] if len(a) > 1 else '')
+                                                               for a, _h, _n in BAD_COMPOSED])
+def test_bad_composition_is_refused_in_one_line_naming_the_node(ros_env, procs, args, head, name):
+    proc = procs.start('bad', ['bash', SCRIPTS / 'node.sh', 'composed', *args], ros_env)
+    proc.wait(timeout=HANG_GUARD_S)
+    text = procs.output(proc)
+    assert proc.returncode == 2, text
+    assert 'Traceback' not in text, text
+    lines = [ln for ln in text.splitlines() if ln.startswith('composed')]
+    assert len(lines) == 1 and lines[0].startswith(head) and name in lines[0], text
 
 
 def test_integer_for_a_float_parameter_is_accepted_and_the_simulator_alone_flies_trim(

@@ -39,6 +39,10 @@ RECORDER_HANG_S = 60.0   # a recorder silent this long is restarted once (Graph.
 _DOMAIN_LOCK = []
 NODES = ('recorder', 'trajectory', 'disturbance', 'attitude_controller', 'position_controller',
          'heli_sim')
+# --compose (lockstep): the answering nodes in two processes, each node still its own node with
+# its topics and parameters (heli_sim_pkg.composed_node; docs/graph.md, "Composition")
+COMPOSED = {'environment': ('trajectory', 'disturbance'),
+            'flight_computer': ('attitude_controller', 'position_controller')}
 
 
 def workspace():
@@ -191,12 +195,13 @@ def process_priority(pid):
 class Graph:
     """The node processes of one run."""
 
-    def __init__(self, out_dir, params_file, env, mode='lockstep'):
+    def __init__(self, out_dir, params_file, env, mode='lockstep', compose=False):
         self.out_dir = pathlib.Path(out_dir)
         self.params_file = params_file
         self.env = env
         self.mode = mode
-        self.procs = {}
+        self.compose = bool(compose)
+        self.procs = {}            # process name (a node, or a COMPOSED group) -> Popen, start order
         self.priority_refused = []
         self.priorities = {}
         self.shm_removed = []
@@ -208,7 +213,8 @@ class Graph:
         next of them, else the default priority). :attr:`priorities` records what the process
         got, and :attr:`priority_refused` the nodes that got less than asked."""
         log = open(self.out_dir / 'logs' / f'{node}.log', 'wb')
-        cmd = ['bash', str(workspace() / 'scripts' / 'node.sh'), node, '--ros-args',
+        what = ['composed', ','.join(COMPOSED[node])] if node in COMPOSED else [node]
+        cmd = ['bash', str(workspace() / 'scripts' / 'node.sh'), *what, '--ros-args',
                '--params-file', str(self.params_file)]
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                 env=self.env, start_new_session=True,
@@ -238,10 +244,19 @@ class Graph:
         self.shm_removed = remove_abandoned_shm_ports()
         if record:
             self._start_recorder()
+        if self.compose:
+            for group in COMPOSED:
+                self.start(group)
+            self.start('heli_sim')
+            return
         policy = realtime_priority_policy(self.env) if self.mode == 'realtime' else 'none'
         for node in NODES[1:]:
             self.start(node, nice=REALTIME_NICE[node] if policy != 'none' else 0,
                        fifo=REALTIME_FIFO[node] if policy == 'fifo' else None)
+
+    def label(self, name):
+        """A process's name for messages: the node, or the group with its nodes."""
+        return f'{name} ({", ".join(COMPOSED[name])})' if name in COMPOSED else name
 
     def start_notes(self, prog):
         """What the user should know about how :meth:`start_all` went (lines to print)."""
@@ -332,7 +347,7 @@ class Graph:
         return proc.returncode
 
     def stop_all(self):
-        for node in reversed(NODES):
+        for node in reversed(list(self.procs)):     # the simulator first, the recorder last
             self.stop(node)
 
 
@@ -347,12 +362,16 @@ def final_status(out_dir):
 
 
 def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', record=True,
-                  duration_s=None, run_id=''):
+                  duration_s=None, run_id='', compose=False):
     """Check ``out_dir`` (its bag directory must be new), write ``OUT/params.yaml``; a Graph to start.
 
     ``duration_s`` overrides the scenario's duration for the simulator (0: until stopped);
-    ``run_id`` (default none) tags every message of the run (:func:`node_parameters`).
+    ``run_id`` (default none) tags every message of the run (:func:`node_parameters`);
+    ``compose`` (lockstep only) runs the answering nodes as the two processes of ``COMPOSED``.
     """
+    if compose and mode != 'lockstep':
+        raise ValueError('--compose is for lockstep runs: in realtime every node keeps its own '
+                         'process and its own realtime priority (docs/graph.md, "Composition")')
     out_dir = pathlib.Path(out_dir)
     bag_dir = out_dir / 'bag'
     if bag_dir.exists() and any(bag_dir.iterdir()):
@@ -364,20 +383,20 @@ def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', reco
     if duration_s is not None:
         params['heli_sim']['duration_s'] = float(duration_s)
     write_params_file(params, out_dir / 'params.yaml')
-    return Graph(out_dir, out_dir / 'params.yaml', dict(os.environ), mode)
+    return Graph(out_dir, out_dir / 'params.yaml', dict(os.environ), mode, compose)
 
 
 def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, record=True,
-        run_id=''):
+        run_id='', compose=False):
     """Run the graph; returns the exit status (0: the scenario ran to its end).
 
     ``record=False`` runs without the recorder (benchmarks of the graph alone); ``run_id``: see
-    :func:`node_parameters`.
+    :func:`node_parameters`; ``compose``: :func:`prepare_graph`.
     """
     out_dir = pathlib.Path(out_dir)
     bag_dir = out_dir / 'bag'
     graph = prepare_graph(scenario, controller_type, mode, out_dir, storage, record,
-                          run_id=run_id)
+                          run_id=run_id, compose=compose)
 
     stop = []
 
@@ -393,8 +412,9 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
         except RuntimeError as exc:
             echo(f'run_experiment: {exc}')
             return 1
-        echo(f'run_experiment: {scenario.name} with {controller_type} ({mode}), '
-             f'{scenario.duration_s:g} s of sim time'
+        echo(f'run_experiment: {scenario.name} with {controller_type} ({mode}'
+             + (', composed: ' + '; '.join(graph.label(g) for g in COMPOSED) if compose else '')
+             + f'), {scenario.duration_s:g} s of sim time'
              + (f', run id {run_id}' if run_id else '') + f'; logs in {out_dir / "logs"}')
         for line in graph.start_notes('run_experiment'):
             echo(line)
@@ -404,7 +424,7 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
             dead = graph.dead()
             if dead:
                 name, code = dead[0]
-                echo(f'run_experiment: node {name} exited with status {code} before the end of the '
+                echo(f'run_experiment: node {graph.label(name)} exited with status {code} before the end of the '
                      f'run; its log ({out_dir / "logs" / (name + ".log")}) ends with:')
                 echo('\n'.join(graph.log_text(name).splitlines()[-15:]))
                 return 1
@@ -418,10 +438,10 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
             status = 130
             return status
         status = sim.returncode
-        cpu = {n: graph.cpu_seconds(n) for n in NODES if n != 'heli_sim'}
+        cpu = {n: graph.cpu_seconds(n) for n in graph.procs if n != 'heli_sim'}
         cpu = {n: c for n, c in cpu.items() if c is not None}
         if cpu:
-            echo('run_experiment: CPU time per node (s): ' +
+            echo('run_experiment: CPU time per process (s): ' +
                  ', '.join(f'{n} {c:.2f}' for n, c in cpu.items()))
         if status != 0:
             echo('run_experiment: heli_sim stopped with an error:')
@@ -443,7 +463,7 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
 
 
 def start_background(scenario, controller_type, mode, out_dir, storage='mcap', record=True,
-                     duration_s=None, echo=print, run_id=''):
+                     duration_s=None, echo=print, run_id='', compose=False):
     """Start the graph and return at once (scripts/start_graph.sh); :func:`stop_background` stops it.
 
     Every node runs in a session of its own, so the graph outlives the shell that started it. The
@@ -455,7 +475,7 @@ def start_background(scenario, controller_type, mode, out_dir, storage='mcap', r
         raise ValueError(f'{out_dir / "graph.json"} exists: a graph of that directory may still run '
                          f'(scripts/stop_graph.sh {out_dir})')
     graph = prepare_graph(scenario, controller_type, mode, out_dir, storage, record, duration_s,
-                          run_id)
+                          run_id, compose)
     try:
         graph.start_all(record)
     except RuntimeError:
@@ -498,7 +518,7 @@ def stop_background(out_dir, timeout_s=10.0, echo=print):
         raise ValueError(f'{path} not found: no graph was started with --out {out_dir}')
     pids = json.loads(path.read_text())
     killed = []
-    for node in reversed(NODES):
+    for node in reversed(list(pids)):    # graph.json keeps the start order: the simulator first
         pid = pids.get(node)
         if pid is None or not _alive(pid):
             continue
@@ -558,6 +578,10 @@ def main(argv=None):
                          "printed; '' for untagged messages): nodes of other runs on the same "
                          'domain are ignored and counted (docs/graph.md, "Run ids")')
     ap.add_argument('--stop', metavar='DIR', help='stop the background graph of DIR (scripts/stop_graph.sh)')
+    ap.add_argument('--compose', action='store_true',
+                    help='lockstep: run trajectory+disturbance and position+attitude controller as two '
+                         'processes (each still its own node; faster on few cores: docs/graph.md, '
+                         '"Composition")')
     opts = ap.parse_args(argv)
     if opts.stop:
         try:
@@ -589,13 +613,14 @@ def main(argv=None):
     if opts.background:
         try:
             start_background(scenario, opts.controller, opts.mode, out, opts.storage,
-                             not opts.no_record, opts.duration, run_id=run_id)
+                             not opts.no_record, opts.duration, run_id=run_id, compose=opts.compose)
         except (ValueError, RuntimeError) as exc:
             print(f'start_graph: {exc}', file=sys.stderr)
             return 2
         return 0
     try:
-        status = run(scenario, opts.controller, opts.mode, out, opts.storage, run_id=run_id)
+        status = run(scenario, opts.controller, opts.mode, out, opts.storage, run_id=run_id,
+                     compose=opts.compose)
     except ValueError as exc:
         print(f'run_experiment: {exc}', file=sys.stderr)
         return 2

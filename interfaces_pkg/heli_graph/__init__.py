@@ -528,7 +528,9 @@ class LeanExecutor:
     """
 
     def __init__(self, node):
-        self.node = node
+        # one node, or several of one process (spin_nodes): one wait set for all of them
+        self.nodes = list(node) if isinstance(node, (list, tuple)) else [node]
+        self.node = self.nodes[0]
         self._key = None
         self._ws = None
 
@@ -536,23 +538,22 @@ class LeanExecutor:
         from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
         from rclpy.waitable import NumberOfEntities
 
-        n = self.node
-        self.subs = list(n.subscriptions)
-        self.srvs = list(n.services)
-        self.waitables = list(n.waitables)
+        self.subs = [s for n in self.nodes for s in n.subscriptions]
+        self.srvs = [s for n in self.nodes for s in n.services]
+        self.waitables = [w for n in self.nodes for w in n.waitables]
         count = NumberOfEntities(len(self.subs), 0, 0, 0, len(self.srvs), 0)
         for w in self.waitables:
             count += w.get_num_entities()
         self._ws = _rclpy.WaitSet(count.num_subscriptions, count.num_guard_conditions,
                                   count.num_timers, count.num_clients, count.num_services,
-                                  count.num_events, n.context.handle)
+                                  count.num_events, self.node.context.handle)
 
     def spin_once(self, timeout_sec=None):
         """Wait up to ``timeout_sec`` (None: forever) and run every ready callback once."""
         n = self.node
         # rclpy's Node keeps its entities in lists (the public properties are generators)
-        key = (len(getattr(n, '_subscriptions', ())), len(getattr(n, '_services', ())),
-               len(getattr(n, '_waitables', ())))
+        key = tuple((len(getattr(m, '_subscriptions', ())), len(getattr(m, '_services', ())),
+                     len(getattr(m, '_waitables', ()))) for m in self.nodes)
         if self._ws is None or key != self._key:
             self._rebuild()
             self._key = key
@@ -672,10 +673,39 @@ def run_node(factory, name, body, args=None):
 
 
 def _answer_until_stopped(node, stop):
-    executor = LeanExecutor(node)  # rclpy 7.1's EventsExecutor delivered nothing here
-    while not stop() and node.context.ok():
+    nodes = node.nodes if isinstance(node, NodeGroup) else [node]
+    executor = LeanExecutor(nodes)  # rclpy 7.1's EventsExecutor delivered nothing here
+    while not stop() and nodes[0].context.ok():
         executor.spin_once(0.2)
-    flush_publishers(node)
+    for n in nodes:
+        flush_publishers(n)
+
+
+class NodeGroup:
+    """Several answering nodes of one process (:func:`spin_nodes`); each is still its own node.
+
+    ``factories``: ``(name, constructor)`` pairs, built in order. If one constructor refuses its
+    parameters, the nodes already built are destroyed and the error goes on naming the node
+    (``trajectory: ...``), so :func:`run_node` prints one line that says which node refused.
+    """
+
+    def __init__(self, factories):
+        from rclpy.exceptions import ParameterException
+        self.nodes = []
+        try:
+            for name, factory in factories:
+                try:
+                    self.nodes.append(factory())
+                except (ValueError, OSError, ParameterException) as exc:
+                    raise ValueError(f'{name}: {exc}') from exc
+        except BaseException:
+            self.destroy_node()
+            raise
+
+    def destroy_node(self):
+        for n in reversed(self.nodes):
+            n.destroy_node()
+        self.nodes = []
 
 
 def spin_node(factory, name, args=None):
@@ -685,6 +715,16 @@ def spin_node(factory, name, args=None):
     still receive everything.
     """
     run_node(factory, name, _answer_until_stopped, args)
+
+
+def spin_nodes(factories, name, args=None):
+    """``main()`` of several answering nodes in one process (composition: docs/graph.md);
+    ``factories``: ``(node name, constructor)`` pairs (:class:`NodeGroup`).
+
+    Every node keeps its name, parameters, topics and QoS; one lean wait loop serves them all, so
+    a message between two of them and the wake-ups of one step cost one process instead of two.
+    """
+    run_node(lambda: NodeGroup(factories), name, _answer_until_stopped, args)
 
 
 DOMAIN_LOCK_DIR = '/tmp/heli_feso_smc_domains'
@@ -787,4 +827,4 @@ __all__ = [n for n in dir() if n.isupper() or n in (
     'graph_qos', 'input_qos', 'latched_qos', 'clock_qos', 'make_publisher', 'make_subscription',
     'make_input', 'LatestJoin', 'declare_mode', 'MODES', 'tag_frame', 'run_of', 'check_run_id', 'RunFilter', 'ParameterError',
     'declare_json_object', 'parse_json_object', 'settable', 'other_publishers', 'stamp_ns', 'set_stamp',
-    'copy_answer_fields', 'StepJoin', 'LeanExecutor', 'flush_publishers', 'claim_domain_id', 'remove_abandoned_shm_ports', 'run_node', 'spin_node', 'descriptor', 'declare', 'choice_validator', 'status_message', 'Parameter')]
+    'copy_answer_fields', 'StepJoin', 'LeanExecutor', 'flush_publishers', 'claim_domain_id', 'remove_abandoned_shm_ports', 'run_node', 'spin_node', 'spin_nodes', 'NodeGroup', 'descriptor', 'declare', 'choice_validator', 'status_message', 'Parameter')]
