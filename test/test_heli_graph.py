@@ -189,3 +189,41 @@ def test_abandoned_shm_ports_are_removed_and_live_or_young_ones_kept(tmp_path):
     assert not abandoned.exists()
     assert live.exists() and young.exists() and other.exists()
     assert graph.remove_abandoned_shm_ports(shm_dir=str(tmp_path / 'none')) == []
+
+
+LEAN_DRAIN = '''
+import time
+import rclpy
+from std_msgs.msg import String
+import heli_graph as graph
+rclpy.init()
+node = rclpy.create_node('lean_drain')
+got = []
+pubs = []
+for topic in ('/lean_a', '/lean_b'):
+    node.create_subscription(String, topic, lambda m: got.append(m.data), graph.graph_qos())
+    pubs.append(node.create_publisher(String, topic, graph.graph_qos()))
+deadline = time.monotonic() + 30
+while min(p.get_subscription_count() for p in pubs) < 1 and time.monotonic() < deadline:
+    time.sleep(0.05)
+for k in range(4):
+    for name, pub in zip('ab', pubs):
+        pub.publish(String(data=f'{name}{k}'))
+time.sleep(1.0)
+graph.LeanExecutor(node).spin_once(5.0)
+one = list(got)
+graph.LeanExecutor(node, drain=5).spin_once(5.0)
+five = list(got)
+graph.LeanExecutor(node, drain=100).spin_once(5.0)
+print('one', ','.join(one), 'five', ','.join(five), 'all', ','.join(got))
+'''
+
+
+def test_lean_executor_takes_one_message_per_pass_or_drains_them_in_order(ros_env):
+    """The answering nodes' executor takes one message of each ready subscription per pass; the
+    recorder's (drain=N) takes up to N queued messages in one pass, round robin: each topic in
+    order, the topics of one step together."""
+    res = subprocess.run([sys.executable, '-c', LEAN_DRAIN], env=ros_env, capture_output=True,
+                         text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert 'one a0,b0 five a0,b0,a1,b1,a2,b2,a3 all a0,b0,a1,b1,a2,b2,a3,b3' in res.stdout, res.stdout + res.stderr

@@ -58,6 +58,17 @@ from heli_sim_pkg.bag import BagWriteError, GRAPH_TOPICS, SimStamper, SplitBagWr
 DRAIN_MAX_S = 0.5
 """After a stop signal the recorder takes what is already queued for at most this long (wall)."""
 
+BATCH_S = 0.01
+"""After a pass that took messages the recorder sleeps this long (wall); the next pass takes the
+batch that queued up meanwhile (``LeanExecutor(drain=BATCH_MAX)``), so the wait set's cost is paid
+once per batch, not once per message: 0.5-0.7 ms of CPU per recorded step instead of 1.1-1.4
+(docs/recording.md, "Batches"). DDS acknowledges a message when it reaches the reader's queue
+(depth 1000), not when it is taken: nothing waits for the recorder's sleep."""
+
+BATCH_MAX = 2000
+"""At most this many messages per pass (~0.1 s of writing): the stop flag and the wall-clock
+flush are looked at between passes, also when the graph publishes as fast as they are taken."""
+
 EXIT_WRITE_ERROR = 1
 """Exit status after a write error (disk full): the bag holds what was written before it."""
 
@@ -189,12 +200,15 @@ def main(args=None):
         print(f'recorder: {exc}', file=sys.stderr, flush=True)
         rclpy.try_shutdown()
         return 2
-    executor = graph.LeanExecutor(node)
+    executor = graph.LeanExecutor(node, drain=BATCH_MAX)
     t_stop = None
     try:
         while not stop['flag'] and node.write_error is None:
+            n = node.received
             executor.spin_once(timeout_sec=0.1)
             node.maybe_flush()
+            if node.received != n:
+                time.sleep(BATCH_S)   # let a batch queue up: one wake-up for many messages
         if node.write_error is None:
             t_stop = time.monotonic()
             node.get_logger().info(f'stop signal: draining (what is queued, at most '

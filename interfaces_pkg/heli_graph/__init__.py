@@ -525,12 +525,18 @@ class LeanExecutor:
     the node's callbacks directly: subscriptions (raw or not), services (so ``ros2 param`` works)
     and waitables (the QoS event handlers). No timers, no clients, no callback groups, no
     coroutines beyond the event handlers' — the graph's nodes use none of them.
+
+    ``drain=N`` (the recorder): the ready subscriptions give up to N messages in one pass
+    (round robin, so each topic keeps its order and a step's topics stay together), not one
+    each per pass, so a loop that waits between passes pays the wait set's cost
+    once per batch instead of once per message.
     """
 
-    def __init__(self, node):
+    def __init__(self, node, drain=0):
         # one node, or several of one process (spin_nodes): one wait set for all of them
         self.nodes = list(node) if isinstance(node, (list, tuple)) else [node]
         self.node = self.nodes[0]
+        self.drain = int(drain)   # 0: one message per ready subscription and pass
         self._key = None
         self._ws = None
 
@@ -570,7 +576,9 @@ class LeanExecutor:
             from rclpy.executors import ExternalShutdownException
             raise ExternalShutdownException()
         ready = ws.get_ready_entities('subscription')
-        if ready:
+        if ready and self.drain:
+            self._drain([sub for sub in self.subs if sub.handle.pointer in ready], self.drain)
+        elif ready:
             for sub in self.subs:
                 if sub.handle.pointer in ready:
                     info = sub.handle.take_message(sub.msg_type, sub.raw)
@@ -597,6 +605,23 @@ class LeanExecutor:
                     coro.send(None)
                 except StopIteration:
                     pass
+
+    @staticmethod
+    def _drain(subs, most):
+        """What the ready ``subs`` hold, one message of each in turn (round robin: each topic's
+        order is kept and the topics of one step stay together, as they arrived), at most
+        ``most`` messages: a pass ends even while the publishers keep up with it."""
+        while subs and most > 0:
+            left = []
+            for sub in subs:
+                info = sub.handle.take_message(sub.msg_type, sub.raw)
+                if info is not None:
+                    sub.callback(info[0])
+                    left.append(sub)
+                    most -= 1
+                    if most <= 0:
+                        return
+            subs = left
 
     def spin(self):
         while self.node.context.ok():
