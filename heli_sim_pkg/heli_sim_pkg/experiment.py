@@ -254,6 +254,11 @@ class Graph:
             self.start(node, nice=REALTIME_NICE[node] if policy != 'none' else 0,
                        fifo=REALTIME_FIFO[node] if policy == 'fifo' else None)
 
+    def describe(self):
+        """The mode, and the composed processes with their nodes: 'lockstep, composed: ...'."""
+        return self.mode + (', composed: ' + '; '.join(self.label(g) for g in COMPOSED)
+                            if self.compose else '')
+
     def label(self, name):
         """A process's name for messages: the node, or the group with its nodes."""
         return f'{name} ({", ".join(COMPOSED[name])})' if name in COMPOSED else name
@@ -412,9 +417,8 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
         except RuntimeError as exc:
             echo(f'run_experiment: {exc}')
             return 1
-        echo(f'run_experiment: {scenario.name} with {controller_type} ({mode}'
-             + (', composed: ' + '; '.join(graph.label(g) for g in COMPOSED) if compose else '')
-             + f'), {scenario.duration_s:g} s of sim time'
+        echo(f'run_experiment: {scenario.name} with {controller_type} ({graph.describe()}), '
+             f'{scenario.duration_s:g} s of sim time'
              + (f', run id {run_id}' if run_id else '') + f'; logs in {out_dir / "logs"}')
         for line in graph.start_notes('run_experiment'):
             echo(line)
@@ -484,7 +488,7 @@ def start_background(scenario, controller_type, mode, out_dir, storage='mcap', r
     (out_dir / 'graph.json').write_text(json.dumps({n: p.pid for n, p in graph.procs.items()}))
     for proc in graph.procs.values():
         proc.log_file.close()
-    echo(f'start_graph: {scenario.name} with {controller_type} ({mode}) running in the background '
+    echo(f'start_graph: {scenario.name} with {controller_type} ({graph.describe()}) running in the background '
          f'(ROS_DOMAIN_ID={os.environ.get("ROS_DOMAIN_ID", "0")}'
          + (f', run id {run_id}' if run_id else '') + f'); logs in {out_dir / "logs"}')
     for line in graph.start_notes('start_graph'):
