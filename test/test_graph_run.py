@@ -281,6 +281,15 @@ def test_bad_scenario_is_refused_before_any_node_starts(ros_env, tmp_path):
                                   extra=('--compose', '--mode', 'realtime')))
     assert code == 2 and '--compose is for lockstep runs' in text, text
     assert not (tmp_path / 'never').exists(), 'something was started or written'
+    # start_graph.sh refuses it too, in its own name
+    start = subprocess.run(['bash', str(WS / 'scripts' / 'start_graph.sh'), '--scenario', str(bad),
+                            '--out', str(tmp_path / 'never')], env=ros_env, capture_output=True,
+                           text=True, timeout=RUN_TIMEOUT_S)
+    assert start.returncode == 2, start.stdout + start.stderr
+    assert start.stderr.startswith('start_graph: invalid scenario: ') and 'width_s' in start.stderr, \
+        start.stderr
+    assert 'Traceback' not in start.stdout + start.stderr
+    assert not (tmp_path / 'never').exists(), 'something was started or written'
 
 
 def test_a_shared_memory_port_abandoned_by_a_killed_node_does_not_hang_the_next_run(

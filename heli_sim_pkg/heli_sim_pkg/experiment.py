@@ -563,8 +563,11 @@ def choose_domain(echo=print, prog='run_experiment'):
 
 
 def main(argv=None):
+    args = sys.argv[1:] if argv is None else list(argv)
+    # start_graph.sh is this program with --background: its messages name it
+    prog = 'start_graph' if '--background' in args else 'run_experiment'
     ap = argparse.ArgumentParser(
-        prog='run_experiment.sh',
+        prog=f'{prog}.sh',
         description='Run a scenario through the real ROS 2 graph and record it to a rosbag2 bag.')
     ap.add_argument('--list', action='store_true', help='list the named scenarios and exit')
     ap.add_argument('--scenario', help='scenario name (see --list) or path of a scenario YAML')
@@ -586,7 +589,7 @@ def main(argv=None):
                     help='lockstep: run trajectory+disturbance and position+attitude controller as two '
                          'processes (each still its own node; faster on few cores: docs/graph.md, '
                          '"Composition")')
-    opts = ap.parse_args(argv)
+    opts = ap.parse_args(args)
     if opts.stop:
         try:
             stop_background(opts.stop)
@@ -603,7 +606,7 @@ def main(argv=None):
     try:
         scenario = load_scenario(opts.scenario)
     except ScenarioError as exc:
-        print(f'run_experiment: invalid scenario: {exc}', file=sys.stderr)
+        print(f'{prog}: invalid scenario: {exc}', file=sys.stderr)
         return 2
     out = opts.out or str(workspace() / 'results' / f'{scenario.name}_{opts.controller}_{opts.mode}')
     run_id = new_run_id() if opts.run_id is None else opts.run_id
@@ -611,9 +614,9 @@ def main(argv=None):
         if run_id:
             graph_check_run_id(run_id)
     except ValueError as exc:
-        print(f'run_experiment: {exc}', file=sys.stderr)
+        print(f'{prog}: {exc}', file=sys.stderr)
         return 2
-    choose_domain(prog='start_graph' if opts.background else 'run_experiment')
+    choose_domain(prog=prog)
     if opts.background:
         try:
             start_background(scenario, opts.controller, opts.mode, out, opts.storage,
