@@ -202,3 +202,28 @@ def test_shipped_training_sets_load():
         assert ts.runs and ts.name == f.stem
     assert load_training_set(spec_dir() / 'train' / 'cascade.yaml').loops == \
         ('attitude', 'velocity', 'position')
+
+
+def test_the_shipped_realistic_cascade_recipe_reproduces_optuna6r(tmp_path):
+    """docs/campaigns.md's recipe on the realistic cascade (train/cascade_realistic.yaml from
+    optuna6r_base, 30 trials, seed 7, batch 4) gives the shipped optuna6r: the same best trial,
+    cost and multipliers as that file's header, and the same gains. (Until the base was shipped
+    as its own set, the training set started from optuna6r itself, the study's own result.)"""
+    import json
+    from heli_sim_pkg.campaign.spec import spec_dir
+    shipped = gain_file('optuna6r', 'feso_smc')
+    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(shipped)
+                  if line.startswith('# ') and ': ' in line)
+    res = tune('feso_smc', 'realistic', 30, spec_dir() / 'train' / 'cascade_realistic.yaml',
+               tmp_path / 'gains.yaml', workers=0, seed=7, batch=4, progress=False)
+    assert res.study_name == header['study']
+    assert res.best_trial == int(header['trial'])
+    assert res.best_cost == float(header['cost'])
+    assert res.best_params == json.loads(header['multipliers'])
+
+    def gains(path):   # the shipped copy was renamed: gain_table 'optuna6r', not tune.sh's name
+        doc = read_gain_doc(path)
+        for section in doc.values():
+            section['ros__parameters'].pop('gain_table')
+        return doc
+    assert gains(res.out_path) == gains(shipped)
