@@ -244,8 +244,11 @@ def test_killed_controller_is_named_and_the_bag_survives(ros_env, tmp_path, comp
 
 def test_start_graph_and_stop_graph(ros_env, tmp_path, short_scenario):
     out = tmp_path / 'bg'
+    # a run id that rcl's parameter parser would read as a double unless params.yaml quotes it
+    # (a clean-clone CI run drew 510876e5: every node but the simulator refused it)
     start = subprocess.run(['bash', str(WS / 'scripts' / 'start_graph.sh'), '--scenario', str(short_scenario),
-                            '--controller', 'smc', '--duration', '0', '--out', str(out)], env=ros_env,
+                            '--controller', 'smc', '--duration', '0', '--out', str(out),
+                            '--run-id', '510876e5'], env=ros_env,
                            capture_output=True, text=True, timeout=RUN_TIMEOUT_S)
     assert start.returncode == 0, start.stdout + start.stderr
     assert 'stop it with: scripts/stop_graph.sh' in start.stdout
@@ -260,8 +263,11 @@ def test_start_graph_and_stop_graph(ros_env, tmp_path, short_scenario):
     assert stop.returncode == 0, stop.stdout + stop.stderr
     assert 'killed' not in stop.stdout, stop.stdout  # every node stopped on SIGINT
     assert not graph_processes(out), graph_processes(out)
-    steps = [m.step for m in states(read_bag(out / 'bag'))]
+    msgs = states(read_bag(out / 'bag'))
+    steps = [m.step for m in msgs]
     assert len(steps) > 200 and steps == list(range(len(steps)))  # ran past the scenario's 1 s
+    from heli_graph import run_of
+    assert {run_of(m.header.frame_id) for m in msgs} == {'510876e5'}
 
 
 def test_bad_scenario_is_refused_before_any_node_starts(ros_env, tmp_path):

@@ -111,16 +111,47 @@ def graph_check_run_id(run_id):
 
 
 def new_run_id():
-    """A fresh run id: 8 random hex digits (two runs on one domain never share one by accident)."""
+    """A fresh run id: 8 random hex digits (two runs on one domain never share one by accident).
+
+    Never one that reads as a number (``12345678``, ``510876e5``: about 1 in 27 draws): typed by
+    hand as ``-p run_id:=...`` it would be an integer or a double, which the nodes refuse.
+    """
     import secrets
-    return secrets.token_hex(4)
+    while True:
+        run_id = secrets.token_hex(4)
+        if not _reads_as_non_string(run_id):
+            return run_id
+
+
+_RCL_BOOL_WORDS = {'true', 'false', 'yes', 'no', 'on', 'off', 'y', 'n'}
+
+
+def _reads_as_non_string(text):
+    """Whether rcl's parameter-file parser would type this plain YAML scalar as a bool, an
+    integer or a double (it tries them before a string: ``510876e5`` is 5.10876e10)."""
+    if text.strip().lower() in _RCL_BOOL_WORDS:
+        return True
+    try:
+        float(text)
+    except ValueError:
+        return text.strip().lower() in ('.inf', '-.inf', '+.inf', '.nan')
+    return True
 
 
 class _NoAliasDumper(yaml.SafeDumper):
-    """rcl's parameter-file parser refuses YAML aliases: write every value out."""
+    """rcl's parameter-file parser refuses YAML aliases: write every value out. A string that
+    rcl would read as a number or a bool (PyYAML leaves ``510876e5`` plain) is quoted."""
 
     def ignore_aliases(self, data):
         return True
+
+
+def _represent_str(dumper, data):
+    style = "'" if _reads_as_non_string(data) else None
+    return dumper.represent_scalar('tag:yaml.org,2002:str', data, style=style)
+
+
+_NoAliasDumper.add_representer(str, _represent_str)
 
 
 def write_params_file(params, path):

@@ -170,3 +170,23 @@ def test_cli_list_validate_dump_exit_codes(tmp_path):
     r = _cli('--dump', 'paper_attitude_gust')
     assert r.returncode == 0 and json.loads(r.stdout)['gains'] == 'table5'
     assert _cli().returncode != 0  # usage error
+
+
+def test_run_ids_and_parameter_files_never_hand_rcl_a_number_for_a_string(tmp_path):
+    """rcl's parameter parser types a plain scalar as a bool, integer or double before a string:
+    a run id such as 510876e5 (8 random hex digits, about 1 draw in 27) was read as 5.10876e10
+    and every node refused it. New ids never read as a number, and params.yaml quotes any string
+    that would (the graph test starts a whole graph with that id)."""
+    import yaml
+    from heli_sim_pkg.experiment import _reads_as_non_string, new_run_id, write_params_file
+    for text in ('510876e5', '12345678', '1e3', 'true', 'Off', '.inf', '00012'):
+        assert _reads_as_non_string(text), text
+    for text in ('abc', 'deadbeef', '51087e5f', 'ned', ''):
+        assert not _reads_as_non_string(text), text
+    ids = {new_run_id() for _ in range(3000)}
+    assert all(len(i) == 8 and int(i, 16) >= 0 and not _reads_as_non_string(i) for i in ids)
+    path = tmp_path / 'params.yaml'
+    write_params_file({'trajectory': {'run_id': '510876e5', 'frame_id': 'ned', 'rate': 1.5}}, path)
+    text = path.read_text()
+    assert "run_id: '510876e5'" in text and 'frame_id: ned' in text, text
+    assert yaml.safe_load(text)['trajectory']['ros__parameters']['run_id'] == '510876e5'
