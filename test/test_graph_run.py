@@ -20,6 +20,7 @@ import pytest
 import yaml
 from rosbags.highlevel import AnyReader
 
+import heli_graph as graph
 from heli_sim_pkg.bag import make_typestore
 
 WS = pathlib.Path(__file__).resolve().parents[1]
@@ -61,6 +62,12 @@ def start_run(env, scenario, out, controller='feso_smc', extra=(), run_id=RUN_ID
 # Longer than the graph's own worst start (experiment.Graph._start_recorder: 60 s, one restart
 # of a hung recorder, 120 s) plus a short run: a hang then fails with the graph's message.
 RUN_TIMEOUT_S = 300
+
+
+def start_graph(env, *args):
+    """scripts/start_graph.sh ARGS, to its return (it starts the graph in the background)."""
+    return subprocess.run(['bash', str(WS / 'scripts' / 'start_graph.sh'), *args], env=env,
+                          capture_output=True, text=True, timeout=RUN_TIMEOUT_S)
 
 
 def run_logs(proc):
@@ -246,10 +253,8 @@ def test_start_graph_and_stop_graph(ros_env, tmp_path, short_scenario):
     out = tmp_path / 'bg'
     # a run id that rcl's parameter parser would read as a double unless params.yaml quotes it
     # (a clean-clone CI run drew 510876e5: every node but the simulator refused it)
-    start = subprocess.run(['bash', str(WS / 'scripts' / 'start_graph.sh'), '--scenario', str(short_scenario),
-                            '--controller', 'smc', '--duration', '0', '--out', str(out),
-                            '--run-id', '510876e5'], env=ros_env,
-                           capture_output=True, text=True, timeout=RUN_TIMEOUT_S)
+    start = start_graph(ros_env, '--scenario', str(short_scenario), '--controller', 'smc',
+                        '--duration', '0', '--out', str(out), '--run-id', '510876e5')
     assert start.returncode == 0, start.stdout + start.stderr
     assert 'stop it with: scripts/stop_graph.sh' in start.stdout
     try:
@@ -266,8 +271,7 @@ def test_start_graph_and_stop_graph(ros_env, tmp_path, short_scenario):
     msgs = states(read_bag(out / 'bag'))
     steps = [m.step for m in msgs]
     assert len(steps) > 200 and steps == list(range(len(steps)))  # ran past the scenario's 1 s
-    from heli_graph import run_of
-    assert {run_of(m.header.frame_id) for m in msgs} == {'510876e5'}
+    assert {graph.run_of(m.header.frame_id) for m in msgs} == {'510876e5'}
 
 
 def test_bad_scenario_is_refused_before_any_node_starts(ros_env, tmp_path):
@@ -288,9 +292,7 @@ def test_bad_scenario_is_refused_before_any_node_starts(ros_env, tmp_path):
     assert code == 2 and '--compose is for lockstep runs' in text, text
     assert not (tmp_path / 'never').exists(), 'something was started or written'
     # start_graph.sh refuses it too, in its own name
-    start = subprocess.run(['bash', str(WS / 'scripts' / 'start_graph.sh'), '--scenario', str(bad),
-                            '--out', str(tmp_path / 'never')], env=ros_env, capture_output=True,
-                           text=True, timeout=RUN_TIMEOUT_S)
+    start = start_graph(ros_env, '--scenario', str(bad), '--out', str(tmp_path / 'never'))
     assert start.returncode == 2, start.stdout + start.stderr
     assert start.stderr.startswith('start_graph: invalid scenario: ') and 'width_s' in start.stderr, \
         start.stderr

@@ -391,18 +391,24 @@ def test_integer_for_a_float_parameter_is_accepted_and_the_simulator_alone_flies
     assert final['finished'] and final['commands'] == 0 and final['missed_commands'] == 0
 
 
-MUTE_COMMANDER = '''
+def _silent_publisher(node_name, msg_type, topic):
+    """A script of a node that publishes ``msg_type`` on ``topic`` (a heli_graph constant name)
+    with the graph's QoS and never sends anything: a matched publisher that stays mute."""
+    return f'''
 import time
 import heli_graph as graph
 import rclpy
-from interfaces_pkg.msg import RotorCommand
+from interfaces_pkg.msg import {msg_type}
 rclpy.init()
-node = rclpy.create_node('mute_commander')
-pub = graph.make_publisher(node, RotorCommand, graph.TOPIC_ROTOR_CMD)
-print('mute commander ready', flush=True)
+node = rclpy.create_node('{node_name}')
+pub = graph.make_publisher(node, {msg_type}, graph.{topic})
+print('{node_name} ready', flush=True)
 while rclpy.ok():
     time.sleep(0.2)
 '''
+
+
+MUTE_COMMANDER = _silent_publisher('mute_commander', 'RotorCommand', 'TOPIC_ROTOR_CMD')
 
 
 def test_realtime_start_holds_state_0_for_a_first_command_then_starts_anyway(ros_env, procs, tmp_path):
@@ -430,18 +436,7 @@ def test_realtime_start_holds_state_0_for_a_first_command_then_starts_anyway(ros
 
 
 # ---------------------------------------------------------------------------- isolation
-SPOOF = '''
-import time
-import heli_graph as graph
-import rclpy
-from interfaces_pkg.msg import HeliState
-rclpy.init()
-node = rclpy.create_node('spoofer')
-pub = graph.make_publisher(node, HeliState, graph.TOPIC_STATE)
-print('spoofer ready', flush=True)
-while rclpy.ok():
-    time.sleep(0.2)
-'''
+SPOOF = _silent_publisher('spoofer', 'HeliState', 'TOPIC_STATE')
 
 
 # Load-sensitive, not wrong: DDS may report the other publisher before its node name is
