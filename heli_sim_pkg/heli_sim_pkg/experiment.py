@@ -129,12 +129,13 @@ _RCL_BOOL_WORDS = {'true', 'false', 'yes', 'no', 'on', 'off', 'y', 'n'}
 def _reads_as_non_string(text):
     """Whether rcl's parameter-file parser would type this plain YAML scalar as a bool, an
     integer or a double (it tries them before a string: ``510876e5`` is 5.10876e10)."""
-    if text.strip().lower() in _RCL_BOOL_WORDS:
+    word = text.strip().lower()
+    if word in _RCL_BOOL_WORDS or word in ('.inf', '-.inf', '+.inf', '.nan'):
         return True
     try:
         float(text)
     except ValueError:
-        return text.strip().lower() in ('.inf', '-.inf', '+.inf', '.nan')
+        return False
     return True
 
 
