@@ -8,9 +8,9 @@
    chain sim -> trajectory/disturbance -> position -> attitude -> sim), the CPU each node used per
    step, and the bag's completeness.
 2. Lockstep without the recorder: what recording costs.
-   Both also composed (``--compose``: trajectory+disturbance and the two controllers as two
-   processes), interleaved with the separate-process runs: the ratio of each pair is the figure
-   to trust on a shared machine.
+   Both in lockstep's default layout, composed (trajectory+disturbance and the two controllers
+   as two processes), interleaved with runs of a process per node (``--separate``): the ratio of
+   each pair is the figure to trust on a shared machine.
 3. Realtime mode at the scenario's rate: the late-command rate (commands that answered a state
    after the next state was already out).
 Runs in a ROS_DOMAIN_ID of its own (default: 90 + pid % 10) with localhost discovery.
@@ -23,7 +23,7 @@ import sys
 import tempfile
 
 
-def one(label, scenario, controller, mode, record, root, compose=False):
+def one(label, scenario, controller, mode, record, root, compose):
     from heli_sim_pkg.experiment import final_status, run
     out = pathlib.Path(root) / label
     captured = []
@@ -35,7 +35,7 @@ def one(label, scenario, controller, mode, record, root, compose=False):
         return None
     steps = st['step']
     print(f'\n== {label}: {scenario.name}, {controller}, {mode}, {"with" if record else "without"} recorder'
-          + (', composed' if compose else ''))
+          + (', composed (the default)' if compose else ', separate processes (--separate)'))
     print(f'   {st["sim_time_s"]:.1f} s of sim time ({steps} steps) in {st["wall_time_s"]:.2f} s wall: '
           f'real-time factor {st["realtime_factor"]:.2f}')
     if mode == 'lockstep':
@@ -58,8 +58,11 @@ def one(label, scenario, controller, mode, record, root, compose=False):
         info = yaml.safe_load(meta)['rosbag2_bagfile_information']
         counts = {t['topic_metadata']['name']: t['message_count'] for t in info['topics_with_message_count']}
         per_step = {t: c for t, c in counts.items() if t not in ('/heli/sim_status', '/heli/run_info')}
+        empty = sorted(t for t, c in per_step.items() if c == 0)   # the sensors, on the ideal profile
+        full = [c for c in per_step.values() if c]
         print(f'   bag: {info["message_count"]} messages; per-step topics hold '
-              f'{min(per_step.values())}..{max(per_step.values())} (states published: {steps + 1})')
+              f'{min(full)}..{max(full)} (states published: {steps + 1})'
+              + (f'; empty: {", ".join(empty)}' if empty else ''))
     return st
 
 
@@ -92,7 +95,8 @@ def main():
                     st = one(label, scenario, opts.controller, 'lockstep', record, root, compose)
                     if st is not None:
                         factors.setdefault((kind, compose), []).append(st['realtime_factor'])
-        print('\n== lockstep real-time factors (separate processes -> composed, each pair interleaved)')
+        print('\n== lockstep real-time factors (separate processes -> composed, the default; '
+              'each pair interleaved)')
         for kind in ('recorded', 'unrecorded'):
             a, b = factors.get((kind, False), []), factors.get((kind, True), [])
             ratios = [y / x for x, y in zip(a, b) if x > 0]
@@ -100,7 +104,7 @@ def main():
                   f'{", ".join(f"{x:.2f}" for x in b)}'
                   + (f'; composed / separate per pair {", ".join(f"{r:.2f}" for r in ratios)}'
                      if ratios else ''))
-        one('realtime', scenario, opts.controller, 'realtime', False, root)
+        one('realtime', scenario, opts.controller, 'realtime', False, root, compose=False)
     finally:
         if not opts.keep:
             shutil.rmtree(root, ignore_errors=True)

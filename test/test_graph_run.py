@@ -127,10 +127,15 @@ def short_scenario(tmp_path):
 
 def test_lockstep_run_records_every_topic_estimate_is_truth_and_repeats_every_topic_bit_for_bit(
         ros_env, tmp_path, short_scenario):
-    """... and the second run, composed (--compose: the four answering nodes in two processes),
-    repeats the first one's every per-step topic byte for byte."""
-    code_a, out_a = finish(start_run(ros_env, short_scenario, tmp_path / 'a'))
+    """The first run with every node a process of its own (--separate); the second in lockstep's
+    default layout, composed (the four answering nodes in two processes), repeats the first one's
+    every per-step topic byte for byte."""
+    code_a, out_a = finish(start_run(ros_env, short_scenario, tmp_path / 'a', extra=('--separate',)))
     assert code_a == 0, out_a
+    assert 'composed' not in out_a, out_a
+    assert sorted(p.name for p in (tmp_path / 'a' / 'logs').glob('*.log')) == [
+        'attitude_controller.log', 'disturbance.log', 'heli_sim.log', 'position_controller.log',
+        'recorder.log', 'trajectory.log']
     assert 'finished 1.00 s of sim time' in out_a
     bag_a = read_bag(tmp_path / 'a' / 'bag')
     for topic in PER_STEP_TOPICS:
@@ -168,7 +173,7 @@ def test_lockstep_run_records_every_topic_estimate_is_truth_and_repeats_every_to
     got = metrics['windows']['disturbance']['attitude_max_abs_error_deg']['roll']
     assert abs(got - roll_err) < 1e-9, (got, roll_err)
 
-    code_b, out_b = finish(start_run(ros_env, short_scenario, tmp_path / 'b', extra=('--compose',)))
+    code_b, out_b = finish(start_run(ros_env, short_scenario, tmp_path / 'b'))
     assert code_b == 0, out_b
     assert ('composed: environment (trajectory, disturbance); flight_computer (attitude_controller, '
             'position_controller)') in out_b, out_b
@@ -235,7 +240,7 @@ def test_ctrl_c_leaves_a_readable_complete_bag_and_no_process(ros_env, tmp_path)
 def test_killed_controller_is_named_and_the_bag_survives(ros_env, tmp_path, compose):
     scenario = scenario_file(tmp_path, 60.0, 'graph_kill')
     out = tmp_path / 'kill'
-    proc = start_run(ros_env, scenario, out, extra=('--compose',) if compose else ())
+    proc = start_run(ros_env, scenario, out, extra=() if compose else ('--separate',))
     wait_for_progress(proc, 1.0)
     victims = [p for p in graph_processes(out) if 'attitude_controller' in p and 'bash' not in p]
     assert len(victims) == 1, graph_processes(out)
@@ -261,7 +266,8 @@ def test_start_graph_and_stop_graph(ros_env, tmp_path, short_scenario):
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline and 'progress: sim 1.' not in (out / 'logs' / 'heli_sim.log').read_text():
             time.sleep(0.2)
-        assert len(graph_processes(out)) == 6, graph_processes(out)  # every node its own process
+        # lockstep's default layout: heli_sim, recorder, environment, flight_computer
+        assert len(graph_processes(out)) == 4, graph_processes(out)
     finally:
         stop = subprocess.run(['bash', str(WS / 'scripts' / 'stop_graph.sh'), str(out)], env=ros_env,
                               capture_output=True, text=True, timeout=120)

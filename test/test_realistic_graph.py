@@ -122,8 +122,8 @@ def test_a_bad_profile_is_refused_before_any_node_starts(ros_env, tmp_path):
 def test_new_controller_types_fly_in_a_real_graph_as_in_process(ros_env, tmp_path, controller,
                                                                 compose):
     """Each controller type beyond the paper's runs through the nodes, equal to the in-process run
-    (one of them with the graph composed, --compose: the realistic profile's sensor topics and
-    estimate reach the composed controllers as they reach separate ones)."""
+    (one in lockstep's default layout, composed, one with --separate: the realistic profile's
+    sensor topics and estimate reach the composed controllers as they reach separate ones)."""
     from heli_sim_pkg.inprocess import run_scenario
     doc = {
         'name': 'realistic_types', 'description': 'graph test: attitude hold with a pulse, realistic',
@@ -136,7 +136,7 @@ def test_new_controller_types_fly_in_a_real_graph_as_in_process(ros_env, tmp_pat
     scenario = tmp_path / 'realistic_types.yaml'
     scenario.write_text(yaml.safe_dump(doc))
     code, out = finish(start_run(ros_env, scenario, tmp_path / 'g', controller=controller,
-                                 extra=('--compose',) if compose else ()))
+                                 extra=() if compose else ('--separate',)))
     assert code == 0, out
     assert ('composed: environment' in out) == compose, out
     graph = read_messages(tmp_path / 'g' / 'bag')

@@ -39,8 +39,9 @@ RECORDER_HANG_S = 60.0   # a recorder silent this long is restarted once (Graph.
 _DOMAIN_LOCK = []
 NODES = ('recorder', 'trajectory', 'disturbance', 'attitude_controller', 'position_controller',
          'heli_sim')
-# --compose (lockstep): the answering nodes in two processes, each node still its own node with
-# its topics and parameters (heli_sim_pkg.composed_node; docs/graph.md, "Composition")
+# Lockstep's default layout (--separate: a process per node): the answering nodes in two
+# processes, each node still its own node with its topics and parameters
+# (heli_sim_pkg.composed_node; docs/graph.md, "Composition")
 COMPOSED = {'environment': ('trajectory', 'disturbance'),
             'flight_computer': ('attitude_controller', 'position_controller')}
 
@@ -398,13 +399,20 @@ def final_status(out_dir):
     return json.loads(lines[-1][lines[-1].index('finished:') + len('finished:'):])
 
 
+def default_compose(mode, compose=None):
+    """The layout a run gets: ``compose`` if given, else composed in lockstep and a process per
+    node in realtime (docs/graph.md, "Composition")."""
+    return mode == 'lockstep' if compose is None else bool(compose)
+
+
 def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', record=True,
-                  duration_s=None, run_id='', compose=False):
+                  duration_s=None, run_id='', compose=None):
     """Check ``out_dir`` (its bag directory must be new), write ``OUT/params.yaml``; a Graph to start.
 
     ``duration_s`` overrides the scenario's duration for the simulator (0: until stopped);
     ``run_id`` (default none) tags every message of the run (:func:`node_parameters`);
-    ``compose`` (lockstep only) runs the answering nodes as the two processes of ``COMPOSED``.
+    ``compose`` (lockstep only) runs the answering nodes as the two processes of ``COMPOSED``;
+    ``False`` gives every node a process of its own; ``None`` (the default): :func:`default_compose`.
     """
     if compose and mode != 'lockstep':
         raise ValueError('--compose is for lockstep runs: in realtime every node keeps its own '
@@ -420,11 +428,12 @@ def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', reco
     if duration_s is not None:
         params['heli_sim']['duration_s'] = float(duration_s)
     write_params_file(params, out_dir / 'params.yaml')
-    return Graph(out_dir, out_dir / 'params.yaml', dict(os.environ), mode, compose)
+    return Graph(out_dir, out_dir / 'params.yaml', dict(os.environ), mode,
+                 default_compose(mode, compose))
 
 
 def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, record=True,
-        run_id='', compose=False):
+        run_id='', compose=None):
     """Run the graph; returns the exit status (0: the scenario ran to its end).
 
     ``record=False`` runs without the recorder (benchmarks of the graph alone); ``run_id``: see
@@ -499,7 +508,7 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
 
 
 def start_background(scenario, controller_type, mode, out_dir, storage='mcap', record=True,
-                     duration_s=None, echo=print, run_id='', compose=False):
+                     duration_s=None, echo=print, run_id='', compose=None):
     """Start the graph and return at once (scripts/start_graph.sh); :func:`stop_background` stops it.
 
     Every node runs in a session of its own, so the graph outlives the shell that started it. The
@@ -617,10 +626,13 @@ def main(argv=None):
                          "printed; '' for untagged messages): nodes of other runs on the same "
                          'domain are ignored and counted (docs/graph.md, "Run ids")')
     ap.add_argument('--stop', metavar='DIR', help='stop the background graph of DIR (scripts/stop_graph.sh)')
-    ap.add_argument('--compose', action='store_true',
-                    help='lockstep: run trajectory+disturbance and position+attitude controller as two '
-                         'processes (each still its own node; faster on few cores: docs/graph.md, '
-                         '"Composition")')
+    layout = ap.add_mutually_exclusive_group()
+    layout.add_argument('--compose', dest='compose', action='store_const', const=True, default=None,
+                        help='run trajectory+disturbance and position+attitude controller as two '
+                             'processes, each still its own node (lockstep only; lockstep\'s default: '
+                             'faster on few cores, docs/graph.md, "Composition")')
+    layout.add_argument('--separate', dest='compose', action='store_const', const=False,
+                        help='every node a process of its own (realtime\'s only layout)')
     opts = ap.parse_args(args)
     if opts.stop:
         try:

@@ -190,3 +190,25 @@ def test_run_ids_and_parameter_files_never_hand_rcl_a_number_for_a_string(tmp_pa
     text = path.read_text()
     assert "run_id: '510876e5'" in text and 'frame_id: ned' in text, text
     assert yaml.safe_load(text)['trajectory']['ros__parameters']['run_id'] == '510876e5'
+
+
+def test_graph_layout_composed_in_lockstep_by_default_a_process_per_node_in_realtime(tmp_path):
+    """Lockstep runs composed unless --separate; realtime always a process per node (its FIFO
+    tiers), so --compose with realtime is refused before anything is written."""
+    from heli_sim_pkg.experiment import COMPOSED, NODES, prepare_graph
+    sc = load_scenario('paper_attitude_gust')
+    assert prepare_graph(sc, 'smc', 'lockstep', tmp_path / 'a').compose is True
+    assert prepare_graph(sc, 'smc', 'lockstep', tmp_path / 'b', compose=False).compose is False
+    assert prepare_graph(sc, 'smc', 'realtime', tmp_path / 'c').compose is False
+    assert prepare_graph(sc, 'smc', 'realtime', tmp_path / 'd', compose=False).compose is False
+    with pytest.raises(ValueError, match='--compose is for lockstep runs'):
+        prepare_graph(sc, 'smc', 'realtime', tmp_path / 'e', compose=True)
+    assert not (tmp_path / 'e').exists()
+    # the composed processes hold every answering node once
+    assert sorted(n for group in COMPOSED.values() for n in group) == sorted(
+        n for n in NODES if n not in ('heli_sim', 'recorder'))
+    r = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.experiment', '--scenario',
+                        'paper_attitude_gust', '--compose', '--separate', '--out', str(tmp_path / 'f')],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and 'not allowed with argument' in r.stderr, r.stderr
+    assert not (tmp_path / 'f').exists()
