@@ -216,14 +216,28 @@ graph.LeanExecutor(node, drain=5).spin_once(5.0)
 five = list(got)
 graph.LeanExecutor(node, drain=100).spin_once(5.0)
 print('one', ','.join(one), 'five', ','.join(five), 'all', ','.join(got))
+# a conflated input (make_input latest=True) gives only its newest message in a drained pass too
+del got[:]
+newest = graph.make_input(node, String, '/lean_c', lambda m: got.append(m.data), latest=True)
+pub_c = node.create_publisher(String, '/lean_c', graph.graph_qos())
+while pub_c.get_subscription_count() < 1 and time.monotonic() < deadline:
+    time.sleep(0.05)
+for k in range(4):
+    pubs[0].publish(String(data=f'a{k}'))
+    pub_c.publish(String(data=f'c{k}'))
+time.sleep(1.0)
+graph.LeanExecutor(node, drain=100).spin_once(5.0)
+print('latest', ','.join(sorted(got)), 'conflated', newest.heli_conflated)
 '''
 
 
 def test_lean_executor_takes_one_message_per_pass_or_drains_them_in_order(ros_env):
     """The answering nodes' executor takes one message of each ready subscription per pass; the
     recorder's (drain=N) takes up to N queued messages in one pass, round robin: each topic in
-    order, the topics of one step together."""
+    order, the topics of one step together; a conflated input (latest=True) gives its newest
+    message once in a drained pass as in a plain one."""
     res = subprocess.run([sys.executable, '-c', LEAN_DRAIN], env=ros_env, capture_output=True,
                          text=True, timeout=120)
     assert res.returncode == 0, res.stderr
     assert 'one a0,b0 five a0,b0,a1,b1,a2,b2,a3 all a0,b0,a1,b1,a2,b2,a3,b3' in res.stdout, res.stdout + res.stderr
+    assert 'latest a0,a1,a2,a3,c3 conflated 3' in res.stdout, res.stdout + res.stderr

@@ -529,7 +529,8 @@ class LeanExecutor:
     ``drain=N`` (the recorder): the ready subscriptions give up to N messages in one pass
     (round robin, so each topic keeps its order and a step's topics stay together), not one
     each per pass, so a loop that waits between passes pays the wait set's cost
-    once per batch instead of once per message.
+    once per batch instead of once per message. A ``make_input(latest=True)`` subscription is
+    conflated there too: it gives its newest message once per pass.
     """
 
     def __init__(self, node, drain=0):
@@ -615,12 +616,21 @@ class LeanExecutor:
             left = []
             for sub in subs:
                 info = sub.handle.take_message(sub.msg_type, sub.raw)
-                if info is not None:
-                    sub.callback(info[0])
+                if info is None:
+                    continue
+                if getattr(sub, 'heli_latest', False):   # make_input(latest=True): the newest only
+                    while True:
+                        newer = sub.handle.take_message(sub.msg_type, sub.raw)
+                        if newer is None:
+                            break
+                        info = newer
+                        sub.heli_conflated += 1
+                else:
                     left.append(sub)
-                    most -= 1
-                    if most <= 0:
-                        return
+                sub.callback(info[0])
+                most -= 1
+                if most <= 0:
+                    return
             subs = left
 
     def spin(self):
