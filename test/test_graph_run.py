@@ -132,7 +132,7 @@ def test_lockstep_run_records_every_topic_estimate_is_truth_and_repeats_every_to
     every per-step topic byte for byte."""
     code_a, out_a = finish(start_run(ros_env, short_scenario, tmp_path / 'a', extra=('--separate',)))
     assert code_a == 0, out_a
-    assert 'composed' not in out_a, out_a
+    assert '(lockstep, a process per node)' in out_a and 'composed' not in out_a, out_a
     assert sorted(p.name for p in (tmp_path / 'a' / 'logs').glob('*.log')) == [
         'attitude_controller.log', 'disturbance.log', 'heli_sim.log', 'position_controller.log',
         'recorder.log', 'trajectory.log']

@@ -1,4 +1,5 @@
-"""Run one scenario through the real node graph: every node its own process, recorded to a bag.
+"""Run one scenario through the real node graph, recorded to a bag (lockstep: the answering nodes
+composed into two processes, :data:`COMPOSED`, unless ``--separate``; realtime: a process per node).
 
 ``scripts/run_experiment.sh`` is this module's command line. It validates the scenario before
 any node starts, writes the parameters of every node into ``OUT/params.yaml`` (a ROS 2
@@ -288,9 +289,10 @@ class Graph:
                        fifo=REALTIME_FIFO[node] if policy == 'fifo' else None)
 
     def describe(self):
-        """The mode, and the composed processes with their nodes: 'lockstep, composed: ...'."""
+        """The mode and the layout: 'lockstep, composed: ...' (the processes with their nodes) or
+        'realtime, a process per node'."""
         return self.mode + (', composed: ' + '; '.join(self.label(g) for g in COMPOSED)
-                            if self.compose else '')
+                            if self.compose else ', a process per node')
 
     def label(self, name):
         """A process's name for messages: the node, or the group with its nodes."""
