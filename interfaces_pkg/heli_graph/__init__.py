@@ -584,14 +584,7 @@ class LeanExecutor:
                 if sub.handle.pointer in ready:
                     info = sub.handle.take_message(sub.msg_type, sub.raw)
                     if info is not None:
-                        if getattr(sub, 'heli_latest', False):   # make_input(latest=True)
-                            while True:
-                                newer = sub.handle.take_message(sub.msg_type, sub.raw)
-                                if newer is None:
-                                    break
-                                info = newer
-                                sub.heli_conflated += 1
-                        sub.callback(info[0])
+                        sub.callback(self._newest(sub, info)[0])
         ready = ws.get_ready_entities('service')
         if ready:
             for srv in self.srvs:
@@ -608,6 +601,19 @@ class LeanExecutor:
                     pass
 
     @staticmethod
+    def _newest(sub, info):
+        """``info`` (a message just taken from ``sub``), or for a conflated input
+        (``make_input(latest=True)``) the newest one it holds, the older ones counted."""
+        if getattr(sub, 'heli_latest', False):
+            while True:
+                newer = sub.handle.take_message(sub.msg_type, sub.raw)
+                if newer is None:
+                    break
+                info = newer
+                sub.heli_conflated += 1
+        return info
+
+    @staticmethod
     def _drain(subs, most):
         """What the ready ``subs`` hold, one message of each in turn (round robin: each topic's
         order is kept and the topics of one step stay together, as they arrived), at most
@@ -618,16 +624,9 @@ class LeanExecutor:
                 info = sub.handle.take_message(sub.msg_type, sub.raw)
                 if info is None:
                     continue
-                if getattr(sub, 'heli_latest', False):   # make_input(latest=True): the newest only
-                    while True:
-                        newer = sub.handle.take_message(sub.msg_type, sub.raw)
-                        if newer is None:
-                            break
-                        info = newer
-                        sub.heli_conflated += 1
-                else:
-                    left.append(sub)
-                sub.callback(info[0])
+                if not getattr(sub, 'heli_latest', False):
+                    left.append(sub)      # a conflated input gave its newest: nothing is left
+                sub.callback(LeanExecutor._newest(sub, info)[0])
                 most -= 1
                 if most <= 0:
                     return
