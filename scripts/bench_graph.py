@@ -23,6 +23,9 @@ import sys
 import tempfile
 
 
+TARGET_X = 4.0   # issue 12: the recorded lockstep graph at the default settings
+
+
 def one(label, scenario, controller, mode, record, root, compose):
     from heli_sim_pkg.experiment import final_status, run
     out = pathlib.Path(root) / label
@@ -35,7 +38,8 @@ def one(label, scenario, controller, mode, record, root, compose):
         return None
     steps = st['step']
     print(f'\n== {label}: {scenario.name}, {controller}, {mode}, {"with" if record else "without"} recorder'
-          + (', composed (the default)' if compose else ', separate processes (--separate)'))
+          + (', composed (the default)' if compose else ', separate processes (--separate)'
+             if mode == 'lockstep' else ', a process per node'))
     print(f'   {st["sim_time_s"]:.1f} s of sim time ({steps} steps) in {st["wall_time_s"]:.2f} s wall: '
           f'real-time factor {st["realtime_factor"]:.2f}')
     if mode == 'lockstep':
@@ -104,6 +108,10 @@ def main():
                   f'{", ".join(f"{x:.2f}" for x in b)}'
                   + (f'; composed / separate per pair {", ".join(f"{r:.2f}" for r in ratios)}'
                      if ratios else ''))
+        default = factors.get(('recorded', True), [])
+        if default:
+            print(f'   target (issue 12): recorded, default layout, >= {TARGET_X:g}x real time: met in '
+                  f'{sum(f >= TARGET_X for f in default)} of {len(default)} runs')
         one('realtime', scenario, opts.controller, 'realtime', False, root, compose=False)
     finally:
         if not opts.keep:
