@@ -49,7 +49,9 @@ def run_sim(procs, env, tmp_path, tag, sim_params, commander_args=(), timeout=12
     commander = procs.python(f'{tag}_commander', [NODES / 'commander.py', *commander_args], env)
     # the gate counts the logger's /heli/state reader; the commander's reader (whichever state
     # topic it reads) gets the transient_local history when it matches later
-    args = ['--ros-args', '-p', 'min_state_subscribers:=1']
+    # and the logger's /clock reader: /clock is volatile, a reader matched late misses ticks
+    # (a clean-clone CI run saw the logger's /clock reader matched only after the 3-s settle)
+    args = ['--ros-args', '-p', 'min_state_subscribers:=1', '-p', 'min_clock_subscribers:=1']
     for k, v in sim_params.items():
         args += ['-p', f'{k}:={v}']
     sim = procs.start(f'{tag}_sim', ['bash', SIM, *args], env)

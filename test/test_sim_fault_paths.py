@@ -357,6 +357,21 @@ def test_startup_gate_names_missing_state_subscribers(ros_env, procs, tmp_path):
     assert states == []
 
 
+def test_startup_gate_waits_for_the_clock_readers_it_is_asked_for(ros_env, procs, tmp_path):
+    """/clock is volatile: a reader matched after the start misses the first ticks, so the gate
+    waits for min_clock_subscribers (run_experiment asks for the recorder's). This logger reads
+    no /clock: the gate never opens, and the error says how many /clock readers there were."""
+    code, states, status, log = run_sim(
+        procs, ros_env, tmp_path, 'clock', {'duration_s': 1.0, 'startup_timeout_s': 3.0,
+                                            'min_clock_subscribers': 1}, [_commander()])
+    assert code == 1, log
+    assert 'waiting for 1 subscriber(s) of /heli/state, 0 of /heli/state_estimate, 1 of /clock' in log, log
+    assert re.search(r'startup: no controller found within 3\.0 s \(\d+ subscriber\(s\) of '
+                     r'/heli/state, \d+ of /heli/state_estimate, 0 of /clock, 1 publisher\(s\) of '
+                     r'/heli/rotor_cmd\)', log), log
+    assert states == []
+
+
 # ---------------------------------------------------------------------------- QoS events
 QOS_MISMATCH = '''
 import time

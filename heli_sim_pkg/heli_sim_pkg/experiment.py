@@ -75,6 +75,8 @@ def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', s
            # /heli/state: trajectory, disturbance (+ recorder); /heli/state_estimate: the two
            # controllers (+ recorder)
            'min_state_subscribers': 3 if record else 2, 'min_estimate_subscribers': 3 if record else 2,
+           # /clock (volatile): the recorder, so the bag has every tick from step 0
+           'min_clock_subscribers': 1 if record else 0,
            'profile': sc.plant.profile, 'seed': int(sc.seed),
            'run_info': json.dumps(info)}
     if sc.plant.flapping_time_constant_s is not None:

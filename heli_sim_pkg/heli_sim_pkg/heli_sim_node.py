@@ -139,6 +139,11 @@ class HeliSimNode(Node):
         self.min_estimate_subscribers = d('min_estimate_subscribers', 0, 'Startup gate: wait until '
                                           f'{graph.TOPIC_STATE_ESTIMATE} has this many subscribers '
                                           '(the controllers).', read_only=True, int_range=(0, 100))
+        self.min_clock_subscribers = d('min_clock_subscribers', 0, 'Startup gate: wait until '
+                                       f'{graph.TOPIC_CLOCK} is matched with this many subscribers '
+                                       '(the recorder): /clock is volatile, so a reader matched '
+                                       'after the start misses the first ticks.', read_only=True,
+                                       int_range=(0, 100))
         self.get_logger().info(
             f'{self.mode} at {state_rate:g} Hz (physics {physics_rate:g} Hz), trim collective '
             f'{self.sim.trim_inputs[0]:.5f} rad, roll {math.degrees(self.sim.trim.state[6]):.3f} deg, '
@@ -366,10 +371,13 @@ class HeliSimNode(Node):
         gate = lambda: other_sim() or (  # noqa: E731
             self.count_subscribers(graph.TOPIC_STATE) >= self.min_state_subscribers
             and self.count_subscribers(graph.TOPIC_STATE_ESTIMATE) >= self.min_estimate_subscribers
+            and self.pub_clock.get_subscription_count() >= self.min_clock_subscribers
             and have_cmd())
         self.get_logger().info(f'waiting for {self.min_state_subscribers} subscriber(s) of '
                                f'{graph.TOPIC_STATE}, {self.min_estimate_subscribers} of '
                                f'{graph.TOPIC_STATE_ESTIMATE}' +
+                               (f', {self.min_clock_subscribers} of {graph.TOPIC_CLOCK}'
+                                if self.min_clock_subscribers else '') +
                                f' and a publisher of {graph.TOPIC_ROTOR_CMD}' +
                                ('' if lockstep else f' (at most {wait_cmd_s:g} s: then open loop on trim)') +
                                f' on {self.domain_text()}' +
@@ -404,7 +412,8 @@ class HeliSimNode(Node):
             self.error = (f'startup: no controller found within {self.startup_timeout_s} s '
                           f'({self.count_subscribers(graph.TOPIC_STATE)} subscriber(s) of '
                           f'{graph.TOPIC_STATE}, {self.count_subscribers(graph.TOPIC_STATE_ESTIMATE)} '
-                          f'of {graph.TOPIC_STATE_ESTIMATE}, {self.count_publishers(graph.TOPIC_ROTOR_CMD)} '
+                          f'of {graph.TOPIC_STATE_ESTIMATE}, {self.pub_clock.get_subscription_count()} '
+                          f'of {graph.TOPIC_CLOCK}, {self.count_publishers(graph.TOPIC_ROTOR_CMD)} '
                           f'publisher(s) of {graph.TOPIC_ROTOR_CMD})')
         return False
 
