@@ -12,6 +12,7 @@ import sys
 import optuna
 import pytest
 
+from feso_smc_controller_pkg.core.gains import flatten_params
 from feso_smc_controller_pkg.loops import gain_file, load_loops, read_gain_doc
 from heli_sim_pkg.campaign import SpecError
 from heli_sim_pkg.campaign.tuning import (GROUPS, MULT_HIGH, MULT_LOW, apply_multipliers,
@@ -204,11 +205,36 @@ def test_shipped_training_sets_load():
         ('attitude', 'velocity', 'position')
 
 
+# Across machines a study repeats only to rounding (docs/testing.md, "Exact on one machine, close
+# across machines"): the TPE sampler draws through numpy's transcendental functions, whose SIMD code
+# paths differ in the last ulp between CPUs (numpy's AVX-512 loops against its AVX2 ones gave two of
+# optuna6r's 15 multipliers 1 ulp apart, the cost and every gain equal). 1e-9 is ~4.5e6 ulps: room
+# for that noise to accumulate over 30 trials and a 16-s closed-loop flight, and far below what any
+# real change moves (another trial, seed, base or search space: the multipliers' leading digits; one
+# unit in the 7th digit of velocity.k: the cost by 1.2e-7).
+STUDY_REL = 1e-9
+
+
+def _gains_close(got, want, rel):
+    """Two gain documents: the same nodes, keys and non-float values; every float within ``rel``.
+    The gains are written with 7 significant digits, so for them any ``rel`` < 1e-7 is equality."""
+    assert set(got) == set(want)
+    for node in want:
+        g = flatten_params(got[node]['ros__parameters'])
+        w = flatten_params(want[node]['ros__parameters'])
+        assert set(g) == set(w), node
+        for key, v in w.items():
+            floats = isinstance(v, list) and all(type(x) is float for x in v)
+            assert (g[key] == pytest.approx(v, rel=rel, abs=0.0)) if floats else g[key] == v, \
+                (node, key, g[key], v)
+
+
 def test_the_shipped_realistic_cascade_recipe_reproduces_optuna6r(tmp_path):
     """docs/campaigns.md's recipe on the realistic cascade (train/cascade_realistic.yaml from
-    optuna6r_base, 30 trials, seed 7, batch 4) gives the shipped optuna6r: the same best trial,
-    cost and multipliers as that file's header, and the same gains. (Until the base was shipped
-    as its own set, the training set started from optuna6r itself, the study's own result.)"""
+    optuna6r_base, 30 trials, seed 7, batch 4) gives the shipped optuna6r: the same study and best
+    trial (exact), and within STUDY_REL the cost, its terms and multipliers of that file's header and
+    its gains. (Until the base was shipped as its own set, the training set started from optuna6r
+    itself, the study's own result.)"""
     import json
     from heli_sim_pkg.campaign.spec import spec_dir
     shipped = gain_file('optuna6r', 'feso_smc')
@@ -218,12 +244,18 @@ def test_the_shipped_realistic_cascade_recipe_reproduces_optuna6r(tmp_path):
                tmp_path / 'gains.yaml', workers=0, seed=7, batch=4, progress=False)
     assert res.study_name == header['study']
     assert res.best_trial == int(header['trial'])
-    assert res.best_cost == float(header['cost'])
-    assert res.best_params == json.loads(header['multipliers'])
+    assert res.best_cost == pytest.approx(float(header['cost']), rel=STUDY_REL, abs=0.0)
+    want_terms = json.loads(header['cost_terms'])
+    assert set(res.terms['weighted']) == set(want_terms)
+    for name, v in want_terms.items():   # the zero terms (divergence, limit) must stay 0 exactly
+        assert res.terms['weighted'][name] == pytest.approx(v, rel=STUDY_REL, abs=0.0), name
+    want = json.loads(header['multipliers'])
+    assert set(res.best_params) == set(want)
+    assert res.best_params == pytest.approx(want, rel=STUDY_REL, abs=0.0)
 
     def gains(path):   # the shipped copy was renamed: gain_table 'optuna6r', not tune.sh's name
         doc = read_gain_doc(path)
         for section in doc.values():
             section['ros__parameters'].pop('gain_table')
         return doc
-    assert gains(res.out_path) == gains(shipped)
+    _gains_close(gains(res.out_path), gains(shipped), STUDY_REL)
