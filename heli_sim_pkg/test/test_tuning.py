@@ -216,7 +216,8 @@ STUDY_REL = 1e-9
 
 
 def _gains_close(got, want, rel):
-    """Two gain documents: the same nodes, keys and non-float values; every float within ``rel``.
+    """Two gain documents: the same nodes and keys; every list of floats (what the multipliers
+    scale) within ``rel``, every other value (scalars, names, flags: copied from the base) equal.
     The gains are written with 7 significant digits, so for them any ``rel`` < 1e-7 is equality."""
     assert set(got) == set(want)
     for node in want:
