@@ -84,10 +84,11 @@ def test_incompatible_qos_is_reported_with_topic_and_policy(ros_env, procs, tmp_
             'rclpy.init(); n = Node("bad_qos")\n'
             'n.create_subscription(Clock, "/clock", lambda m: None, QoSProfile(depth=1, '
             'durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE))\n'
-            'end = time.monotonic() + 20\n'
-            'while time.monotonic() < end: rclpy.spin_once(n, timeout_sec=0.1)\n')
+            'while True: rclpy.spin_once(n, timeout_sec=0.1)\n')   # until the test stops it
     procs.python('bad_qos', ['-c', code], ros_env)
-    deadline = time.monotonic() + 25
+    # A hang guard, not a bound: on a loaded 2-core machine (load 26) the simulator's first log
+    # line came after the old 25 s; the reader lives until teardown, so the event still comes.
+    deadline = time.monotonic() + 120
     while time.monotonic() < deadline:
         log = procs.output(sim)
         if 'incompatible QoS on /clock' in log:
