@@ -22,6 +22,7 @@ from heli_sim_pkg.scenario import load_scenario
 from heli_sim_pkg.campaign.spec import spec_dir
 
 CAMPAIGN_SCENARIOS = os.path.join(spec_dir(), 'scenarios')
+TEL_BETA1 = 5           # inprocess.TEL_FIELDS.index('beta1')
 # fields that depend on the machine or name the implementation, not on the run
 NOT_COMPARED = ('wall_time_s', 'real_time_factor', 'loop')
 
@@ -60,7 +61,7 @@ def _assert_same_run(py, co):
 CASES = [
     # every controller type on the cascade (trajectory mode: pulse, then the payload step at 20 s)
     *[pytest.param('tuned_figure8', t, dict(duration_s=6.0), id=f'tuned_figure8-{t}')
-      for t in ('smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro')],
+      for t in ('smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro')],
     pytest.param('tuned_figure8', 'feso_smc', dict(duration_s=20.5), id='tuned_figure8-payload'),
     # attitude mode, an attitude-only gain set (no position rows), a payload step
     pytest.param('paper_attitude_payload', 'feso_smc', {}, id='attitude-payload-table5'),
@@ -80,6 +81,10 @@ CASES = [
     pytest.param('realistic_figure8', 'eso_smc', dict(duration_s=20.5, gains='optuna6r'),
                  id='realistic-payload-optuna6r'),
     pytest.param('realistic_attitude_gust', 'smc_bl', dict(duration_s=4.0), id='realistic-attitude'),
+    # issue 22: the reduced-order outer loops on the realistic aircraft (estimate-fed), through
+    # the payload step, with the shipped optuna6r file of the type
+    pytest.param('realistic_figure8', 'feso_smc_ro', dict(duration_s=20.5, gains='optuna6r'),
+                 id='realistic-payload-feso_smc_ro'),
 ]
 
 
@@ -128,6 +133,53 @@ def test_compiled_loop_matches_on_unseen_shapes(make, controller):
     assert py.diverged is None and py.fault_counts == {'position': 0, 'attitude': 0}
     if sc.name == 'yaw_steps':          # the reported yaw reference wrapped through ±180 deg
         assert np.max(np.abs(np.diff(co.reference_attitude_rad[:, 2]))) > 6.0
+
+
+def _structure_file(tmp_path, base, edit):
+    """A copy of the shipped optuna6r file of ``base`` with ``edit(position_params)`` applied."""
+    import yaml
+    from feso_smc_controller_pkg.loops import gain_file
+    doc = yaml.safe_load(open(gain_file('optuna6r', base)))
+    edit(doc)
+    path = tmp_path / f'gains_{base}_edited.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    return str(path)
+
+
+def _orders(att, pos, vel, **vel_extra):
+    def edit(doc):
+        for node, loop, order in (('attitude_controller', 'attitude', att),
+                                  ('position_controller', 'position', pos),
+                                  ('position_controller', 'velocity', vel)):
+            doc[node]['ros__parameters'][loop]['observer_order'] = order
+        doc['position_controller']['ros__parameters']['velocity'].update(vel_extra)
+    return edit
+
+
+@pytest.mark.parametrize('base, edit, controller, vel_reduced', [
+    # eso_smc with the reduced observer in the outer loops only (the tuner off in every loop)
+    pytest.param('feso_smc', _orders('full', 'reduced', 'reduced'), 'eso_smc', True,
+                 id='eso-reduced'),
+    # a mixed structure: reduced position loop, full velocity loop, the filtered acceleration
+    pytest.param('feso_smc_gyro', _orders('reduced', 'reduced', 'full', acceleration_filter_s=0.03),
+                 'feso_smc_gyro', False, id='gyro-mixed-filtered'),
+    # feso_smc_ro with the filtered acceleration and no feed-forward
+    pytest.param('feso_smc_ro', lambda d: (
+        d['position_controller']['ros__parameters']['velocity'].update(acceleration_filter_s=0.05),
+        d['position_controller']['ros__parameters']['position'].update(feed_forward=False)),
+        'feso_smc_ro', True, id='ro-filtered-no-ff'),
+])
+def test_compiled_loop_matches_on_the_outer_loop_structures(tmp_path, base, edit, controller,
+                                                            vel_reduced):
+    gains = _structure_file(tmp_path, base, edit)
+    kw = dict(duration_s=6.0, gains=gains, profile='realistic')
+    py = run_scenario('tuned_figure8', controller, loop='python', **kw)
+    co = run_scenario('tuned_figure8', controller, loop='compiled', **kw)
+    _assert_same_run(py, co)
+    assert py.diverged is None and py.fault_counts == {'position': 0, 'attitude': 0}
+    # the structure reached the loops: reduced channels report x̂2 = the measured rate and β1 = 0
+    z = py.telemetry['vz']
+    assert np.all(z[:, TEL_BETA1] == 0.0) == vel_reduced
 
 
 @pytest.mark.parametrize('scenario, controller, kw', CASES)

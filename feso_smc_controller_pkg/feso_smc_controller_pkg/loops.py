@@ -147,7 +147,7 @@ class PositionLoop:
     config : PositionConfig or None
         The position/velocity gains and collective map. ``None`` is allowed for attitude-only
         gain sets (Table 5): only ``attitude_mode`` references can then be answered.
-    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'}
+    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro'}
         Must match the loops of ``config`` (ValueError otherwise).
     state_rate_hz, position_rate_hz : float
         The ratio must be a whole number (recompute every ``ratio``-th step).
@@ -284,7 +284,7 @@ class AttitudeLoop:
     Parameters
     ----------
     config : AttitudeConfig
-    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'}
+    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro'}
         Must match ``config`` (ValueError otherwise).
     state_rate_hz, attitude_rate_hz : float
         The ratio must be a whole number.
@@ -390,7 +390,8 @@ def gain_file(table, controller_type):
         dirs.append(os.path.join(get_package_share_directory('feso_smc_controller_pkg'), 'config'))
     except Exception:  # noqa: BLE001 - not installed / no ament: the source path only
         pass
-    kinds = [controller_type] + ([kind] if kind != controller_type else [])
+    kinds = [controller_type] + (['feso_smc_gyro'] if controller_type == 'feso_smc_ro' else [])
+    kinds += [kind] if kind not in kinds else []
     cands = [os.path.join(d, f'{name}_{k}.yaml') for k in kinds for d in dirs]
     for c in cands:
         if os.path.isfile(c):
@@ -406,7 +407,7 @@ def load_loops(gain_file_or_table, controller_type, state_rate_hz=200.0, attitud
     ----------
     gain_file_or_table : str or os.PathLike
         A YAML path, or ``table5`` / ``table6`` / a tuned set name (see :func:`gain_file`).
-    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'}
+    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro'}
     state_rate_hz, attitude_rate_hz, position_rate_hz : float
 
     Returns

@@ -64,7 +64,8 @@ def test_defaults_and_every_field_per_channel():
 @pytest.mark.parametrize('ctype', CONTROLLER_TYPES)
 def test_the_tuner_is_on_exactly_for_the_fuzzy_types(ctype):
     lg = loop_from_params(flat('attitude'), 'attitude', ctype)
-    assert all(c.fuzzy.enabled == (ctype in ('feso_smc', 'feso_smc_gyro')) for c in lg.channels)
+    assert all(c.fuzzy.enabled == (ctype in ('feso_smc', 'feso_smc_gyro', 'feso_smc_ro'))
+               for c in lg.channels)
     assert lg.controller_type == ctype
 
 
@@ -103,7 +104,7 @@ def test_loop_from_params_messages(change, msg):
 
 def test_loop_from_params_refuses_an_unknown_type():
     with pytest.raises(ValueError, match=r"^w: controller_type must be one of \('smc', 'eso_smc', "
-                                         r"'feso_smc', 'smc_bl', 'feso_smc_gyro'\), got 'pid'$"):
+                                         r"'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro'\), got 'pid'$"):
         loop_from_params(flat('attitude'), 'attitude', 'pid', 'w')
     with pytest.raises(ValueError, match=r"^params: controller_type must be one of"):
         loop_from_params(flat('attitude'), 'attitude', 'x')

@@ -982,7 +982,7 @@ def test_fuzzy_config_validation_messages(kw, msg):
 def test_loop_gains_and_config_messages():
     ch = ChannelGains(name='a.x', **{k: v for k, v in HAND.items() if k != 'name'})
     with pytest.raises(ValueError, match=r"^a\.controller_type: must be one of \('smc', 'eso_smc', "
-                                         r"'feso_smc', 'smc_bl', 'feso_smc_gyro'\), got 'pid'$"):
+                                         r"'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro'\), got 'pid'$"):
         LoopGains('a', 'pid', (ch, ch, ch))
     with pytest.raises(ValueError, match=r'^a: expected 3 channels, got 2$'):
         LoopGains('a', 'smc', (ch, ch))

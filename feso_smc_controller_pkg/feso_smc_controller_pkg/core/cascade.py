@@ -121,14 +121,16 @@ def euler_rates(euler_rad, body_rates):
     return K.euler_rates(float(phi), float(theta), float(p), float(q), float(r))
 
 
-def _rows(channels_gains, laws, substep_safety):
-    """Channel controllers whose compiled-law rows are the rows of stacked (P, S, C) arrays."""
+def _rows(channels_gains, laws, substep_safety, orders=None):
+    """Channel controllers whose compiled-law rows are the rows of stacked (P, S, C) arrays
+    (``orders``: each channel's observer order, None = the type's default)."""
     n = len(channels_gains)
     P, S = np.zeros((n, K.N_PARAMS)), np.zeros((n, K.N_STATE))
     C = np.zeros((n, 4, 4, 3, 4), dtype=np.int64)
     chans = []
-    for i, (g, law) in enumerate(zip(channels_gains, laws)):
-        ch = ChannelController(g, law, substep_safety, rows=(P[i], S[i]))
+    orders = orders or [None] * n
+    for i, (g, law, order) in enumerate(zip(channels_gains, laws, orders)):
+        ch = ChannelController(g, law, substep_safety, rows=(P[i], S[i]), order=order)
         C[i] = ch._cells
         chans.append(ch)
     return tuple(chans), P, S, C
@@ -138,13 +140,16 @@ _BAD = 'non-finite or invalid input'
 
 
 def outer_law(controller_type):
-    """Law of the position/velocity channels for a controller type.
+    """Law of the position/velocity channels for a controller type, at the default order.
 
     ``feso_smc_gyro`` changes the attitude loop only (the gyro is the measured rate); its
-    position and velocity loops are the ``feso_smc`` ones (docs/control.md, "feso_smc_gyro").
-    Every other type runs the same law in all loops.
+    position and velocity loops are, by default (``observer_order: full``), the ``feso_smc``
+    ones (docs/control.md, "feso_smc_gyro"). ``feso_smc_ro`` is reduced-order in every loop
+    (its law is the ``feso_smc_gyro`` law). The gain file's ``<loop>.observer_order`` overrides
+    the order per loop (:class:`~.gains.LoopGains`).
     """
-    return 'feso_smc' if controller_type == 'feso_smc_gyro' else controller_type
+    return {'feso_smc_gyro': 'feso_smc', 'feso_smc_ro': 'feso_smc_gyro'}.get(controller_type,
+                                                                          controller_type)
 
 
 class AttitudeController:
@@ -165,7 +170,8 @@ class AttitudeController:
         loop = config.attitude
         self.controller_type = loop.controller_type
         self.channels, self._P, self._S, self._C = _rows(
-            loop.channels, [loop.controller_type] * len(loop.channels), substep_safety)
+            loop.channels, [loop.controller_type] * len(loop.channels), substep_safety,
+            [loop.observer_order] * len(loop.channels))
         self._A = np.zeros(K.N_ATT_PARAMS)
         self._A[K.A_K0:K.A_K2 + 1] = config.output_to_blade_pitch
         self._A[K.A_TRIM0:K.A_TRIM2 + 1] = config.trim_rad
@@ -261,10 +267,11 @@ class PositionVelocityController:
             raise ValueError(f'PositionVelocityController: config must be PositionConfig, '
                              f'got {type(config)}')
         self.config = config
-        laws = ([outer_law(config.position.controller_type)] * len(config.position.channels)
-                + [outer_law(config.velocity.controller_type)] * len(config.velocity.channels))
-        chans, self._P, self._S, self._C = _rows(config.position.channels
-                                                 + config.velocity.channels, laws, substep_safety)
+        pl, vl = config.position, config.velocity
+        laws = [pl.controller_type] * len(pl.channels) + [vl.controller_type] * len(vl.channels)
+        orders = [pl.observer_order] * len(pl.channels) + [vl.observer_order] * len(vl.channels)
+        chans, self._P, self._S, self._C = _rows(pl.channels + vl.channels, laws,
+                                                 substep_safety, orders)
         self.position, self.velocity = chans[:3], chans[3:]
         self.fault_count = 0
         # integrated commands of the rate modes (docs/control.md, "Cascade options")
@@ -279,6 +286,8 @@ class PositionVelocityController:
                                   self.velocity[1].gains.b0 / G_M_S2)
         Q[K.Q_COL_PER_U] = config.collective_per_u
         Q[K.Q_COL_TRIM] = config.collective_trim_rad
+        Q[K.Q_ACC_TAU] = config.acceleration_filter_s
+        Q[K.Q_NO_FF] = 0.0 if config.feed_forward else 1.0
         self._QS = np.zeros(K.N_POS_STATE)
         sp = AttitudeSetpoint(collective_rad=config.collective_trim_rad)
         self._last = PositionResult(sp, (0.0, 0.0, 0.0), (0.0, 0.0),

@@ -22,15 +22,32 @@ __all__ = ['CONTROLLER_TYPES', 'POSITION_OUTPUTS', 'VELOCITY_OUTPUTS', 'FuzzyCon
            'ChannelGains', 'LoopGains', 'AttitudeConfig', 'PositionConfig', 'load_gains',
            'flatten_params', 'config_from_params', 'loop_from_params', 'read_gain_doc',
            'gains_from_doc', 'BOUND_TYPES', 'FUZZY_TYPES', 'boundary_layer_width',
-           'BOUNDARY_LAYER_SAMPLING_FRACTION']
+           'BOUNDARY_LAYER_SAMPLING_FRACTION', 'OBSERVER_ORDERS', 'default_observer_order']
 
 # smc: the paper's SMC baseline (bounds dL, dU, sgn). eso_smc / feso_smc: eq. 18-19 with the plain /
 # fuzzy ESO. smc_bl: the SMC with a boundary layer sat(s/φ) (φ from boundary_layer_width).
 # feso_smc_gyro: FESO-SMC whose attitude surface uses the measured (gyro) Euler rate and a
-# reduced-order ESO for x3 only (observer.ReducedESO). docs/control.md derives both.
-CONTROLLER_TYPES = ('smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro')
+# reduced-order ESO for x3 only (observer.ReducedESO). feso_smc_ro (ours, issue 22): the same
+# reduced-order structure in every loop (x2 = the navigation filter's velocity in the position
+# loop, its acceleration in the velocity loop). docs/control.md derives them.
+CONTROLLER_TYPES = ('smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro')
 BOUND_TYPES = ('smc', 'smc_bl')                 # no observer: measured y, ẏ and the bounds dL, dU
-FUZZY_TYPES = ('feso_smc', 'feso_smc_gyro')     # the fuzzy tuner is on
+FUZZY_TYPES = ('feso_smc', 'feso_smc_gyro', 'feso_smc_ro')     # the fuzzy tuner is on
+# The observer's order per loop (gain-file field ``<loop>.observer_order``, docs/control.md,
+# "Observer order"): 'full' = the paper's ESO (x̂1, x̂2, x̂3, eq. 13); 'reduced' = x2 measured,
+# only the total disturbance x3 observed (observer.ReducedESO).
+OBSERVER_ORDERS = ('full', 'reduced')
+
+
+def default_observer_order(controller_type, loop):
+    """The observer order of ``loop`` when the gain file does not say: 'reduced' for
+    ``feso_smc_ro`` (every loop) and for ``feso_smc_gyro``'s attitude loop, 'full' for every other
+    observer type and loop (the paper's structure), None for the bound types (no observer)."""
+    if controller_type in BOUND_TYPES:
+        return None
+    if controller_type == 'feso_smc_ro' or (controller_type == 'feso_smc_gyro' and loop == 'attitude'):
+        return 'reduced'
+    return 'full'
 # Slotine & Li (1991), sec. 7.2-7.3: a closed-loop bandwidth should stay below about 1/5 of the
 # sampling rate. smc_bl puts the boundary layer's own bandwidth K/φ there (docs/control.md).
 BOUNDARY_LAYER_SAMPLING_FRACTION = 0.2
@@ -254,11 +271,16 @@ class ChannelGains:
 
 @dataclass(frozen=True)
 class LoopGains:
-    """One loop (3 channels) and its controller type."""
+    """One loop (3 channels), its controller type and its observer order.
+
+    ``observer_order`` (``'full'`` / ``'reduced'``, :data:`OBSERVER_ORDERS`): None takes the
+    type's default (:func:`default_observer_order`); the bound types have none (None).
+    """
 
     name: str
     controller_type: str
     channels: tuple
+    observer_order: str = None
 
     def __post_init__(self):
         if self.controller_type not in CONTROLLER_TYPES:
@@ -266,8 +288,23 @@ class LoopGains:
                              f'got {self.controller_type!r}')
         if len(self.channels) != 3:
             raise ValueError(f'{self.name}: expected 3 channels, got {len(self.channels)}')
+        order = self.observer_order
+        if order is None:
+            order = default_observer_order(self.controller_type, self.name)
+        elif self.controller_type in BOUND_TYPES:
+            raise ValueError(f'{self.name}.observer_order: controller_type {self.controller_type} '
+                             f'has no observer, got {order!r} (remove the field)')
+        elif order not in OBSERVER_ORDERS:
+            raise ValueError(f'{self.name}.observer_order: must be one of {OBSERVER_ORDERS}, '
+                             f'got {order!r}')
+        object.__setattr__(self, 'observer_order', order)
         for ch in self.channels:
             ch.require(self.controller_type)
+
+    @property
+    def reduced(self):
+        """True if the loop's observers are reduced-order (x2 measured, x3 observed)."""
+        return self.observer_order == 'reduced'
 
 
 @dataclass(frozen=True)
@@ -316,6 +353,14 @@ class PositionConfig:
         ±``velocity_command_limit[2]`` (rad).
     position_command_limit, velocity_command_limit : tuple of 3 float
         Bounds of the integrated commands (rate modes only), > 0.
+    acceleration_filter_s : float
+        Key ``velocity.acceleration_filter_s``: time constant τ (s, >= 0) of a first-order
+        low-pass on the velocity loop's measured acceleration (the backward difference of the
+        measured velocity, its channels' ẏ). 0 (default) = the raw difference, as before
+        (docs/control.md, "Observer order").
+    feed_forward : bool
+        Key ``position.feed_forward``: True (default) gives the position channels the
+        reference's velocity and acceleration (ẋ_g, ẍ_g); False gives them 0 (an ablation).
     """
 
     position: LoopGains
@@ -326,8 +371,16 @@ class PositionConfig:
     velocity_output: str = 'tilt'
     position_command_limit: tuple = (8.0, 8.0, 3.0)
     velocity_command_limit: tuple = (0.35, 0.35, 0.2)
+    acceleration_filter_s: float = 0.0
+    feed_forward: bool = True
 
     def __post_init__(self):
+        if not isinstance(self.feed_forward, bool):
+            raise ValueError(f'position.feed_forward: must be true or false, got '
+                             f'{self.feed_forward!r}')
+        object.__setattr__(self, 'acceleration_filter_s',
+                           _num('velocity.acceleration_filter_s', self.acceleration_filter_s,
+                                nonneg=True))
         object.__setattr__(self, 'collective_trim_rad',
                            _num('collective.trim_rad', self.collective_trim_rad))
         object.__setattr__(self, 'collective_per_u',
@@ -384,7 +437,7 @@ def loop_from_params(params, loop, controller_type, where='params'):
         Flat parameters (``attitude.c`` ...).
     loop : {'attitude', 'position', 'velocity'}
         Section name.
-    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'}
+    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro'}
         Type; ``eso_smc`` turns the tuner off.
     where : str
         Source description for error messages (e.g. the file path).
@@ -422,7 +475,13 @@ def loop_from_params(params, loop, controller_type, where='params'):
             name=name, c=c[i], epsilon=eps[i], k=k[i], b0=b0[i], d_lower=dl[i], d_upper=du[i],
             beta1=b1[i], beta2=b2[i], beta3=b3[i], zeta=zeta[i], lambda1=l1[i], lambda2=l2[i],
             u_min=umin[i], u_max=umax[i], u_rate_max=urate[i], boundary_layer=bl[i], fuzzy=fz))
-    return LoopGains(loop, controller_type, tuple(channels))
+    try:
+        return LoopGains(loop, controller_type, tuple(channels),
+                         params.get(f'{loop}.observer_order'))
+    except ValueError as exc:
+        if str(exc).startswith(f'{loop}.observer_order'):
+            raise ValueError(f'{where}: {exc}') from None
+        raise
 
 
 def load_gains(path, node_name, controller_type=None):
@@ -434,7 +493,7 @@ def load_gains(path, node_name, controller_type=None):
         ROS 2 parameter YAML file.
     node_name : {'attitude_controller', 'position_controller'}
         Top-level key to read.
-    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'}, optional
+    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro'}, optional
         Override of the file's ``controller_type`` (e.g. ``eso_smc`` or ``feso_smc_gyro`` on a
         ``feso_smc`` file runs the same gains with the tuner off / with the gyro law).
 
@@ -494,6 +553,10 @@ def config_from_params(params, node_name, controller_type=None, where='params'):
                           ('velocity_command_limit', 'velocity.command_limit')):
             if pkey in params:
                 opts[key] = tuple(_list3(params, pkey, where))
+        if 'velocity.acceleration_filter_s' in params:
+            opts['acceleration_filter_s'] = params['velocity.acceleration_filter_s']
+        if 'position.feed_forward' in params:
+            opts['feed_forward'] = params['position.feed_forward']
         try:
             return PositionConfig(
                 loop_from_params(params, 'position', ctype, where),

@@ -38,8 +38,13 @@ except ImportError:            # pragma: no cover - numba is pinned in requireme
 
 # Law codes (P_LAW) ---------------------------------------------------------------------------------
 LAW_SMC, LAW_ESO_SMC, LAW_FESO_SMC, LAW_SMC_BL, LAW_FESO_SMC_GYRO = range(5)
+# LAW_FESO_SMC_GYRO is the reduced-order law of every observer type (x2 measured, x3 observed;
+# the tuner on or off by P_ENABLED): feso_smc_gyro's attitude loop, every loop of feso_smc_ro,
+# any loop whose gain file says observer_order: reduced
+LAW_REDUCED = LAW_FESO_SMC_GYRO
 LAW_CODES = {'smc': LAW_SMC, 'eso_smc': LAW_ESO_SMC, 'feso_smc': LAW_FESO_SMC,
-             'smc_bl': LAW_SMC_BL, 'feso_smc_gyro': LAW_FESO_SMC_GYRO}
+             'smc_bl': LAW_SMC_BL, 'feso_smc_gyro': LAW_FESO_SMC_GYRO,
+             'feso_smc_ro': LAW_REDUCED}
 # Tuner error codes (P_ERROR), in observer.TUNER_ERRORS order; tuner methods (P_METHOD)
 ERR_INNOVATION, ERR_NEGATIVE, ERR_TRACKING = range(3)
 METHOD_WEIGHTED, METHOD_CENTROID = range(2)
@@ -69,13 +74,18 @@ N_ATT_STATE = 6
 
 # Position/velocity loops: parameters Q and state QS -------------------------------------------
 (Q_POS_RATE_MODE, Q_VEL_RATE_MODE, Q_PLIM0, Q_PLIM1, Q_PLIM2, Q_VLIM0, Q_VLIM1, Q_VLIM2,
- Q_KK0, Q_KK1, Q_COL_PER_U, Q_COL_TRIM) = range(12)
-N_POS_PARAMS = 12
+ Q_KK0, Q_KK1, Q_COL_PER_U, Q_COL_TRIM, Q_ACC_TAU, Q_NO_FF) = range(14)
+N_POS_PARAMS = 14
+# Q_ACC_TAU: time constant (s) of the first-order filter on the velocity loop's measured
+# acceleration (the backward difference of the velocity); 0 = the raw difference (the paper's ẏ).
+# Q_NO_FF: 1 = the position channels get no feed-forward (ẋ_g = ẍ_g = 0: the ablation's
+# "feed-forward off"); 0 (default) = the reference's velocity and acceleration
 (QS_VPREV0, QS_VPREV1, QS_VPREV2, QS_HAS_VPREV, QS_VCMD0, QS_VCMD1, QS_VCMD2, QS_TILT0, QS_TILT1,
  QS_COL_OFFSET,
  QS_ROLL, QS_PITCH, QS_ROLL_RATE, QS_PITCH_RATE, QS_COLLECTIVE,
- QS_OUT_VCMD0, QS_OUT_VCMD1, QS_OUT_VCMD2, QS_OUT_TILT0, QS_OUT_TILT1) = range(20)
-N_POS_STATE = 20
+ QS_OUT_VCMD0, QS_OUT_VCMD1, QS_OUT_VCMD2, QS_OUT_TILT0, QS_OUT_TILT1,
+ QS_ACC0, QS_ACC1, QS_ACC2) = range(23)
+N_POS_STATE = 23
 
 # Bits of channel_step's bad-input mask, in the order the fault message names them
 BAD_NAMES = ('x_g', 'xd_g', 'xdd_g', 'y', 'dt', 'ydot')
@@ -507,11 +517,21 @@ def _position_step(P, S, C, Q, QS, pn, pe, pd, vn, ve, vd, phi, theta, psi, rpn,
     pr = (1.0 * rpn, 1.0 * rpe, -1.0 * rpd)
     vr = (1.0 * rvn, 1.0 * rve, -1.0 * rvd)
     ar = (1.0 * ran, 1.0 * rae, -1.0 * rad)
+    if Q[Q_NO_FF] != 0.0:
+        vr = (0.0, 0.0, 0.0)
+        ar = (0.0, 0.0, 0.0)
     if QS[QS_HAS_VPREV] == 0.0:
         acc = (0.0, 0.0, 0.0)
     else:
         acc = ((v[0] - QS[QS_VPREV0]) / dt, (v[1] - QS[QS_VPREV1]) / dt,
                (v[2] - QS[QS_VPREV2]) / dt)
+        tau = Q[Q_ACC_TAU]
+        if tau > 0.0:
+            # first-order low-pass of the difference, exact for a held input over dt
+            g = 1.0 - math.exp(-dt / tau)
+            for i in range(3):
+                QS[QS_ACC0 + i] += g * (acc[i] - QS[QS_ACC0 + i])
+            acc = (QS[QS_ACC0], QS[QS_ACC1], QS[QS_ACC2])
     QS[QS_VPREV0] = v[0]
     QS[QS_VPREV1] = v[1]
     QS[QS_VPREV2] = v[2]

@@ -5,7 +5,8 @@ import math
 from typing import NamedTuple
 
 from . import kernel as K
-from .gains import BOUND_TYPES, CONTROLLER_TYPES, ChannelGains
+from .gains import (BOUND_TYPES, CONTROLLER_TYPES, FUZZY_TYPES, OBSERVER_ORDERS, ChannelGains,
+                    default_observer_order)
 from .observer import _NO_CELLS, ESO, FESO, ReducedESO, _optional_slot, _rows
 
 _new_tuple = tuple.__new__     # builds a NamedTuple from a sequence without its Python __new__
@@ -18,7 +19,8 @@ class ChannelTelemetry(NamedTuple):
     """One channel's internals for logging.
 
     For ``smc`` and ``smc_bl``: x1_hat, x2_hat are the measured y, ẏ, x3_hat is the switched
-    disturbance compensation d̂, and beta1..3 are 0. For ``feso_smc_gyro``: x1_hat, x2_hat are
+    disturbance compensation d̂, and beta1..3 are 0. For a reduced-order observer
+    (``feso_smc_gyro``'s attitude loop, every loop of ``feso_smc_ro``): x1_hat, x2_hat are
     the measured y, ẏ, x3_hat the reduced-order observer's x̂3, beta1 = beta2 = 0 and beta3 the
     tuned β3 (L = (β3·ζ^(λ2−1))^(1/3)). ``fault`` is '' when healthy.
     """
@@ -85,7 +87,7 @@ class ChannelController:
     ----------
     gains : ChannelGains
         Validated gains.
-    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'}
+    controller_type : {'smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro'}
         ``smc``: baseline, measured y and ẏ, disturbance bounds dL, dU (see
         docs/control.md for the law). ``smc_bl``: the same with sat(s/φ), φ =
         ``gains.boundary_layer`` > 0. ``eso_smc``: eq. 18-19 with the plain ESO.
@@ -93,6 +95,12 @@ class ChannelController:
         x̂2 = ẏ (measured) and x̂3 from the fuzzy-tuned :class:`~.observer.ReducedESO`.
     substep_safety : float
         Passed to the observer.
+    order : {'full', 'reduced'}, optional
+        The observer's order (observer types only): 'full' = the ESO / FESO of eq. 13/16,
+        'reduced' = x̂1 = y, x̂2 = ẏ (measured) and x̂3 from :class:`~.observer.ReducedESO`
+        (fuzzy-tuned for the fuzzy types, fixed gain for ``eso_smc``). Default: reduced for
+        ``feso_smc_gyro`` and ``feso_smc_ro``, full otherwise (:func:`~.gains.default_observer_order`
+        of the attitude loop).
 
     Notes
     -----
@@ -103,40 +111,61 @@ class ChannelController:
     The limited u is what the observer sees at the next step.
     """
 
-    def __init__(self, gains, controller_type, substep_safety=0.5, rows=None):
+    def __init__(self, gains, controller_type, substep_safety=0.5, rows=None, order=None):
         if not isinstance(gains, ChannelGains):
             raise ValueError(f'ChannelController: gains must be ChannelGains, got {type(gains)}')
         gains.require(controller_type)
+        if order is None:
+            order = default_observer_order(controller_type, 'attitude')
+        elif controller_type in BOUND_TYPES:
+            raise ValueError(f'{gains.name}: controller_type {controller_type} has no observer '
+                             f'(order {order!r})')
+        elif order not in OBSERVER_ORDERS:
+            raise ValueError(f'{gains.name}: order must be one of {OBSERVER_ORDERS}, got {order!r}')
         self.gains = gains
         self.controller_type = controller_type
+        self.order = order
         # the compiled law's rows (core/kernel.py): this channel's parameters and state, shared
         # with its observer and limiter (and views of a cascade's arrays when it passes them)
         self._p, self._s = rows = _rows(rows)
         self.limiter = OutputLimiter(gains.u_min, gains.u_max, gains.u_rate_max, rows=rows)
         g = gains
         # the measured ẏ is an input of the law (checked for finiteness) for these types
-        self.uses_rate = controller_type in BOUND_TYPES or controller_type == 'feso_smc_gyro'
-        self.gyro = controller_type == 'feso_smc_gyro'
+        # gyro: the reduced-order law (x2 measured: the gyro's Euler rate in the attitude loop,
+        # the navigation filter's velocity / acceleration in the position / velocity loop)
+        self.gyro = order == 'reduced'
+        self.uses_rate = controller_type in BOUND_TYPES or self.gyro
+        fuzzy_on = controller_type in FUZZY_TYPES
         P = self._p
         if controller_type in BOUND_TYPES:
             self.observer = None
             P[K.P_DM] = 0.5 * (g.d_upper + g.d_lower)        # d̂ = dM − dR·sgn(s)
             P[K.P_DR] = 0.5 * (g.d_upper - g.d_lower)
-        elif controller_type == 'eso_smc':
+        elif self.gyro:
+            f = g.fuzzy
+            if f is None:        # eso_smc without a fuzzy section: the tuner is off anyway
+                self.observer = ReducedESO(g.b0, g.beta3, g.zeta, g.lambda2, enabled=False,
+                                           rows=rows)
+            else:
+                self.observer = ReducedESO(g.b0, g.beta3, g.zeta, g.lambda2, f.e_scale,
+                                           f.de_scale, f.delta_scale[2], f.beta_lo_ratio,
+                                           f.beta_hi_ratio, enabled=fuzzy_on, error=f.error,
+                                           rows=rows)
+        elif not fuzzy_on:
             self.observer = ESO(g.b0, g.beta1, g.beta2, g.beta3, g.zeta, g.lambda1, g.lambda2,
                                 substep_safety, rows=rows)
-        elif not self.gyro:
+        else:
             f = g.fuzzy
             self.observer = FESO(g.b0, g.beta1, g.beta2, g.beta3, g.zeta, f.e_scale, f.de_scale,
                                  f.delta_scale, g.lambda1, g.lambda2, f.beta_lo_ratio,
                                  f.beta_hi_ratio, enabled=True, substep_safety=substep_safety,
                                  error=f.error, rows=rows)
+        if controller_type in BOUND_TYPES:
+            P[K.P_LAW] = K.LAW_CODES[controller_type]
+        elif self.gyro:
+            P[K.P_LAW] = K.LAW_REDUCED
         else:
-            f = g.fuzzy
-            self.observer = ReducedESO(g.b0, g.beta3, g.zeta, g.lambda2, f.e_scale, f.de_scale,
-                                       f.delta_scale[2], f.beta_lo_ratio, f.beta_hi_ratio,
-                                       enabled=True, error=f.error, rows=rows)
-        P[K.P_LAW] = K.LAW_CODES[controller_type]
+            P[K.P_LAW] = K.LAW_FESO_SMC if fuzzy_on else K.LAW_ESO_SMC
         P[K.P_C], P[K.P_EPS], P[K.P_K], P[K.P_B0] = g.c, g.epsilon, g.k, g.b0
         P[K.P_PHI] = g.boundary_layer
         self._cells = (self.observer.tuner.cells if getattr(self.observer, 'tuner', None)
