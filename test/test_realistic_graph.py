@@ -147,3 +147,52 @@ def test_new_controller_types_fly_in_a_real_graph_as_in_process(ros_env, tmp_pat
     assert len(cmds) == len(result.t_s) == 201
     assert cmds == [tuple(c) for c in result.command], 'the graph commanded otherwise'
     assert [(m.roll, m.pitch, m.yaw) for m in graph['/heli/state']] == [tuple(e) for e in result.euler_rad]
+
+
+def test_the_engineered_outer_loops_fly_the_realistic_figure8_over_dds_as_in_process(ros_env,
+                                                                                    tmp_path):
+    """feso_smc_ro (reduced-order observers in every loop, issue 22) with its shipped optuna6r
+    file: the graph (every node its own process, the controllers on /heli/state_estimate)
+    equals the in-process run on every topic the simulator publishes and on the position loop's
+    observer telemetry, whose channels say reduced order (x̂2 = the measured velocity)."""
+    from interfaces_pkg.msg import ObserverState
+    from rosbags.highlevel import AnyReader
+
+    from heli_sim_pkg.bag import make_typestore
+    from heli_sim_pkg.inprocess_bag import run_to_bag
+    scenario = realistic_scenario(tmp_path, 'realistic_ro')
+    doc = yaml.safe_load(scenario.read_text())
+    doc['gains'] = 'optuna6r'
+    scenario.write_text(yaml.safe_dump(doc))
+    code, out = finish(start_run(ros_env, scenario, tmp_path / 'g', controller='feso_smc_ro',
+                                 extra=('--separate',)))
+    assert code == 0, out
+    graph = read_messages(tmp_path / 'g' / 'bag')
+    result = run_to_bag(str(scenario), 'feso_smc_ro', tmp_path / 'ip', run_id=RUN_ID)
+    assert result.diverged is None and result.gains == 'optuna6r'
+    local = read_messages(tmp_path / 'ip')
+    n = len(result.t_s)
+    for topic in ('/heli/state', '/heli/state_estimate', '/heli/rotor_cmd',
+                  '/heli/attitude_setpoint', '/heli/reference'):
+        assert len(graph[topic]) == len(local[topic]) == n, (topic, len(graph[topic]))
+        for k, (a, b) in enumerate(zip(graph[topic], local[topic])):
+            assert serialize_message(a) == serialize_message(b), f'{topic} differs at message {k}'
+
+    def observer(bag):
+        with AnyReader([pathlib.Path(bag)], default_typestore=make_typestore()) as reader:
+            return [deserialize_message(bytes(raw), ObserverState)
+                    for conn, _t, raw in reader.messages() if conn.topic == '/heli/observer/position']
+    def rows(msgs):      # the fields (the CDR padding bytes are not the message's)
+        return [(m.state_step, m.fault_count, m.controller_type,
+                 [(c.name, c.reference, c.measurement, c.x1_hat, c.x2_hat, c.x3_hat, c.beta1,
+                   c.beta2, c.beta3, c.s, c.u) for c in m.channels]) for m in msgs]
+    og, ol = observer(tmp_path / 'g' / 'bag'), observer(tmp_path / 'ip')
+    assert len(og) == len(ol) == n
+    assert rows(og) == rows(ol)
+    vx = [c for c in og[-1].channels if c.name == 'vx'][0]
+    x = [c for c in og[-1].channels if c.name == 'x'][0]
+    assert vx.beta1 == 0.0 and vx.beta3 > 0.0
+    # reduced order: x̂2 of the position channel IS the estimate's velocity (last state, a loop step)
+    assert x.x2_hat == graph['/heli/state_estimate'][-1].velocity_ground.x
+    logs = ''.join(p.read_text(errors='replace') for p in (tmp_path / 'g' / 'logs').glob('*.log'))
+    assert 'gains_optuna6r_feso_smc_ro.yaml' in logs
