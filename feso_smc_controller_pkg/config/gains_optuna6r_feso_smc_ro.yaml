@@ -3,7 +3,9 @@
 # feso_smc_gyro-realistic-cascade_realistic-s7, trial 29, tuned with FULL-order outer loops);
 # only the structure differs: observer_order reduced in every loop (x2 measured, only x3
 # observed; docs/control.md, "Observer order"), so the outer observers' gain is
-# L = (beta3 * zeta^(lambda2 - 1))^(1/3) of the tuned full-order beta3. A re-tune of this
+# L = (beta3 * zeta^(lambda2 - 1))^(1/3) of the tuned full-order beta3, and the velocity loop's
+# measured acceleration is low-passed (acceleration_filter_s, the rule and its measurement in
+# docs/control.md). A re-tune of this
 # structure (issue 22, part B) replaces this file; it is kept so that the ablation
 # (scripts/ablate.py) and the "same gains, other structure" comparison stay reproducible.
 attitude_controller:
@@ -68,7 +70,7 @@ position_controller:
       boundary_layer: [0.0, 0.0, 0.0]
     velocity:
       observer_order: reduced
-      acceleration_filter_s: 0.0
+      acceleration_filter_s: 0.02        # tau = 1/(10 L), L = 5.08 rad/s the velocity observer's gain (docs/control.md)
       c: [1.0569, 1.0569, 1.0569]
       epsilon: [0.04638066, 0.04638066, 0.04638066]
       k: [2.856756, 2.856756, 2.856756]

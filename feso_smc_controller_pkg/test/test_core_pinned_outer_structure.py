@@ -1,0 +1,244 @@
+"""The outer loops' structure (issue 22): the observer order per loop, the velocity loop's measured
+acceleration, per-axis gains.
+
+- the reduced-order position and velocity loops pinned by an independent computation (the law
+  written out here in plain Python from docs/control.md, not the kernel's code);
+- the ``<loop>.observer_order`` field: defaults per type, and a bad value names the file and
+  the field;
+- per-axis gains reach their channel (a swap test: the x and z gains exchanged, with the x and z
+  inputs exchanged, exchange the x and z channel outputs bit for bit).
+"""
+import math
+
+import pytest
+import yaml
+
+from feso_smc_controller_pkg.core.cascade import (PositionVelocityController, Reference,
+                                                  VehicleState)
+from feso_smc_controller_pkg.core.gains import (ChannelGains, FuzzyConfig, LoopGains,
+                                                PositionConfig, default_observer_order)
+from feso_smc_controller_pkg.loops import gain_file, load_loops, loop_configs
+
+G = 9.80665
+DT = 0.01
+
+
+def _loop(name, ctype, order, gains, fuzzy=True):
+    chans = []
+    for i, n in enumerate(('x', 'y', 'z')):
+        g = {k: (v[i] if isinstance(v, (list, tuple)) else v) for k, v in gains.items()}
+        fz = FuzzyConfig(0.25, 5.0, (0.0, 0.0, 0.0)) if fuzzy else None   # tuner step 0
+        chans.append(ChannelGains(name=f'{name}.{n}', fuzzy=fz, **g))
+    return LoopGains(name, ctype, tuple(chans), order)
+
+
+POS = dict(c=[0.6, 0.7, 0.8], epsilon=[0.01, 0.02, 0.03], k=[0.5, 0.55, 0.9], b0=[1.0, 1.1, 0.9],
+           beta1=[1.5, 1.6, 1.7], beta2=[0.08, 0.09, 0.1], beta3=[0.004, 0.005, 0.006],
+           zeta=[0.01, 0.01, 0.02], u_min=[-3.0, -3.0, -2.0], u_max=[3.0, 3.0, 2.0])
+VEL = dict(c=[1.0, 1.2, 2.0], epsilon=[0.04, 0.05, 0.06], k=[2.8, 3.0, 4.0], b0=[G, G, 1.3],
+           beta1=[15.0, 15.0, 15.0], beta2=[7.7, 7.7, 7.7], beta3=[4.1, 4.3, 6.0],
+           zeta=[0.01, 0.01, 0.01], u_min=[-0.3, -0.3, -0.2], u_max=[0.3, 0.3, 0.2])
+
+
+def _config(ctype='feso_smc_ro', pos_order=None, vel_order=None, tau=0.0, pos=POS, vel=VEL):
+    return PositionConfig(_loop('position', ctype, pos_order, pos),
+                          _loop('velocity', ctype, vel_order, vel),
+                          collective_trim_rad=0.12, collective_per_u=0.4,
+                          acceleration_filter_s=tau)
+
+
+def _states(n):
+    """A deterministic, non-trivial state sequence (NED) and reference."""
+    out = []
+    for j in range(n):
+        t = j * DT
+        p = (1.0 + 0.3 * math.sin(t), -2.0 + 0.2 * math.cos(1.3 * t), -10.0 - 0.1 * t)
+        v = (0.3 * math.cos(t) + 0.01 * math.sin(37 * t), -0.26 * math.sin(1.3 * t),
+             -0.1 + 0.02 * math.sin(11 * t))
+        e = (0.02 * math.sin(t), -0.03 * math.cos(t), 0.4 + 0.1 * t)
+        ref = Reference((1.2, -1.8, -10.5), (0.1 * t, 0.0, -0.05), (0.02, -0.01, 0.03), 0.4, 0.0)
+        out.append((VehicleState(p, v, e, (0.0, 0.0, 0.0)), ref))
+    return out
+
+
+class _Reduced:
+    """One reduced-order channel written out (docs/control.md, "Observer order"): x̂1 = y,
+    x̂2 = ẏ (measured), ν = ẏ_{k−1} + T·(x̂3 + b0·u_{k−1}) − ẏ_k,
+    x̂3 ← x̂3 − (1 − e^(−L·T))/T · ν with L = (β3·ζ^(λ2−1))^(1/3); the first step only records
+    ẏ; then eq. 18-19 with sgn, the output clipped to [u_min, u_max]."""
+
+    def __init__(self, g):
+        self.g, self.x3, self.prev, self.u = g, 0.0, None, 0.0
+        self.L = (g.beta3 * g.zeta ** (g.lambda2 - 1.0)) ** (1.0 / 3.0)
+
+    def step(self, xg, xdg, xddg, y, ydot, dt):
+        g = self.g
+        if self.prev is not None:
+            nu = self.prev + dt * (self.x3 + g.b0 * self.u) - ydot
+            self.x3 -= (1.0 - math.exp(-self.L * dt)) / dt * nu
+        self.prev = ydot
+        s = g.c * (xg - y) + (xdg - ydot)
+        sw = (s > 0) - (s < 0)
+        u = (g.epsilon * sw + g.k * s + xddg + g.c * (xdg - ydot) - self.x3) / g.b0
+        self.u = min(max(u, g.u_min), g.u_max)
+        return self.u
+
+
+def _reference_run(cfg, seq, tau):
+    """The cascade of PositionVelocityController's docstring (literal output modes), by hand."""
+    up = (1.0, 1.0, -1.0)
+    pos = [_Reduced(g) for g in cfg.position.channels]
+    vel = [_Reduced(g) for g in cfg.velocity.channels]
+    v_prev, a_f, out = None, [0.0] * 3, []
+    for st, r in seq:
+        p = [up[i] * st.position_ned[i] for i in range(3)]
+        v = [up[i] * st.velocity_ned[i] for i in range(3)]
+        if v_prev is None:
+            acc = [0.0] * 3
+        else:
+            acc = [(v[i] - v_prev[i]) / DT for i in range(3)]
+            if tau > 0.0:
+                a_f = [a_f[i] + (1.0 - math.exp(-DT / tau)) * (acc[i] - a_f[i]) for i in range(3)]
+                acc = list(a_f)
+        v_prev = v
+        v_cmd = [pos[i].step(up[i] * r.position_ned[i], up[i] * r.velocity_ned[i],
+                             up[i] * r.accel_ned[i], p[i], v[i], DT) for i in range(3)]
+        u = [vel[i].step(v_cmd[i], up[i] * r.accel_ned[i], 0.0, v[i], acc[i], DT)
+             for i in range(3)]
+        out.append((v_cmd, u[:2], cfg.collective_trim_rad + cfg.collective_per_u * u[2],
+                    [c.x3 for c in pos + vel]))
+    return out
+
+
+@pytest.mark.parametrize('ctype, tau', [('feso_smc_ro', 0.0), ('feso_smc_ro', 0.02),
+                                        ('eso_smc', 0.05), ('feso_smc', 0.0)])
+def test_reduced_outer_loops_pinned_by_an_independent_computation(ctype, tau):
+    """feso_smc_ro (its default: reduced), eso_smc and feso_smc with observer_order reduced: the
+    same numbers as the law written out above, to 1e-12, over 60 steps (x̂3 settles from 0)."""
+    order = None if ctype == 'feso_smc_ro' else 'reduced'
+    cfg = _config(ctype, order, order, tau)
+    assert cfg.position.observer_order == cfg.velocity.observer_order == 'reduced'
+    ctl = PositionVelocityController(cfg)
+    seq = _states(60)
+    ref = _reference_run(cfg, seq, tau)
+    moved = 0
+    for (st, r), (v_cmd, tilt, col, x3) in zip(seq, ref):
+        res = ctl.step(st, r, DT)
+        assert res.fault == ''
+        assert list(res.velocity_command) == pytest.approx(v_cmd, rel=1e-12, abs=1e-15)
+        assert list(res.tilt_command_ned) == pytest.approx(tilt, rel=1e-12, abs=1e-15)
+        assert res.setpoint.collective_rad == pytest.approx(col, rel=1e-12)
+        tel = res.position_telemetry + res.velocity_telemetry
+        assert [t.x3_hat for t in tel] == pytest.approx(x3, rel=1e-10, abs=1e-13)
+        # reduced order: x̂1, x̂2 are the measurements, β1 = β2 = 0
+        assert all(t.beta1 == 0.0 == t.beta2 for t in tel)
+        assert tel[0].x2_hat == st.velocity_ned[0] and tel[2].x2_hat == -st.velocity_ned[2]
+        moved += any(abs(t.x3_hat) > 1e-3 for t in tel)
+    assert moved > 40          # the observers did something to compare
+
+
+def test_the_filter_changes_only_the_velocity_loops_measured_acceleration():
+    """acceleration_filter_s = 0 is the raw difference (the velocity channels' x̂2 = Δv/T);
+    τ > 0 low-passes it; the position loop is untouched by τ."""
+    seq = _states(20)
+    a, b = (PositionVelocityController(_config(tau=t)) for t in (0.0, 0.05))
+    for k, (st, r) in enumerate(seq):
+        ra, rb = a.step(st, r, DT), b.step(st, r, DT)
+        assert ra.position_telemetry == rb.position_telemetry
+        if k >= 2:
+            raw = (seq[k][0].velocity_ned[0] - seq[k - 1][0].velocity_ned[0]) / DT
+            assert ra.velocity_telemetry[0].x2_hat == raw
+            assert rb.velocity_telemetry[0].x2_hat != raw
+
+
+def test_observer_order_defaults_per_type_and_loop():
+    assert default_observer_order('feso_smc', 'position') == 'full'
+    assert default_observer_order('eso_smc', 'attitude') == 'full'
+    assert default_observer_order('feso_smc_gyro', 'attitude') == 'reduced'
+    assert default_observer_order('feso_smc_gyro', 'velocity') == 'full'
+    assert [default_observer_order('feso_smc_ro', lp) for lp in ('attitude', 'position',
+                                                                 'velocity')] == ['reduced'] * 3
+    assert default_observer_order('smc', 'position') is None
+    # the shipped files keep the paper's structure unless they say otherwise
+    for ctype in ('eso_smc', 'feso_smc', 'feso_smc_gyro'):
+        att, pos, _ = loop_configs('optuna6r', ctype)
+        assert (pos.position.observer_order, pos.velocity.observer_order) == ('full', 'full')
+        assert att.attitude.observer_order == ('reduced' if ctype == 'feso_smc_gyro' else 'full')
+    att, pos, _ = loop_configs('optuna6r', 'feso_smc_ro')
+    assert {att.attitude.observer_order, pos.position.observer_order,
+            pos.velocity.observer_order} == {'reduced'}
+    # feso_smc_ro on a file without the field (table6: a feso_smc file) is reduced everywhere
+    assert loop_configs('table6', 'feso_smc_ro')[1].velocity.observer_order == 'reduced'
+
+
+def _edited(tmp_path, base, ctype, node, loop, key, value):
+    doc = yaml.safe_load(open(gain_file(base, ctype)))
+    doc[node]['ros__parameters'][loop][key] = value
+    path = tmp_path / 'gains_edited.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    return str(path)
+
+
+@pytest.mark.parametrize('node, loop, value, reason', [
+    ('position_controller', 'velocity', 'half', r"must be one of \('full', 'reduced'\), got 'half'"),
+    ('position_controller', 'position', 2, r"must be one of \('full', 'reduced'\), got 2"),
+    ('attitude_controller', 'attitude', 'Reduced', r"must be one of \('full', 'reduced'\), got 'Reduced'"),
+])
+def test_a_bad_observer_order_names_the_file_and_the_field(tmp_path, node, loop, value, reason):
+    path = _edited(tmp_path, 'optuna6r', 'feso_smc_ro', node, loop, 'observer_order', value)
+    with pytest.raises(ValueError, match=rf'^{path} \({node}\): {loop}\.observer_order: {reason}$'):
+        load_loops(path, 'feso_smc_ro')
+
+
+def test_an_observer_order_on_a_bound_type_is_refused(tmp_path):
+    path = _edited(tmp_path, 'optuna6r', 'smc', 'position_controller', 'position',
+                   'observer_order', 'reduced')
+    with pytest.raises(ValueError, match=rf'^{path} \(position_controller\): position\.observer_order: '
+                                         r"controller_type smc has no observer, got 'reduced'"):
+        load_loops(path, 'smc')
+
+
+@pytest.mark.parametrize('value, reason', [(-0.01, 'must be >= 0'), ('fast', 'expected a number')])
+def test_a_bad_acceleration_filter_names_the_file_and_the_field(tmp_path, value, reason):
+    path = _edited(tmp_path, 'optuna6r', 'feso_smc_ro', 'position_controller', 'velocity',
+                   'acceleration_filter_s', value)
+    with pytest.raises(ValueError, match=rf'^{path} \(position_controller\): '
+                                         rf'velocity\.acceleration_filter_s: {reason}'):
+        load_loops(path, 'feso_smc_ro')
+
+
+def _swap_xz(d):
+    return {k: ([v[2], v[1], v[0]] if isinstance(v, list) else v) for k, v in d.items()}
+
+
+@pytest.mark.parametrize('ctype, order', [('feso_smc_ro', None), ('feso_smc', 'full'),
+                                          ('eso_smc', 'reduced'), ('smc', None)])
+def test_per_axis_gains_reach_their_channel_swap_test(ctype, order):
+    """Every per-channel array of both loops exchanged between x and z, and the x and z inputs
+    exchanged (z up): the x channel's telemetry of one run is the z channel's of the other, bit
+    for bit, in both loops (literal output modes: no per-axis integrator in between)."""
+    extra = {} if ctype != 'smc' else dict(d_lower=[-0.1, -0.2, -0.3], d_upper=[0.2, 0.3, 0.5])
+    pos, vel = dict(POS, **extra), dict(VEL, **extra)
+    if ctype == 'smc':
+        for d in (pos, vel):
+            for k in ('beta1', 'beta2', 'beta3', 'zeta'):
+                d.pop(k)
+    vel = dict(vel, b0=[1.3, G, G])   # the z b0 in x: the swapped file has b0_x = 1.3
+    a = PositionVelocityController(_config(ctype, order, order, 0.0, pos, vel))
+    b = PositionVelocityController(_config(ctype, order, order, 0.0, _swap_xz(pos), _swap_xz(vel)))
+    assert b.position[0].gains.c == a.position[2].gains.c != a.position[0].gains.c
+
+    def swapped(st, r):
+        sw = lambda v: (-v[2], v[1], -v[0])      # x north <-> z up (NED z = -up)  # noqa: E731
+        return (VehicleState(sw(st.position_ned), sw(st.velocity_ned), st.euler_rad, st.body_rates),
+                Reference(sw(r.position_ned), sw(r.velocity_ned), sw(r.accel_ned), r.yaw_rad,
+                          r.yaw_rate_rad_s))
+    differ = 0
+    for st, r in _states(40):
+        ra = a.step(st, r, DT)
+        rb = b.step(*swapped(st, r), DT)
+        for la, lb in ((ra.position_telemetry, rb.position_telemetry),
+                       (ra.velocity_telemetry, rb.velocity_telemetry)):
+            assert la[0] == lb[2] and la[2] == lb[0] and la[1] == lb[1]
+        differ += ra.velocity_telemetry[0].u != ra.velocity_telemetry[2].u
+    assert differ > 30          # the channels really are different
