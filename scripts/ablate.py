@@ -284,6 +284,61 @@ def markdown(table, variants, fams, header):
     return '\n'.join(lines)
 
 
+def measure_acceleration(taus=(0.01, 0.02, 0.05, 0.1), controller='feso_smc_ro', gains='optuna6r'):
+    """The velocity loop's measured x2 (the acceleration) from what the flight computer has, on
+    realistic_figure8 (60 s), against the truth's mean acceleration over each 100-Hz loop period
+    (Δv_true/T): the raw difference of the estimate's velocity (what the loop differentiates),
+    its first-order low-pass, and the estimator's specific force plus gravity rotated to NED
+    (R(φ̂, θ̂, ψ̂)·f_imu + g: not on /heli/state_estimate). RMS and max |error| per NED axis, m/s²,
+    after the first second. Returns the table's lines."""
+    import numpy as np
+
+    from heli_sim_pkg.inprocess import run_scenario
+    g0 = 9.80665
+    rec = []
+
+    def recorder(step, outputs, reference, disturbance, setpoint, att, pos, command, estimate,
+                 layer):
+        phi, th, psi = estimate['euler_rad']
+        cf, sf, ct, st, cp, sp = (math.cos(phi), math.sin(phi), math.cos(th), math.sin(th),
+                                  math.cos(psi), math.sin(psi))
+        R = np.array([[ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
+                      [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
+                      [-st, sf * ct, cf * ct]])
+        rec.append((outputs['velocity_ned_m_s'], estimate['velocity_ned_m_s'],
+                    R @ np.asarray(layer.last_imu[1]) + np.array([0.0, 0.0, g0])))
+    run_scenario(FIG8, controller, gains=gains, recorder=recorder)
+    vt, ve, sf_ned = (np.array([r[i] for r in rec]) for i in range(3))
+    dt = 0.01                                  # the position loop's period (every 2nd state)
+    a_true = np.diff(vt[::2], axis=0) / dt
+    a_raw = np.diff(ve[::2], axis=0) / dt
+    n = len(a_true)
+    a_sf = 0.5 * (sf_ned[1:-1:2][:n] + sf_ned[2::2][:n])   # the two IMU samples of the period
+
+    def lowpass(x, tau):
+        y, gain = np.zeros_like(x), 1.0 - math.exp(-dt / tau)
+        for i in range(1, len(x)):
+            y[i] = y[i - 1] + gain * (x[i] - y[i - 1])
+        return y
+    rows = [('raw difference of the estimated velocity (tau 0)', a_raw)]
+    rows += [(f'low-pass of that difference, tau {tau:g} s', lowpass(a_raw, tau)) for tau in taus]
+    rows += [(f'(the truth itself low-passed, tau {tau:g} s: the lag alone)', lowpass(a_true, tau))
+             for tau in taus]
+    rows += [('specific force + g, rotated to NED (estimator attitude)', a_sf)]
+    lines = ['| acceleration source | RMS error N / E / D (m/s²) | max error N / E / D (m/s²) |',
+             '| --- | --- | --- |']
+    keep = slice(100, None)
+    for name, a in rows:
+        e = (a - a_true)[keep]
+        rms, mx = np.sqrt((e ** 2).mean(axis=0)), np.abs(e).max(axis=0)
+        lines.append(f'| {name} | ' + ' / '.join(f'{x:.3f}' for x in rms) + ' | '
+                     + ' / '.join(f'{x:.2f}' for x in mx) + ' |')
+    tr = np.sqrt((a_true[keep] ** 2).mean(axis=0))
+    lines.append(f'| (the true acceleration itself, RMS) | ' + ' / '.join(f'{x:.3f}' for x in tr)
+                 + ' | |')
+    return lines
+
+
 def _git_commit():
     try:
         return subprocess.run(['git', '-C', WS, 'rev-parse', '--short', 'HEAD'], capture_output=True,
@@ -303,7 +358,13 @@ def main(argv=None):
     ap.add_argument('--quick', action='store_true', help=f'only the variants {", ".join(QUICK)}')
     ap.add_argument('--variants', nargs='+', default=None, help='variant names (default: all)')
     ap.add_argument('--out', default=os.path.join(WS, 'results', 'ablate'), help='output directory')
+    ap.add_argument('--acceleration', action='store_true',
+                    help='instead: the velocity loop\'s acceleration sources against the truth '
+                         '(docs/control.md, "Observer order")')
     args = ap.parse_args(argv)
+    if args.acceleration:
+        print('\n'.join(measure_acceleration()))
+        return 0
     if args.draws < 0:
         ap.error(f'--draws: must be >= 0, got {args.draws}')
     if args.duration is not None and not args.duration > 0:

@@ -1,0 +1,59 @@
+"""scripts/ablate.py (issue 22's outer-loop structure ablation) on a short case: it runs, writes
+its JSON and markdown, flies the variants it names with the structure it names, and refuses a bad
+argument with a message naming it."""
+import json
+import math
+import pathlib
+import subprocess
+import sys
+
+import yaml
+
+WS = pathlib.Path(__file__).resolve().parents[1]
+SCRIPT = WS / 'scripts' / 'ablate.py'
+
+
+def test_ablate_runs_a_short_case_and_writes_its_table(ros_env, tmp_path):
+    out = tmp_path / 'abl'
+    proc = subprocess.run([sys.executable, str(SCRIPT), '--draws', '1', '--duration', '3',
+                           '--variants', 'feso_smc/full', 'feso_smc_ro', 'feso_smc/full/fal-p95',
+                           'feso_smc_ro/truth', '--out', str(out)],
+                          env=ros_env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    doc = json.loads((out / 'ablation.json').read_text())
+    md = (out / 'ablation.md').read_text()
+    assert md.splitlines()[0] == doc['header'] and 'commit' in doc['header']
+    assert '| feso_smc_ro |' in proc.stdout and 'host:' in proc.stdout
+    # smc is always flown (the reference): the cases are realistic_figure8 and one draw per family
+    assert [v['name'] for v in doc['variants']] == ['smc', 'feso_smc/full', 'feso_smc/full/fal-p95',
+                                                    'feso_smc_ro', 'feso_smc_ro/truth']
+    assert doc['cases'] == ['realistic_figure8', 'figure8_variants/r000',
+                            'spraying_turbulence/r000']
+    for fam, t in doc['table']['smc'].items():
+        assert t['max_ratio'] == t['rms_ratio'] == t['effort_ratio'] == 1.0, fam
+    for name, per_case in doc['results'].items():
+        for cid, r in per_case.items():
+            assert r['status'] == 'ok' and math.isfinite(r['max_m']) and r['effort'] > 0, (name, cid)
+    # the structure each variant names is in the gain file it flew
+    files = {k: yaml.safe_load(v) for k, v in doc['gain_files'].items()}
+    vel = lambda n: files[n]['position_controller']['ros__parameters']['velocity']  # noqa: E731
+    assert vel('feso_smc/full')['observer_order'] == 'full'
+    assert files['feso_smc_ro']['position_controller']['ros__parameters']['controller_type'] == \
+        'feso_smc_ro'
+    # fal's zone rule: ζ = the measured p95 innovation, β3 rescaled (the linear-zone l3 kept)
+    p95 = doc['innovations_p95']['velocity'][0]
+    v0, v1 = vel('feso_smc/full'), vel('feso_smc/full/fal-p95')
+    assert v1['zeta'][0] == max(v0['zeta'][0], p95) > v0['zeta'][0]
+    l3 = lambda v: v['beta3'][0] * v['zeta'][0] ** (v['lambda2'][0] - 1.0)  # noqa: E731
+    assert math.isclose(l3(v0), l3(v1), rel_tol=1e-12)
+    # the truth variant differs from the estimate-fed one (the controllers read other inputs)
+    assert doc['results']['feso_smc_ro/truth'] != doc['results']['feso_smc_ro']
+
+
+def test_ablate_refuses_an_unknown_variant(ros_env, tmp_path):
+    proc = subprocess.run([sys.executable, str(SCRIPT), '--variants', 'feso_smc/halved',
+                           '--out', str(tmp_path)], env=ros_env, capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 2
+    assert "--variants: unknown ['feso_smc/halved']" in proc.stderr
+    assert not (tmp_path / 'ablation.json').exists()
