@@ -60,7 +60,8 @@ def _both_ways(kernel, rows, copies, *args):
 
 
 @needs_jit
-@pytest.mark.parametrize('ctype', ['smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'])
+@pytest.mark.parametrize('ctype', ['smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro',
+                                   'feso_smc_ro'])
 def test_channel_step_compiled_equals_python(ctype):
     rng = np.random.default_rng(hash(ctype) % 2**32)
     for trial in range(6):
@@ -99,7 +100,8 @@ def _att_config(rng, ctype):
 
 
 @needs_jit
-@pytest.mark.parametrize('ctype', ['smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'])
+@pytest.mark.parametrize('ctype', ['smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro',
+                                   'feso_smc_ro'])
 def test_attitude_step_compiled_equals_python(ctype):
     rng = np.random.default_rng(11 + len(ctype))
     ctl = AttitudeController(_att_config(rng, ctype))
@@ -116,16 +118,18 @@ def test_attitude_step_compiled_equals_python(ctype):
 @needs_jit
 @pytest.mark.parametrize('modes', [('velocity', 'tilt'), ('velocity_rate', 'tilt'),
                                    ('velocity', 'tilt_rate'), ('velocity_rate', 'tilt_rate')])
-@pytest.mark.parametrize('ctype', ['smc', 'feso_smc'])
+@pytest.mark.parametrize('ctype', ['smc', 'feso_smc', 'feso_smc_ro'])
 def test_position_step_compiled_equals_python(modes, ctype):
     rng = np.random.default_rng(3)
+    # feso_smc_ro: the reduced-order outer loops, the filtered acceleration, no feed-forward
+    extra = dict(acceleration_filter_s=0.03, feed_forward=False) if ctype == 'feso_smc_ro' else {}
     pos = LoopGains('position', ctype, tuple(_gains(rng, f'position.{n}', ctype) for n in 'xyz'))
     vel = LoopGains('velocity', ctype, tuple(_gains(rng, f'velocity.{n}', ctype, b0=9.80665)
                                              for n in 'xyz'))
     cfg = PositionConfig(pos, vel, collective_trim_rad=0.1, collective_per_u=0.3,
                          position_output=modes[0], velocity_output=modes[1],
                          position_command_limit=(0.5, 0.5, 0.2),
-                         velocity_command_limit=(0.05, 0.05, 0.02))
+                         velocity_command_limit=(0.05, 0.05, 0.02), **extra)
     ctl = PositionVelocityController(cfg)
     rows = (ctl._P, ctl._S, ctl._C, ctl._Q, ctl._QS)
     copies = tuple(a.copy() for a in rows)

@@ -242,3 +242,23 @@ def test_per_axis_gains_reach_their_channel_swap_test(ctype, order):
             assert la[0] == lb[2] and la[2] == lb[0] and la[1] == lb[1]
         differ += ra.velocity_telemetry[0].u != ra.velocity_telemetry[2].u
     assert differ > 30          # the channels really are different
+
+
+def test_fal_zone_rule_keeps_the_linear_zone_gains():
+    """ζ' = 1 from ζ = 0.01 (λ1 = 0.5, λ2 = 0.25): β2' = β2·100^0.5, β3' = β3·100^0.75, so
+    l2 = β2·ζ^(λ1−1) and l3 = β3·ζ^(λ2−1) are unchanged; the limit is the linear ESO (λ = 1)."""
+    from feso_smc_controller_pkg.core.fal import fal, fal_zone_rule
+    b2, b3, z, l1, l2 = fal_zone_rule(0.08, 0.0045, 0.01, 0.5, 0.25, 1.0)
+    assert (z, l1, l2) == (1.0, 0.5, 0.25)
+    assert b2 == pytest.approx(0.08 * 10.0, rel=1e-14)
+    assert b3 == pytest.approx(0.0045 * 100.0 ** 0.75, rel=1e-14)
+    for e in (0.003, -0.5, 0.9):     # inside both zones: the same corrections as before
+        assert b2 * fal(e, 0.5, 1.0) == pytest.approx(0.08 * e * 0.01 ** -0.5, rel=1e-12)
+        assert b3 * fal(e, 0.25, 1.0) == pytest.approx(0.0045 * e * 0.01 ** -0.75, rel=1e-12)
+    lin = fal_zone_rule(0.08, 0.0045, 0.01, 0.5, 0.25)
+    assert lin == pytest.approx((0.8, 0.0045 * 0.01 ** -0.75, 0.01, 1.0, 1.0), rel=1e-14)
+    for bad, name in (((0.0, 1.0, 0.01, 0.5, 0.25), 'beta2'), ((1.0, 1.0, -1.0, 0.5, 0.25), 'zeta')):
+        with pytest.raises(ValueError, match=rf'^fal_zone_rule: {name} must be a finite number > 0'):
+            fal_zone_rule(*bad)
+    with pytest.raises(ValueError, match=r"^fal_zone_rule: zeta_new must be a finite number > 0, got nan$"):
+        fal_zone_rule(0.08, 0.0045, 0.01, 0.5, 0.25, math.nan)
