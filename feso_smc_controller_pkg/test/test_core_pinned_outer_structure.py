@@ -262,3 +262,11 @@ def test_fal_zone_rule_keeps_the_linear_zone_gains():
             fal_zone_rule(*bad)
     with pytest.raises(ValueError, match=r"^fal_zone_rule: zeta_new must be a finite number > 0, got nan$"):
         fal_zone_rule(0.08, 0.0045, 0.01, 0.5, 0.25, math.nan)
+
+
+def test_feso_smc_ro_finds_its_file_then_the_gyro_file_then_the_feso_smc_file():
+    import os
+    assert os.path.basename(gain_file('optuna6r', 'feso_smc_ro')) == 'gains_optuna6r_feso_smc_ro.yaml'
+    assert os.path.basename(gain_file('optuna5r', 'feso_smc_ro')) == \
+        'gains_optuna5r_feso_smc_gyro.yaml'
+    assert os.path.basename(gain_file('tuned6', 'feso_smc_ro')) == 'gains_tuned6_feso_smc.yaml'

@@ -24,7 +24,8 @@ def test_rate_ratio_must_be_integer():
         load_loops('table6', 'pid')
 
 
-@pytest.mark.parametrize('ctype', ['smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'])
+@pytest.mark.parametrize('ctype', ['smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro',
+                                   'feso_smc_ro'])
 def test_decimation_hold_and_idempotence(ctype):
     pos, att = load_loops('table6', ctype, 200.0, 200.0, 100.0)
     sp0, tel0, f0 = pos.answer(0, STATE, REF)
