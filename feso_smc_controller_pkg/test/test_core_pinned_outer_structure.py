@@ -270,3 +270,18 @@ def test_feso_smc_ro_finds_its_file_then_the_gyro_file_then_the_feso_smc_file():
     assert os.path.basename(gain_file('optuna5r', 'feso_smc_ro')) == \
         'gains_optuna5r_feso_smc_gyro.yaml'
     assert os.path.basename(gain_file('tuned6', 'feso_smc_ro')) == 'gains_tuned6_feso_smc.yaml'
+
+
+def test_the_acceleration_filter_rule_gives_the_shipped_tau():
+    """τ = 1/(10·L): optuna6r's velocity β3 = 4.147691, ζ = 0.01, λ2 = 0.25 → L = 5.08 rad/s,
+    τ = 0.0197 s, which the shipped feso_smc_ro file rounds to 0.02; the fastest channel sets it."""
+    from feso_smc_controller_pkg.core.observer import acceleration_filter_rule
+    _, pos, _ = loop_configs('optuna6r', 'feso_smc_ro')
+    tau = acceleration_filter_rule(pos.velocity.channels)
+    assert tau == pytest.approx(1.0 / (10.0 * (4.147691 * 0.01 ** -0.75) ** (1.0 / 3.0)), rel=1e-12)
+    assert round(tau, 2) == pos.acceleration_filter_s == 0.02
+    fast = _loop('velocity', 'feso_smc_ro', None, dict(VEL, beta3=[4.1, 4.3, 32.8])).channels
+    assert acceleration_filter_rule(fast) == pytest.approx(
+        1.0 / (10.0 * (32.8 * 0.01 ** -0.75) ** (1.0 / 3.0)), rel=1e-12)
+    with pytest.raises(ValueError, match='^acceleration_filter_rule: needs velocity channels'):
+        acceleration_filter_rule(loop_configs('optuna6r', 'smc')[1].velocity.channels)

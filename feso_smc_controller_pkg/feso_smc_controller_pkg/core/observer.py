@@ -37,7 +37,8 @@ def _optional_slot(value, has, doc):
     return property(get, set_, doc=doc)
 
 __all__ = ['eso_linear_matrix', 'euler_step_limit', 'euler_spectral_radius', 'ESO', 'FESO',
-           'TUNER_ERRORS', 'ReducedESO', 'reduced_eso_bandwidth']
+           'TUNER_ERRORS', 'ReducedESO', 'reduced_eso_bandwidth', 'acceleration_filter_rule',
+           'ACCELERATION_FILTER_RATIO']
 
 # Which error feeds the fuzzy tuner (paper sec. 2.4.1 says only "e(t)"; docs/control.md):
 # 'innovation' = x̂1 − y (default), 'negative_innovation' = y − x̂1, 'tracking' = x_g − y (eq. 3).
@@ -351,6 +352,32 @@ def reduced_eso_bandwidth(beta3, zeta, lambda2=0.25):
         if not (math.isfinite(v) and v > 0.0):
             raise ValueError(f'reduced_eso_bandwidth: {name} must be finite and > 0, got {v!r}')
     return (beta3 * zeta ** (lambda2 - 1.0)) ** (1.0 / 3.0)
+
+
+ACCELERATION_FILTER_RATIO = 10.0     # the filter's corner 1/τ at this multiple of the observer's L
+
+
+def acceleration_filter_rule(velocity_channels):
+    """τ (s) of ``velocity.acceleration_filter_s`` by the rule of docs/control.md ("Observer
+    order per loop"): the low-pass corner 1/τ at ten times the fastest reduced velocity observer,
+    τ = 1 / (10·max_i L_i), L_i = :func:`reduced_eso_bandwidth` of channel i's β3, ζ, λ2.
+
+    Parameters
+    ----------
+    velocity_channels : sequence of ChannelGains
+        The velocity loop's channels (with observer gains).
+
+    Returns
+    -------
+    float
+        τ in s (optuna6r's velocity loop: L = 5.08 rad/s, τ = 0.0197 s).
+    """
+    chans = list(velocity_channels)
+    if not chans or any(getattr(g, 'beta3', None) is None for g in chans):
+        raise ValueError('acceleration_filter_rule: needs velocity channels with observer gains '
+                         '(beta3, zeta)')
+    return 1.0 / (ACCELERATION_FILTER_RATIO
+                  * max(reduced_eso_bandwidth(g.beta3, g.zeta, g.lambda2) for g in chans))
 
 
 class ReducedESO:
