@@ -196,3 +196,48 @@ def test_the_engineered_outer_loops_fly_the_realistic_figure8_over_dds_as_in_pro
     assert x.x2_hat == graph['/heli/state_estimate'][-1].velocity_ground.x
     logs = ''.join(p.read_text(errors='replace') for p in (tmp_path / 'g' / 'logs').glob('*.log'))
     assert 'gains_optuna6r_feso_smc_ro.yaml' in logs
+
+
+def test_the_structure_fields_reach_the_controller_nodes(ros_env, tmp_path):
+    """observer_order (string), acceleration_filter_s (float) and feed_forward (bool) of a gain
+    file become the nodes' parameters and act there as in process: feso_smc with a reduced
+    velocity loop on the filtered acceleration, a full position loop without feed-forward,
+    through the graph, equals the in-process run command for command and in the position loop's
+    telemetry (vx: reduced, β1 = 0, x̂2 = the filtered acceleration; x: full, β1 > 0)."""
+    from interfaces_pkg.msg import ObserverState
+    from rosbags.highlevel import AnyReader
+
+    from feso_smc_controller_pkg.loops import gain_file
+    from heli_sim_pkg.bag import make_typestore
+    from heli_sim_pkg.inprocess import run_scenario
+    doc = yaml.safe_load(open(gain_file('optuna6r', 'feso_smc')))
+    pc = doc['position_controller']['ros__parameters']
+    pc['position'].update(observer_order='full', feed_forward=False)
+    pc['velocity'].update(observer_order='reduced', acceleration_filter_s=0.05)
+    gains = tmp_path / 'gains_mixed_feso_smc.yaml'
+    gains.write_text(yaml.safe_dump(doc))
+    scenario = realistic_scenario(tmp_path, 'realistic_mixed', duration_s=1.0)
+    sdoc = yaml.safe_load(scenario.read_text())
+    sdoc['gains'] = str(gains)
+    scenario.write_text(yaml.safe_dump(sdoc))
+    code, out = finish(start_run(ros_env, scenario, tmp_path / 'g', controller='feso_smc'))
+    assert code == 0, out
+    graph = read_messages(tmp_path / 'g' / 'bag')
+    result = run_scenario(str(scenario), 'feso_smc')
+    assert result.diverged is None
+    cmds = [(m.inputs.collective, m.inputs.lon_cyclic, m.inputs.lat_cyclic, m.inputs.tail_collective)
+            for m in graph['/heli/rotor_cmd']]
+    assert len(cmds) == len(result.t_s) == 201
+    assert cmds == [tuple(c) for c in result.command], 'the graph commanded otherwise'
+    with AnyReader([tmp_path / 'g' / 'bag'], default_typestore=make_typestore()) as reader:
+        obs = [deserialize_message(bytes(raw), ObserverState)
+               for conn, _t, raw in reader.messages() if conn.topic == '/heli/observer/position']
+    ch = {c.name: c for c in obs[-1].channels}
+    assert ch['vx'].beta1 == 0.0 and ch['x'].beta1 > 0.0
+    assert ch['vx'].x2_hat == result.telemetry['vx'][-1, 3]
+    assert ch['x'].x3_hat == result.telemetry['x'][-1, 4]
+    assert ch['vz'].u == result.telemetry['vz'][-1, 9]
+    # the filter acted: x̂2 of vx is not the raw difference of the estimate's velocity
+    est = graph['/heli/state_estimate']
+    raw = (est[-1].velocity_ground.x - est[-3].velocity_ground.x) / 0.01
+    assert abs(ch['vx'].x2_hat - raw) > 1e-6
