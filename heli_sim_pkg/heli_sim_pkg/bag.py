@@ -1002,3 +1002,118 @@ def recover_bag(bag, typestore=None) -> dict:
     return {'recovered': recovered, 'unreadable': unreadable,
             'files': [f['path'] for f in files],
             'message_count': sum(f['message_count'] for f in files)}
+
+
+# ---------------------------------------------------------------------- coverage at the end of a run
+STEP_TOPICS = ('/heli/state', '/heli/state_estimate', '/heli/odom', '/clock')
+"""Topics the simulator publishes once per state step (``/heli/imu`` too when the bag has it): a
+complete bag holds each of them for every step flown (docs/recording.md, "Coverage check")."""
+OPTIONAL_STEP_TOPICS = ('/heli/imu',)
+"""Per-step topics of the profiles with sensors only: checked per step when the bag has any."""
+GAP_MIN_S = 0.1
+"""The answering nodes' topics (commands, setpoints, references, disturbances, observers) are
+checked for gaps: no message for longer than this or 5 of the topic's own median periods."""
+UNCHECKED_TOPICS = ('/heli/sim_status', '/heli/run_info', '/heli/gnss')
+"""Latched (depth 1: not one message per step) or event-driven (GNSS deliveries): not checked."""
+
+
+def _spans(missing_steps: Sequence[int], step_ns: int) -> List[List[float]]:
+    """Runs of consecutive missing step numbers as [first, last] sim-time spans (s)."""
+    spans: List[List[float]] = []
+    start = prev = None
+    for k in missing_steps:
+        if start is None:
+            start = prev = k
+        elif k == prev + 1:
+            prev = k
+        else:
+            spans.append([start * step_ns * 1e-9, prev * step_ns * 1e-9])
+            start = prev = k
+    if start is not None:
+        spans.append([start * step_ns * 1e-9, prev * step_ns * 1e-9])
+    return spans
+
+
+def bag_stamps(bag) -> Dict[str, List[int]]:
+    """The timestamps (ns, sim time) of every message of a closed bag, per topic, in bag order.
+
+    Reads the storage files listed in ``metadata.yaml`` (rosbags, no message is decoded). An
+    unfinished split of a killed recorder is not listed: run ``scripts/recover_bag.py`` first.
+
+    Raises
+    ------
+    ValueError
+        Naming the bag, when rosbags cannot read it.
+    """
+    from rosbags.rosbag2 import Reader
+    stamps: Dict[str, List[int]] = {}
+    try:
+        with Reader(Path(bag)) as reader:
+            for conn in reader.connections:
+                stamps.setdefault(conn.topic, [])
+            for conn, t_ns, _raw in reader.messages():
+                stamps[conn.topic].append(int(t_ns))
+    except Exception as exc:  # noqa: BLE001 - rosbags raises many kinds on a bad bag
+        raise ValueError(f'{bag}: cannot read the bag to check its coverage '
+                         f'({type(exc).__name__}: {exc})') from None
+    return stamps
+
+
+def topic_coverage(stamps: Mapping[str, Sequence[int]], step_ns: int, last_step: int) -> dict:
+    """Per-topic coverage of a run's bag against the steps flown (0 .. ``last_step``).
+
+    Parameters
+    ----------
+    stamps : Mapping[str, Sequence[int]]
+        Topic -> message timestamps (ns of sim time), e.g. from :func:`bag_stamps`.
+    step_ns : int
+        The state period (ns).
+    last_step : int
+        The simulator's last step (its final status ``step``): states 0 .. last_step were sent.
+
+    Returns
+    -------
+    dict
+        ``complete`` (bool), ``steps`` (last_step + 1), ``topics``: topic -> ``{'messages': n,
+        'missing_steps': m (per-step topics) or None, 'gaps_s': [[a, b], ...]}`` (sim-time spans
+        with nothing of the topic: for a per-step topic the first and last missing step; for
+        another topic the two messages around the silence), ``problems`` (one line per
+        incomplete topic, naming it and its gaps).
+    """
+    step_ns = int(step_ns)
+    last_step = int(last_step)
+    steps = last_step + 1
+    step_topics = list(STEP_TOPICS) + [t for t in OPTIONAL_STEP_TOPICS if stamps.get(t)]
+    topics = {}
+    problems = []
+    for topic in step_topics:
+        have = {int(round(t / step_ns)) for t in stamps.get(topic, ())}
+        missing = [k for k in range(steps) if k not in have]
+        gaps = _spans(missing, step_ns)
+        topics[topic] = {'messages': len(stamps.get(topic, ())), 'missing_steps': len(missing),
+                         'gaps_s': gaps}
+    end_s = last_step * step_ns * 1e-9
+    for topic, ts in stamps.items():
+        if topic in topics or topic in UNCHECKED_TOPICS or not ts:
+            continue
+        t = sorted(set(int(x) for x in ts if x <= last_step * step_ns))
+        if len(t) < 2:
+            topics[topic] = {'messages': len(ts), 'missing_steps': None, 'gaps_s': []}
+            continue
+        periods = sorted(b - a for a, b in zip(t, t[1:]))
+        limit = max(GAP_MIN_S * 1e9, 5 * periods[len(periods) // 2])
+        gaps = [[a * 1e-9, b * 1e-9] for a, b in zip(t, t[1:]) if b - a > limit]
+        if last_step * step_ns - t[-1] > limit:
+            gaps.append([t[-1] * 1e-9, end_s])
+        topics[topic] = {'messages': len(ts), 'missing_steps': None, 'gaps_s': gaps}
+    for topic, c in topics.items():
+        if not c['gaps_s']:
+            continue
+        spans = ', '.join(f'{a:.3f}-{b:.3f} s' for a, b in c['gaps_s'][:5])
+        more = f' and {len(c["gaps_s"]) - 5} more' if len(c['gaps_s']) > 5 else ''
+        if c['missing_steps'] is not None:
+            problems.append(f'{topic}: {c["missing_steps"]} of {steps} steps missing '
+                            f'(sim time {spans}{more})')
+        else:
+            problems.append(f'{topic}: no message over sim time {spans}{more}')
+    return {'complete': not problems, 'steps': steps, 'topics': topics, 'problems': problems}

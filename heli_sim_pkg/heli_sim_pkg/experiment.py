@@ -35,6 +35,9 @@ MODES = ('lockstep', 'realtime')
 # idle while it waits for answers, and catches up from the publishers' history (depth 1000).
 RECORDER_NICE = 10
 RECORDER_HANG_S = 60.0   # a recorder silent this long is restarted once (Graph._start_recorder)
+EXIT_INCOMPLETE_BAG = 3
+"""Exit status of run_experiment.sh / stop_graph.sh when the run's bag misses messages of the steps
+flown (:func:`check_coverage`; docs/recording.md, "Coverage check")."""
 # The lock of the domain this run claimed (choose_domain): handed to every node process, so that
 # a background graph holds its domain until its last node exits.
 _DOMAIN_LOCK = []
@@ -403,6 +406,52 @@ def final_status(out_dir):
     return json.loads(lines[-1][lines[-1].index('finished:') + len('finished:'):])
 
 
+def check_coverage(out_dir, echo=print, prog='run_experiment'):
+    """Check the run's bag against the steps the simulator flew (its final status); print the result.
+
+    Every per-step topic of the simulator must hold every step 0 .. the final ``step``; the other
+    recorded topics must have no silence longer than :data:`heli_sim_pkg.bag.GAP_MIN_S` or 5 of
+    their periods (:func:`heli_sim_pkg.bag.topic_coverage`). Returns True (complete), False (an
+    error was printed, naming each incomplete topic and its sim-time gaps) or None (nothing to
+    check: no bag, or no final status in ``OUT/logs/heli_sim.log``, which is said).
+    """
+    from .bag import bag_stamps, topic_coverage
+    out_dir = pathlib.Path(out_dir)
+    bag = out_dir / 'bag'
+    if not (bag / 'metadata.yaml').exists():
+        if bag.exists():
+            echo(f'{prog}: ERROR: {bag} has no metadata.yaml (the recorder did not close it; '
+                 f'scripts/recover_bag.py {bag} recovers what was written)')
+            return False
+        return None
+    status = final_status(out_dir)
+    if status is None or status.get('step') is None:
+        echo(f'{prog}: bag coverage not checked: no final status in {out_dir / "logs" / "heli_sim.log"}')
+        return None
+    try:
+        params = yaml.safe_load((out_dir / 'params.yaml').read_text())
+        rate = float(params['heli_sim']['ros__parameters']['state_rate_hz'])
+        stamps = bag_stamps(bag)
+    except (OSError, KeyError, TypeError, ValueError) as exc:
+        echo(f'{prog}: ERROR: bag coverage cannot be checked: {exc}')
+        return False
+    cov = topic_coverage(stamps, round(1e9 / rate), int(status['step']))
+    (out_dir / 'coverage.json').write_text(json.dumps(cov, indent=1))
+    if cov['complete']:
+        echo(f'{prog}: bag complete: every recorded topic covers the {cov["steps"]} steps flown '
+             f'({sum(c["messages"] for c in cov["topics"].values())} messages checked)')
+        return True
+    echo(f'{prog}: ERROR: the bag is incomplete: the recorder lost messages of the steps flown '
+         f'(0..{cov["steps"] - 1}; docs/recording.md, "Coverage check"):')
+    for line in cov['problems']:
+        echo(f'  {line}')
+    from .bag import unfinished_splits
+    if unfinished_splits(bag):
+        echo(f'{prog}: the recorder did not finish its last split (killed?): '
+             f'scripts/recover_bag.py {bag} recovers what it had written out')
+    return False
+
+
 def default_compose(mode, compose=None):
     """The layout a run gets: ``compose`` if given, else composed in lockstep and a process per
     node in realtime (docs/graph.md, "Composition")."""
@@ -438,11 +487,21 @@ def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', reco
 
 def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, record=True,
         run_id='', compose=None):
-    """Run the graph; returns the exit status (0: the scenario ran to its end).
+    """Run the graph; returns the exit status (0: the scenario ran to its end and the bag holds it).
 
     ``record=False`` runs without the recorder (benchmarks of the graph alone); ``run_id``: see
-    :func:`node_parameters`; ``compose``: :func:`prepare_graph`.
+    :func:`node_parameters`; ``compose``: :func:`prepare_graph`. After the nodes stopped the bag's
+    coverage is checked (:func:`check_coverage`): a bag that misses messages of the steps flown
+    turns a status 0 into :data:`EXIT_INCOMPLETE_BAG`.
     """
+    status = _run(scenario, controller_type, mode, out_dir, storage, echo, record, run_id, compose)
+    if record and status in (0, 130) and check_coverage(out_dir, echo) is False and status == 0:
+        status = EXIT_INCOMPLETE_BAG
+    return status
+
+
+def _run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, record=True,
+         run_id='', compose=None):
     out_dir = pathlib.Path(out_dir)
     bag_dir = out_dir / 'bag'
     graph = prepare_graph(scenario, controller_type, mode, out_dir, storage, record,
@@ -644,7 +703,8 @@ def main(argv=None):
         except ValueError as exc:
             print(f'stop_graph: {exc}', file=sys.stderr)
             return 2
-        return 0
+        # the bag against the steps flown: an incomplete one is an error (docs/recording.md)
+        return EXIT_INCOMPLETE_BAG if check_coverage(opts.stop, prog='stop_graph') is False else 0
     if opts.list:
         for name, desc in list_scenarios():
             print(f'{name:28s} {desc}')
