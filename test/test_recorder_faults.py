@@ -280,10 +280,10 @@ def test_policy_names_are_rclpy_bit_flags():
 _VOLATILE_PUB = r'''
 import time, rclpy
 from rclpy.qos import QoSProfile, DurabilityPolicy, ReliabilityPolicy
-from interfaces_pkg.msg import HeliState
+from nav_msgs.msg import Odometry
 rclpy.init()
-node = rclpy.create_node('volatile_state_publisher')
-pub = node.create_publisher(HeliState, '/heli/state', QoSProfile(
+node = rclpy.create_node('volatile_odom_publisher')
+pub = node.create_publisher(Odometry, '/heli/odom', QoSProfile(
     depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE))
 print('publishing', flush=True)
 end = time.monotonic() + 60
@@ -293,12 +293,12 @@ while time.monotonic() < end:
 
 
 def test_recorder_names_the_incompatible_qos_policy(ros_env, procs, tmp_path):
-    """A volatile publisher of /heli/state against the recorder's transient_local subscription:
+    """A volatile publisher of /heli/odom against the recorder's transient_local subscription:
     the only incompatible policy is DURABILITY (rclpy flag 2, which the old table called
-    DEADLINE)."""
-    rec = _recorder(procs, ros_env, tmp_path / 'bag', "topics:=['/heli/state']")
+    DEADLINE). (/heli/state is recorded volatile since issue 23: test_realtime_faults.)"""
+    rec = _recorder(procs, ros_env, tmp_path / 'bag', "topics:=['/heli/odom']")
     procs.python('volatile_pub', ['-c', _VOLATILE_PUB], ros_env)
-    _wait(lambda: 'incompatible QoS on /heli/state' in procs.output(rec),
+    _wait(lambda: 'incompatible QoS on /heli/odom' in procs.output(rec),
           'the incompatible-QoS event', proc=rec, procs=procs)
     line = next(x for x in procs.output(rec).splitlines() if 'incompatible QoS' in x)
     assert 'policy DURABILITY' in line, line

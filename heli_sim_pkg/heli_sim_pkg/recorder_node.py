@@ -21,20 +21,23 @@ flush_period_s : float
     Wall-clock period of an extra flush while data is held (default 1.0; 0 = off): a stalled
     simulation does not keep its last second in memory.
 
-Shutdown (docs/recording.md): SIGINT and SIGTERM set a flag; the spin loop then drains what is
-already queued -- until one pass takes no message or ``DRAIN_MAX_S`` has passed, whichever
-comes first, also while data keeps flowing -- closes the bag, logs the counts per topic and
-exits 0. A write error (disk full) is logged naming the bag and the free space; the recorder
+Shutdown (docs/recording.md): SIGINT and SIGTERM are taken by a thread of their own at their
+arrival (:class:`StopSignal`); a drain pass in progress ends within 100 messages, then the spin
+loop drains what is already queued -- until one pass takes no message or ``DRAIN_MAX_S`` has
+passed since the signal arrived, whichever comes first, also while data keeps flowing --
+closes the bag, logs the counts per topic and the time since the signal, and exits 0. A write error (disk full) is logged naming the bag and the free space; the recorder
 then exits 1 with every closed file listed and readable.
 
 Run: ``scripts/start_recorder.sh --ros-args -p output:=/tmp/run1`` or
 ``python -m heli_sim_pkg.recorder_node --ros-args -p output:=/tmp/run1``.
 """
 
+import collections
 import faulthandler
 import importlib
 import signal
 import sys
+import threading
 import time
 
 STARTUP_STACK_DUMP_S = 20.0
@@ -50,7 +53,7 @@ import heli_graph as graph  # noqa: E402 (after the watchdog on purpose)
 import rclpy  # noqa: E402
 from rclpy.event_handler import SubscriptionEventCallbacks  # noqa: E402
 from rclpy.node import Node  # noqa: E402
-from rclpy.qos import QoSPolicyKind, QoSProfile  # noqa: E402
+from rclpy.qos import DurabilityPolicy, QoSPolicyKind, QoSProfile  # noqa: E402
 from rclpy.signals import SignalHandlerOptions  # noqa: E402
 
 from heli_sim_pkg.bag import BagWriteError, GRAPH_TOPICS, SimStamper, SplitBagWriter  # noqa: E402
@@ -85,9 +88,39 @@ def policy_name(kind) -> str:
         return str(kind)
 
 
-def topic_qos(topic: str) -> QoSProfile:
-    """The subscription QoS of ``topic``: the graph's own (heli_graph, docs/graph.md)."""
-    return graph.clock_qos() if topic == graph.TOPIC_CLOCK else graph.graph_qos()
+VOLATILE_TOPICS = (graph.TOPIC_STATE, graph.TOPIC_STATE_ESTIMATE, graph.TOPIC_CLOCK)
+"""Recorded with one volatile subscription: a default-QoS publisher (``ros2 topic pub``: reliable,
+volatile, depth 10), e.g. a spoofed state, matches it, and the simulator's startup gate
+(``min_state_subscribers``, ``min_estimate_subscribers``, ``min_clock_subscribers``) holds the
+first step until the recorder's reader is matched, so the transient-local history is not needed
+(docs/recording.md, "What is recorded")."""
+
+DUAL_TOPICS = (graph.TOPIC_ROTOR_CMD, graph.TOPIC_DISTURBANCE, graph.TOPIC_REFERENCE,
+               graph.TOPIC_ATTITUDE_SETPOINT)
+"""The answering nodes' outputs, which a user can also send by hand: a transient-local
+subscription (the graph's history, for a reader matched after the node's first messages) AND a
+volatile one (default-QoS publishers, which a transient-local reader cannot match). A graph
+message reaches both; the second copy is recognised by its writer's source timestamp and
+publication sequence number and not written."""
+
+DEPTH = 1000
+"""History depth of every recorder subscription but the latched topics' (5 s at 200 Hz)."""
+
+SEEN_MAX = 20000
+"""Per dual topic: how many (source timestamp, sequence number) keys of messages taken once are
+kept to recognise their second copy (far more than the two queues can differ by)."""
+
+
+def topic_qos(topic: str, volatile: bool = False) -> QoSProfile:
+    """The recorder's subscription QoS of ``topic``: reliable, depth :data:`DEPTH`; volatile for
+    :data:`VOLATILE_TOPICS` (and the second subscription of a dual topic), transient-local for
+    the rest (the latched topics too: a deep reader queue keeps every status the recorder has
+    not taken yet)."""
+    qos = graph.graph_qos()
+    qos.depth = DEPTH
+    if volatile or topic in VOLATILE_TOPICS:
+        qos.durability = DurabilityPolicy.VOLATILE
+    return qos
 
 
 def msg_class(type_name: str):
@@ -127,16 +160,44 @@ class Recorder(Node):
         self.write_error = None
         self.last_flush_time = time.monotonic()
         self.subs = []
+        self.seen = {}          # dual topic -> keys of messages taken once (OrderedDict)
+        self.duplicates = 0
         for topic, typ in chosen.items():
-            events = SubscriptionEventCallbacks(
-                incompatible_qos=lambda ev, t=topic: self._on_incompatible(t, ev))
-            self.subs.append(self.create_subscription(
-                msg_class(typ), topic, lambda raw, t=topic: self._on_msg(t, raw),
-                topic_qos(topic), raw=True, event_callbacks=events))
+            self.subs.append(self._subscribe(topic, typ, topic_qos(topic)))
+            if topic in DUAL_TOPICS:
+                self.seen[topic] = collections.OrderedDict()
+                self.subs.append(self._subscribe(topic, typ, topic_qos(topic, volatile=True)))
         faulthandler.cancel_dump_traceback_later()
-        self.get_logger().info(f'recorder ready: {len(self.subs)} topics -> {output} '
+        self.get_logger().info(f'recorder ready: {len(chosen)} topics -> {output} '
                                f'({storage}, split every {split} s of sim time, flushed every '
                                f'{flush_sim} s of sim time)')
+
+    def _subscribe(self, topic, typ, qos):
+        events = SubscriptionEventCallbacks(
+            incompatible_qos=lambda ev, t=topic: self._on_incompatible(t, ev))
+        if topic not in DUAL_TOPICS:
+            return self.create_subscription(msg_class(typ), topic,
+                                            lambda raw, t=topic: self._on_msg(t, raw), qos,
+                                            raw=True, event_callbacks=events)
+        sub = self.create_subscription(msg_class(typ), topic,
+                                       lambda raw, info, t=topic: self._on_dual(t, raw, info),
+                                       qos, raw=True, event_callbacks=events)
+        sub.heli_with_info = True      # heli_graph.LeanExecutor passes rmw's message info
+        return sub
+
+    def _on_dual(self, topic, raw, info):
+        """A message of a dual topic: written unless it is the second copy of one already taken
+        (the same writer's source timestamp and sequence number, through the other subscription)."""
+        key = (info.get('source_timestamp'), info.get('publication_sequence_number'))
+        seen = self.seen[topic]
+        if key in seen:
+            del seen[key]
+            self.duplicates += 1
+            return
+        seen[key] = None
+        if len(seen) > SEEN_MAX:
+            seen.popitem(last=False)
+        self._on_msg(topic, raw)
 
     def _on_incompatible(self, topic, event):
         self.get_logger().error(f'incompatible QoS on {topic}: policy '
@@ -184,50 +245,84 @@ class Recorder(Node):
                                f'files, {sum(self.writer.counts.values())} messages; {counts})')
 
 
+class StopSignal:
+    """SIGINT/SIGTERM, timed from their arrival (docs/recording.md, "Stop on SIGINT/SIGTERM").
+
+    The two signals are blocked in every thread (set before rclpy starts the DDS threads, which
+    inherit the mask) and taken by a thread of their own in :func:`signal.sigwait`, which wakes
+    when the signal is delivered, whatever the main thread is doing (a long drain pass, a split
+    close), and notes the time. A Python handler would run only when the main thread next runs
+    Python code between two calls into rcl: that is what the log used to time from (issue 23:
+    "stopped 1.3 s after the stop signal" 22 s after it).
+    """
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self):
+        self.at = None          # time.monotonic() at the first signal's arrival
+        self.signum = None
+        signal.pthread_sigmask(signal.SIG_BLOCK, self.SIGNALS)
+        self._thread = threading.Thread(target=self._wait, name='stop-signal', daemon=True)
+        self._thread.start()
+
+    def _wait(self):
+        while True:
+            signum = signal.sigwait(self.SIGNALS)
+            if self.at is None:
+                self.at = time.monotonic()
+                self.signum = signum
+
+    def __call__(self):
+        return self.at is not None
+
+    def since(self):
+        """Seconds since the signal arrived (0 before it)."""
+        return 0.0 if self.at is None else time.monotonic() - self.at
+
+
 def main(args=None):
     """Entry point: init (own signal handling), record until SIGINT/SIGTERM, drain, close."""
+    stop = StopSignal()      # before rclpy.init: its threads inherit the blocked signals
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    stop = {'flag': False}
-
-    def _handler(signum, _frame):
-        stop['flag'] = True
-
-    signal.signal(signal.SIGINT, _handler)
-    signal.signal(signal.SIGTERM, _handler)
     try:
         node = Recorder()
     except ValueError as exc:
         print(f'recorder: {exc}', file=sys.stderr, flush=True)
         rclpy.try_shutdown()
         return 2
-    executor = graph.LeanExecutor(node, drain=BATCH_MAX)
-    t_stop = None
+    executor = graph.LeanExecutor(node, drain=BATCH_MAX, until=stop)
+    stopping = False
     try:
-        while not stop['flag'] and node.write_error is None:
+        while not stop() and node.write_error is None:
             n = node.received
             executor.spin_once(timeout_sec=0.1)
             node.maybe_flush()
-            if node.received != n:
+            if node.received != n and not stop():
                 time.sleep(BATCH_S)   # let a batch queue up: one wake-up for many messages
         if node.write_error is None:
-            t_stop = time.monotonic()
-            node.get_logger().info(f'stop signal: draining (what is queued, at most '
-                                   f'{DRAIN_MAX_S} s)')
+            stopping = True
+            node.get_logger().info(f'stop signal: draining (what is queued, until {DRAIN_MAX_S} s '
+                                   f'after the signal; {signal.Signals(stop.signum).name} arrived '
+                                   f'{stop.since():.3f} s ago)')
             before, stamp0 = node.received, node.stamper.latest_ns
-            while time.monotonic() - t_stop < DRAIN_MAX_S:
+            # the drain passes end on their own deadline, not on the stop flag
+            executor.until = lambda: stop.since() >= DRAIN_MAX_S
+            t_drain = time.monotonic()
+            while stop.since() < DRAIN_MAX_S:
                 n = node.received
                 executor.spin_once(timeout_sec=0.02)
                 if node.received == n:
                     break   # nothing was queued
             node.get_logger().info(
                 f'drained {node.received - before} messages in '
-                f'{time.monotonic() - t_stop:.3f} s (sim time {stamp0 / 1e9:.3f} -> '
+                f'{time.monotonic() - t_drain:.3f} s (sim time {stamp0 / 1e9:.3f} -> '
                 f'{node.stamper.latest_ns / 1e9:.3f} s)')
     finally:
         node.close()
-        if t_stop is not None:
-            node.get_logger().info(f'stopped {time.monotonic() - t_stop:.3f} s after the stop '
-                                   'signal')
+        if stopping:
+            node.get_logger().info(f'stopped {stop.since():.3f} s after the stop signal arrived '
+                                   f'({node.duplicates} second copies of dual-topic messages '
+                                   'not written)')
         node.destroy_node()
         rclpy.try_shutdown()
     return EXIT_WRITE_ERROR if node.write_error is not None else 0

@@ -533,11 +533,13 @@ class LeanExecutor:
     conflated there too: it gives its newest message once per pass.
     """
 
-    def __init__(self, node, drain=0):
+    def __init__(self, node, drain=0, until=None):
         # one node, or several of one process (spin_nodes): one wait set for all of them
         self.nodes = list(node) if isinstance(node, (list, tuple)) else [node]
         self.node = self.nodes[0]
         self.drain = int(drain)   # 0: one message per ready subscription and pass
+        # drain: a pass also ends early once until() is true (looked at every DRAIN_CHECK messages)
+        self.until = until
         self._key = None
         self._ws = None
 
@@ -578,13 +580,14 @@ class LeanExecutor:
             raise ExternalShutdownException()
         ready = ws.get_ready_entities('subscription')
         if ready and self.drain:
-            self._drain([sub for sub in self.subs if sub.handle.pointer in ready], self.drain)
+            self._drain([sub for sub in self.subs if sub.handle.pointer in ready], self.drain,
+                        self.until)
         elif ready:
             for sub in self.subs:
                 if sub.handle.pointer in ready:
                     info = sub.handle.take_message(sub.msg_type, sub.raw)
                     if info is not None:
-                        sub.callback(self._newest(sub, info)[0])
+                        self._call(sub, self._newest(sub, info))
         ready = ws.get_ready_entities('service')
         if ready:
             for srv in self.srvs:
@@ -614,10 +617,24 @@ class LeanExecutor:
         return info
 
     @staticmethod
-    def _drain(subs, most):
+    def _call(sub, taken):
+        """The subscription's callback with the message, and with rmw's message info (source
+        timestamp, publication sequence number) for one marked ``heli_with_info``."""
+        if getattr(sub, 'heli_with_info', False):
+            sub.callback(taken[0], taken[1])
+        else:
+            sub.callback(taken[0])
+
+    DRAIN_CHECK = 100
+    """A drained pass looks at its ``until`` every this many messages."""
+
+    @staticmethod
+    def _drain(subs, most, until=None):
         """What the ready ``subs`` hold, one message of each in turn (round robin: each topic's
         order is kept and the topics of one step stay together, as they arrived), at most
-        ``most`` messages: a pass ends even while the publishers keep up with it."""
+        ``most`` messages: a pass ends even while the publishers keep up with it, and as soon as
+        ``until()`` is true (the recorder's stop signal, looked at every :attr:`DRAIN_CHECK`)."""
+        taken = 0
         while subs and most > 0:
             left = []
             for sub in subs:
@@ -626,9 +643,12 @@ class LeanExecutor:
                     continue
                 if not getattr(sub, 'heli_latest', False):
                     left.append(sub)      # a conflated input gave its newest: nothing is left
-                sub.callback(LeanExecutor._newest(sub, info)[0])
+                LeanExecutor._call(sub, LeanExecutor._newest(sub, info))
                 most -= 1
+                taken += 1
                 if most <= 0:
+                    return
+                if until is not None and taken % LeanExecutor.DRAIN_CHECK == 0 and until():
                     return
             subs = left
 
