@@ -34,6 +34,20 @@ MODES = ('lockstep', 'realtime')
 # The recorder is off the lockstep chain: at a lower priority it takes the CPU the chain leaves
 # idle while it waits for answers, and catches up from the publishers' history (depth 1000).
 RECORDER_NICE = 10
+RECORDER_FIFO = 20
+"""Realtime: the recorder's SCHED_FIFO level, below every flight node's (40-70) and above every
+normal process: at nice 10 it got 6 s of CPU in 75 s on a loaded machine and its bag held 30 %
+of the states (issue 23); it needs ~10-15 % of a core at 200 Hz. Lockstep keeps nice 10 (no
+deadline; it catches up from its queue while the chain waits)."""
+REALTIME_ENV = {'RMW_FASTRTPS_PUBLICATION_MODE': 'ASYNCHRONOUS'}
+"""Realtime flight nodes (not the recorder): rmw_fastrtps hands each message to Fast DDS's
+sending thread instead of sending it in ``publish()``, so a reader whose queue is full (SIGSTOP,
+SIGKILL: the writer keeps it until its lease ends) costs that thread, not the control loop
+(docs/recording.md, "Faults stay where they happen"). Not set where the environment sets it."""
+RECORDER_IDLE_S = 0.3
+"""Before the recorder's SIGINT at the end of a run: it is left to take what is queued until its
+CPU time grows by less than 2 % over this long (at most RECORDER_CATCH_UP_S)."""
+RECORDER_CATCH_UP_S = 15.0
 RECORDER_HANG_S = 60.0   # a recorder silent this long is restarted once (Graph._start_recorder)
 EXIT_INCOMPLETE_BAG = 3
 """Exit status of run_experiment.sh / stop_graph.sh when the run's bag misses messages of the steps
@@ -255,8 +269,11 @@ class Graph:
         what = ['composed', ','.join(COMPOSED[node])] if node in COMPOSED else [node]
         cmd = ['bash', str(workspace() / 'scripts' / 'node.sh'), *what, '--ros-args',
                '--params-file', str(self.params_file)]
+        env = self.env
+        if self.mode == 'realtime' and node != 'recorder':
+            env = dict(REALTIME_ENV, **self.env)
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                env=self.env, start_new_session=True,
+                                env=env, start_new_session=True,
                                 pass_fds=tuple(fh.fileno() for fh in _DOMAIN_LOCK),
                                 preexec_fn=(lambda: _set_priority(fifo, nice))
                                 if (nice or fifo) else None)
@@ -310,7 +327,7 @@ class Graph:
             notes.append(f'{prog}: removed {len(self.shm_removed)} abandoned Fast DDS shared-memory '
                          f'file(s) left by a killed process ({", ".join(self.shm_removed)})')
         if self.mode == 'realtime':
-            got = ', '.join(f'{n} {self.priorities.get(n)}' for n in NODES[1:] if n in self.procs)
+            got = ', '.join(f'{n} {self.priorities.get(n)}' for n in NODES if n in self.procs)
             notes.append(f'{prog}: realtime priorities: {got}')
         if self.priority_refused:
             notes.append(f'{prog}: {", ".join(self.priority_refused)}: less than the asked '
@@ -325,8 +342,11 @@ class Graph:
         start-up watchdog wrote, kept as ``recorder.hung.log``). Seen in clean-clone test runs,
         about once per full run: a recorder that stayed silent until it was killed, on a quiet
         machine (docs/testing.md). A recorder that exits with an error is not retried."""
+        fifo = None
+        if self.mode == 'realtime' and realtime_priority_policy(self.env) == 'fifo':
+            fifo = RECORDER_FIFO
         for attempt in (1, 2):
-            self.start('recorder', nice=RECORDER_NICE)
+            self.start('recorder', nice=RECORDER_NICE, fifo=fifo)
             # a hang guard, not a speed bound: a recorder at nice 10 on a saturated machine has
             # been seen to take tens of seconds (clean-clone run beside other test runs)
             wait = RECORDER_HANG_S if attempt == 1 else 2 * RECORDER_HANG_S
@@ -393,7 +413,33 @@ class Graph:
 
     def stop_all(self):
         for node in reversed(list(self.procs)):     # the simulator first, the recorder last
+            if node == 'recorder':
+                recorder_catch_up(self.procs[node].pid)
             self.stop(node)
+
+
+def _cpu_s(pid):
+    try:
+        fields = pathlib.Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+    except (OSError, IndexError):
+        return None
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+
+def recorder_catch_up(pid, idle_s=RECORDER_IDLE_S, most_s=RECORDER_CATCH_UP_S):
+    """Wait (at most ``most_s``) until the recorder ``pid`` is idle: its CPU time grew by less
+    than 2 % of ``idle_s`` over ``idle_s``. Called once every other node has stopped: what is
+    still queued for it is final, and its SIGINT drain (0.5 s) would cut a longer backlog.
+    Returns the seconds waited."""
+    t0 = time.monotonic()
+    last = _cpu_s(pid)
+    while last is not None and time.monotonic() - t0 < most_s:
+        time.sleep(idle_s)
+        now = _cpu_s(pid)
+        if now is None or now - last < 0.02 * idle_s:
+            break
+        last = now
+    return time.monotonic() - t0
 
 
 def final_status(out_dir):
@@ -630,6 +676,8 @@ def stop_background(out_dir, timeout_s=10.0, echo=print):
         pid = pids.get(node)
         if pid is None or not _alive(pid):
             continue
+        if node == 'recorder':
+            recorder_catch_up(pid)
         try:
             os.killpg(pid, signal.SIGINT)
         except ProcessLookupError:

@@ -45,6 +45,16 @@ STARTUP_SETTLE_S = 0.5
 DISCOVERY_PERIOD_S = 3.0
 
 
+SLOW_PUBLISH_MS = 2.0
+"""Realtime: a step whose publishes took longer than this (wall) is counted in ``slow_publishes``
+of the status (with ``publish_max_ms``): 40 % of the 5-ms period at 200 Hz."""
+
+FLUSH_TOTAL_S = 2.0
+"""At exit, the wait for the readers' acknowledgements, all publishers together: a lagging
+recorder gets the last messages; a reader that is gone (SIGKILL, or stopping at the same time,
+as under ``ros2 launch``) costs at most this, inside launch's 5-s SIGINT timeout."""
+
+
 def default_aircraft_file():
     """The installed aircraft YAML (share/heli_sim_pkg/config), else the source one."""
     try:
@@ -185,7 +195,11 @@ class HeliSimNode(Node):
         self.failsafe = None      # realtime watchdog: None, 'hold' or 'trim'
         self.last_command_wall = None
         # where a lockstep step's wall time goes: waiting for the graph's answers vs this node
-        self.timing = {'wait_for_answers_s': 0.0, 'own_work_s': 0.0, 'startup_hold_s': 0.0}
+        self.timing = {'wait_for_answers_s': 0.0, 'own_work_s': 0.0, 'startup_hold_s': 0.0,
+                       # realtime: the wall time of each step's publishes (issue 23: a stopped or
+                       # dead reader must not delay them; docs/recording.md, "Faults stay where
+                       # they happen")
+                       'publish_max_ms': 0.0, 'slow_publishes': 0}
         self.got_command = False
         self.got_disturbance = False
         self.wall_start = None
@@ -503,7 +517,13 @@ class HeliSimNode(Node):
             tick += period
             spin_until(0)
             consecutive = self.watchdog(consecutive)
+            t_pub = time.perf_counter()
             self.publish_state()
+            pub_ms = (time.perf_counter() - t_pub) * 1e3
+            if pub_ms > SLOW_PUBLISH_MS:
+                self.timing['slow_publishes'] += 1
+            if pub_ms > self.timing['publish_max_ms']:
+                self.timing['publish_max_ms'] = pub_ms
             self.publish_status()
 
     def hold_for_first_answers(self, executor, state, stop):
@@ -600,12 +620,15 @@ class HeliSimNode(Node):
                 f'attitude {tuple(round(math.degrees(x), 2) for x in last["euler_rad"])} deg, '
                 f'rates {tuple(round(x, 3) for x in last["body_rates_rad_s"])} rad/s')
         self.publish_status(force=True)
-        graph.flush_publishers(self)
+        # the final status is logged before the flush: a launch that ends the process after its
+        # SIGINT timeout (5 s) still leaves it; the flush waits for the acks of the readers
+        # still there, FLUSH_TOTAL_S in all (heli_graph.flush_publishers)
         if self.error:
             self.get_logger().error(f'stopped: {self.error}')
-            return 1
-        self.get_logger().info(f'finished: {json.dumps(self.status(), sort_keys=True)}')
-        return 0
+        else:
+            self.get_logger().info(f'finished: {json.dumps(self.status(), sort_keys=True)}')
+        graph.flush_publishers(self, total_s=FLUSH_TOTAL_S)
+        return 1 if self.error else 0
 
 
 def main(args=None):

@@ -163,7 +163,10 @@ class Recorder(Node):
         self.seen = {}          # dual topic -> keys of messages taken once (OrderedDict)
         self.duplicates = 0
         for topic, typ in chosen.items():
-            self.subs.append(self._subscribe(topic, typ, topic_qos(topic)))
+            # a dual topic's transient-local reader cannot match a volatile publisher: its
+            # volatile twin records that one, so that mismatch is not an error
+            self.subs.append(self._subscribe(topic, typ, topic_qos(topic),
+                                             durability_covered=topic in DUAL_TOPICS))
             if topic in DUAL_TOPICS:
                 self.seen[topic] = collections.OrderedDict()
                 self.subs.append(self._subscribe(topic, typ, topic_qos(topic, volatile=True)))
@@ -172,9 +175,12 @@ class Recorder(Node):
                                f'({storage}, split every {split} s of sim time, flushed every '
                                f'{flush_sim} s of sim time)')
 
-    def _subscribe(self, topic, typ, qos):
-        events = SubscriptionEventCallbacks(
-            incompatible_qos=lambda ev, t=topic: self._on_incompatible(t, ev))
+    def _subscribe(self, topic, typ, qos, durability_covered=False):
+        def on_incompatible(ev, t=topic):
+            if durability_covered and policy_name(ev.last_policy_kind) == 'DURABILITY':
+                return
+            self._on_incompatible(t, ev)
+        events = SubscriptionEventCallbacks(incompatible_qos=on_incompatible)
         if topic not in DUAL_TOPICS:
             return self.create_subscription(msg_class(typ), topic,
                                             lambda raw, t=topic: self._on_msg(t, raw), qos,

@@ -657,16 +657,31 @@ class LeanExecutor:
             self.spin_once(1.0)
 
 
-def flush_publishers(node, timeout_s=5.0):
+def flush_publishers(node, timeout_s=5.0, total_s=None):
     """Wait until every subscriber has acknowledged what ``node`` published (reliable QoS).
 
     Called before a node exits, so a recorder that lags behind still gets the last messages.
+    ``timeout_s`` bounds the wait per publisher, ``total_s`` (None: no bound) all of them
+    together: a reader that is gone without saying so (SIGKILL, SIGSTOP, or a process stopping
+    at the same moment, as under ``ros2 launch``) never acknowledges, and ten publishers at 5 s
+    each overran launch's 5-s SIGINT timeout (issue 23 item 10). Publishers without a matched
+    subscriber are skipped.
     """
+    import time
+
     from rclpy.duration import Duration
 
+    deadline = None if total_s is None else time.monotonic() + float(total_s)
     for pub in list(getattr(node, '_publishers', ())):
+        wait = float(timeout_s)
+        if deadline is not None:
+            wait = min(wait, deadline - time.monotonic())
+            if wait <= 0:
+                return
         try:
-            pub.wait_for_all_acked(Duration(seconds=timeout_s))
+            if pub.get_subscription_count() == 0:
+                continue
+            pub.wait_for_all_acked(Duration(seconds=wait))
         except Exception:  # noqa: BLE001 - best effort at shutdown
             pass
 
@@ -726,13 +741,21 @@ def run_node(factory, name, body, args=None):
     sys.exit(code)
 
 
+FLUSH_TOTAL_S = 2.0
+"""An answering node's wait for its readers' acknowledgements at exit, all its publishers
+together (:func:`flush_publishers`): inside launch's 5-s SIGINT timeout."""
+
+
 def _answer_until_stopped(node, stop):
+    import time
+
     nodes = node.nodes if isinstance(node, NodeGroup) else [node]
     executor = LeanExecutor(nodes)  # rclpy 7.1's EventsExecutor delivered nothing here
     while not stop() and nodes[0].context.ok():
         executor.spin_once(0.2)
+    deadline = time.monotonic() + FLUSH_TOTAL_S
     for n in nodes:
-        flush_publishers(n)
+        flush_publishers(n, total_s=max(0.0, deadline - time.monotonic()))
 
 
 class NodeGroup:

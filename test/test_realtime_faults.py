@@ -1,0 +1,264 @@
+"""Issue 23, recording and readers under load (docs/recording.md, "Coverage check" and "Faults stay
+where they happen"), over real processes and real DDS:
+
+- a recorder starved for a few seconds (SIGSTOP) loses messages: stop_graph.sh says so, naming
+  the topics and the sim-time gaps, and exits 3;
+- a realtime run with the recorder SIGSTOPped, then SIGKILLed: the simulator's publishes are not
+  delayed (its own measure in the final status), the flight ends normally, the recovered bag
+  loses at most 1 s of sim time before the kill, and the coverage check reports the rest;
+- default-QoS publishers (what ``ros2 topic pub`` offers) of a command and of a state are
+  recorded;
+- SIGINT to every node of a realtime graph at once (what ``ros2 launch`` does on Ctrl-C): every
+  node exits 0 within 5 s and the simulator's final status is in its log.
+
+Each run is short (a few seconds of sim time). Timing bounds are loose guards against the
+failures the issue saw (a publish delayed by a reader: tens of ms or a stopped loop; a 22-s
+recorder stop; a 5-s flush per publisher), not speed targets (those: scripts/bench_realtime.py).
+"""
+import json
+import os
+import pathlib
+import re
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+from rosbags.highlevel import AnyReader
+
+from heli_sim_pkg.bag import make_typestore
+
+WS = pathlib.Path(__file__).resolve().parents[1]
+HANG_S = 300.0
+
+
+def start_graph(env, out, *args):
+    """scripts/start_graph.sh ARGS (the graph runs in the background); the pids by node."""
+    res = subprocess.run(['bash', str(WS / 'scripts' / 'start_graph.sh'), '--out', str(out),
+                          '--run-id', 'rtfaults', *args], env=env, capture_output=True,
+                         text=True, timeout=HANG_S)
+    assert res.returncode == 0, res.stdout + res.stderr
+    return json.loads((out / 'graph.json').read_text())
+
+
+def stop_graph(env, out):
+    return subprocess.run(['bash', str(WS / 'scripts' / 'stop_graph.sh'), str(out)], env=env,
+                          capture_output=True, text=True, timeout=HANG_S)
+
+
+def log(out, node):
+    path = out / 'logs' / f'{node}.log'
+    return path.read_text(errors='replace') if path.exists() else ''
+
+
+def wait_for(pred, what, timeout=HANG_S, out=None):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if pred():
+            return
+        time.sleep(0.05)
+    logs = '' if out is None else '\n'.join(f'--- {n}\n{log(out, n)[-3000:]}' for n in
+                                            ('heli_sim', 'recorder'))
+    raise AssertionError(f'timed out waiting for {what}\n{logs}')
+
+
+def sim_time_s(out):
+    """The simulator's last progress line's sim time (0 before the first)."""
+    found = re.findall(r'progress: sim ([0-9.]+) s', log(out, 'heli_sim'))
+    return float(found[-1]) if found else 0.0
+
+
+def final(out):
+    line = [ln for ln in log(out, 'heli_sim').splitlines() if 'finished:' in ln][-1]
+    return json.loads(line.split('finished:', 1)[1])
+
+
+def alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    try:
+        return pathlib.Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()[0] != 'Z'
+    except OSError:
+        return False
+
+
+def test_a_starved_recorder_fails_the_run_naming_the_topics_and_gaps(ros_env, tmp_path):
+    """Lockstep (as fast as the graph goes): the recorder SIGSTOPped for 6 s of sim time falls
+    more than its 1000-message queues behind; stop_graph.sh exits 3 and names /heli/state and its gap."""
+    out = tmp_path / 'g'
+    pids = start_graph(ros_env, out, '--scenario', 'paper_attitude_gust', '--controller', 'smc',
+                       '--duration', '15')
+    wait_for(lambda: sim_time_s(out) >= 1.0, 'the run to start', out=out)
+    os.kill(pids['recorder'], signal.SIGSTOP)
+    t_stop = sim_time_s(out)
+    try:   # stopped for 6 s of sim time (1200 steps: more than its 1000-message queues)
+        wait_for(lambda: sim_time_s(out) >= t_stop + 6.0, 'sim time to move on', out=out)
+    finally:
+        os.kill(pids['recorder'], signal.SIGCONT)
+    wait_for(lambda: 'finished:' in log(out, 'heli_sim') or not alive(pids['heli_sim']),
+             'the simulator to finish', out=out)
+    res = stop_graph(ros_env, out)
+    text = res.stdout + res.stderr
+    steps = final(out)['step'] + 1
+    assert res.returncode == 3, text
+    assert 'the bag is incomplete' in text, text
+    m = re.search(r'/heli/state: (\d+) of (\d+) steps missing \(sim time ([0-9.]+)-([0-9.]+) s',
+                  text)
+    assert m and int(m.group(2)) == steps and int(m.group(1)) > 0, text
+    cov = json.loads((out / 'coverage.json').read_text())
+    assert not cov['complete'] and cov['topics']['/heli/state']['missing_steps'] == int(m.group(1))
+    print(f'starved recorder: {m.group(0)}')
+
+
+def test_realtime_readers_stopped_and_killed_do_not_delay_the_flight(ros_env, tmp_path):
+    """Realtime, 8 s: the recorder SIGSTOPped for 2 s, resumed, then SIGKILLed. The simulator's
+    publishes stay short (publish_max_ms, its own wall-clock measure of every step's publishes),
+    the run finishes without a watchdog or divergence, and after recover_bag.py the bag reaches
+    to within 1 s of sim time of the kill; the coverage check names what is missing after it."""
+    out = tmp_path / 'g'
+    pids = start_graph(ros_env, out, '--scenario', 'tuned_attitude_gust', '--controller',
+                       'feso_smc', '--mode', 'realtime', '--duration', '8')
+    wait_for(lambda: sim_time_s(out) >= 1.0, 'the run to start', out=out)
+    os.kill(pids['recorder'], signal.SIGSTOP)
+    time.sleep(2.0)
+    os.kill(pids['recorder'], signal.SIGCONT)
+    wait_for(lambda: sim_time_s(out) >= 5.0, 'sim time 5 s', out=out)
+    time.sleep(0.5)
+    t_kill = sim_time_s(out)
+    os.kill(pids['recorder'], signal.SIGKILL)
+    wait_for(lambda: 'finished:' in log(out, 'heli_sim') or 'stopped:' in log(out, 'heli_sim'),
+             'the simulator to finish', out=out)
+    status = final(out)
+    res = stop_graph(ros_env, out)
+    text = res.stdout + res.stderr
+    assert status['finished'] and status['error'] is None and status['failsafe'] is None, status
+    # a reader's full queue once cost the publisher ~0.5 ms per message and a late-joining
+    # transient-local reader tens of ms; the period is 5 ms (a loose guard: a busy machine
+    # without SCHED_FIFO can preempt the simulator inside a publish)
+    assert status['publish_max_ms'] < 10.0, status
+    assert res.returncode == 3 and '/heli/state:' in text, text
+    assert 'recover_bag.py' in text, text
+    rec = subprocess.run([sys.executable, str(WS / 'scripts' / 'recover_bag.py'), str(out / 'bag')],
+                         capture_output=True, text=True, env=ros_env, timeout=HANG_S)
+    assert rec.returncode == 0, rec.stdout + rec.stderr
+    with AnyReader([out / 'bag'], default_typestore=make_typestore()) as reader:
+        conns = [c for c in reader.connections if c.topic == '/heli/state']
+        last = max(t for _c, t, _r in reader.messages(connections=conns)) / 1e9
+    # t_kill is the last progress line before the kill (sim time moves on between): a lower bound
+    assert last >= t_kill - 1.0, (last, t_kill)
+    print(f'realtime: publish_max_ms {status["publish_max_ms"]:.2f}, slow_publishes '
+          f'{status["slow_publishes"]}, late {status["late_commands"]} of {status["commands"]}; '
+          f'recorder killed at sim >= {t_kill:.2f} s, recovered bag to {last:.3f} s')
+
+
+_DEFAULT_QOS_PUB = r'''
+import sys, time, rclpy
+from interfaces_pkg.msg import HeliState, RotorCommand
+rclpy.init()
+node = rclpy.create_node('hand_sender')
+cmd = node.create_publisher(RotorCommand, '/heli/rotor_cmd', 10)     # ros2 topic pub's QoS
+state = node.create_publisher(HeliState, '/heli/state', 10)
+deadline = time.monotonic() + 60
+while (cmd.get_subscription_count() < 1 or state.get_subscription_count() < 1) and \
+        time.monotonic() < deadline:
+    time.sleep(0.05)
+time.sleep(1.0)
+for k in range(5):
+    c = RotorCommand(); c.header.frame_id = 'hand'; c.state_step = 900 + k
+    c.inputs.collective = 0.123
+    cmd.publish(c)
+    s = HeliState(); s.header.frame_id = 'spoof'; s.step = 700 + k
+    state.publish(s)
+    time.sleep(0.05)
+time.sleep(1.0)
+print('sent', flush=True)
+'''
+
+
+def test_default_qos_publishers_are_recorded(ros_env, procs, tmp_path):
+    """A command and a state sent with the ROS default QoS (reliable, volatile, depth 10) reach
+    the bag: the recorder's /heli/rotor_cmd has a volatile subscription beside its transient-local
+    one, its /heli/state is volatile; each message is written once."""
+    bag = tmp_path / 'bag'
+    rec = procs.python('recorder', ['-m', 'heli_sim_pkg.recorder_node', '--ros-args', '-p',
+                                    f'output:={bag}'], ros_env)
+    wait_for(lambda: 'recorder ready' in procs.output(rec), 'recorder ready')
+    pub = procs.python('hand_sender', ['-c', _DEFAULT_QOS_PUB], ros_env)
+    assert pub.wait(HANG_S) == 0, procs.output(pub)
+    assert procs.stop(rec) == 0
+    text = rec.log_path.read_text()
+    assert 'incompatible QoS' not in text, text
+    from rclpy.serialization import deserialize_message
+    from interfaces_pkg.msg import HeliState, RotorCommand
+    got = {'/heli/rotor_cmd': [], '/heli/state': []}
+    with AnyReader([bag], default_typestore=make_typestore()) as reader:
+        for conn, _t, raw in reader.messages():
+            if conn.topic in got:
+                got[conn.topic].append(bytes(raw))
+    cmds = [deserialize_message(r, RotorCommand) for r in got['/heli/rotor_cmd']]
+    sts = [deserialize_message(r, HeliState) for r in got['/heli/state']]
+    assert [c.state_step for c in cmds] == [900, 901, 902, 903, 904]
+    assert all(c.header.frame_id == 'hand' and abs(c.inputs.collective - 0.123) < 1e-12
+               for c in cmds)
+    assert [s.step for s in sts] == [700, 701, 702, 703, 704]
+
+
+_ECHO = r'''
+import rclpy
+from interfaces_pkg.msg import HeliState
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
+rclpy.init()
+node = rclpy.create_node('echo_like_reader')      # what ros2 topic echo subscribes with
+subs = [node.create_subscription(t, n, lambda m: None, 10) for t, n in
+        ((HeliState, '/heli/state'), (HeliState, '/heli/state_estimate'),
+         (Odometry, '/heli/odom'), (Clock, '/clock'))]
+print('reading', flush=True)
+rclpy.spin(node)
+'''
+
+
+def test_sigint_to_every_node_at_once_exits_0_within_5_s_with_the_final_status(ros_env, procs,
+                                                                                tmp_path):
+    """ros2 launch's Ctrl-C: SIGINT to every node of a realtime graph in the same moment (this
+    test is their parent, as launch is), after a reader of four of the simulator's topics died
+    without a word (SIGKILL: it stays matched until its lease ends and never acknowledges). The
+    simulator waited up to 5 s per publisher for it (issue 23 item 10); now 2 s in all, and its
+    final status is logged first. Every node exits 0 within 5 s; the recorder's figure is timed
+    from the signal."""
+    from heli_sim_pkg.experiment import prepare_graph
+    from heli_sim_pkg.scenario import load_scenario
+    out = tmp_path / 'g'
+    graph = prepare_graph(load_scenario('tuned_attitude_gust'), 'feso_smc', 'realtime', out,
+                          duration_s=0.0, run_id='rtfaults')
+    graph.env = dict(ros_env)
+    try:
+        graph.start_all()
+        echo = procs.python('echo', ['-c', _ECHO], ros_env)
+        wait_for(lambda: 'reading' in procs.output(echo) and sim_time_s(out) >= 2.0,
+                 'the run to start', out=out)
+        time.sleep(1.0)                       # matched by now (the reader was up before)
+        os.killpg(echo.pid, signal.SIGKILL)
+        time.sleep(0.5)
+        t0 = time.monotonic()
+        for proc in graph.procs.values():
+            os.killpg(proc.pid, signal.SIGINT)
+        exits, codes = {}, {}
+        while len(exits) < len(graph.procs) and time.monotonic() - t0 < 15.0:
+            for node, proc in graph.procs.items():
+                if node not in exits and proc.poll() is not None:
+                    exits[node], codes[node] = time.monotonic() - t0, proc.returncode
+            time.sleep(0.02)
+    finally:
+        graph.stop_all()
+    assert set(exits) == set(graph.procs), exits
+    assert codes == {n: 0 for n in graph.procs}, (codes, {n: log(out, n)[-1500:] for n in codes})
+    assert max(exits.values()) < 5.0, exits
+    status = final(out)
+    assert status['error'] is None and not status['finished'], status
+    m = re.search(r'stopped ([0-9.]+) s after the stop signal arrived', log(out, 'recorder'))
+    assert m and float(m.group(1)) <= exits['recorder'] + 0.05, (m, exits)
+    print('exit after SIGINT to all (s): ' + ', '.join(f'{n} {t:.2f}' for n, t in exits.items()))
