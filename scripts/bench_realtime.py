@@ -1,23 +1,31 @@
 #!/usr/bin/env python3
-"""Realtime graph benchmark: the late-command rate at 200 Hz, idle and with one core kept busy.
+"""Realtime graph benchmark: late commands and bag coverage at 200 Hz, idle, with one core kept
+busy, and with processes joining and leaving the domain.
 
     scripts/bench_realtime.py [--scenario tuned_figure8] [--controller feso_smc [smc ...]]
-                              [--gains NAME] [--duration 20] [--cases idle busy]
-                              [--command-timeout 0.05] [--out DIR]
+                              [--gains NAME] [--duration 20] [--cases idle busy join]
+                              [--no-record] [--command-timeout 0.05] [--out DIR]
 
-Runs the real node graph (every node its own process, no recorder) in realtime twice for
-``--duration`` s of sim time: once as it is, once beside a ``python -c 'while True: pass'``
-process (bounded: it ends by itself after the run's time plus a margin, and is killed after
-the run). Prints, per run: commands applied, late commands (answers to an older state than the
-last published) and their rate, watchdog-missed steps, the failsafe state, the real-time factor
-and whether the flight diverged, and once the priority every node got (docs/graph.md, "Realtime
-protocol": SCHED_FIFO tiers where allowed; ``HELI_REALTIME_PRIORITY=nice|none`` asks for less).
-Not a test: the figures depend on the machine and its load.
+Runs the real node graph (every node its own process, recorded unless ``--no-record``) in
+realtime for ``--duration`` s of sim time per case: ``idle`` as the machine is; ``busy`` beside
+a ``python -c 'while True: pass'`` process (bounded: it ends by itself after the run's time plus
+a margin, and is killed after the run); ``join``: every 2 s a new process joins the domain with
+the readers ``ros2 topic echo`` makes (reliable, transient-local, matching the publishers, on
+/heli/state and /heli/odom) and leaves 1.5 s later (SIGINT). Prints first a host probe (CPU,
+cores, load average, how much of a core a busy loop gets, the 99th percentile of a 1-ms sleep's
+overshoot), then per run: commands applied, late commands (answers to an older state than the
+last published) and their rate, watchdog-missed steps, the simulator's longest step of
+publishes (``publish_max_ms``) and its steps over 2 ms, the failsafe state, the real-time factor,
+whether the flight diverged, and the bag's coverage (experiment.check_coverage: the states
+recorded of the steps flown), and once the priority every node got (docs/graph.md, "Realtime
+protocol"; ``HELI_REALTIME_PRIORITY=nice|none`` asks for less). Not a test: the figures depend
+on the machine and its load.
 """
 import argparse
 import json
 import os
 import pathlib
+import signal
 import subprocess
 import sys
 import tempfile
@@ -26,28 +34,100 @@ import time
 WS = pathlib.Path(__file__).resolve().parents[1]
 
 
-def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy):
-    from heli_sim_pkg.experiment import final_status, prepare_graph
+_JOINER = r'''
+import rclpy
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from interfaces_pkg.msg import HeliState
+from nav_msgs.msg import Odometry
+rclpy.init()
+node = rclpy.create_node('bench_joiner')
+qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                 durability=DurabilityPolicy.TRANSIENT_LOCAL)
+subs = [node.create_subscription(t, n, lambda m: None, qos) for t, n in
+        ((HeliState, '/heli/state'), (Odometry, '/heli/odom'))]
+try:
+    rclpy.spin(node)
+except KeyboardInterrupt:
+    pass
+'''
+
+
+def host_probe():
+    """One line about the host: CPU model, cores, load average, the share of a core a busy loop
+    gets over 0.5 s, and the 99th percentile of a 1-ms sleep's overshoot (200 sleeps)."""
+    model = '?'
+    try:
+        model = next(ln.split(':', 1)[1].strip() for ln in open('/proc/cpuinfo')
+                     if ln.startswith('model name'))
+    except (OSError, StopIteration):
+        pass
+    w0, c0 = time.monotonic(), time.process_time()
+    while time.monotonic() - w0 < 0.5:
+        pass
+    share = (time.process_time() - c0) / (time.monotonic() - w0)
+    over = []
+    for _ in range(200):
+        t = time.monotonic()
+        time.sleep(0.001)
+        over.append(time.monotonic() - t - 0.001)
+    over.sort()
+    la = os.getloadavg()
+    return (f'host: {model}, {os.cpu_count()} cores, load average {la[0]:.1f} {la[1]:.1f} '
+            f'{la[2]:.1f}, a busy loop got {100 * share:.0f} % of a core, 1-ms sleep overshoot '
+            f'p99 {over[int(0.99 * len(over)) - 1] * 1e3:.2f} ms')
+
+
+def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy, join=False,
+             record=True):
+    from heli_sim_pkg.experiment import check_coverage, final_status, prepare_graph
 
     out_dir = pathlib.Path(out_dir)
     burner = None
+    joiners = []
+    coverage = None
     if busy:
         code = f'import time\nend = time.monotonic() + {duration_s + 120.0}\nwhile time.monotonic() < end: pass'
         burner = subprocess.Popen([sys.executable, '-c', code])
     try:
-        graph = prepare_graph(scenario, controller, 'realtime', out_dir, record=False,
+        graph = prepare_graph(scenario, controller, 'realtime', out_dir, record=record,
                               duration_s=duration_s)
-        graph.start_all(record=False)
+        graph.start_all(record=record)
         priorities = dict(graph.priorities)
         sim = graph.procs['heli_sim']
         deadline = time.monotonic() + duration_s * 5 + 180.0   # hang guard
+        next_join = None
         while sim.poll() is None and time.monotonic() < deadline and not graph.dead():
-            time.sleep(0.2)
+            if join and 'progress:' in graph.log_text('heli_sim'):
+                now = time.monotonic()
+                for p in joiners:
+                    if p.poll() is None and now - p.t0 >= 1.5:
+                        p.send_signal(signal.SIGINT)
+                if next_join is None or now >= next_join:
+                    p = subprocess.Popen([sys.executable, '-c', _JOINER],
+                                         stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                    p.t0 = now
+                    joiners.append(p)
+                    next_join = now + 2.0
+            time.sleep(0.1)
         graph.stop_all()
+        if record:
+            lines = []
+            ok = check_coverage(out_dir, echo=lines.append, prog='bench_realtime')
+            coverage = {'complete': ok, 'lines': lines}
+            try:
+                cov = json.loads((out_dir / 'coverage.json').read_text())
+                st = cov['topics']['/heli/state']
+                coverage['states'] = f'{cov["steps"] - st["missing_steps"]}/{cov["steps"]}'
+            except (OSError, KeyError, ValueError):
+                coverage['states'] = '?'
     finally:
         if burner is not None:
             burner.kill()
             burner.wait()
+        for p in joiners:
+            if p.poll() is None:
+                p.kill()
+            p.wait()
     log = (out_dir / 'logs' / 'heli_sim.log').read_text(errors='replace')
     status = final_status(out_dir)
     if status is None:   # stopped with an error: no finished line; take the last progress line
@@ -63,6 +143,8 @@ def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy)
                               missed_commands=int(m.group(3)), late_commands=int(m.group(4)),
                               commands=round(float(m.group(1)) * 200))
     status['priorities'] = priorities
+    status['coverage'] = coverage
+    status['joiners'] = len(joiners)
     return status
 
 
@@ -71,8 +153,11 @@ def main(argv=None):
     ap.add_argument('--scenario', default='tuned_figure8')
     ap.add_argument('--controller', nargs='+', default=['feso_smc'],
                     help='controller type(s); each is run in every case')
-    ap.add_argument('--cases', nargs='+', choices=('idle', 'busy'), default=['idle', 'busy'],
-                    help="'idle' as the machine is, 'busy' beside a process that keeps one core busy")
+    ap.add_argument('--cases', nargs='+', choices=('idle', 'busy', 'join'),
+                    default=['idle', 'busy', 'join'],
+                    help="'idle' as the machine is, 'busy' beside a process that keeps one core "
+                         "busy, 'join' with a process joining the domain every 2 s")
+    ap.add_argument('--no-record', action='store_true', help='run without the recorder')
     ap.add_argument('--gains', default=None,
                     help="gain set instead of the scenario's (e.g. optuna6r on realistic_figure8)")
     ap.add_argument('--duration', type=float, default=20.0, help='sim seconds per run')
@@ -97,6 +182,7 @@ def main(argv=None):
             ap.error(f'--gains: expected one of {", ".join(known_gain_sets())}, got {opts.gains!r}')
         scenario = dataclasses.replace(scenario, gains=opts.gains)
     base = pathlib.Path(opts.out or tempfile.mkdtemp(prefix='bench_realtime_'))
+    print(host_probe(), flush=True)
     print(f'bench_realtime: {scenario.name} (gains {scenario.gains}), {" ".join(opts.controller)}, '
           f'{opts.duration:g} s per run, '
           f'{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}, '
@@ -116,20 +202,30 @@ def main(argv=None):
         busy = case == 'busy'
         # one directory per run (k): a controller or case given twice must not share one
         st = run_once(scenario, controller, opts.duration, opts.command_timeout,
-                      base / f'{k:02d}_{controller}_{case}', busy)
+                      base / f'{k:02d}_{controller}_{case}', busy, join=case == 'join',
+                      record=not opts.no_record)
         cmds = st.get('commands', 0) or 0   # after an error: ~ the steps flown (200 Hz)
         late = st.get('late_commands', 0) or 0
-        rows.append((controller, busy, st))
+        rows.append((controller, case, st))
         if k == 0:
             print('  realtime priorities: ' + ', '.join(f'{n} {p}' for n, p in
                                                        st['priorities'].items()), flush=True)
-        print(f'  {controller:14s} {"one core busy" if busy else "idle         "}: commands '
+        label = {'idle': 'idle', 'busy': 'one core busy', 'join': f'{st["joiners"]} joined'}[case]
+        cov = st.get('coverage')
+        cov_text = 'not recorded' if cov is None else (
+            f'bag states {cov.get("states")} ' + ('complete' if cov['complete'] else
+                                                  'INCOMPLETE' if cov['complete'] is False
+                                                  else 'not checked'))
+        print(f'  {controller:14s} {label:13s}: commands '
               f'{cmds}, late {late} ({100.0 * late / max(cmds, 1):.2f} %), missed '
-              f'{st.get("missed_commands")}, failsafe {st.get("failsafe")}, real-time factor '
-              f'{st.get("realtime_factor", 0):.3f}, sim {st.get("sim_time_s", 0):.2f} s, '
-              f'error {st.get("error")}, load {os.getloadavg()[0]:.1f}', flush=True)
+              f'{st.get("missed_commands")}, publish max {st.get("publish_max_ms", 0):.2f} ms '
+              f'({st.get("slow_publishes")} > 2 ms), failsafe {st.get("failsafe")}, real-time '
+              f'factor {st.get("realtime_factor", 0):.3f}, sim {st.get("sim_time_s", 0):.2f} s, '
+              f'error {st.get("error")}, {cov_text}, load {os.getloadavg()[0]:.1f}', flush=True)
+        if cov is not None and cov['complete'] is False:
+            print('\n'.join('      ' + ln for ln in cov['lines'][1:6]), flush=True)
     (base / 'bench_realtime.json').write_text(json.dumps(
-        [{'controller': c, 'busy_core': b, 'status': s} for c, b, s in rows], indent=1,
+        [{'controller': c, 'case': b, 'status': s} for c, b, s in rows], indent=1,
         default=str))
     return 0
 

@@ -487,8 +487,9 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
         echo(f'{prog}: bag complete: every recorded topic covers the {cov["steps"]} steps flown '
              f'({sum(c["messages"] for c in cov["topics"].values())} messages checked)')
         return True
-    echo(f'{prog}: ERROR: the bag is incomplete: the recorder lost messages of the steps flown '
-         f'(0..{cov["steps"] - 1}; docs/recording.md, "Coverage check"):')
+    echo(f'{prog}: ERROR: the bag is incomplete: messages of the steps flown (0..{cov["steps"] - 1}) '
+         'are missing (a per-step topic of the simulator: not recorded; another topic: not '
+         'recorded, or not sent by a stalled node; docs/recording.md, "Coverage check"):')
     for line in cov['problems']:
         echo(f'  {line}')
     from .bag import unfinished_splits
