@@ -471,7 +471,8 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
             return False
         return None
     status = final_status(out_dir)
-    if status is None or status.get('step') is None:
+    last = None if status is None else status.get('published_step', status.get('step'))
+    if last is None:
         echo(f'{prog}: bag coverage not checked: no final status in {out_dir / "logs" / "heli_sim.log"}')
         return None
     try:
@@ -481,7 +482,7 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
     except (OSError, KeyError, TypeError, ValueError) as exc:
         echo(f'{prog}: ERROR: bag coverage cannot be checked: {exc}')
         return False
-    cov = topic_coverage(stamps, round(1e9 / rate), int(status['step']))
+    cov = topic_coverage(stamps, round(1e9 / rate), int(last))
     (out_dir / 'coverage.json').write_text(json.dumps(cov, indent=1))
     if cov['complete']:
         echo(f'{prog}: bag complete: every recorded topic covers the {cov["steps"]} steps flown '

@@ -287,6 +287,7 @@ class HeliSimNode(Node):
         clock = ClockMsg()
         graph.set_stamp(clock.clock, out['stamp_ns'])
         self.pub_clock.publish(clock)
+        self.last_published_step = self.sim.step
         return state
 
     def resend_state(self, state):
@@ -307,6 +308,9 @@ class HeliSimNode(Node):
         data = {'node': 'heli_sim', 'mode': self.mode, 'step': self.sim.step, 'sim_time_s': sim_s,
                 'wall_time_s': wall, 'realtime_factor': (sim_s / wall) if wall > 0 else 0.0,
                 'finished': self.finished, 'error': self.error, 'run_id': self.run_id,
+                # the last state sent (lockstep stopped by a signal has advanced one further):
+                # the end-of-run coverage check counts the bag's steps up to it
+                'published_step': getattr(self, 'last_published_step', None),
                 'failsafe': self.failsafe}
         data.update(self.sim.counters)
         data.update(self.counters)
