@@ -241,3 +241,38 @@ def test_lean_executor_takes_one_message_per_pass_or_drains_them_in_order(ros_en
     assert res.returncode == 0, res.stderr
     assert 'one a0,b0 five a0,b0,a1,b1,a2,b2,a3 all a0,b0,a1,b1,a2,b2,a3,b3' in res.stdout, res.stdout + res.stderr
     assert 'latest a0,a1,a2,a3,c3 conflated 3' in res.stdout, res.stdout + res.stderr
+
+
+LEAN_UNTIL = r'''
+import time, rclpy, heli_graph as graph
+from std_msgs.msg import String
+rclpy.init()
+node = rclpy.create_node('lean_until')
+got = []
+sub = node.create_subscription(String, '/lean_u', lambda m, info: got.append((m.data, info)),
+                               graph.graph_qos())
+sub.heli_with_info = True
+pub = node.create_publisher(String, '/lean_u', graph.graph_qos())
+deadline = time.monotonic() + 30
+while pub.get_subscription_count() < 1 and time.monotonic() < deadline:
+    time.sleep(0.05)
+for k in range(250):
+    pub.publish(String(data=f'u{k}'))
+time.sleep(1.0)
+graph.LeanExecutor(node, drain=1000, until=lambda: len(got) >= 150).spin_once(5.0)
+n_until = len(got)
+graph.LeanExecutor(node, drain=1000).spin_once(5.0)
+seqs = [info['publication_sequence_number'] for _, info in got]
+print('until', n_until, 'all', len(got), 'seq', seqs == list(range(1, 251)),
+      'src', all(info['source_timestamp'] > 0 for _, info in got))
+'''
+
+
+def test_lean_executor_drain_ends_on_until_and_passes_message_info(ros_env):
+    """The recorder's stop signal ends a drained pass early (looked at every DRAIN_CHECK = 100
+    messages), and a subscription marked heli_with_info gets rmw's message info (the recorder
+    recognises a dual topic's second copy by its source timestamp and sequence number)."""
+    res = subprocess.run([sys.executable, '-c', LEAN_UNTIL], env=ros_env, capture_output=True,
+                         text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert 'until 200 all 250 seq True src True' in res.stdout, res.stdout + res.stderr
