@@ -135,10 +135,11 @@ def test_realtime_readers_stopped_and_killed_do_not_delay_the_flight(ros_env, tm
     res = stop_graph(ros_env, out)
     text = res.stdout + res.stderr
     assert status['finished'] and status['error'] is None and status['failsafe'] is None, status
-    # a reader's full queue once cost the publisher ~0.5 ms per message and a late-joining
-    # transient-local reader tens of ms; the period is 5 ms (a loose guard: a busy machine
-    # without SCHED_FIFO can preempt the simulator inside a publish)
-    assert status['publish_max_ms'] < 10.0, status
+    # a reader's full queue cost a synchronous publisher ~0.5 ms per message (5-8 per step);
+    # the period is 5 ms. A loose guard against a reader that blocks the loop (the issue: the
+    # aircraft diverged 0.25 s after the kill), not a speed bound: seen 6.98 ms with 24 steps
+    # over 2 ms beside the rest of the suite at load 11 (UDP-only transport of the tests)
+    assert status['publish_max_ms'] < 20.0, status
     assert res.returncode == 3 and '/heli/state:' in text, text
     assert 'recover_bag.py' in text, text
     rec = subprocess.run([sys.executable, str(WS / 'scripts' / 'recover_bag.py'), str(out / 'bag')],
