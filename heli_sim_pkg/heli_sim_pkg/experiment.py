@@ -483,14 +483,26 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
         echo(f'{prog}: ERROR: bag coverage cannot be checked: {exc}')
         return False
     cov = topic_coverage(stamps, round(1e9 / rate), int(last))
+    mode = params['heli_sim']['ros__parameters'].get('mode', 'lockstep')
     (out_dir / 'coverage.json').write_text(json.dumps(cov, indent=1))
     if cov['complete']:
         echo(f'{prog}: bag complete: every recorded topic covers the {cov["steps"]} steps flown '
              f'({sum(c["messages"] for c in cov["topics"].values())} messages checked)')
         return True
+    from .bag import STEP_TOPICS
+    if mode == 'realtime' and not any(cov['topics'][t]['gaps_s'] for t in STEP_TOPICS
+                                      if t in cov['topics']):
+        # every state recorded: the recorder kept up (its queues would have lost states too);
+        # a realtime node that is starved answers only the newest state, so this is its silence
+        echo(f'{prog}: WARNING: the recorder got every state of the {cov["steps"]} steps flown, '
+             'but these nodes\' topics were silent (realtime: a node starved of CPU answers the '
+             'newest state only; docs/recording.md, "Coverage check"):')
+        for line in cov['problems']:
+            echo(f'  {line}')
+        return True
     echo(f'{prog}: ERROR: the bag is incomplete: messages of the steps flown (0..{cov["steps"] - 1}) '
-         'are missing (a per-step topic of the simulator: not recorded; another topic: not '
-         'recorded, or not sent by a stalled node; docs/recording.md, "Coverage check"):')
+         'are missing (not recorded; in realtime a node\'s topic may also not have been sent; '
+         'docs/recording.md, "Coverage check"):')
     for line in cov['problems']:
         echo(f'  {line}')
     from .bag import unfinished_splits
