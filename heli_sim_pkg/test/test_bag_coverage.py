@@ -72,3 +72,48 @@ def test_bag_stamps_reads_a_written_bag_and_names_an_unreadable_one(tmp_path):
     assert got['/clock'] == [k * STEP for k in range(100)]
     with pytest.raises(ValueError, match='cannot read the bag to check its coverage'):
         bag_stamps(tmp_path / 'nothing')
+
+
+def _run_dir(tmp_path, mode, drop_cmd=(), drop_state=()):
+    """A run directory as run_experiment leaves it: params.yaml, the simulator's final status,
+    a bag (payloads are placeholders: the check reads timestamps only)."""
+    import json
+    import yaml
+    from heli_sim_pkg.bag import make_typestore
+    out = tmp_path / mode
+    (out / 'logs').mkdir(parents=True)
+    (out / 'params.yaml').write_text(yaml.safe_dump(
+        {'heli_sim': {'ros__parameters': {'mode': mode, 'state_rate_hz': 200.0}}}))
+    (out / 'logs' / 'heli_sim.log').write_text(
+        '[INFO] [1.0] [heli_sim]: finished: ' + json.dumps({'step': 399, 'published_step': 399}))
+    topics = {t: GRAPH_TOPICS[t] for t in ('/heli/state', '/heli/state_estimate', '/heli/odom',
+                                           '/clock', '/heli/rotor_cmd')}
+    ts = make_typestore()
+    with SplitBagWriter(out / 'bag', topics=topics, typestore=ts) as w:
+        for k in range(400):
+            for t in topics:
+                if (t == '/heli/rotor_cmd' and k in drop_cmd) or (t == '/heli/state' and
+                                                                  k in drop_state):
+                    continue
+                w.write(t, k * STEP, b'\x00\x01\x00\x00' + bytes(8))
+    return out
+
+
+@pytest.mark.parametrize('mode, expect, word', [('lockstep', False, 'ERROR'),
+                                                ('realtime', True, 'WARNING')])
+def test_check_coverage_a_node_silence_is_an_error_in_lockstep_a_warning_in_realtime(
+        tmp_path, mode, expect, word):
+    from heli_sim_pkg.experiment import check_coverage
+    out = _run_dir(tmp_path, mode, drop_cmd=range(100, 150))
+    lines = []
+    assert check_coverage(out, echo=lines.append, prog='t') is expect
+    assert lines[0].startswith(f't: {word}:'), lines
+    assert '/heli/rotor_cmd: no message over sim time 0.495-0.750 s' in '\n'.join(lines)
+
+
+def test_check_coverage_a_missing_state_is_an_error_in_realtime_too(tmp_path):
+    from heli_sim_pkg.experiment import check_coverage
+    out = _run_dir(tmp_path, 'realtime', drop_state=[7])
+    lines = []
+    assert check_coverage(out, echo=lines.append, prog='t') is False
+    assert '/heli/state: 1 of 400 steps missing (sim time 0.035-0.035 s)' in '\n'.join(lines)
