@@ -42,7 +42,7 @@ from nav_msgs.msg import Odometry
 rclpy.init()
 node = rclpy.create_node('bench_joiner')
 qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=10, reliability=ReliabilityPolicy.RELIABLE,
-                 durability=DurabilityPolicy.TRANSIENT_LOCAL)
+                 durability=DurabilityPolicy.%s)
 subs = [node.create_subscription(t, n, lambda m: None, qos) for t, n in
         ((HeliState, '/heli/state'), (Odometry, '/heli/odom'))]
 try:
@@ -78,7 +78,7 @@ def host_probe():
 
 
 def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy, join=False,
-             record=True):
+             record=True, join_durability='TRANSIENT_LOCAL'):
     from heli_sim_pkg.experiment import check_coverage, final_status, prepare_graph
 
     out_dir = pathlib.Path(out_dir)
@@ -103,7 +103,7 @@ def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy,
                     if p.poll() is None and now - p.t0 >= 1.5:
                         p.send_signal(signal.SIGINT)
                 if next_join is None or now >= next_join:
-                    p = subprocess.Popen([sys.executable, '-c', _JOINER],
+                    p = subprocess.Popen([sys.executable, '-c', _JOINER % join_durability],
                                          stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
                     p.t0 = now
                     joiners.append(p)
@@ -158,6 +158,11 @@ def main(argv=None):
                     help="'idle' as the machine is, 'busy' beside a process that keeps one core "
                          "busy, 'join' with a process joining the domain every 2 s")
     ap.add_argument('--no-record', action='store_true', help='run without the recorder')
+    ap.add_argument('--join-durability', choices=('transient_local', 'volatile'),
+                    default='transient_local',
+                    help="the joining processes' readers: as ros2 topic echo (transient_local, "
+                         "the default: the publishers replay their history to each) or volatile "
+                         "(echo --qos-durability volatile)")
     ap.add_argument('--gains', default=None,
                     help="gain set instead of the scenario's (e.g. optuna6r on realistic_figure8)")
     ap.add_argument('--duration', type=float, default=20.0, help='sim seconds per run')
@@ -203,7 +208,8 @@ def main(argv=None):
         # one directory per run (k): a controller or case given twice must not share one
         st = run_once(scenario, controller, opts.duration, opts.command_timeout,
                       base / f'{k:02d}_{controller}_{case}', busy, join=case == 'join',
-                      record=not opts.no_record)
+                      record=not opts.no_record,
+                      join_durability=opts.join_durability.upper())
         cmds = st.get('commands', 0) or 0   # after an error: ~ the steps flown (200 Hz)
         late = st.get('late_commands', 0) or 0
         rows.append((controller, case, st))
