@@ -118,6 +118,7 @@ def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy,
                 cov = json.loads((out_dir / 'coverage.json').read_text())
                 st = cov['topics']['/heli/state']
                 coverage['states'] = f'{cov["steps"] - st["missing_steps"]}/{cov["steps"]}'
+                coverage['every_topic'] = cov['complete']
             except (OSError, KeyError, ValueError):
                 coverage['states'] = '?'
     finally:
@@ -219,16 +220,17 @@ def main(argv=None):
         label = {'idle': 'idle', 'busy': 'one core busy', 'join': f'{st["joiners"]} joined'}[case]
         cov = st.get('coverage')
         cov_text = 'not recorded' if cov is None else (
-            f'bag states {cov.get("states")} ' + ('complete' if cov['complete'] else
-                                                  'INCOMPLETE' if cov['complete'] is False
-                                                  else 'not checked'))
+            f'bag states {cov.get("states")} ' + (
+                'INCOMPLETE' if cov['complete'] is False else 'not checked'
+                if cov['complete'] is None else 'complete' if cov.get('every_topic')
+                else 'complete, a node\'s topic silent (warning)'))
         print(f'  {controller:14s} {label:13s}: commands '
               f'{cmds}, late {late} ({100.0 * late / max(cmds, 1):.2f} %), missed '
               f'{st.get("missed_commands")}, publish max {st.get("publish_max_ms", 0):.2f} ms '
               f'({st.get("slow_publishes")} > 2 ms), failsafe {st.get("failsafe")}, real-time '
               f'factor {st.get("realtime_factor", 0):.3f}, sim {st.get("sim_time_s", 0):.2f} s, '
               f'error {st.get("error")}, {cov_text}, load {os.getloadavg()[0]:.1f}', flush=True)
-        if cov is not None and cov['complete'] is False:
+        if cov is not None and cov['complete'] is not None and not cov.get('every_topic'):
             print('\n'.join('      ' + ln for ln in cov['lines'][1:6]), flush=True)
     (base / 'bench_realtime.json').write_text(json.dumps(
         [{'controller': c, 'case': b, 'status': s} for c, b, s in rows], indent=1,
