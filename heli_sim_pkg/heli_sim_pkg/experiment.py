@@ -34,7 +34,24 @@ MODES = ('lockstep', 'realtime')
 # The recorder is off the lockstep chain: at a lower priority it takes the CPU the chain leaves
 # idle while it waits for answers, and catches up from the publishers' history (depth 1000).
 RECORDER_NICE = 10
+RECORDER_FIFO = 20
+"""Realtime: the recorder's SCHED_FIFO level, below every flight node's (40-70) and above every
+normal process: at nice 10 it got 6 s of CPU in 75 s on a loaded machine and its bag held 30 %
+of the states (issue 23); it needs ~10-15 % of a core at 200 Hz. Lockstep keeps nice 10 (no
+deadline; it catches up from its queue while the chain waits)."""
+REALTIME_ENV = {'RMW_FASTRTPS_PUBLICATION_MODE': 'ASYNCHRONOUS'}
+"""Realtime flight nodes (not the recorder): rmw_fastrtps hands each message to Fast DDS's
+sending thread instead of sending it in ``publish()``, so a reader whose queue is full (SIGSTOP,
+SIGKILL: the writer keeps it until its lease ends) costs that thread, not the control loop
+(docs/recording.md, "Faults stay where they happen"). Not set where the environment sets it."""
+RECORDER_IDLE_S = 0.3
+"""Before the recorder's SIGINT at the end of a run: it is left to take what is queued until its
+CPU time grows by less than 2 % over this long (at most RECORDER_CATCH_UP_S)."""
+RECORDER_CATCH_UP_S = 15.0
 RECORDER_HANG_S = 60.0   # a recorder silent this long is restarted once (Graph._start_recorder)
+EXIT_INCOMPLETE_BAG = 3
+"""Exit status of run_experiment.sh / stop_graph.sh when the run's bag misses messages of the steps
+flown (:func:`check_coverage`; docs/recording.md, "Coverage check")."""
 # The lock of the domain this run claimed (choose_domain): handed to every node process, so that
 # a background graph holds its domain until its last node exits.
 _DOMAIN_LOCK = []
@@ -252,8 +269,11 @@ class Graph:
         what = ['composed', ','.join(COMPOSED[node])] if node in COMPOSED else [node]
         cmd = ['bash', str(workspace() / 'scripts' / 'node.sh'), *what, '--ros-args',
                '--params-file', str(self.params_file)]
+        env = self.env
+        if self.mode == 'realtime' and node != 'recorder':
+            env = dict(REALTIME_ENV, **self.env)
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                env=self.env, start_new_session=True,
+                                env=env, start_new_session=True,
                                 pass_fds=tuple(fh.fileno() for fh in _DOMAIN_LOCK),
                                 preexec_fn=(lambda: _set_priority(fifo, nice))
                                 if (nice or fifo) else None)
@@ -307,7 +327,7 @@ class Graph:
             notes.append(f'{prog}: removed {len(self.shm_removed)} abandoned Fast DDS shared-memory '
                          f'file(s) left by a killed process ({", ".join(self.shm_removed)})')
         if self.mode == 'realtime':
-            got = ', '.join(f'{n} {self.priorities.get(n)}' for n in NODES[1:] if n in self.procs)
+            got = ', '.join(f'{n} {self.priorities.get(n)}' for n in NODES if n in self.procs)
             notes.append(f'{prog}: realtime priorities: {got}')
         if self.priority_refused:
             notes.append(f'{prog}: {", ".join(self.priority_refused)}: less than the asked '
@@ -322,8 +342,11 @@ class Graph:
         start-up watchdog wrote, kept as ``recorder.hung.log``). Seen in clean-clone test runs,
         about once per full run: a recorder that stayed silent until it was killed, on a quiet
         machine (docs/testing.md). A recorder that exits with an error is not retried."""
+        fifo = None
+        if self.mode == 'realtime' and realtime_priority_policy(self.env) == 'fifo':
+            fifo = RECORDER_FIFO
         for attempt in (1, 2):
-            self.start('recorder', nice=RECORDER_NICE)
+            self.start('recorder', nice=RECORDER_NICE, fifo=fifo)
             # a hang guard, not a speed bound: a recorder at nice 10 on a saturated machine has
             # been seen to take tens of seconds (clean-clone run beside other test runs)
             wait = RECORDER_HANG_S if attempt == 1 else 2 * RECORDER_HANG_S
@@ -390,7 +413,33 @@ class Graph:
 
     def stop_all(self):
         for node in reversed(list(self.procs)):     # the simulator first, the recorder last
+            if node == 'recorder':
+                recorder_catch_up(self.procs[node].pid)
             self.stop(node)
+
+
+def _cpu_s(pid):
+    try:
+        fields = pathlib.Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+    except (OSError, IndexError):
+        return None
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+
+def recorder_catch_up(pid, idle_s=RECORDER_IDLE_S, most_s=RECORDER_CATCH_UP_S):
+    """Wait (at most ``most_s``) until the recorder ``pid`` is idle: its CPU time grew by less
+    than 2 % of ``idle_s`` over ``idle_s``. Called once every other node has stopped: what is
+    still queued for it is final, and its SIGINT drain (0.5 s) would cut a longer backlog.
+    Returns the seconds waited."""
+    t0 = time.monotonic()
+    last = _cpu_s(pid)
+    while last is not None and time.monotonic() - t0 < most_s:
+        time.sleep(idle_s)
+        now = _cpu_s(pid)
+        if now is None or now - last < 0.02 * idle_s:
+            break
+        last = now
+    return time.monotonic() - t0
 
 
 def final_status(out_dir):
@@ -401,6 +450,66 @@ def final_status(out_dir):
     if not lines:
         return None
     return json.loads(lines[-1][lines[-1].index('finished:') + len('finished:'):])
+
+
+def check_coverage(out_dir, echo=print, prog='run_experiment'):
+    """Check the run's bag against the steps the simulator flew (its final status); print the result.
+
+    Every per-step topic of the simulator must hold every step 0 .. the final ``step``; the other
+    recorded topics must have no silence longer than :data:`heli_sim_pkg.bag.GAP_MIN_S` or 5 of
+    their periods (:func:`heli_sim_pkg.bag.topic_coverage`). Returns True (complete), False (an
+    error was printed, naming each incomplete topic and its sim-time gaps) or None (nothing to
+    check: no bag, or no final status in ``OUT/logs/heli_sim.log``, which is said).
+    """
+    from .bag import bag_stamps, topic_coverage
+    out_dir = pathlib.Path(out_dir)
+    bag = out_dir / 'bag'
+    if not (bag / 'metadata.yaml').exists():
+        if bag.exists():
+            echo(f'{prog}: ERROR: {bag} has no metadata.yaml (the recorder did not close it; '
+                 f'scripts/recover_bag.py {bag} recovers what was written)')
+            return False
+        return None
+    status = final_status(out_dir)
+    last = None if status is None else status.get('published_step', status.get('step'))
+    if last is None:
+        echo(f'{prog}: bag coverage not checked: no final status in {out_dir / "logs" / "heli_sim.log"}')
+        return None
+    try:
+        params = yaml.safe_load((out_dir / 'params.yaml').read_text())
+        rate = float(params['heli_sim']['ros__parameters']['state_rate_hz'])
+        stamps = bag_stamps(bag)
+    except (OSError, KeyError, TypeError, ValueError) as exc:
+        echo(f'{prog}: ERROR: bag coverage cannot be checked: {exc}')
+        return False
+    cov = topic_coverage(stamps, round(1e9 / rate), int(last))
+    mode = params['heli_sim']['ros__parameters'].get('mode', 'lockstep')
+    (out_dir / 'coverage.json').write_text(json.dumps(cov, indent=1))
+    if cov['complete']:
+        echo(f'{prog}: bag complete: every recorded topic covers the {cov["steps"]} steps flown '
+             f'({sum(c["messages"] for c in cov["topics"].values())} messages checked)')
+        return True
+    from .bag import STEP_TOPICS
+    if mode == 'realtime' and not any(cov['topics'][t]['gaps_s'] for t in STEP_TOPICS
+                                      if t in cov['topics']):
+        # every state recorded: the recorder kept up (its queues would have lost states too);
+        # a realtime node that is starved answers only the newest state, so this is its silence
+        echo(f'{prog}: WARNING: the recorder got every state of the {cov["steps"]} steps flown, '
+             'but these nodes\' topics were silent (realtime: a node starved of CPU answers the '
+             'newest state only; docs/recording.md, "Coverage check"):')
+        for line in cov['problems']:
+            echo(f'  {line}')
+        return True
+    echo(f'{prog}: ERROR: the bag is incomplete: messages of the steps flown (0..{cov["steps"] - 1}) '
+         'are missing (not recorded; in realtime a node\'s topic may also not have been sent; '
+         'docs/recording.md, "Coverage check"):')
+    for line in cov['problems']:
+        echo(f'  {line}')
+    from .bag import unfinished_splits
+    if unfinished_splits(bag):
+        echo(f'{prog}: the recorder did not finish its last split (killed?): '
+             f'scripts/recover_bag.py {bag} recovers what it had written out')
+    return False
 
 
 def default_compose(mode, compose=None):
@@ -438,11 +547,21 @@ def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', reco
 
 def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, record=True,
         run_id='', compose=None):
-    """Run the graph; returns the exit status (0: the scenario ran to its end).
+    """Run the graph; returns the exit status (0: the scenario ran to its end and the bag holds it).
 
     ``record=False`` runs without the recorder (benchmarks of the graph alone); ``run_id``: see
-    :func:`node_parameters`; ``compose``: :func:`prepare_graph`.
+    :func:`node_parameters`; ``compose``: :func:`prepare_graph`. After the nodes stopped the bag's
+    coverage is checked (:func:`check_coverage`): a bag that misses messages of the steps flown
+    turns a status 0 into :data:`EXIT_INCOMPLETE_BAG`.
     """
+    status = _run(scenario, controller_type, mode, out_dir, storage, echo, record, run_id, compose)
+    if record and status in (0, 130) and check_coverage(out_dir, echo) is False and status == 0:
+        status = EXIT_INCOMPLETE_BAG
+    return status
+
+
+def _run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, record=True,
+         run_id='', compose=None):
     out_dir = pathlib.Path(out_dir)
     bag_dir = out_dir / 'bag'
     graph = prepare_graph(scenario, controller_type, mode, out_dir, storage, record,
@@ -571,6 +690,8 @@ def stop_background(out_dir, timeout_s=10.0, echo=print):
         pid = pids.get(node)
         if pid is None or not _alive(pid):
             continue
+        if node == 'recorder':
+            recorder_catch_up(pid)
         try:
             os.killpg(pid, signal.SIGINT)
         except ProcessLookupError:
@@ -644,7 +765,8 @@ def main(argv=None):
         except ValueError as exc:
             print(f'stop_graph: {exc}', file=sys.stderr)
             return 2
-        return 0
+        # the bag against the steps flown: an incomplete one is an error (docs/recording.md)
+        return EXIT_INCOMPLETE_BAG if check_coverage(opts.stop, prog='stop_graph') is False else 0
     if opts.list:
         for name, desc in list_scenarios():
             print(f'{name:28s} {desc}')

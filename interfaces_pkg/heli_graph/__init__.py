@@ -533,11 +533,13 @@ class LeanExecutor:
     conflated there too: it gives its newest message once per pass.
     """
 
-    def __init__(self, node, drain=0):
+    def __init__(self, node, drain=0, until=None):
         # one node, or several of one process (spin_nodes): one wait set for all of them
         self.nodes = list(node) if isinstance(node, (list, tuple)) else [node]
         self.node = self.nodes[0]
         self.drain = int(drain)   # 0: one message per ready subscription and pass
+        # drain: a pass also ends early once until() is true (looked at every DRAIN_CHECK messages)
+        self.until = until
         self._key = None
         self._ws = None
 
@@ -578,13 +580,14 @@ class LeanExecutor:
             raise ExternalShutdownException()
         ready = ws.get_ready_entities('subscription')
         if ready and self.drain:
-            self._drain([sub for sub in self.subs if sub.handle.pointer in ready], self.drain)
+            self._drain([sub for sub in self.subs if sub.handle.pointer in ready], self.drain,
+                        self.until)
         elif ready:
             for sub in self.subs:
                 if sub.handle.pointer in ready:
                     info = sub.handle.take_message(sub.msg_type, sub.raw)
                     if info is not None:
-                        sub.callback(self._newest(sub, info)[0])
+                        self._call(sub, self._newest(sub, info))
         ready = ws.get_ready_entities('service')
         if ready:
             for srv in self.srvs:
@@ -614,10 +617,24 @@ class LeanExecutor:
         return info
 
     @staticmethod
-    def _drain(subs, most):
+    def _call(sub, taken):
+        """The subscription's callback with the message, and with rmw's message info (source
+        timestamp, publication sequence number) for one marked ``heli_with_info``."""
+        if getattr(sub, 'heli_with_info', False):
+            sub.callback(taken[0], taken[1])
+        else:
+            sub.callback(taken[0])
+
+    DRAIN_CHECK = 100
+    """A drained pass looks at its ``until`` every this many messages."""
+
+    @staticmethod
+    def _drain(subs, most, until=None):
         """What the ready ``subs`` hold, one message of each in turn (round robin: each topic's
         order is kept and the topics of one step stay together, as they arrived), at most
-        ``most`` messages: a pass ends even while the publishers keep up with it."""
+        ``most`` messages: a pass ends even while the publishers keep up with it, and as soon as
+        ``until()`` is true (the recorder's stop signal, looked at every :attr:`DRAIN_CHECK`)."""
+        taken = 0
         while subs and most > 0:
             left = []
             for sub in subs:
@@ -626,9 +643,12 @@ class LeanExecutor:
                     continue
                 if not getattr(sub, 'heli_latest', False):
                     left.append(sub)      # a conflated input gave its newest: nothing is left
-                sub.callback(LeanExecutor._newest(sub, info)[0])
+                LeanExecutor._call(sub, LeanExecutor._newest(sub, info))
                 most -= 1
+                taken += 1
                 if most <= 0:
+                    return
+                if until is not None and taken % LeanExecutor.DRAIN_CHECK == 0 and until():
                     return
             subs = left
 
@@ -637,16 +657,31 @@ class LeanExecutor:
             self.spin_once(1.0)
 
 
-def flush_publishers(node, timeout_s=5.0):
+def flush_publishers(node, timeout_s=5.0, total_s=None):
     """Wait until every subscriber has acknowledged what ``node`` published (reliable QoS).
 
     Called before a node exits, so a recorder that lags behind still gets the last messages.
+    ``timeout_s`` bounds the wait per publisher, ``total_s`` (None: no bound) all of them
+    together: a reader that is gone without saying so (SIGKILL, SIGSTOP, or a process stopping
+    at the same moment, as under ``ros2 launch``) never acknowledges, and ten publishers at 5 s
+    each overran launch's 5-s SIGINT timeout (issue 23 item 10). Publishers without a matched
+    subscriber are skipped.
     """
+    import time
+
     from rclpy.duration import Duration
 
+    deadline = None if total_s is None else time.monotonic() + float(total_s)
     for pub in list(getattr(node, '_publishers', ())):
+        wait = float(timeout_s)
+        if deadline is not None:
+            wait = min(wait, deadline - time.monotonic())
+            if wait <= 0:
+                return
         try:
-            pub.wait_for_all_acked(Duration(seconds=timeout_s))
+            if pub.get_subscription_count() == 0:
+                continue
+            pub.wait_for_all_acked(Duration(seconds=wait))
         except Exception:  # noqa: BLE001 - best effort at shutdown
             pass
 
@@ -706,13 +741,21 @@ def run_node(factory, name, body, args=None):
     sys.exit(code)
 
 
+FLUSH_TOTAL_S = 2.0
+"""An answering node's wait for its readers' acknowledgements at exit, all its publishers
+together (:func:`flush_publishers`): inside launch's 5-s SIGINT timeout."""
+
+
 def _answer_until_stopped(node, stop):
+    import time
+
     nodes = node.nodes if isinstance(node, NodeGroup) else [node]
     executor = LeanExecutor(nodes)  # rclpy 7.1's EventsExecutor delivered nothing here
     while not stop() and nodes[0].context.ok():
         executor.spin_once(0.2)
+    deadline = time.monotonic() + FLUSH_TOTAL_S
     for n in nodes:
-        flush_publishers(n)
+        flush_publishers(n, total_s=max(0.0, deadline - time.monotonic()))
 
 
 class NodeGroup:
