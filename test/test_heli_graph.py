@@ -134,17 +134,21 @@ def _msg(frame_id):
     return m
 
 
-def test_run_filter_takes_own_run_and_hand_sent_messages_ignores_and_counts_other_runs():
+def test_run_filter_takes_only_its_own_run_and_counts_untagged_and_other_runs_apart():
     logs = _Logs()
     runs = graph.RunFilter(logs, 'runA')
     assert runs.accept(_msg('ned;run=runA'), '/heli/rotor_cmd')
-    assert runs.accept(_msg(''), '/heli/rotor_cmd')          # ros2 topic pub as typed: no tag
-    assert runs.accept(_msg('ned'), '/heli/rotor_cmd')
+    # untagged while a tagged run is in progress: a spoof, or sent by hand without the tag
+    assert not runs.accept(_msg(''), '/heli/rotor_cmd')      # ros2 topic pub as typed: no tag
+    assert not runs.accept(_msg('ned'), '/heli/state')
     assert not runs.accept(_msg('ned;run=runB'), '/heli/rotor_cmd')
     assert not runs.accept(_msg('ned;run=runB'), '/heli/rotor_cmd')
     assert not runs.accept(_msg('ned;run=runC'), '/heli/disturbance')
     assert (runs.foreign, runs.foreign_runs, runs.untagged) == (3, {'runB': 2, 'runC': 1}, 2)
-    assert [kind for kind, _ in logs.lines] == ['info', 'warning', 'warning', 'warning']
+    assert runs.counts() == {'foreign_messages': 3, 'untagged_messages': 2}
+    assert [kind for kind, _ in logs.lines] == ['warning'] * 5
+    assert 'untagged message on /heli/rotor_cmd' in logs.lines[0][1]
+    assert '"ned;run=runA"' in logs.lines[0][1]            # says how to tag a hand-sent message
     assert "run id 'runC'" in logs.lines[-1][1] and '/heli/disturbance' in logs.lines[-1][1]
     # an untagged node (run_id '') takes only untagged messages
     plain = graph.RunFilter(_Logs(), '')

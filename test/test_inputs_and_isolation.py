@@ -453,8 +453,8 @@ def test_second_simulator_on_the_domain_is_refused_and_a_spoofed_state_publisher
     domain = ros_env['ROS_DOMAIN_ID']
     assert re.search(rf'another simulator publishes /heli/state on ROS_DOMAIN_ID={domain} '
                      r'\(node /heli_sim\): refusing to start', text), text
-    assert [ln.split('progress: ')[1][:12] for ln in text.splitlines() if 'progress:' in ln] == \
-        ['sim 0.00 s, ']   # B never stepped: only its final status at step 0
+    # B never stepped and sent nothing into A's domain: no status, no progress line
+    assert [ln for ln in text.splitlines() if 'progress:' in ln] == [], text
     spoof = procs.python('spoof', [_script(tmp_path, 'spoof', SPOOF)], ros_env)
     _wait_for(lambda: 'another publisher of /heli/state' in procs.output(a) and
               '/spoofer' in procs.output(a), 'A reporting the spoofer')
@@ -462,6 +462,8 @@ def test_second_simulator_on_the_domain_is_refused_and_a_spoofed_state_publisher
     procs.stop(a)
     final = _final_status(procs.output(a))
     assert final is not None and final['error'] is None
+    # cumulative: B's publisher and the spoofer, both gone at the end
+    assert final['other_state_publishers'] >= 2 and '/spoofer' in final['other_state_publisher_names'], final
 
 
 FOREIGN = '''
@@ -574,8 +576,8 @@ print('SET', res.successful, res.reason, flush=True)
 def test_realtime_watchdog_fires_after_command_timeout_set_at_run_time(ros_env, procs, tmp_path):
     """A controller that stops answering in realtime: with command_timeout_s = 600 s nothing is
     missed; once it is set to 0.1 s at run time (the set takes effect), the watchdog counts the
-    missed steps, holds the last command, then (after max_consecutive_missed) holds trim and
-    names the controller."""
+    missed steps, holds the last command, then (after max_consecutive_missed) holds trim, names
+    the controller and ends the run."""
     logger, log_file = _logger(procs, ros_env, tmp_path, 'wd', ['/heli/sim_status:std_msgs/String'])
     sim = _sim(procs, ros_env, 'wd', {'mode': 'realtime', 'command_timeout_s': 600.0,
                                       'max_consecutive_missed': 20, 'status_period_s': 0.2,
@@ -588,14 +590,14 @@ def test_realtime_watchdog_fires_after_command_timeout_set_at_run_time(ros_env, 
     # the controller answers states 0..100 (trim, no wobble), then stalls
     cmdr = procs.python('cmdr', [NODES / 'commander.py', '--silent-after', '100', '--wobble', '0'],
                         ros_env)
-    _wait_for(lambda: 'Failsafe: trim inputs held' in procs.output(sim), 'the watchdog failsafe')
+    sim.wait(timeout=HANG_GUARD_S)       # the watchdog ends the run by itself
     procs.stop(sim)
     procs.stop(cmdr)
     procs.stop(logger)
     text = procs.output(sim)
     assert sim.returncode == 1, text     # the run ends with the watchdog's error
     assert 'parameter command_timeout_s set to 0.1: in effect now' in text
-    assert 'holding the last command' in text
+    assert 'last command held' in text
     assert 'is attitude_controller running?' in text
     final = [json.loads(m.data) for m in _read(log_file, {'/heli/sim_status': String})['/heli/sim_status']][-1]
     assert final['missed_commands'] >= 20 and final['failsafe'] == 'trim', final

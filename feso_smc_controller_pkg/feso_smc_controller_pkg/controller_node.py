@@ -59,7 +59,8 @@ class ControllerNode(Node):
                                           float_range=(1.0, 2000.0))
         self.run_id = graph.check_run_id(graph.declare(
             self, 'run_id', '', 'Answer only inputs of this run id (header.frame_id "ned;run=ID"; '
-            'empty: untagged inputs); others are ignored and counted (docs/graph.md).', read_only=True))
+            'empty: untagged inputs); others, and untagged ones when set, are ignored and '
+            'counted (docs/graph.md, "Isolation").', read_only=True))
         self.runs = graph.RunFilter(self, self.run_id)
         path = gain_file(gains, self.controller_type) if not str(gains).endswith('.yaml') else gains
         self.gain_path = path
@@ -89,14 +90,22 @@ class ControllerNode(Node):
             on_other = lambda m: self._publish(self.join.put_other(m.state_step, m))  # noqa: E731
         # conflated (latest=True): a controller that fell behind answers the newest state; in
         # lockstep nothing is ever dropped (heli_graph.make_input)
-        graph.make_input(self, HeliState, estimate,
-                         lambda m: self.runs.accept(m, estimate) and on_state(m),
-                         latest=True, mode=self.mode)
-        graph.make_input(self, msg_type, topic,
-                         lambda m: self.runs.accept(m, topic) and on_other(m),
-                         latest=True, mode=self.mode)
+        # every waiting message is checked for its run id first (counted if refused), the
+        # newest accepted one is answered; non-finite values are the loop's faults (output held)
+        graph.make_input(self, HeliState, estimate, on_state, latest=True, mode=self.mode,
+                         accept=lambda m: self.runs.accept(m, estimate))
+        graph.make_input(self, msg_type, topic, on_other, latest=True, mode=self.mode,
+                         accept=lambda m: self.runs.accept(m, topic))
         self.get_logger().info(f'{self.controller_type} at {self.loop_rate_hz:g} Hz (state '
                                f'{self.state_rate_hz:g} Hz, {self.mode}), gains {path}')
+
+    def input_counts(self):
+        """What this node refused of its inputs (logged when it stops: heli_graph.spin_node):
+        other runs' and untagged messages, and inputs with non-finite values (the loop's faults:
+        the output is held, nothing integrated), by the kind of the second input."""
+        name = self.second_input[0]
+        return dict(self.runs.counts(), **{f'non_finite_state_or_{name}': self.loop.fault_count,
+                                           'stale_states': self.join.stale})
 
     # ------------------------------------------------------------------ parameters
     def _declare_gains(self, path):

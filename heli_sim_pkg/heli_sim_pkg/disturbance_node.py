@@ -41,19 +41,24 @@ class DisturbanceNode(Node):
                                  read_only=True, float_range=(0.0, 86400.0))
         self.run_id = graph.check_run_id(graph.declare(
             self, 'run_id', '', 'Answer only states of this run id (header.frame_id "ned;run=ID"; '
-            'empty: untagged states); others are ignored and counted (docs/graph.md).', read_only=True))
+            'empty: untagged states); others, and untagged ones when set, are ignored and '
+            'counted (docs/graph.md, "Isolation").', read_only=True))
         self.runs = graph.RunFilter(self, self.run_id)
         self.schedule = schedule_from_json(text, seed, duration)
         self.pub = graph.make_publisher(self, Disturbance, graph.TOPIC_DISTURBANCE)
         self.join = graph.StepJoin(('state',), self._answer)
         self.mode = graph.declare_mode(self)
+        # every waiting state is checked for its run id (counted if refused), the newest accepted answered
         graph.make_input(self, HeliState, graph.TOPIC_STATE, self._on_state, latest=True,
-                         mode=self.mode)
+                         mode=self.mode, accept=lambda m: self.runs.accept(m, graph.TOPIC_STATE))
         self.get_logger().info(f'{len(self.schedule.events)} disturbance event(s), seed {seed}')
 
     def _on_state(self, m):
-        if self.runs.accept(m, graph.TOPIC_STATE):
-            self._publish(self.join.put('state', m.step, m))
+        self._publish(self.join.put('state', m.step, m))
+
+    def input_counts(self):
+        """What this node refused of its inputs (logged when it stops: heli_graph.spin_node)."""
+        return dict(self.runs.counts(), stale_states=self.join.stale)
 
     def _answer(self, step, msgs):
         state = msgs['state']

@@ -7,6 +7,7 @@ its outputs into HeliState, Odometry and Clock messages.
 import json
 import math
 import os
+import socket
 import time
 
 import heli_graph as graph
@@ -43,6 +44,16 @@ STARTUP_SETTLE_S = 0.5
 # discovered only then. State 0 waits until this node has existed that long, so every reader
 # (also a volatile one, like /clock's) is matched, and another simulator is seen for sure.
 DISCOVERY_PERIOD_S = 3.0
+# Realtime watchdog default (command_timeout_s < 0): this many state periods (25 ms at 200 Hz)
+# without a new valid command counts a step missed and holds the last command; after
+# max_consecutive_missed such steps the trim is held and the run ends (docs/graph.md, "Watchdog").
+REALTIME_TIMEOUT_PERIODS = 5
+LOCKSTEP_COMMAND_TIMEOUT_S = 2.0
+# A realtime simulator started alone (no reader asked for: min_*_subscribers all 0) starts
+# stepping after STARTUP_SETTLE_S instead of waiting out DISCOVERY_PERIOD_S, so `ros2 topic echo`
+# sees states within 2 s; another simulator it discovers in its first YOUNG_CHECK_S stops it.
+YOUNG_CHECK_S = DISCOVERY_PERIOD_S + 1.0
+YOUNG_CHECK_PERIOD_S = 0.1
 
 
 def default_aircraft_file():
@@ -86,11 +97,14 @@ class HeliSimNode(Node):
                     float_range=(-360.0, 360.0))
         self.duration_s = d('duration_s', 0.0, 'Stop after this much sim time, s; 0 = run until stopped.',
                             read_only=True, float_range=(0.0, MAX_DURATION_S))
-        self.command_timeout_s = d('command_timeout_s', 2.0, 'Lockstep: how long to wait for the '
-                                   'command answering a state before going on with the last one, s. '
-                                   'Realtime: the watchdog; a command older than this is missed and '
-                                   'the last one holds (settable, in effect at once).',
-                                   float_range=(0.001, 600.0))
+        self.command_timeout_s = d('command_timeout_s', -1.0, 'Lockstep: how long to wait for the '
+                                   'command answering a state before going on with the last one, s '
+                                   f'(negative: {LOCKSTEP_COMMAND_TIMEOUT_S:g} s). Realtime: the '
+                                   'watchdog; a step whose newest command is older than this is '
+                                   'missed and the last command holds (negative: '
+                                   f'{REALTIME_TIMEOUT_PERIODS} state periods, 25 ms at 200 Hz). At '
+                                   'least 0.001 s when given (settable, in effect at once).',
+                                   float_range=(-1.0, 600.0))
         self.startup_timeout_s = d('startup_timeout_s', 60.0, 'How long to wait for the graph at '
                                    'startup (discovery) and, in lockstep, for the first answers, s '
                                    '(settable).', float_range=(0.1, 3600.0))
@@ -124,6 +138,8 @@ class HeliSimNode(Node):
         self.status_period_s = d('status_period_s', 1.0, 'Wall-clock period of /heli/sim_status and '
                                  'of the progress log line, s.', float_range=(0.05, 3600.0))
 
+        self._state_rate_hz = state_rate
+        self.command_timeout_s = self.command_timeout_s     # negative: the mode's default
         if len(position) != 3 or not all(math.isfinite(x) for x in position):
             raise ValueError(f'parameter initial_position_ned = {list(position)} must be 3 finite numbers (m)')
         profile = load_profile(profile_name)
@@ -166,22 +182,38 @@ class HeliSimNode(Node):
         self.pub_info = graph.make_publisher(self, String, graph.TOPIC_RUN_INFO, graph.latched_qos())
         # volatile inputs: `ros2 topic pub` (default QoS) matches, so do the graph's publishers
         # realtime: best effort, newest only (heli_graph.input_qos); lockstep: reliable, every one
-        self.sub_cmd = graph.make_input(self, RotorCommand, graph.TOPIC_ROTOR_CMD, self._on_command,
-                                        mode=self.mode)
-        self.sub_dist = graph.make_input(self, Disturbance, graph.TOPIC_DISTURBANCE, self._on_disturbance,
-                                         mode=self.mode)
+        # One input path (docs/graph.md, "Inputs"): every message is checked for its run id,
+        # then its values, before any staleness or timing rule; each rejection is counted by
+        # kind and logged. Realtime: every waiting sample is checked, the newest accepted used.
         self.runs = graph.RunFilter(self, self.run_id)
+        if self.mode == 'lockstep':
+            self.sub_cmd = graph.make_input(self, RotorCommand, graph.TOPIC_ROTOR_CMD,
+                                            self._on_command, mode=self.mode)
+            self.sub_dist = graph.make_input(self, Disturbance, graph.TOPIC_DISTURBANCE,
+                                             self._on_disturbance, mode=self.mode)
+        else:
+            self.sub_cmd = graph.make_input(self, RotorCommand, graph.TOPIC_ROTOR_CMD,
+                                            self._take_command, mode=self.mode, latest=True,
+                                            accept=self._accept_command)
+            self.sub_dist = graph.make_input(self, Disturbance, graph.TOPIC_DISTURBANCE,
+                                             self._take_disturbance, mode=self.mode, latest=True,
+                                             accept=self._accept_disturbance)
         self.frame_id = graph.tag_frame(messages.FRAME_NED, self.run_id)
         graph.settable(self, {'command_timeout_s': 'command_timeout_s',
                               'startup_timeout_s': 'startup_timeout_s',
                               'status_period_s': 'status_period_s',
-                              'max_consecutive_missed': 'max_missed'})
+                              'max_consecutive_missed': 'max_missed'},
+                       check=self._check_setting)
 
         self.commands = {}       # state_step -> RotorCommand (lockstep answers not yet used)
         self.disturbances = {}   # state_step -> Disturbance
         self.counters = {'missed_commands': 0, 'missed_disturbances': 0, 'late_commands': 0,
-                         'stale_messages': 0, 'startup_resends': 0, 'other_state_publishers': 0}
-        self.other_sims = []      # other publishers of /heli/state seen (names), reported
+                         'stale_messages': 0, 'startup_resends': 0, 'other_state_publishers': 0,
+                         'other_state_publishers_now': 0}
+        self.other_sims = []      # other publishers of /heli/state present now (names), reported
+        self.seen_publishers = {}  # every other /heli/state publisher ever seen: gid -> node name
+        self.own_state_gid = None
+        self.watchdog_note = None  # what the watchdog saw, for an error that ends the run later
         self.failsafe = None      # realtime watchdog: None, 'hold' or 'trim'
         self.last_command_wall = None
         # where a lockstep step's wall time goes: waiting for the graph's answers vs this node
@@ -191,56 +223,135 @@ class HeliSimNode(Node):
         self.wall_start = None
         self.wall_end = None   # set when the stepping ends: the real-time factor excludes shutdown
         self.last_status_wall = 0.0
+        self.refused = False
+        self.alone = False
+        self.younger_than = None   # another, older simulator found stepping (the alone check)
+        self.created_unix_s = time.time()
+        self.sim_id = f'{socket.gethostname()}:{os.getpid()}:{self.created_unix_s:.6f}'
         self.error = None
         self.finished = False
 
+    # ------------------------------------------------------------------ parameters
+    def _command_timeout(self, value, state_rate_hz):
+        """command_timeout_s as given, or (negative) the mode's default; 0 <= value < 0.001 refused."""
+        if value < 0:
+            return (LOCKSTEP_COMMAND_TIMEOUT_S if self.mode == 'lockstep'
+                    else REALTIME_TIMEOUT_PERIODS / state_rate_hz)
+        if value < 0.001:
+            raise graph.ParameterError(f"parameter 'command_timeout_s' = {value!r} must be at least "
+                                       '0.001 s, or negative for the mode\'s default')
+        return value
+
+    def _check_setting(self, name, value):
+        if name == 'command_timeout_s' and 0 <= value < 0.001:
+            return f'command_timeout_s = {value!r}: at least 0.001 s, or negative for the default'
+        return None
+
+    @property
+    def command_timeout_s(self):
+        return self._command_timeout_s
+
+    @command_timeout_s.setter
+    def command_timeout_s(self, value):
+        # a run-time set (heli_graph.settable) may be negative: the mode's default
+        rate = getattr(self, '_state_rate_hz', None)
+        self._command_timeout_s = self._command_timeout(value, rate) if rate else value
+
     # ------------------------------------------------------------------ intake
+    # One path for both modes: run id (RunFilter), then the values (Simulator.check_*), then,
+    # for what is left, lockstep's staleness rule or realtime's timing.
+    def _reject(self, kind, msg, reason):
+        counter = f'rejected_{kind}s'
+        self.sim.reject(counter, reason)
+        topic = graph.TOPIC_ROTOR_CMD if kind == 'command' else graph.TOPIC_DISTURBANCE
+        self.get_logger().warning(f'rejected {topic} for step {msg.state_step}: {reason} '
+                                  f'(rejected so far: {self.sim.counters[counter]}); the last valid '
+                                  f'{kind} holds', throttle_duration_sec=1.0)
+
+    def _accept_command(self, msg):
+        """Realtime: the run id and the values of a command, before its timing."""
+        if not self.runs.accept(msg, graph.TOPIC_ROTOR_CMD):
+            return False
+        reason = self.sim.check_command(messages.rotor_inputs_tuple(msg.inputs))
+        if reason:
+            self._reject('command', msg, reason)
+            return False
+        return True
+
+    def _accept_disturbance(self, msg):
+        if not self.runs.accept(msg, graph.TOPIC_DISTURBANCE):
+            return False
+        reason = self.sim.check_disturbance(**messages.disturbance_args(msg))
+        if reason:
+            self._reject('disturbance', msg, reason)
+            return False
+        return True
+
     def _on_command(self, msg):
+        """Lockstep: checked, then filed under its step; a rejected answer still answers its step
+        (the last valid command holds, no wait), a valid one always wins over it."""
         if not self.runs.accept(msg, graph.TOPIC_ROTOR_CMD):
             return
+        inputs = messages.rotor_inputs_tuple(msg.inputs)
+        reason = self.sim.check_command(inputs)
         k = msg.state_step
-        if self.mode == 'lockstep':
-            if k < self.sim.step:
-                self.counters['stale_messages'] += 1
-                return
-            self.commands[k] = msg
-        else:
-            if k < self.sim.step:  # answers an older state than the one last published
-                self.counters['late_commands'] += 1
-            self._take_command(msg)
+        if reason:
+            self._reject('command', msg, reason)
+            if k >= self.sim.step:
+                self.commands.setdefault(k, None)
+            return
+        if k < self.sim.step:
+            self.counters['stale_messages'] += 1
+            return
+        self.commands[k] = inputs
 
     def _on_disturbance(self, msg):
         if not self.runs.accept(msg, graph.TOPIC_DISTURBANCE):
             return
+        args = messages.disturbance_args(msg)
+        reason = self.sim.check_disturbance(**args)
         k = msg.state_step
-        if self.mode == 'lockstep':
-            if k < self.sim.step:
-                self.counters['stale_messages'] += 1
-                return
-            self.disturbances[k] = msg
-        else:
-            self._take_disturbance(msg)
+        if reason:
+            self._reject('disturbance', msg, reason)
+            if k >= self.sim.step:
+                self.disturbances.setdefault(k, None)
+            return
+        if k < self.sim.step:
+            self.counters['stale_messages'] += 1
+            return
+        self.disturbances[k] = args
+
+    def _command_taken(self, step):
+        self.got_command = True
+        self.last_command_wall = time.monotonic()
+        if self.failsafe is not None:
+            self.get_logger().warning(f'rotor commands are back (step {step}): '
+                                      f'failsafe {self.failsafe} ended')
+            self.failsafe = None
+            self.watchdog_note = None
 
     def _take_command(self, msg):
-        reason = self.sim.apply_command(messages.rotor_inputs_tuple(msg.inputs))
-        if reason:
-            self.get_logger().warning(f'rejected /heli/rotor_cmd for step {msg.state_step}: {reason} '
-                                      f'(rejected so far: {self.sim.counters["rejected_commands"]}); '
-                                      'the last valid command holds', throttle_duration_sec=1.0)
+        """Realtime: an accepted command (``_accept_command``), applied at the next sub-step."""
+        if msg.state_step < self.sim.step:  # answers an older state than the one last published
+            self.counters['late_commands'] += 1
+        self._apply_command(messages.rotor_inputs_tuple(msg.inputs), msg.state_step)
+
+    def _apply_command(self, inputs, step):
+        reason = self.sim.apply_command(inputs)
+        if reason:   # checked on intake: cannot happen; counted by apply_command if it did
+            self.get_logger().warning(f'rejected /heli/rotor_cmd for step {step}: {reason}',
+                                      throttle_duration_sec=1.0)
         else:
-            self.got_command = True
-            self.last_command_wall = time.monotonic()
-            if self.failsafe is not None:
-                self.get_logger().warning(f'rotor commands are back (step {msg.state_step}): '
-                                          f'failsafe {self.failsafe} ended')
-                self.failsafe = None
+            self._command_taken(step)
 
     def _take_disturbance(self, msg):
-        reason = self.sim.apply_disturbance(**messages.disturbance_args(msg))
+        self._apply_disturbance(messages.disturbance_args(msg), msg.state_step)
+
+    def _apply_disturbance(self, args, step):
+        reason = self.sim.apply_disturbance(**args)
         if reason:
-            self.get_logger().warning(f'rejected /heli/disturbance for step {msg.state_step}: {reason} '
-                                      f'(rejected so far: {self.sim.counters["rejected_disturbances"]}); '
-                                      'the last valid disturbance holds', throttle_duration_sec=1.0)
+            self.get_logger().warning(f'rejected /heli/disturbance for step {step}: {reason}',
+                                      throttle_duration_sec=1.0)
         else:
             self.got_disturbance = True
 
@@ -293,10 +404,13 @@ class HeliSimNode(Node):
         data = {'node': 'heli_sim', 'mode': self.mode, 'step': self.sim.step, 'sim_time_s': sim_s,
                 'wall_time_s': wall, 'realtime_factor': (sim_s / wall) if wall > 0 else 0.0,
                 'finished': self.finished, 'error': self.error, 'run_id': self.run_id,
-                'failsafe': self.failsafe}
+                'failsafe': self.failsafe, 'sim_id': self.sim_id,
+                'created_unix_s': self.created_unix_s}
         data.update(self.sim.counters)
         data.update(self.counters)
-        data['foreign_messages'] = self.runs.foreign
+        data.update(self.runs.counts())
+        data['other_state_publisher_names'] = sorted(set(self.seen_publishers.values()))
+        data['command_timeout_s'] = self.command_timeout_s
         data.update(self.timing)
         data['cpu_time_s'] = time.process_time()
         return data
@@ -312,7 +426,9 @@ class HeliSimNode(Node):
         self.get_logger().info(
             f'progress: sim {data["sim_time_s"]:.2f} s, wall {data["wall_time_s"]:.2f} s, '
             f'real-time factor {data["realtime_factor"]:.2f}, missed {data["missed_commands"]}, '
-            f'rejected {data["rejected_commands"]}, late {data["late_commands"]}')
+            f'late {data["late_commands"]}, rejected: commands {data["rejected_commands"]}, '
+            f'disturbances {data["rejected_disturbances"]}, untagged {data["untagged_messages"]}, '
+            f'foreign {data["foreign_messages"]}, stale {data["stale_messages"]}')
 
     def done(self):
         return self.duration_s > 0 and self.sim.time_ns >= round(self.duration_s * 1e9)
@@ -333,14 +449,37 @@ class HeliSimNode(Node):
         return f'ROS_DOMAIN_ID={os.environ.get("ROS_DOMAIN_ID", "0")}'
 
     def check_other_simulators(self):
-        """Report another publisher of /heli/state (another run's simulator, or a spoof); returns them."""
-        others = graph.other_publishers(self, graph.TOPIC_STATE)
-        self.counters['other_state_publishers'] = len(others)
+        """Report another publisher of /heli/state (another run's simulator, or a spoof); returns them.
+
+        ``other_state_publishers`` counts every other publisher ever seen (by its DDS endpoint),
+        so a spoofer that came and went stays in the final status; ``_now`` those present.
+        """
+        infos = self.get_publishers_info_by_topic(graph.TOPIC_STATE)
+        me = self.get_namespace().rstrip('/') + '/' + self.get_name()
+        named = [((i.node_namespace.rstrip('/') + '/' + i.node_name), bytes(i.endpoint_gid))
+                 for i in infos]
+        if self.own_state_gid is None:
+            mine = [gid for name, gid in named if name == me]
+            if len(mine) == 1:
+                self.own_state_gid = mine[0]
+        others = []
+        dropped_own = False
+        for name, gid in named:
+            if gid == self.own_state_gid or (self.own_state_gid is None and name == me
+                                             and not dropped_own):
+                dropped_own = True
+                continue
+            others.append(name)
+            if gid not in self.seen_publishers or '_UNKNOWN_' in self.seen_publishers[gid]:
+                self.seen_publishers[gid] = name
+        self.counters['other_state_publishers'] = len(self.seen_publishers)
+        self.counters['other_state_publishers_now'] = len(others)
         if others and others != self.other_sims:
             self.get_logger().error(
                 f'another publisher of {graph.TOPIC_STATE} on {self.domain_text()}: '
-                f'{", ".join(others)}: its states reach this run\'s nodes (give every run a domain '
-                'of its own: run_experiment.sh picks a free one when ROS_DOMAIN_ID is unset)')
+                f'{", ".join(others)}: its states reach this run\'s nodes, which reject them unless '
+                'they carry this run\'s id (give every run a domain of its own: run_experiment.sh '
+                'picks a free one when ROS_DOMAIN_ID is unset)')
         self.other_sims = others
         return others
 
@@ -354,6 +493,13 @@ class HeliSimNode(Node):
         """
         lockstep = self.mode == 'lockstep'
         wait_cmd_s = self.startup_timeout_s if self.controller_wait_s < 0 else self.controller_wait_s
+        # realtime, no reader asked for: the simulator alone (by hand, `ros2 topic echo` to
+        # watch): no wait for a controller, and a short settle (issue 23: it waited 60 s)
+        alone = not lockstep and not (self.min_state_subscribers or self.min_estimate_subscribers
+                                      or self.min_clock_subscribers)
+        if alone:
+            wait_cmd_s = 0.0
+        self.alone = alone
         t0 = time.monotonic()
         refuse = []
 
@@ -386,6 +532,8 @@ class HeliSimNode(Node):
         if ok and not refuse:   # settle: discovery of another simulator, the last pairings
             settle = max(STARTUP_SETTLE_S,
                          DISCOVERY_PERIOD_S - (time.monotonic() - self.created_wall))
+            if alone:           # another simulator seen later still stops it (young_check)
+                settle = STARTUP_SETTLE_S
             self.wait_for(executor, other_sim, settle, stop)
         if refuse:
             # DDS can report the other endpoint before the ROS graph has its node's name
@@ -402,8 +550,12 @@ class HeliSimNode(Node):
                           f'(node {", ".join(refuse[0])}): refusing to start, its nodes would answer '
                           'this run\'s states and this run theirs. Stop it, or use another domain '
                           '(run_experiment.sh picks a free one when ROS_DOMAIN_ID is unset)')
+            self.refused = True
             return False
         if ok:
+            self.publish_run_info()   # only a run that starts: a refused one sends nothing
+            if alone:
+                self._watch_for_older_simulators()
             if not lockstep and self.count_publishers(graph.TOPIC_ROTOR_CMD) == 0:
                 self.get_logger().warning(f'no publisher of {graph.TOPIC_ROTOR_CMD}: flying open loop '
                                           'on the trim inputs until commands come')
@@ -472,13 +624,39 @@ class HeliSimNode(Node):
             if k in self.commands:
                 consecutive = 0
             if k in self.disturbances:
-                self._take_disturbance(self.disturbances.pop(k))
+                args = self.disturbances.pop(k)
+                if args is not None:       # None: its answer was rejected, the last valid holds
+                    self._apply_disturbance(args, k)
             if k in self.commands:
-                self._take_command(self.commands.pop(k))
+                inputs = self.commands.pop(k)
+                if inputs is not None:
+                    self._apply_command(inputs, k)
             self.sim.advance()
             self.timing['own_work_s'] += time.monotonic() - t_step - (t_work - t_wait)
 
     # ------------------------------------------------------------------ realtime
+    def publish_run_info(self):
+        info = dict(self.run_info_obj) if self.run_info_obj else {'mode': self.mode}
+        info['run_id'] = self.run_id
+        self.pub_info.publish(String(data=json.dumps(info)))
+
+    def _watch_for_older_simulators(self):
+        """The simulator alone starts before discovery is sure (DISCOVERY_PERIOD_S): for its first
+        YOUNG_CHECK_S it reads /heli/sim_status (latched; only a simulator that steps sends it)
+        and stops, refusing, if another simulator that was created before it is stepping there.
+        A younger one is left to refuse itself (at its gate, or by this same check)."""
+        def on_status(msg):
+            if self.younger_than is not None or time.monotonic() - self.created_wall > YOUNG_CHECK_S:
+                return
+            try:
+                data = json.loads(msg.data)
+            except ValueError:
+                return
+            other = data.get('sim_id')
+            if other and other != self.sim_id and data.get('created_unix_s', math.inf) < self.created_unix_s:
+                self.younger_than = other
+        self.create_subscription(String, graph.TOPIC_SIM_STATUS, on_status, graph.latched_qos())
+
     def run_realtime(self, executor, stop):
         if not self.startup_gate(executor, stop):
             return
@@ -505,6 +683,15 @@ class HeliSimNode(Node):
             consecutive = self.watchdog(consecutive)
             self.publish_state()
             self.publish_status()
+            if self.failsafe == 'trim':     # the watchdog ended the run (self.error says why)
+                break
+            if self.younger_than is not None:
+                self.error = (f'another simulator ({self.younger_than}), started before this one, '
+                              f'steps on {self.domain_text()}: this one (started alone) stops '
+                              'after discovering it; its nodes would answer this run\'s states. '
+                              'Use another domain')
+                self.get_logger().error(self.error)
+                break
 
     def hold_for_first_answers(self, executor, state, stop):
         """Realtime start: hold state 0 until the loop is closed, then start the clock.
@@ -549,13 +736,20 @@ class HeliSimNode(Node):
         self.timing['startup_hold_s'] = time.monotonic() - t0
         return not stop()
 
+    def command_publishers(self):
+        """The nodes publishing /heli/rotor_cmd (from discovery), for the watchdog's report."""
+        names = sorted({(i.node_namespace.rstrip('/') + '/' + i.node_name)
+                        for i in self.get_publishers_info_by_topic(graph.TOPIC_ROTOR_CMD)})
+        return ', '.join(names) if names else f'no node publishes {graph.TOPIC_ROTOR_CMD} any more'
+
     def watchdog(self, consecutive):
         """Realtime: count a step whose newest command is older than command_timeout_s (missed).
 
-        Receiver-style failsafe (docs/graph.md): the last valid command holds; after
-        ``max_consecutive_missed`` missed steps in a row the trim inputs are held instead and the
-        error names the controller. A command that comes back ends the failsafe. With no command
-        ever received (the simulator alone) the trim holds and nothing is missed.
+        Receiver-style failsafe (docs/graph.md, "Watchdog"): the last valid command holds; after
+        ``max_consecutive_missed`` missed steps in a row the trim inputs are held and the run
+        ends with an error naming the silent publisher(s) of /heli/rotor_cmd. A command that
+        comes back during the hold ends the failsafe. With no command ever received (the
+        simulator alone) the trim holds and nothing is missed.
         """
         if not self.got_command:
             return 0
@@ -567,23 +761,23 @@ class HeliSimNode(Node):
         k = self.sim.step
         if self.failsafe is None:
             self.failsafe = 'hold'
-            self.get_logger().warning(f'watchdog: no rotor command for {age:.3f} s (> command_timeout_s '
-                                      f'= {self.command_timeout_s} s) at step {k}: holding the last '
-                                      'command')
+            silent = self.command_publishers()
+            self.watchdog_note = (f'watchdog: no rotor command from {silent} for {age:.3f} s '
+                                  f'(> command_timeout_s = {self.command_timeout_s:g} s) at step {k}, '
+                                  f'sim {self.sim.time_ns * 1e-9:.3f} s: last command held')
+            self.get_logger().warning(self.watchdog_note)
         if self.failsafe == 'hold' and consecutive >= self.max_missed:
             self.failsafe = 'trim'
             self.sim.inputs = self.sim.trim_inputs
-            self.error = (f'watchdog: no rotor command for {consecutive} steps in a row (steps '
-                          f'{k - consecutive + 1}..{k}, {age:.2f} s): is attitude_controller running? '
-                          'Failsafe: trim inputs held')
+            self.error = (f'watchdog: no rotor command for {age:.3f} s ({consecutive} steps in a row, '
+                          f'steps {k - consecutive + 1}..{k}): {self.command_publishers()} went '
+                          'silent (stopped, hung or starved of CPU; is attitude_controller running?). '
+                          'Failsafe: trim inputs held; the run ends here')
             self.get_logger().error(self.error)
         return consecutive
 
     def run(self, stop):
         executor = graph.LeanExecutor(self)
-        info = dict(self.run_info_obj) if self.run_info_obj else {'mode': self.mode}
-        info['run_id'] = self.run_id
-        self.pub_info.publish(String(data=json.dumps(info)))
         try:
             if self.mode == 'lockstep':
                 self.run_lockstep(executor, stop)
@@ -594,12 +788,16 @@ class HeliSimNode(Node):
         except SimulationDiverged as exc:
             self.wall_end = time.monotonic()
             self.error = str(exc)
+            if self.watchdog_note:   # why it diverged: the commands had stopped first
+                self.error = f'{exc}, after the commands had stopped ({self.watchdog_note})'
+
             last = exc.last_good
             self.get_logger().error(
                 f'{exc}. Last good state: position NED {tuple(round(x, 3) for x in last["position_ned_m"])} m, '
                 f'attitude {tuple(round(math.degrees(x), 2) for x in last["euler_rad"])} deg, '
                 f'rates {tuple(round(x, 3) for x in last["body_rates_rad_s"])} rad/s')
-        self.publish_status(force=True)
+        if not self.refused:    # a refused simulator sends nothing into the other run's domain
+            self.publish_status(force=True)
         graph.flush_publishers(self)
         if self.error:
             self.get_logger().error(f'stopped: {self.error}')

@@ -166,6 +166,62 @@ class Simulator:
                                 f'rejection limit {self.reject_limit_rad} rad')
         return self._accept_command(values, clip_inputs(self.params, values))
 
+    def check_command(self, inputs):
+        """Why ``inputs`` (4 blade-pitch angles, rad) would be rejected, or None; changes nothing.
+
+        The node runs it on every command as it arrives, before any staleness or timing rule
+        (docs/graph.md, "Inputs"), and counts a rejection with :meth:`reject`;
+        :meth:`apply_command` applies the same rules.
+        """
+        try:
+            values = tuple(float(x) for x in inputs)
+        except (TypeError, ValueError):
+            return f'rotor command {inputs!r} is not 4 numbers'
+        if len(values) != 4 or not _finite(values):
+            return f'non-finite rotor command {values}'
+        worst = max(abs(v) for v in values)
+        if worst > self.reject_limit_rad:
+            return (f'rotor command {values} has |blade pitch| {worst:.3f} rad beyond the '
+                    f'rejection limit {self.reject_limit_rad} rad')
+        return None
+
+    def check_disturbance(self, force_body_n, moment_body_nm, wind_ned_m_s, mass_kg=None,
+                          inertia_diag=None):
+        """Why this disturbance would be rejected, or None; changes nothing (:meth:`check_command`)."""
+        f = tuple(float(x) for x in force_body_n)
+        m = tuple(float(x) for x in moment_body_nm)
+        w = tuple(float(x) for x in wind_ned_m_s)
+        return self._disturbance_problem(f, m, w, mass_kg, inertia_diag)
+
+    def reject(self, counter, reason):
+        """Count a rejection found by :meth:`check_command` / :meth:`check_disturbance`
+        (``counter``: 'rejected_commands' or 'rejected_disturbances'); returns ``reason``."""
+        return self._reject(counter, reason)
+
+    def _disturbance_problem(self, f, m, w, mass_kg, inertia_diag):
+        if len(f) != 3 or len(m) != 3 or len(w) != 3 or not _finite(f + m + w):
+            return f'non-finite disturbance force={f} moment={m} wind={w}'
+        for name, vec, bound, unit in (('force', f, MAX_DISTURBANCE_FORCE_N, 'N'),
+                                       ('moment', m, MAX_DISTURBANCE_MOMENT_NM, 'N m'),
+                                       ('wind', w, MAX_WIND_M_S, 'm/s')):
+            if max(abs(x) for x in vec) > bound:
+                return (f'disturbance {name} {vec} {unit} beyond the physical bound '
+                        f'{bound:g} {unit} per axis')
+        if mass_kg is not None:
+            mass_kg = float(mass_kg)
+            inertia = tuple(float(x) for x in inertia_diag)
+            if not (math.isfinite(mass_kg) and mass_kg > 0 and len(inertia) == 3 and _finite(inertia)
+                    and min(inertia) > 0):
+                return f'mass override {mass_kg!r} kg / inertia {inertia} must be finite and > 0'
+            k = MASS_OVERRIDE_FACTOR
+            nominal = (self.nominal_mass_kg,) + self.nominal_inertia_kg_m2
+            for value, ref, what in zip((mass_kg,) + inertia, nominal,
+                                        ('mass kg', 'Ixx kg m^2', 'Iyy kg m^2', 'Izz kg m^2')):
+                if not (ref / k <= value <= ref * k):
+                    return (f'mass override {what} = {value!r} outside [{ref / k:g}, '
+                            f'{ref * k:g}] (1/{k:g}..{k:g} x the aircraft\'s {ref:g})')
+        return None
+
     def _accept_command(self, values, clipped):
         """Hold a valid command (and its clipped form, so _clipped_inputs need not redo it)."""
         if clipped != values:
@@ -195,30 +251,12 @@ class Simulator:
         f = tuple(float(x) for x in force_body_n)
         m = tuple(float(x) for x in moment_body_nm)
         w = tuple(float(x) for x in wind_ned_m_s)
-        if len(f) != 3 or len(m) != 3 or len(w) != 3 or not _finite(f + m + w):
-            return self._reject('rejected_disturbances', f'non-finite disturbance force={f} moment={m} wind={w}')
-        for name, vec, bound, unit in (('force', f, MAX_DISTURBANCE_FORCE_N, 'N'),
-                                       ('moment', m, MAX_DISTURBANCE_MOMENT_NM, 'N m'),
-                                       ('wind', w, MAX_WIND_M_S, 'm/s')):
-            if max(abs(x) for x in vec) > bound:
-                return self._reject('rejected_disturbances',
-                                    f'disturbance {name} {vec} {unit} beyond the physical bound '
-                                    f'{bound:g} {unit} per axis')
+        problem = self._disturbance_problem(f, m, w, mass_kg, inertia_diag)
+        if problem:
+            return self._reject('rejected_disturbances', problem)
         if mass_kg is not None:
             mass_kg = float(mass_kg)
             inertia = tuple(float(x) for x in inertia_diag)
-            if not (math.isfinite(mass_kg) and mass_kg > 0 and len(inertia) == 3 and _finite(inertia)
-                    and min(inertia) > 0):
-                return self._reject('rejected_disturbances',
-                                    f'mass override {mass_kg!r} kg / inertia {inertia} must be finite and > 0')
-            k = MASS_OVERRIDE_FACTOR
-            nominal = (self.nominal_mass_kg,) + self.nominal_inertia_kg_m2
-            for value, ref, what in zip((mass_kg,) + inertia, nominal,
-                                        ('mass kg', 'Ixx kg m^2', 'Iyy kg m^2', 'Izz kg m^2')):
-                if not (ref / k <= value <= ref * k):
-                    return self._reject('rejected_disturbances',
-                                        f'mass override {what} = {value!r} outside [{ref / k:g}, '
-                                        f'{ref * k:g}] (1/{k:g}..{k:g} x the aircraft\'s {ref:g})')
             if (float(mass_kg), inertia) != (self.plant.mass_kg, tuple(self.plant.inertia_diag_kg_m2)):
                 self.plant.set_mass_properties(float(mass_kg), inertia)
         self.force_body_n, self.moment_body_nm, self.wind_ned_m_s = f, m, w

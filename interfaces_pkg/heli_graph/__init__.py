@@ -28,6 +28,8 @@ TOPIC_RUN_INFO = '/heli/run_info'
 
 GRAPH_DEPTH = 1000
 INPUT_DEPTH = 1000
+#: Realtime inputs keep this many samples for the node to check (it uses the newest accepted one).
+REALTIME_INPUT_DEPTH = 10
 LATCHED_DEPTH = 1
 
 
@@ -52,14 +54,18 @@ def input_qos(mode='lockstep'):
     the simulator's startup handshake. Reliable, so lockstep never loses an answer; deep, so a
     busy node never drops a queued one.
 
-    Realtime: best effort, volatile, keep_last(1), the sensor-data profile of a flight computer:
-    the newest sample is the only one worth reading. A reliable reader delivers in order, so
-    one sample that needs a repair holds back every later one (measured: commands 50 steps old
-    in bursts on a loaded machine); a best-effort reader of depth 1 hands over the newest sample
-    and drops what it superseded. It matches reliable publishers (the graph's, ``ros2 topic pub``'s).
+    Realtime: best effort, volatile, keep_last(:data:`REALTIME_INPUT_DEPTH`), the sensor-data
+    profile of a flight computer: the newest sample is the only one worth using. A reliable
+    reader delivers in order, so one sample that needs a repair holds back every later one
+    (measured: commands 50 steps old in bursts on a loaded machine); a best-effort reader does
+    not. The node takes every sample waiting and uses the newest one it accepts
+    (:func:`make_input` ``latest``/``accept``): each is checked (run id, values) and a rejected
+    one counted, so a hand-sent or spoofed sample between two of the graph's is seen and counted
+    instead of being overwritten unseen in a history of depth 1 (issue 23: a hand-sent 1e6
+    command was never counted). It matches reliable publishers (the graph's, ``ros2 topic pub``'s).
     """
     if mode == 'realtime':
-        return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
+        return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=REALTIME_INPUT_DEPTH,
                           reliability=ReliabilityPolicy.BEST_EFFORT,
                           durability=DurabilityPolicy.VOLATILE)
     return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=INPUT_DEPTH,
@@ -147,7 +153,8 @@ def make_subscription(node, msg_type, topic, callback, qos=None, raw=False):
                                     event_callbacks=subscription_events(node, topic), raw=raw)
 
 
-def make_input(node, msg_type, topic, callback, raw=False, latest=False, mode='lockstep'):
+def make_input(node, msg_type, topic, callback, raw=False, latest=False, mode='lockstep',
+               accept=None):
     """An input subscription of a graph node: :func:`input_qos`, incompatible-QoS logging.
 
     ``latest=True`` conflates it under :class:`LeanExecutor`: when several messages wait, the
@@ -157,10 +164,20 @@ def make_input(node, msg_type, topic, callback, raw=False, latest=False, mode='l
     state k+1 only after every answer to k), so nothing changes; in realtime a node that fell
     behind answers the newest state instead of working through a backlog, which keeps the loop's
     delay bounded (docs/graph.md, "Timing the controllers assume"). ``mode``: :func:`input_qos`.
+
+    ``accept(msg) -> bool`` (not for ``raw``): the input's checks (run id, values), run on EVERY
+    message taken, before anything else; it counts and logs what it refuses, and the callback
+    gets only accepted messages. Conflated, the callback gets the newest ACCEPTED message, so a
+    rejected message is counted even when a newer one supersedes it, and never hides a good one.
     """
-    sub = make_subscription(node, msg_type, topic, callback, qos=input_qos(mode), raw=raw)
+    if accept is not None and raw:
+        raise ValueError('make_input: accept needs deserialized messages (raw=False)')
+    wrapped = callback if accept is None else (lambda m: accept(m) and callback(m))
+    sub = make_subscription(node, msg_type, topic, wrapped, qos=input_qos(mode), raw=raw)
     sub.heli_latest = bool(latest)
     sub.heli_conflated = 0
+    sub.heli_accept = accept
+    sub.heli_callback = callback
     return sub
 
 
@@ -189,14 +206,18 @@ def check_run_id(run_id):
 
 
 class RunFilter:
-    """Drops and counts input messages of another run (docs/graph.md, "Isolation").
+    """Drops and counts input messages that are not of this node's run (docs/graph.md, "Isolation").
 
     A message belongs to the run whose id its ``header.frame_id`` carries (:func:`tag_frame`;
-    '' = untagged). A node with ``run_id`` X accepts messages of run X and untagged ones (sent by
-    hand, e.g. ``ros2 topic pub`` as a user types it; the first is logged); it ignores, counts
-    and logs messages of any other run. Untagged nodes (``run_id`` '') accept only untagged
-    messages. Runs started with different ``run_id`` parameters on one domain therefore never
-    answer each other.
+    '' = untagged). A node with ``run_id`` X accepts only messages of run X: a message of another
+    run is ignored and counted (``foreign``, per run id in ``foreign_runs``), and so is an
+    untagged one (``untagged``): while a tagged run is in progress an untagged message is a
+    spoof, or a message sent by hand without the run's tag (issue 23: a plain rclpy publisher of
+    /heli/state was answered by trajectory and disturbance, and their answers flown). Both are
+    logged (throttled, naming the topic and what to do). An untagged node (``run_id`` '')
+    accepts only untagged messages. Runs started with different ``run_id`` parameters on one
+    domain therefore never answer each other, and a hand-sent input reaches a tagged run only
+    with the run's tag (``header: {frame_id: 'ned;run=ID'}``).
     """
 
     def __init__(self, node, run_id):
@@ -211,19 +232,23 @@ class RunFilter:
         other = run_of(msg.header.frame_id)
         if other == self.run_id:
             return True
-        if not other:   # a tagged node, an untagged message: sent by hand
+        if not other:   # a tagged node, an untagged message: a spoof, or sent by hand untagged
             self.untagged += 1
-            if self.untagged == 1:
-                self.node.get_logger().info(
-                    f'accepting untagged messages on {topic} (sent by hand?) beside run '
-                    f'{self.run_id!r}')
-            return True
+            self.node.get_logger().warning(
+                f'rejected an untagged message on {topic} while run {self.run_id!r} is in progress '
+                f'({self.untagged} so far): a spoof, or sent by hand without the run\'s tag '
+                f'(header.frame_id "ned{RUN_TAG}{self.run_id}")', throttle_duration_sec=1.0)
+            return False
         self.foreign += 1
         self.foreign_runs[other] = self.foreign_runs.get(other, 0) + 1
         self.node.get_logger().warning(
             f'ignored a message on {topic} of another run (run id {other!r}, this node\'s is '
             f'{self.run_id!r}; {self.foreign} ignored so far)', throttle_duration_sec=1.0)
         return False
+
+    def counts(self):
+        """``{'foreign_messages': n, 'untagged_messages': n}``, for a node's status."""
+        return {'foreign_messages': self.foreign, 'untagged_messages': self.untagged}
 
 
 def other_publishers(node, topic, own=1):
@@ -584,7 +609,7 @@ class LeanExecutor:
                 if sub.handle.pointer in ready:
                     info = sub.handle.take_message(sub.msg_type, sub.raw)
                     if info is not None:
-                        sub.callback(self._newest(sub, info)[0])
+                        self._deliver(sub, info)
         ready = ws.get_ready_entities('service')
         if ready:
             for srv in self.srvs:
@@ -599,6 +624,27 @@ class LeanExecutor:
                     coro.send(None)
                 except StopIteration:
                     pass
+
+    @staticmethod
+    def _deliver(sub, info):
+        """Hand ``info`` (a message just taken from ``sub``) to its callback; a conflated input
+        with an ``accept`` check (:func:`make_input`) runs the check on every message waiting
+        and gets the newest accepted one (the older accepted ones counted as conflated)."""
+        accept = getattr(sub, 'heli_accept', None)
+        if accept is None or not getattr(sub, 'heli_latest', False):
+            sub.callback(LeanExecutor._newest(sub, info)[0])
+            return
+        best = info[0] if accept(info[0]) else None
+        while True:
+            newer = sub.handle.take_message(sub.msg_type, sub.raw)
+            if newer is None:
+                break
+            if accept(newer[0]):
+                if best is not None:
+                    sub.heli_conflated += 1
+                best = newer[0]
+        if best is not None:
+            sub.heli_callback(best)
 
     @staticmethod
     def _newest(sub, info):
@@ -626,7 +672,7 @@ class LeanExecutor:
                     continue
                 if not getattr(sub, 'heli_latest', False):
                     left.append(sub)      # a conflated input gave its newest: nothing is left
-                sub.callback(LeanExecutor._newest(sub, info)[0])
+                LeanExecutor._deliver(sub, info)
                 most -= 1
                 if most <= 0:
                     return
@@ -711,6 +757,10 @@ def _answer_until_stopped(node, stop):
     executor = LeanExecutor(nodes)  # rclpy 7.1's EventsExecutor delivered nothing here
     while not stop() and nodes[0].context.ok():
         executor.spin_once(0.2)
+    for n in nodes:
+        counts = getattr(n, 'input_counts', None)
+        if counts is not None:   # what it refused, for run_experiment's summary (one line a node)
+            n.get_logger().info(f'input counts: {json.dumps(counts(), sort_keys=True)}')
     for n in nodes:
         flush_publishers(n)
 
