@@ -86,11 +86,11 @@ def parts():
 
 
 def graph(scenario, controller, duration):
-    from heli_graph import claim_domain_id
-
-    from heli_sim_pkg.experiment import final_status, run
-    if 'ROS_DOMAIN_ID' not in os.environ:
-        os.environ['ROS_DOMAIN_ID'] = str(claim_domain_id())
+    from heli_sim_pkg.experiment import choose_domain, final_status, run
+    from heli_sim_pkg.scenario import load_scenario
+    # a free domain claimed (claim_domain_id returns (id, lock): the lock is kept for the runs),
+    # or the one set, locked like run_experiment.sh's
+    choose_domain(prog='bench_profiles')
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     with tempfile.TemporaryDirectory() as root:
         for profile in ('ideal', 'realistic'):
@@ -107,7 +107,7 @@ def graph(scenario, controller, duration):
                                    and (d.get('end_s') is None or d['end_s'] <= duration)]
             path.write_text(yaml.safe_dump(doc))
             out = pathlib.Path(root) / profile
-            code = run(str(path), controller, 'lockstep', out, echo=lambda *_: None)
+            code = run(load_scenario(str(path)), controller, 'lockstep', out, echo=lambda *_: None)
             st = final_status(out)
             if code != 0 or st is None:
                 print(f'graph {profile}: run failed (exit {code})')

@@ -35,6 +35,7 @@ MODES = ('lockstep', 'realtime')
 # idle while it waits for answers, and catches up from the publishers' history (depth 1000).
 RECORDER_NICE = 10
 RECORDER_HANG_S = 60.0   # a recorder silent this long is restarted once (Graph._start_recorder)
+STARTUP_TIMEOUT_S = 60.0  # heli_sim's default startup_timeout_s (its gate gives up after it)
 # The lock of the domain this run claimed (choose_domain): handed to every node process, so that
 # a background graph holds its domain until its last node exits.
 _DOMAIN_LOCK = []
@@ -353,6 +354,68 @@ class Graph:
             time.sleep(0.05)
         return False
 
+    def wait_until_stepping(self, hang_guard_s=None):
+        """Wait until the simulator steps (its first ``progress:`` line); returns None, or what
+        went wrong: the simulator exited first (its error lines), another node died first, or
+        (the hang guard, default its startup timeout + 60 s) it never started."""
+        sim = self.procs['heli_sim']
+        deadline = time.monotonic() + (hang_guard_s or STARTUP_TIMEOUT_S + 60.0)
+        while time.monotonic() < deadline:
+            text = self.log_text('heli_sim')
+            if 'progress:' in text:
+                return None
+            if sim.poll() is not None:
+                errors = '\n'.join(ln for ln in text.splitlines() if 'ERROR' in ln) or text[-2000:]
+                return (f'heli_sim exited with status {sim.returncode} before its first step; every '
+                        f'node of this run is stopped:\n{errors}')
+            dead = self.dead()
+            if dead:
+                name, code = dead[0]
+                tail = '\n'.join(self.log_text(name).splitlines()[-15:])
+                return (f'node {self.label(name)} exited with status {code} before the simulator '
+                        f'stepped; every node of this run is stopped. Its log ends with:\n{tail}')
+            time.sleep(0.1)
+        return (f'heli_sim did not step within {hang_guard_s or STARTUP_TIMEOUT_S + 60.0:g} s; '
+                'every node of this run is stopped')
+
+    def refused(self):
+        """Whether the simulator refused to start (another simulator on the domain)."""
+        return 'refusing to start' in self.log_text('heli_sim') or \
+            'started before this one, steps on' in self.log_text('heli_sim')
+
+    def set_aside_foreign_bag(self):
+        """After a refusal: the run's bag holds only what the OTHER run published (this run's
+        simulator never stepped), so it is moved to ``OUT/bag.other_run`` where no analysis
+        takes it for this run's; returns a sentence saying so ('' if there was no bag)."""
+        bag = self.out_dir / 'bag'
+        if not self.refused() or not bag.exists():
+            return ''
+        target = self.out_dir / 'bag.other_run'
+        if target.exists():
+            import shutil
+            shutil.rmtree(target)
+        bag.replace(target)
+        return (f'\n{bag} held only the other run\'s messages (this run never stepped): moved to '
+                f'{target}, not analysed')
+
+    def input_counts(self):
+        """``{node: counts}`` from each node's last ``input counts:`` log line (what it refused)."""
+        import re
+        out = {}
+        for name in self.procs:
+            if name in ('heli_sim', 'recorder'):
+                continue
+            try:
+                text = self.log_text(name)
+            except OSError:
+                continue
+            for m in re.finditer(r'\[([^\]\[]+)\]: input counts: (\{.*\})', text):
+                try:
+                    out[m.group(1)] = json.loads(m.group(2))
+                except ValueError:
+                    pass
+        return out
+
     def dead(self):
         """Nodes that exited (name, code), in start order, the simulator excluded."""
         return [(n, p.returncode) for n, p in self.procs.items()
@@ -456,6 +519,7 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
     old = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
     wall0 = time.monotonic()
     status = 1
+    refused = False
     try:
         try:
             graph.start_all(record)
@@ -495,19 +559,33 @@ def run(scenario, controller_type, mode, out_dir, storage='mcap', echo=print, re
         if status != 0:
             echo('run_experiment: heli_sim stopped with an error:')
             echo('\n'.join(ln for ln in graph.log_text('heli_sim').splitlines() if 'ERROR' in ln))
+            refused = graph.refused()
         else:
             data = final_status(out_dir)
             if data:
                 echo(f'run_experiment: finished {data["sim_time_s"]:.2f} s of sim time in '
                      f'{time.monotonic() - wall0:.1f} s wall (graph real-time factor '
                      f'{data["realtime_factor"]:.2f}); missed commands {data["missed_commands"]}, '
-                     f'late {data["late_commands"]}, rejected {data["rejected_commands"]}')
+                     f'late {data["late_commands"]}, rejected: commands {data["rejected_commands"]}, '
+                     f'disturbances {data["rejected_disturbances"]}, untagged messages '
+                     f'{data.get("untagged_messages", 0)}, other runs\' {data["foreign_messages"]}; '
+                     f'other /heli/state publishers seen {data["other_state_publishers"]}')
         return status
     finally:
         graph.stop_all()
         for s, h in old.items():
             signal.signal(s, h)
-        if bag_dir.exists():
+        refusals = {n: {k: v for k, v in c.items() if v} for n, c in graph.input_counts().items()}
+        refusals = {n: c for n, c in refusals.items() if c}
+        if refusals:
+            echo('run_experiment: inputs refused by the other nodes: ' + '; '.join(
+                f'{n} ' + ', '.join(f'{k} {v}' for k, v in sorted(c.items()))
+                for n, c in refusals.items()))
+        if refused:
+            note = graph.set_aside_foreign_bag()
+            if note:
+                echo('run_experiment: ' + note.strip())
+        elif bag_dir.exists():
             echo(f'run_experiment: bag: {bag_dir}')
 
 
@@ -531,6 +609,13 @@ def start_background(scenario, controller_type, mode, out_dir, storage='mcap', r
         graph.stop_all()
         raise
     (out_dir / 'graph.json').write_text(json.dumps({n: p.pid for n, p in graph.procs.items()}))
+    # the graph runs once the simulator steps; one that refuses to start (another simulator on
+    # the domain), or a node that dies first, stops every node it started, and says so
+    problem = graph.wait_until_stepping()
+    if problem:
+        graph.stop_all()
+        (out_dir / 'graph.json').unlink()
+        raise RefusedRun(problem + graph.set_aside_foreign_bag())
     for proc in graph.procs.values():
         proc.log_file.close()
     echo(f'start_graph: {scenario.name} with {controller_type} ({graph.describe()}) running in the background '
@@ -540,6 +625,10 @@ def start_background(scenario, controller_type, mode, out_dir, storage='mcap', r
         echo(line)
     echo(f'start_graph: stop it with: scripts/stop_graph.sh {out_dir}')
     return out_dir
+
+
+class RefusedRun(RuntimeError):
+    """The graph did not start (the simulator refused, or a node died first): every node stopped."""
 
 
 def _alive(pid):
@@ -589,16 +678,98 @@ def stop_background(out_dir, timeout_s=10.0, echo=print):
     return killed
 
 
-def choose_domain(echo=print, prog='run_experiment'):
-    """Give the run a ROS_DOMAIN_ID of its own unless the environment sets one (as run_demo.sh).
+class DomainInUse(RuntimeError):
+    """The ROS_DOMAIN_ID asked for is held by another run on this machine (its lock)."""
 
-    A free domain is claimed with :func:`heli_graph.claim_domain_id` (a lock under /tmp held by
-    this process and the nodes it starts), so two runs on one machine never share a domain by
-    accident. With ROS_DOMAIN_ID set, that domain is used; a second simulator there is refused
-    by heli_sim itself (docs/graph.md, "Isolation").
+
+def _lineage():
+    """This process and its ancestors."""
+    pids, pid = set(), os.getpid()
+    while pid > 1 and pid not in pids:
+        pids.add(pid)
+        try:
+            pid = int(pathlib.Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()[1])
+        except (OSError, ValueError, IndexError):
+            break
+    return pids
+
+
+def lock_holders(path):
+    """``{pid: command line}`` of the processes that have ``path`` open (Linux /proc), but this one."""
+    path = os.path.realpath(path)
+    found = {}
+    for entry in os.listdir('/proc'):
+        if not entry.isdigit() or int(entry) == os.getpid():
+            continue
+        try:
+            for fd in os.listdir(f'/proc/{entry}/fd'):
+                if os.readlink(f'/proc/{entry}/fd/{fd}') == path:
+                    cmd = pathlib.Path(f'/proc/{entry}/cmdline').read_bytes()
+                    found[int(entry)] = cmd.replace(b'\0', b' ').decode(errors='replace').strip()
+                    break
+        except OSError:
+            continue
+    return found
+
+
+def lock_domain(domain):
+    """Take the lock of ``ROS_DOMAIN_ID=domain`` (the one :func:`heli_graph.claim_domain_id`
+    takes), for a run that was given its domain.
+
+    Returns the open lock file (held by this process and the nodes it starts), or None when the
+    lock is held by this process's own lineage (the test, the demo or the script that set
+    ROS_DOMAIN_ID and holds the domain for its runs).
+
+    Raises
+    ------
+    DomainInUse
+        When another run on this machine holds it: the message names the domain and the
+        processes holding it.
+    """
+    import fcntl
+
+    from heli_graph import DOMAIN_LOCK_DIR
+    os.makedirs(DOMAIN_LOCK_DIR, exist_ok=True)
+    path = os.path.join(DOMAIN_LOCK_DIR, f'{domain}.lock')
+    fh = open(path, 'w')
+    try:
+        fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        return fh
+    except OSError:
+        fh.close()
+    holders = lock_holders(path)
+    if set(holders) & _lineage():
+        return None
+    def short(cmd):   # 'python .../lib/heli_sim_pkg/recorder --ros-args ...' -> 'recorder'
+        words = cmd.split()
+        prog = next((w for w in words[1:] if '/' in w), words[0] if words else '?')
+        return os.path.basename(prog)
+    named = ', '.join(f'pid {pid} ({short(cmd)})' for pid, cmd in sorted(holders.items())[:6])
+    raise DomainInUse(f'ROS_DOMAIN_ID={domain} is in use by another run on this machine (its lock '
+                      f'{path} is held by {named or "a process of another user"}): refusing to '
+                      'start, no node started. Stop that run (scripts/stop_graph.sh DIR), or unset '
+                      'ROS_DOMAIN_ID to get a free domain')
+
+
+def choose_domain(echo=print, prog='run_experiment'):
+    """Give the run a ROS_DOMAIN_ID of its own, or lock the one the environment sets.
+
+    Unset: a free domain is claimed with :func:`heli_graph.claim_domain_id` (a lock under /tmp
+    held by this process and the nodes it starts), so two runs on one machine never share a
+    domain by accident. Set (as run_demo.sh and the tests do): that domain's lock is taken the
+    same way (:func:`lock_domain`); held by another run on this machine, the run is refused
+    before any node starts (:class:`DomainInUse`); held by this process's parent (the demo, a
+    test) it is used. A second simulator that no lock knows of (another machine, a hand-started
+    one) is refused by heli_sim itself (docs/graph.md, "Isolation").
     """
     if os.environ.get('ROS_DOMAIN_ID'):
-        return int(os.environ['ROS_DOMAIN_ID'])
+        text = os.environ['ROS_DOMAIN_ID'].strip()
+        if not text.isdigit():
+            raise DomainInUse(f'ROS_DOMAIN_ID={text!r} is not a domain id (a whole number)')
+        lock = lock_domain(int(text))
+        if lock is not None:
+            _DOMAIN_LOCK.append(lock)
+        return int(text)
     from heli_graph import claim_domain_id
     domain, lock = claim_domain_id()
     _DOMAIN_LOCK.append(lock)
@@ -664,11 +835,18 @@ def main(argv=None):
     except ValueError as exc:
         print(f'{prog}: {exc}', file=sys.stderr)
         return 2
-    choose_domain(prog=prog)
+    try:
+        choose_domain(prog=prog)
+    except DomainInUse as exc:
+        print(f'{prog}: {exc}', file=sys.stderr)
+        return 2
     if opts.background:
         try:
             start_background(scenario, opts.controller, opts.mode, out, opts.storage,
                              not opts.no_record, opts.duration, run_id=run_id, compose=opts.compose)
+        except RefusedRun as exc:
+            print(f'start_graph: {exc}', file=sys.stderr)
+            return 1
         except (ValueError, RuntimeError) as exc:
             print(f'start_graph: {exc}', file=sys.stderr)
             return 2

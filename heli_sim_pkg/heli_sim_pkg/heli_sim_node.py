@@ -44,16 +44,17 @@ STARTUP_SETTLE_S = 0.5
 # discovered only then. State 0 waits until this node has existed that long, so every reader
 # (also a volatile one, like /clock's) is matched, and another simulator is seen for sure.
 DISCOVERY_PERIOD_S = 3.0
-# Realtime watchdog default (command_timeout_s < 0): this many state periods (25 ms at 200 Hz)
-# without a new valid command counts a step missed and holds the last command; after
-# max_consecutive_missed such steps the trim is held and the run ends (docs/graph.md, "Watchdog").
-REALTIME_TIMEOUT_PERIODS = 5
+# Realtime watchdog default (command_timeout_s < 0): 25 ms (five periods of the default 200 Hz
+# attitude loop; at least two state periods) without a new valid command counts a step missed
+# and holds the last command; after max_consecutive_missed such steps in a row the trim is held
+# and the run ends (docs/graph.md, "Watchdog").
+REALTIME_COMMAND_TIMEOUT_S = 0.025
 LOCKSTEP_COMMAND_TIMEOUT_S = 2.0
 # A realtime simulator started alone (no reader asked for: min_*_subscribers all 0) starts
-# stepping after STARTUP_SETTLE_S instead of waiting out DISCOVERY_PERIOD_S, so `ros2 topic echo`
+# stepping after ALONE_SETTLE_S instead of waiting out DISCOVERY_PERIOD_S, so `ros2 topic echo`
 # sees states within 2 s; another simulator it discovers in its first YOUNG_CHECK_S stops it.
 YOUNG_CHECK_S = DISCOVERY_PERIOD_S + 1.0
-YOUNG_CHECK_PERIOD_S = 0.1
+ALONE_SETTLE_S = 0.1
 
 
 def default_aircraft_file():
@@ -102,8 +103,9 @@ class HeliSimNode(Node):
                                    f'(negative: {LOCKSTEP_COMMAND_TIMEOUT_S:g} s). Realtime: the '
                                    'watchdog; a step whose newest command is older than this is '
                                    'missed and the last command holds (negative: '
-                                   f'{REALTIME_TIMEOUT_PERIODS} state periods, 25 ms at 200 Hz). At '
-                                   'least 0.001 s when given (settable, in effect at once).',
+                                   f'{REALTIME_COMMAND_TIMEOUT_S * 1e3:g} ms, five periods of a 200 Hz '
+                                   'attitude loop, at least two state periods). At least 0.001 s '
+                                   'when given (settable, in effect at once).',
                                    float_range=(-1.0, 600.0))
         self.startup_timeout_s = d('startup_timeout_s', 60.0, 'How long to wait for the graph at '
                                    'startup (discovery) and, in lockstep, for the first answers, s '
@@ -217,7 +219,8 @@ class HeliSimNode(Node):
         self.failsafe = None      # realtime watchdog: None, 'hold' or 'trim'
         self.last_command_wall = None
         # where a lockstep step's wall time goes: waiting for the graph's answers vs this node
-        self.timing = {'wait_for_answers_s': 0.0, 'own_work_s': 0.0, 'startup_hold_s': 0.0}
+        self.timing = {'wait_for_answers_s': 0.0, 'own_work_s': 0.0, 'startup_hold_s': 0.0,
+                       'first_state_after_s': None}   # node creation -> state 0 sent, wall s
         self.got_command = False
         self.got_disturbance = False
         self.wall_start = None
@@ -236,7 +239,7 @@ class HeliSimNode(Node):
         """command_timeout_s as given, or (negative) the mode's default; 0 <= value < 0.001 refused."""
         if value < 0:
             return (LOCKSTEP_COMMAND_TIMEOUT_S if self.mode == 'lockstep'
-                    else REALTIME_TIMEOUT_PERIODS / state_rate_hz)
+                    else max(REALTIME_COMMAND_TIMEOUT_S, 2.0 / state_rate_hz))
         if value < 0.001:
             raise graph.ParameterError(f"parameter 'command_timeout_s' = {value!r} must be at least "
                                        '0.001 s, or negative for the mode\'s default')
@@ -264,9 +267,13 @@ class HeliSimNode(Node):
         counter = f'rejected_{kind}s'
         self.sim.reject(counter, reason)
         topic = graph.TOPIC_ROTOR_CMD if kind == 'command' else graph.TOPIC_DISTURBANCE
-        self.get_logger().warning(f'rejected {topic} for step {msg.state_step}: {reason} '
-                                  f'(rejected so far: {self.sim.counters[counter]}); the last valid '
-                                  f'{kind} holds', throttle_duration_sec=1.0)
+        text = (f'rejected {topic} for step {msg.state_step}: {reason} (rejected so far: '
+                f'{self.sim.counters[counter]}); the last valid {kind} holds')
+        # throttled per call site: one site per kind, so one kind never hides the other
+        if kind == 'command':
+            self.get_logger().warning(text, throttle_duration_sec=1.0)
+        else:
+            self.get_logger().warning(text, throttle_duration_sec=1.0)
 
     def _accept_command(self, msg):
         """Realtime: the run id and the values of a command, before its timing."""
@@ -381,6 +388,8 @@ class HeliSimNode(Node):
                 self.pub_gnss.publish(messages.gnss_msg(layer.last_gnss, self.sim.step,
                                                         self.sim.step_ns))
         self.pub_odom.publish(messages.odometry_msg(out))
+        if self.timing['first_state_after_s'] is None:
+            self.timing['first_state_after_s'] = time.monotonic() - self.created_wall
         clock = ClockMsg()
         graph.set_stamp(clock.clock, out['stamp_ns'])
         self.pub_clock.publish(clock)
@@ -532,8 +541,8 @@ class HeliSimNode(Node):
         if ok and not refuse:   # settle: discovery of another simulator, the last pairings
             settle = max(STARTUP_SETTLE_S,
                          DISCOVERY_PERIOD_S - (time.monotonic() - self.created_wall))
-            if alone:           # another simulator seen later still stops it (young_check)
-                settle = STARTUP_SETTLE_S
+            if alone:           # an older simulator seen later still stops it (sim_status)
+                settle = ALONE_SETTLE_S
             self.wait_for(executor, other_sim, settle, stop)
         if refuse:
             # DDS can report the other endpoint before the ROS graph has its node's name
