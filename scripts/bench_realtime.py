@@ -56,8 +56,9 @@ def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy)
                                  if 'stopped:' in ln), 'no status')}
         prog = [ln for ln in log.splitlines() if 'progress:' in ln]
         if prog:
+            # heli_sim's progress line: '... missed N, late N, rejected: commands N, ...'
             m = re.search(r'sim ([\d.]+) s, wall [\d.]+ s, real-time factor ([\d.]+), missed (\d+), '
-                          r'rejected \d+, late (\d+)', prog[-1])
+                          r'late (\d+)', prog[-1])
             if m:
                 status.update(sim_time_s=float(m.group(1)), realtime_factor=float(m.group(2)),
                               missed_commands=int(m.group(3)), late_commands=int(m.group(4)),
