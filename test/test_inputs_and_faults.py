@@ -17,7 +17,7 @@ state 0, which is waiting by design, not speed).
 - a controller stopped with SIGSTOP in realtime: the watchdog (its default timeout) ends the run
   with an error naming the silent node;
 - the simulator alone in realtime: state, odometry and clock at its rate, state 0 well within
-  2 s of the node's creation.
+  2 s of the node's creation; of two started alone, the younger gives way.
 """
 import json
 import math
@@ -356,3 +356,23 @@ def test_the_simulator_alone_in_realtime_publishes_at_once(ros_env, procs, tmp_p
     assert len(got['/heli/odom']) >= 601
     assert got['/clock']        # volatile: the ticks after the logger matched
     assert all(math.isfinite(m.position.z) for m in got['/heli/state'])
+
+
+def test_of_two_simulators_started_alone_the_younger_gives_way(ros_env, procs, tmp_path):
+    """Two simulators started by hand, alone, in realtime, 0.5 s apart: neither waits out
+    discovery, so the younger may step before it sees the older; it then stops by itself with
+    the refusal error (the older's /heli/sim_status), or refuses at its gate. The older one
+    flies on, with no error."""
+    a = _sim(procs, ros_env, 'old', {'mode': 'realtime', 'status_period_s': 0.2})
+    _wait_for(lambda: 'progress:' in procs.output(a), 'the first simulator stepping')
+    time.sleep(0.5)
+    b = _sim(procs, ros_env, 'young', {'mode': 'realtime', 'status_period_s': 0.2})
+    b.wait(timeout=HANG_GUARD_S)
+    text = procs.output(b)
+    assert b.returncode == 1, text
+    assert ('refusing to start' in text or 'started before this one, steps on' in text), text
+    assert a.poll() is None, procs.output(a)
+    _wait_for(lambda: procs.output(a).count('progress:') >= 10, 'more progress of the first')
+    procs.stop(a)
+    final = _final_status(procs.output(a))
+    assert final is not None and final['error'] is None, procs.output(a)
