@@ -78,3 +78,28 @@ def test_a_bound_is_relative_to_the_aircraft_not_to_the_last_override(sim):
     # 5 x 5 = 25 x the aircraft's: refused although only 5 x the current override
     assert sim.apply_disturbance(Z, Z, Z, mass_kg=m0 * 25, inertia_diag=tuple(x * 5 for x in i0))
     assert sim.plant.mass_kg == pytest.approx(m0 * 5)
+
+
+@pytest.mark.parametrize('inputs', [(math.nan, 0.0, 0.0, 0.0), (1.0e6, 0.0, 0.0, 0.0),
+                                    (0.1, 0.0, -0.7, 0.0), (0.1, 0.0, 0.0, math.inf)])
+def test_check_command_gives_apply_commands_reason_and_changes_nothing(sim, inputs):
+    """The node checks every command on intake (before any staleness rule) with check_command:
+    the same reason apply_command gives, no counter moved, nothing held; reject() counts it."""
+    held, counters = sim.inputs, dict(sim.counters)
+    reason = sim.check_command(inputs)
+    assert reason and sim.inputs == held and sim.counters == counters
+    assert sim.reject('rejected_commands', reason) == reason
+    assert sim.counters['rejected_commands'] == counters['rejected_commands'] + 1
+    assert sim.apply_command(inputs) == reason
+    assert sim.check_command((0.1, 0.01, -0.01, 0.05)) is None
+
+
+@pytest.mark.parametrize('kw', [{'force_body_n': (math.nan, 0.0, 0.0)}, {'wind_ned_m_s': (0.0, 0.0, 61.0)},
+                                {'mass_kg': 1000.0, 'inertia_diag': (1.0, 1.0, 1.0)}])
+def test_check_disturbance_gives_apply_disturbances_reason_and_changes_nothing(sim, kw):
+    args = dict({'force_body_n': Z, 'moment_body_nm': Z, 'wind_ned_m_s': Z}, **kw)
+    mass, counters = sim.plant.mass_kg, dict(sim.counters)
+    reason = sim.check_disturbance(**args)
+    assert reason and sim.plant.mass_kg == mass and sim.counters == counters
+    assert sim.apply_disturbance(**args) == reason
+    assert sim.check_disturbance(Z, Z, Z) is None
