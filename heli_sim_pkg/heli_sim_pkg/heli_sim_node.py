@@ -207,8 +207,10 @@ class HeliSimNode(Node):
                               'max_consecutive_missed': 'max_missed'},
                        check=self._check_setting)
 
-        self.commands = {}       # state_step -> RotorCommand (lockstep answers not yet used)
-        self.disturbances = {}   # state_step -> Disturbance
+        # lockstep answers not yet used, checked on intake: state_step -> the inputs (or the
+        # disturbance's arguments), None for an answer that was rejected (the last valid holds)
+        self.commands = {}
+        self.disturbances = {}
         self.counters = {'missed_commands': 0, 'missed_disturbances': 0, 'late_commands': 0,
                          'stale_messages': 0, 'startup_resends': 0, 'other_state_publishers': 0,
                          'other_state_publishers_now': 0}
