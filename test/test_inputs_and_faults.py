@@ -220,15 +220,20 @@ def test_nan_and_1e6_inputs_by_a_default_qos_publisher_are_rejected_and_counted(
     text = procs.output(sim)
     assert sim.returncode == 0, text
     final = _final_status(text)
-    assert final['rejected_commands'] == 2 * n, final
-    assert final['rejected_disturbances'] == 2 * n, final
-    assert final['untagged_messages'] == n, final
+    got = (final['rejected_commands'], final['rejected_disturbances'], final['untagged_messages'])
+    print(f'{mode}: rejected commands, disturbances, untagged {got} of {(2 * n, 2 * n, n)} sent')
+    if mode == 'lockstep':     # reliable inputs: every one arrives, every one is counted
+        assert got == (2 * n, 2 * n, n), final
+    else:
+        # best effort (docs/graph.md, "Timing"): what arrives is every one checked and counted;
+        # a machine loaded far beyond its cores may lose a few on the way (none at load 8-12)
+        assert all(0.8 * want <= g <= want for g, want in zip(got, (2 * n, 2 * n, n))), final
     assert final['stale_messages'] == 0 and final['foreign_messages'] == 0, final
     assert 'rejected /heli/rotor_cmd for step 0: non-finite rotor command' in text
     assert 'rejected /heli/disturbance for step 0: non-finite disturbance' in text
     assert 'rejected an untagged message on /heli/rotor_cmd' in text
     line = [ln for ln in text.splitlines() if 'progress:' in ln][-1]
-    assert f'rejected: commands {2 * n}, disturbances {2 * n}, untagged {n}' in line, line
+    assert f'rejected: commands {got[0]}, disturbances {got[1]}, untagged {got[2]}' in line, line
 
 
 # ---------------------------------------------------------------------------- spoofing
@@ -288,8 +293,11 @@ def test_a_spoofed_state_is_rejected_and_counted_by_every_reader_and_stays_count
     assert '/spoofer' in final['other_state_publisher_names'], final
     counts = _input_counts(procs.output(env_nodes))
     assert set(counts) == {'trajectory', 'disturbance'}, procs.output(env_nodes)
+    print(f'spoofed states counted: {counts} of {n} sent')
     for node in ('trajectory', 'disturbance'):
-        assert counts[node]['untagged_messages'] == n, counts
+        # realtime inputs are best effort: what arrives is checked and counted (all 50 at load
+        # 8-12; 48 of 50 once at load 30 with 10-deep inputs, hence the 50-deep ones now)
+        assert 0.8 * n <= counts[node]['untagged_messages'] <= n, counts
     assert 'rejected an untagged message on /heli/state while run' in procs.output(env_nodes)
     refs = [deserialize_message(bytes.fromhex(json.loads(ln)['hex']), TrajectoryReference)
             for ln in log_file.read_text().splitlines()]

@@ -28,8 +28,10 @@ TOPIC_RUN_INFO = '/heli/run_info'
 
 GRAPH_DEPTH = 1000
 INPUT_DEPTH = 1000
-#: Realtime inputs keep this many samples for the node to check (it uses the newest accepted one).
-REALTIME_INPUT_DEPTH = 10
+#: Realtime inputs keep this many samples for the node to check (it uses the newest accepted one):
+#: at ~250 messages/s on one input (200 Hz and a hand-sent stream), a node stalled up to 0.2 s
+#: still sees every one; 10 lost 2 of 50 spoofed states at load 30 (a test run beside others).
+REALTIME_INPUT_DEPTH = 50
 LATCHED_DEPTH = 1
 
 
