@@ -58,3 +58,6 @@ lon_cyclic_max_rad: 0.15         # rad, [ours] +-8.6 deg symmetric
 lat_cyclic_max_rad: 0.15         # rad, [ours] +-8.6 deg symmetric
 tail_collective_min_rad: -0.35   # rad, [ours] about -20 deg
 tail_collective_max_rad: 0.35    # rad, [ours] about +20 deg (hover ~ 0.15)
+
+# --- landing gear ---
+skid_height_m: 0.40             # m, [ours] skids below the CG (30 kg spraying helicopter, tank between the skids); the ground test of docs/plant.md

@@ -57,3 +57,6 @@ lon_cyclic_max_rad: 0.15         # rad, [ours]
 lat_cyclic_max_rad: 0.15         # rad, [ours]
 tail_collective_min_rad: -0.35   # rad, [ours]
 tail_collective_max_rad: 0.35    # rad, [ours]
+
+# --- landing gear ---
+skid_height_m: 0.10             # m, [AP] frame_height = 0.1

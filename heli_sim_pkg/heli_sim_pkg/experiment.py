@@ -83,6 +83,8 @@ def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', s
         sim['flapping_time_constant_s'] = float(sc.plant.flapping_time_constant_s)
     if sc.plant.aircraft is not None:
         sim['aircraft_file'] = str(sc.plant.aircraft)
+    sim['ground_height_m'] = float(sc.ground.height_m)
+    sim['ground_enabled'] = bool(sc.ground.enabled)
     controller = {'controller_type': controller_type, 'gains': sc.gains,
                   'state_rate_hz': r['state_rate_hz'], 'mode': mode}
     params = {

@@ -23,7 +23,7 @@ from std_msgs.msg import String
 from .aircraft.layer import resolve_params
 from .aircraft.profile import load_profile
 from .plant import DEFAULT_PARAMS_PATH, load_params
-from .simulator import SimulationDiverged, Simulator
+from .simulator import SimulationCrashed, SimulationDiverged, Simulator
 
 MODES = ('lockstep', 'realtime')
 NAME_WAIT_S = 5.0
@@ -84,6 +84,11 @@ class HeliSimNode(Node):
                      read_only=True)
         yaw_deg = d('initial_yaw_deg', 0.0, 'Initial heading, deg.', read_only=True,
                     float_range=(-360.0, 360.0))
+        ground_height = d('ground_height_m', 0.0, 'Ground plane height above z = 0, m (NED down = '
+                          '-height); a state whose skids touch it ends the run as crashed.',
+                          read_only=True, float_range=(-10000.0, 10000.0))
+        ground_enabled = d('ground_enabled', True, 'False: no ground (the run may fly through it).',
+                           read_only=True)
         self.duration_s = d('duration_s', 0.0, 'Stop after this much sim time, s; 0 = run until stopped.',
                             read_only=True, float_range=(0.0, MAX_DURATION_S))
         self.command_timeout_s = d('command_timeout_s', 2.0, 'Lockstep: how long to wait for the '
@@ -134,8 +139,14 @@ class HeliSimNode(Node):
             raise ValueError(f"parameter 'aircraft_file': {aircraft_path}: not valid YAML "
                              f"({str(exc).splitlines()[0]})") from None
         params = resolve_params(aircraft_params, profile, tau if tau >= 0.0 else None)
-        self.sim = Simulator(params, state_rate, physics_rate, tuple(position),
-                             math.radians(yaw_deg), reject, profile=profile, seed=seed)
+        try:
+            self.sim = Simulator(params, state_rate, physics_rate, tuple(position),
+                                 math.radians(yaw_deg), reject, profile=profile, seed=seed,
+                                 ground_height_m=ground_height if ground_enabled else None)
+        except ValueError as exc:
+            if 'below the ground' not in str(exc):
+                raise
+            raise ValueError(f'parameters initial_position_ned / ground_height_m: {exc}') from None
         self.min_estimate_subscribers = d('min_estimate_subscribers', 0, 'Startup gate: wait until '
                                           f'{graph.TOPIC_STATE_ESTIMATE} has this many subscribers '
                                           '(the controllers).', read_only=True, int_range=(0, 100))
@@ -192,6 +203,7 @@ class HeliSimNode(Node):
         self.wall_end = None   # set when the stepping ends: the real-time factor excludes shutdown
         self.last_status_wall = 0.0
         self.error = None
+        self.crashed = None       # the ground contact record that ended the run, if any
         self.finished = False
 
     # ------------------------------------------------------------------ intake
@@ -293,7 +305,7 @@ class HeliSimNode(Node):
         data = {'node': 'heli_sim', 'mode': self.mode, 'step': self.sim.step, 'sim_time_s': sim_s,
                 'wall_time_s': wall, 'realtime_factor': (sim_s / wall) if wall > 0 else 0.0,
                 'finished': self.finished, 'error': self.error, 'run_id': self.run_id,
-                'failsafe': self.failsafe}
+                'failsafe': self.failsafe, 'crashed': self.crashed}
         data.update(self.sim.counters)
         data.update(self.counters)
         data['foreign_messages'] = self.runs.foreign
@@ -594,6 +606,8 @@ class HeliSimNode(Node):
         except SimulationDiverged as exc:
             self.wall_end = time.monotonic()
             self.error = str(exc)
+            if isinstance(exc, SimulationCrashed):
+                self.crashed = exc.crash
             last = exc.last_good
             self.get_logger().error(
                 f'{exc}. Last good state: position NED {tuple(round(x, 3) for x in last["position_ned_m"])} m, '

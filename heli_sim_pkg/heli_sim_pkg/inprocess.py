@@ -38,9 +38,10 @@ from .analysis.activity import activity_limits, command_activity
 from .aircraft.profile import Profile, load_profile
 from .memo import ValueMemo
 from .plant import check_envelope, load_params
+from .plant.ground import skid_clearance_m
 from .scenario import Scenario, load_scenario
 from .simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
-                        SimulationDiverged, Simulator)
+                        SimulationCrashed, SimulationDiverged, Simulator)
 
 __all__ = ['RunResult', 'run_scenario', 'compute_metrics', 'DEFAULT_RATES', 'TEL_FIELDS']
 
@@ -88,6 +89,10 @@ class RunResult:
         attribute, not a dataclass field (a timing: results compared field by field stay equal).
     diverged : str or None
         Reason if the sim left its envelope (the arrays stop at the last good step).
+    crashed : dict or None
+        The ground contact that ended the run (:func:`heli_sim_pkg.plant.ground.ground_contact`:
+        ``t_s``, ``impact_speed_m_s``, ``descent_rate_m_s``, ``roll_deg``, ``pitch_deg``, ...;
+        the arrays stop at the last step above the ground); None if it did not touch it.
     fault_counts : dict
     sim_counters : dict
     profile : str
@@ -123,6 +128,7 @@ class RunResult:
     estimate: dict = field(default_factory=dict)
     command_activity: dict = field(default_factory=dict)
     loop: str = 'python'
+    crashed: dict = None
     cpu_time_s = 0.0            # not a field (no annotation): set by run_scenario
 
 
@@ -298,7 +304,8 @@ def _setup(scenario, controller_type, gains, duration_s, rates, params, plant_ov
                                             r['attitude_rate_hz'], r['position_rate_hz'])
     sim = Simulator(params, r['state_rate_hz'], r['physics_rate_hz'],
                     scenario.initial_state.position_ned, scenario.initial_state.yaw_rad,
-                    profile=profile, seed=scenario.seed if seed is None else int(seed))
+                    profile=profile, seed=scenario.seed if seed is None else int(seed),
+                    ground_height_m=scenario.ground.height_or_none)
     dur = scenario.duration_s if duration_s is None else min(float(duration_s), scenario.duration_s)
     return _Run(r, params, profile, gains, pos_loop, att_loop, sim, scenario.make_trajectory(),
                 scenario.make_disturbance_schedule(), scenario.mode == 'attitude', dur,
@@ -363,6 +370,7 @@ class _Records(NamedTuple):
     wall_s: float
     cpu_s: float
     loop: str
+    crashed: object = None
 
 
 def _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates, params,
@@ -382,6 +390,13 @@ def _run_scenario(scenario, controller_type, recorder, gains, duration_s, rates,
             if rec is None:
                 why = 'the run met a case the compiled loop leaves to Python (a bad input)'
                 run = _setup(*args)          # from the start: the loops' state has moved on
+            elif _touches_ground(run, rec):
+                # the compiled loop has no ground: it flew on through it. The Python loop, run
+                # from the start, stops at the contact (runs are deterministic: the same steps
+                # up to it); a crash is a failure, rare, so its run pays the slower loop
+                rec = None
+                why = 'the run touched the ground (the compiled loop leaves crashes to Python)'
+                run = _setup(*args)
         if why is not None and loop == 'compiled':
             raise ValueError(f'loop: compiled loop not usable for this run: {why}')
     if rec is None:
@@ -417,7 +432,7 @@ def _python_loop(run, scenario, recorder):
     rec_t, rec_s, rec_r, rec_c, rec_e = [], [], [], [], []
     tel_rows = {}
     nan3 = (math.nan, math.nan, math.nan)
-    diverged = None
+    diverged = crashed = None
     # Disturbance: the schedule is piecewise constant; the message-field conversion (floats) is
     # redone only when the sample changes (same values handed to the sim either way).
     last_d_key = None
@@ -476,6 +491,9 @@ def _python_loop(run, scenario, recorder):
             break
         try:
             sim.advance()
+        except SimulationCrashed as exc:
+            crashed = exc.crash
+            break
         except SimulationDiverged as exc:
             diverged = f't = {(k + 1) / r["state_rate_hz"]:.3f} s: {exc.reason}'
             break
@@ -491,7 +509,7 @@ def _python_loop(run, scenario, recorder):
                           len(TEL_FIELDS))
            for n, v in tel_rows.items()}
     return _Records(np.array(rec_t, dtype=float), S, E, R, C, tel, k_done, diverged, wall, cpu,
-                    'python')
+                    'python', crashed)
 
 
 def _sim_disturbance(d_key):
@@ -638,6 +656,25 @@ def _compiled_loop(run):
                     Crec[:k_done], tel, k_done, diverged, wall, cpu, 'compiled')
 
 
+def _touches_ground(run, rec):
+    """Whether a recorded state of ``rec`` has the skids at or below the ground (the test
+    Simulator.advance makes on each new state, :func:`heli_sim_pkg.plant.ground.skid_clearance_m`).
+    Candidates are found with numpy within a 1e-9 m margin and confirmed with the scalar test
+    on the same floats, so the answer is the Simulator's."""
+    g = run.sim.ground_height_m
+    if g is None or rec.k_done == 0:
+        return False
+    S = rec.S
+    skid = run.params.skid_height_m
+    clear = -g - S[:, 2] - skid * np.cos(S[:, 6]) * np.cos(S[:, 7])
+    for k in np.flatnonzero(clear <= 1e-9):
+        row = S[k]
+        state = (row[0], row[1], row[2], 0.0, 0.0, 0.0, row[6], row[7])
+        if not skid_clearance_m(state, g, skid) > 0.0:
+            return True
+    return False
+
+
 #: Tables kept between runs (heli_sim_pkg.memo.ValueMemo): reference, disturbance, mass rows.
 _TABLES = ValueMemo(max_bytes=96 << 20)
 
@@ -697,7 +734,7 @@ def _result(run, rec, scenario, controller_type, duration_s):
                     sim_counters=dict(sim.counters), profile=profile.name,
                     estimate={'position_ned_m': E[:, 0:3], 'velocity_ned_m_s': E[:, 3:6],
                               'euler_rad': E[:, 6:9], 'body_rates_rad_s': E[:, 9:12]},
-                    loop=rec.loop)
+                    loop=rec.loop, crashed=rec.crashed)
     att_err = res.euler_rad - res.setpoint[:, :3]
     att_err[:, 2] = _wrap(att_err[:, 2])
     errors = {'attitude_deg': (np.degrees(att_err), AXES_ATT)}

@@ -89,11 +89,14 @@ class InProcessBagRecorder:
             convert.observer_state_msg(self.controller_type, att_tel, 0), state))
 
     def close(self, result):
+        from .plant.ground import crash_reason
         """Write the final ``/heli/sim_status`` from the RunResult and close the bag."""
         status = {'node': 'inprocess', 'mode': 'inprocess', 'step': len(result.t_s) - 1,
                   'sim_time_s': float(result.t_s[-1]), 'wall_time_s': result.wall_time_s,
-                  'realtime_factor': result.real_time_factor, 'finished': result.diverged is None,
-                  'error': result.diverged, 'missed_commands': 0, 'late_commands': 0}
+                  'realtime_factor': result.real_time_factor,
+                  'finished': result.diverged is None and result.crashed is None,
+                  'error': result.diverged if result.crashed is None else crash_reason(result.crashed),
+                  'crashed': result.crashed, 'missed_commands': 0, 'late_commands': 0}
         status.update(result.sim_counters)
         self._write('/heli/sim_status', self.last_ns, String(data=json.dumps(status, sort_keys=True)))
         self.writer.close()

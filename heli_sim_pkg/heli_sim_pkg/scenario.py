@@ -42,7 +42,7 @@ from heli_sim_pkg.aircraft.profile import ProfileError, load_profile
 from heli_sim_pkg.disturbances import (DisturbanceSchedule, DisturbanceSpecError, make_event,
                                        normalize_event_spec)
 
-__all__ = ['Scenario', 'InitialState', 'PlantOverrides', 'Rates', 'ScenarioError',
+__all__ = ['Scenario', 'InitialState', 'PlantOverrides', 'Ground', 'Rates', 'ScenarioError',
            'load_scenario', 'scenario_from_dict', 'list_scenarios', 'scenario_dir',
            'known_gain_sets', 'MODES']
 
@@ -74,10 +74,11 @@ MODES = ('trajectory', 'attitude')
 """``trajectory``: full cascade; ``attitude``: attitude loop only, reference an attitude_step."""
 
 _TOP_FIELDS = ('name', 'description', 'duration_s', 'mode', 'trajectory', 'disturbances',
-               'initial_state', 'gains', 'plant', 'rates', 'seed', 'windows')
+               'initial_state', 'gains', 'plant', 'rates', 'seed', 'windows', 'ground')
 _REQUIRED_TOP = ('name', 'description', 'duration_s', 'mode', 'trajectory', 'gains')
 _INITIAL_FIELDS = ('position_ned', 'yaw_deg')
 _PLANT_FIELDS = ('flapping_time_constant_s', 'aircraft', 'profile')
+_GROUND_FIELDS = ('height_m', 'enabled')
 _RATE_FIELDS = ('state_rate_hz', 'attitude_rate_hz', 'position_rate_hz', 'physics_rate_hz')
 _NAME_RE = re.compile(r'^[a-z0-9][a-z0-9_]*$')
 
@@ -132,6 +133,21 @@ class PlantOverrides:
 
 
 @dataclass(frozen=True)
+class Ground:
+    """The ground plane: ``height_m`` above the world's z = 0 (NED down = -height_m); a run whose
+    skids touch it ends as ``crashed`` (docs/plant.md, "The ground"). ``enabled`` False: no
+    ground (the run may fly through z = 0, as before issue 26)."""
+
+    height_m: float = 0.0
+    enabled: bool = True
+
+    @property
+    def height_or_none(self):
+        """The height for :class:`~heli_sim_pkg.simulator.Simulator` (None: no ground)."""
+        return float(self.height_m) if self.enabled else None
+
+
+@dataclass(frozen=True)
 class Rates:
     """Optional loop rates (Hz); None keeps the node's default."""
 
@@ -167,6 +183,8 @@ class Scenario:
         Named evaluation windows [start_s, end_s) including ``evaluation``.
     source_path : str
         The file it was loaded from.
+    ground : Ground
+        The ground plane (default: z = 0, enabled).
     """
 
     name: str
@@ -182,6 +200,7 @@ class Scenario:
     seed: int
     windows: Mapping[str, Tuple[float, float]]
     source_path: str
+    ground: Ground = Ground()
 
     def make_trajectory(self):
         """Build the reference object (``sample`` or, in attitude mode, ``sample_attitude``)."""
@@ -206,6 +225,7 @@ class Scenario:
             'rates': {k: getattr(self.rates, k) for k in _RATE_FIELDS},
             'seed': self.seed,
             'windows': {k: list(v) for k, v in self.windows.items()},
+            'ground': {'height_m': self.ground.height_m, 'enabled': self.ground.enabled},
             'source_path': self.source_path,
         }
 
@@ -421,6 +441,9 @@ def _resolve_file(value, base_dir: Path) -> Path:
 
 
 def _parse(raw: Any, file: str, path: Optional[Path], base_dir: Path) -> Scenario:
+    # imported here: heli_sim_pkg.plant pulls in numba, which the nodes that only read a
+    # scenario's sections need not load
+    from heli_sim_pkg.plant.params import aircraft_file, aircraft_names, load_params
     c = _Ctx(file)
     if not isinstance(raw, Mapping):
         raise c.err('', f'the file must hold a mapping of fields, got {type(raw).__name__}')
@@ -515,11 +538,23 @@ def _parse(raw: Any, file: str, path: Optional[Path], base_dir: Path) -> Scenari
     aircraft = pl.get('aircraft')
     if aircraft is not None:
         if not isinstance(aircraft, str) or not aircraft:
-            raise c.err('plant.aircraft', f'expected a path to an aircraft YAML, got {aircraft!r}')
-        ap = _resolve_file(aircraft, base_dir)
-        if not ap.is_file():
-            raise c.err('plant.aircraft', f'file not found: {ap}')
+            raise c.err('plant.aircraft', f'expected an aircraft name ({", ".join(aircraft_names())}) '
+                                          f'or the path of an aircraft YAML, got {aircraft!r}')
+        if aircraft.endswith(('.yaml', '.yml')) or '/' in aircraft:
+            ap = _resolve_file(aircraft, base_dir)
+            if not ap.is_file():
+                raise c.err('plant.aircraft', f'file not found: {ap}')
+        else:
+            if aircraft not in aircraft_names():
+                raise c.err('plant.aircraft', f'unknown aircraft {aircraft!r}: expected one of '
+                                              f'{", ".join(aircraft_names())} or the path of an '
+                                              'aircraft YAML')
+            ap = Path(aircraft_file(aircraft))
         aircraft = str(ap)
+        try:
+            load_params(aircraft)
+        except ValueError as exc:
+            raise c.err('plant.aircraft', str(exc)) from None
     profile = pl.get('profile', 'ideal')
     if profile is None:
         profile = 'ideal'
@@ -533,6 +568,23 @@ def _parse(raw: Any, file: str, path: Optional[Path], base_dir: Path) -> Scenari
     except ProfileError as exc:
         raise c.err('plant.profile', str(exc)) from None
     plant = PlantOverrides(tau, aircraft, profile)
+
+    # ground
+    gr = c.mapping(raw.get('ground') or {}, 'ground', _GROUND_FIELDS)
+    g_height = c.number(gr.get('height_m', 0.0), 'ground.height_m')
+    g_enabled = gr.get('enabled', True)
+    if not isinstance(g_enabled, bool):
+        raise c.err('ground.enabled', f'expected true or false, got {g_enabled!r}')
+    ground = Ground(g_height, g_enabled)
+    if g_enabled:
+        skid = load_params(aircraft).skid_height_m     # None: the default aircraft
+        clearance = -g_height - pos[2] - skid
+        if not clearance > 0.0:
+            raise c.err('initial_state.position_ned',
+                        f'{list(pos)}: the skids ({skid} m below the CG) would start '
+                        f'{-clearance:.3f} m below the ground at ground.height_m = {g_height} m '
+                        '(NED: down is positive; start above the ground, or set ground.enabled: '
+                        'false)')
 
     # rates
     rt = c.mapping(raw.get('rates') or {}, 'rates', _RATE_FIELDS)
@@ -572,4 +624,4 @@ def _parse(raw: Any, file: str, path: Optional[Path], base_dir: Path) -> Scenari
     return Scenario(name=name, description=desc.strip(), duration_s=duration, mode=mode,
                     trajectory=_freeze(traj), disturbances=tuple(_freeze(e) for e in events_spec),
                     initial_state=initial, gains=gains, plant=plant, rates=rates, seed=seed,
-                    windows=types.MappingProxyType(windows), source_path=file)
+                    windows=types.MappingProxyType(windows), source_path=file, ground=ground)

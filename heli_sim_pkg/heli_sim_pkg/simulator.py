@@ -16,6 +16,10 @@ Rules (docs/graph.md, docs/plant.md):
   last valid one holds (the aircraft's mass and inertia are kept).
 - A state outside the sanity envelope (``plant.check_envelope``) stops the run with
   :class:`SimulationDiverged`, which carries the last good state; it is never published.
+- With a ground (``ground_height_m`` not None), a state whose skids touch it
+  (:mod:`heli_sim_pkg.plant.ground`) stops the run with :class:`SimulationCrashed` (a
+  ``SimulationDiverged`` whose ``crash`` holds the time, impact speed and attitude of the
+  contact state); like a divergence, that state is never published.
 - With a non-ideal aircraft profile (docs/aircraft.md), the command passes a delay line and the
   servos before it reaches the rotor, and the controllers read :meth:`Simulator.estimate` (the
   flight computer's estimate from the simulated sensors) instead of the truth
@@ -26,6 +30,7 @@ import math
 
 from .aircraft.layer import NAN3, AircraftLayer, is_ideal
 from .plant import HeliPlant, check_envelope, clip_inputs, plant_outputs, trim_hover
+from .plant.ground import crash_reason, ground_contact, skid_clearance_m
 
 ZERO3 = (0.0, 0.0, 0.0)
 
@@ -55,6 +60,17 @@ class SimulationDiverged(RuntimeError):
         self.last_good = last_good_outputs
 
 
+class SimulationCrashed(SimulationDiverged):
+    """The skids touched the ground; ``crash`` is the contact record
+    (:func:`heli_sim_pkg.plant.ground.ground_contact`), ``last_good`` the state before it."""
+
+    def __init__(self, step, crash, last_good_step, last_good_outputs):
+        super().__init__(step, crash_reason(crash), last_good_step, last_good_outputs)
+        RuntimeError.__init__(self, f'simulation crashed at step {step}: {self.reason}; stopped '
+                                    f'at the last state above the ground (step {last_good_step})')
+        self.crash = crash
+
+
 def _finite(values):
     return all(math.isfinite(v) for v in values)
 
@@ -82,10 +98,14 @@ class Simulator:
         flapping lag (:func:`heli_sim_pkg.aircraft.layer.resolve_params`).
     seed : int
         Sensor-noise seed (the scenario's ``seed``).
+    ground_height_m : float or None
+        Height of the ground plane above the world's z = 0, m (NED down = -height); None: no
+        ground. The start must be above it (``params.skid_height_m``), else ValueError.
     """
 
     def __init__(self, params, state_rate_hz=200.0, physics_rate_hz=1000.0,
-                 position_ned=ZERO3, yaw_rad=0.0, reject_limit_rad=0.6, profile=None, seed=0):
+                 position_ned=ZERO3, yaw_rad=0.0, reject_limit_rad=0.6, profile=None, seed=0,
+                 ground_height_m=None):
         state_rate_hz = float(state_rate_hz)
         physics_rate_hz = float(physics_rate_hz)
         if not (math.isfinite(state_rate_hz) and state_rate_hz > 0):
@@ -109,6 +129,17 @@ class Simulator:
         trim = trim_hover(params, position_ned=tuple(float(x) for x in position_ned),
                           yaw_rad=float(yaw_rad))
         self.trim = trim
+        self.ground_height_m = None
+        if ground_height_m is not None:
+            g = float(ground_height_m)
+            if not math.isfinite(g):
+                raise ValueError(f'ground_height_m = {ground_height_m!r} must be finite (m)')
+            clear = skid_clearance_m(trim.state, g, params.skid_height_m)
+            if not clear > 0.0:
+                raise ValueError(f'initial position {tuple(position_ned)} (NED, m): the skids '
+                                 f'({params.skid_height_m} m below the CG) are {-clear:.3f} m '
+                                 f'below the ground at height {g} m: start above the ground')
+            self.ground_height_m = g
         self.plant = HeliPlant(params, physics_rate_hz=physics_rate_hz, state=trim.state)
         self.nominal_mass_kg = float(self.plant.mass_kg)
         self.nominal_inertia_kg_m2 = tuple(float(x) for x in self.plant.inertia_diag_kg_m2)
@@ -274,6 +305,15 @@ class Simulator:
             last_good = plant_outputs(before, self.plant.mass_kg, self.plant.inertia_diag_kg_m2)
             self.plant.set_state(before, before_time)
             raise SimulationDiverged(self.step + 1, reason, self.step, last_good)
+        g = self.ground_height_m
+        if g is not None and not skid_clearance_m(new, g, self.params.skid_height_m) > 0.0:
+            out = plant_outputs(new, self.plant.mass_kg, self.plant.inertia_diag_kg_m2)
+            crash = ground_contact(new, out['velocity_ned_m_s'],
+                                   (self.step + 1) * self.step_ns * 1e-9, g,
+                                   self.params.skid_height_m)
+            last_good = plant_outputs(before, self.plant.mass_kg, self.plant.inertia_diag_kg_m2)
+            self.plant.set_state(before, before_time)
+            raise SimulationCrashed(self.step + 1, crash, self.step, last_good)
         self.applied_inputs = applied
         self.step += 1
         if layer is not None:

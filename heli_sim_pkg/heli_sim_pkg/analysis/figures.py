@@ -472,6 +472,11 @@ def write_report(runs: Sequence[Run], metrics: Sequence[dict], figures: Sequence
                      f'{_fmt(m["wall_time_s"])} | {_fmt(m["realtime_factor"])} | '
                      f'{_fmt(m["missed_commands"])} | {_fmt(m["late_commands"])} | '
                      f'{_fmt(m["rejected_commands"])} |')
+    crashes = [(lab, m['crashed']) for lab, m in zip(labels, metrics) if m.get('crashed')]
+    if crashes:
+        from heli_sim_pkg.plant.ground import crash_reason
+        lines += [''] + [f'- **{lab}: {crash_reason(c)}** (the run ends there; its errors cover '
+                         'the flown part)' for lab, c in crashes]
     head = '| metric | ' + ' | '.join(labels) + (' | FESO/SMC |' if ratio else ' |')
     sep = '| --- ' * (len(labels) + 1 + ratio) + '|'
     spans = [('', None)] + [(f'{w}: ', w) for w in metrics[0].get('windows', {})]

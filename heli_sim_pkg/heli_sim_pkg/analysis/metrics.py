@@ -26,7 +26,8 @@ __all__ = ['compute_metrics', 'attitude_errors_deg', 'position_errors_m', 'wrap_
 
 ERROR_KEYS = ('attitude_max_abs_error_deg', 'attitude_rms_error_deg',
               'position_max_abs_error_m', 'position_rms_error_m')
-STATUS_COUNTERS = ('missed_commands', 'late_commands', 'rejected_commands', 'finished', 'error')
+STATUS_COUNTERS = ('missed_commands', 'late_commands', 'rejected_commands', 'finished', 'error',
+                   'crashed')
 _ATT = ('roll', 'pitch', 'yaw')
 _POS = ('x', 'y', 'z')
 ESTIMATION_GROUPS = (

@@ -120,8 +120,8 @@ def run_result_from_bag(bag, scenario_name, controller, exit_status=0, wall_time
     Returns
     -------
     dict
-        ``scenario``, ``controller``, ``outcome`` (``completed`` | ``diverged`` | ``failed``),
-        ``diverged_at_s``, ``error``, ``metrics`` (compute_metrics), ``drift_deg``
+        ``scenario``, ``controller``, ``outcome`` (``completed`` | ``diverged`` | ``crashed``
+        (ground contact) | ``failed``), ``diverged_at_s`` (also the contact time of a crash), ``error``, ``metrics`` (compute_metrics), ``drift_deg``
         {window: {roll, pitch, yaw}}, ``info`` (gains, mode, rates, flapping τ), ``wall_time_s``,
         ``bag``, ``analysis_dir``, ``run_dir``. A bag that cannot be read gives
         :func:`failed_run_result` with the BagError's message.
@@ -136,7 +136,11 @@ def run_result_from_bag(bag, scenario_name, controller, exit_status=0, wall_time
     drift = {name: drift_deg(run, (w[0], w[1])) for name, w in run.scenario['windows'].items()}
     status = run.sim_status or {}
     error = status.get('error') or None
-    if error:
+    if status.get('crashed'):
+        # the skids touched the ground (docs/plant.md, "The ground"): a failure, at the contact
+        outcome, at = 'crashed', status['crashed'].get('t_s', status.get('sim_time_s'))
+        error = error or f'crashed at t = {at}'
+    elif error:
         outcome = 'diverged' if 'diverged' in str(error) else 'failed'
         at = status.get('sim_time_s', metrics['sim_time_s'])
     elif exit_status != 0 or not status.get('finished', exit_status == 0):
@@ -180,8 +184,9 @@ def _need(group, test, controller, diverged_verdict=NOT_REPRODUCED):
     name = _CTRL_NAME.get(controller, controller)
     if res is None:
         raise _Skip('not run', NOT_RUN)
-    if res['outcome'] == 'diverged':
-        raise _Skip(f'{name} diverged at t = {res["diverged_at_s"]:.2f} s', diverged_verdict)
+    if res['outcome'] in ('diverged', 'crashed'):
+        raise _Skip(f'{name} {res["outcome"]} at t = {res["diverged_at_s"]:.2f} s',
+                    diverged_verdict)
     if res['outcome'] != 'completed' or res['metrics'] is None:
         raise _Skip(f'{name} run failed: {res["error"]}', NOT_RUN)
     return res
@@ -594,8 +599,8 @@ def _fmt(v, spec='.3g'):
 
 
 def _outcome_text(res):
-    if res['outcome'] == 'diverged':
-        return f'**diverged at t = {res["diverged_at_s"]:.2f} s**'
+    if res['outcome'] in ('diverged', 'crashed'):
+        return f'**{res["outcome"]} at t = {res["diverged_at_s"]:.2f} s**'
     if res['outcome'] == 'failed':
         return f'**failed**: {res["error"]}'
     return 'completed'
@@ -707,7 +712,8 @@ def write_paper_report(results: Sequence[Mapping], out_dir, docs_dir=None, total
     if bad:
         lines += ['', 'Runs that did not complete (shown in the table as such, not hidden): '
                   + '; '.join(f'{r["scenario"]}/{r["controller"]}: {_outcome_text(r)}'
-                              + (f' ({_cell(r["error"])})' if r['outcome'] == 'diverged' else '')
+                              + (f' ({_cell(r["error"])})'
+                                 if r['outcome'] in ('diverged', 'crashed') else '')
                               for r in bad) + '.']
 
     # --- differences

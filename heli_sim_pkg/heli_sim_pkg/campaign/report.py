@@ -10,9 +10,10 @@ Per scenario family (docs/campaigns.md, "Report"):
 - paired comparisons against the reference controller on the same draws (same scenario label,
   replicate, gain-set label and profile): median of the ratio error_c / error_ref with a
   bootstrap 95 % interval (percentile method, 2000 resamples, seeded), and the win rate (share of
-  pairs where c has the smaller error; ties count half). A diverged run counts as an infinite
-  error (it loses to any run that stayed up; two diverged runs tie and give no ratio);
-- divergence rate, failed runs with their reasons;
+  pairs where c has the smaller error; ties count half). A diverged or crashed run (the skids
+  touched the ground) counts as an infinite error (it loses to any run that stayed up; two such
+  runs tie and give no ratio);
+- divergence and crash rates, failed runs with their reasons;
 - the worst runs per family and controller, each written as a scenario file
   (``DIR/worst/*.yaml``) that reproduces it.
 """
@@ -58,6 +59,14 @@ def headline_error(row, position: bool):
             else [f'attitude_max_abs_error_deg_{a}' for a in AXES_ATT])
     vals = [row[k] for k in keys if row[k] is not None and not math.isnan(row[k])]
     return max(vals) if vals else math.nan
+
+
+def _crash_text(row):
+    """'crashed: t = .. s, impact .. m/s, roll .., pitch ..' of a crashed row."""
+    return (f"crashed: t = {row.get('crash_time_s', math.nan):.2f} s, impact "
+            f"{row.get('impact_speed_m_s', math.nan):.2f} m/s, roll "
+            f"{row.get('crash_roll_deg', math.nan):.1f} deg, pitch "
+            f"{row.get('crash_pitch_deg', math.nan):.1f} deg")
 
 
 def paired_comparison(err_c, err_ref):
@@ -177,7 +186,8 @@ def write_report(out_dir, spec=None, figures=True):
            'per second of the four blade-pitch commands, summed). Paired comparisons use the '
            'same draws (scenario, replicate, gain set, profile) for both controllers: the ratio '
            f'is error(controller) / error({ref}) (< 1: better than {ref}), with a bootstrap 95 % '
-           'interval of its median; a diverged run counts as an infinite error. '
+           'interval of its median; a diverged or crashed (ground contact) run counts as an '
+           'infinite error. '
            'See docs/campaigns.md.', '']
     fig_dir = out_dir / 'figures'
     worst_dir = out_dir / 'worst'
@@ -208,9 +218,9 @@ def write_report(out_dir, spec=None, figures=True):
         md += [f'## Family `{fam}`', '',
                f'Scenarios: {", ".join(scen)}; window {", ".join(win)}; headline error in {unit}.',
                '']
-        md += ['| controller | gains | profile | runs | diverged | failed | error median [5 %, 95 %] '
-               '| effort median (rad/s) | max at-limit fraction (median) |',
-               '| --- | --- | --- | --- | --- | --- | --- | --- | --- |']
+        md += ['| controller | gains | profile | runs | diverged | crashed | failed | error median '
+               '[5 %, 95 %] | effort median (rad/s) | max at-limit fraction (median) |',
+               '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |']
         for v in variants:
             vr = [r for r in frows if (r['controller'], r['gains'], r['profile']) == v]
             errs = np.array([r['_err'] for r in vr if r['status'] == 'ok'], float)
@@ -218,12 +228,13 @@ def write_report(out_dir, spec=None, figures=True):
             lim = np.array([max((r[f'at_limit_fraction_{ch}'] for ch in CHANNELS), default=np.nan)
                             for r in vr if r['status'] == 'ok'], float)
             ndiv = sum(r['status'] == 'diverged' for r in vr)
+            ncrash = sum(r['status'] == 'crashed' for r in vr)
             nfail = sum(r['status'] in ('error', 'lost') for r in vr)
             e_txt = '—' if errs.size == 0 else (
                 f'{_fmt(float(np.median(errs)))} [{_fmt(float(np.quantile(errs, 0.05)))}, '
                 f'{_fmt(float(np.quantile(errs, 0.95)))}]')
             md.append(f'| {v[0]} | {v[1]} | {v[2]} | {len(vr)} | {ndiv} ({100.0 * ndiv / len(vr):.0f} %) '
-                      f'| {nfail} | {e_txt} | {_fmt(float(np.nanmedian(effs)) if np.isfinite(effs).any() else math.nan)} '
+                      f'| {ncrash} ({100.0 * ncrash / len(vr):.0f} %) | {nfail} | {e_txt} | {_fmt(float(np.nanmedian(effs)) if np.isfinite(effs).any() else math.nan)} '
                       f'| {_fmt(float(np.nanmedian(lim)) if np.isfinite(lim).any() else math.nan)} |')
         md.append('')
         # paired comparisons against the reference controller
@@ -248,6 +259,7 @@ def write_report(out_dir, spec=None, figures=True):
             cmpe = next((e for cc, gg, pp, e, _ in comp if (cc, gg, pp) == (c, g, p)), None)
             summary.append((fam, c, g, p, cmpe,
                             sum(r['status'] == 'diverged' for r in vr) / len(vr),
+                            sum(r['status'] == 'crashed' for r in vr) / len(vr),
                             float(np.nanmedian([r['_eff'] for r in vr])) if any(
                                 np.isfinite(r['_eff']) for r in vr) else math.nan))
         if comp:
@@ -285,7 +297,8 @@ def write_report(out_dir, spec=None, figures=True):
                    '| run | status | error | effort | drawn parameters | scenario file |',
                    '| --- | --- | --- | --- | --- | --- |']
             for c in ctrls:
-                cr = [r for r in frows if r['controller'] == c and r['status'] in ('ok', 'diverged')]
+                cr = [r for r in frows if r['controller'] == c
+                      and r['status'] in ('ok', 'diverged', 'crashed')]
                 cr.sort(key=lambda r: (-(r['_err'] if not math.isnan(r['_err']) else -1.0),
                                        r['run_index']))
                 for k, r in enumerate(cr[:n_worst]):
@@ -293,7 +306,8 @@ def write_report(out_dir, spec=None, figures=True):
                     path, note = _write_worst(r, worst_dir / f'{slug}.yaml', name)
                     params = ', '.join(f'{p[6:]}={_fmt(r[p], 4) if isinstance(r[p], float) else r[p]}'
                                        for p in param_cols if r.get(p) is not None)
-                    st = r['status'] if r['status'] == 'ok' else f"diverged: {r['diverged_reason']}"
+                    st = (r['status'] if r['status'] == 'ok' else _crash_text(r)
+                          if r['status'] == 'crashed' else f"diverged: {r['diverged_reason']}")
                     md.append(f"| `{r['run_id']}` | {_esc(st)} | {_fmt(r['_err'])} | "
                               f"{_fmt(r['tv_per_s_sum'])} | {_esc(params) or '—'} | "
                               f"[worst/{path.name}](worst/{path.name}){_esc(note)} |")
@@ -301,15 +315,17 @@ def write_report(out_dir, spec=None, figures=True):
     if summary:
         sm = ['## Summary', '',
               f'Per family and variant: the median error ratio against `{ref}` on the same draws '
-              '[bootstrap 95 % interval], the win rate, the divergence rate and the median effort '
-              '(rad/s). Details per family below.', '',
+              '[bootstrap 95 % interval], the win rate, the divergence and crash (ground contact) '
+              'rates and the median effort (rad/s). Details per family below.', '',
               '| family | controller | gains | profile | error / ref [95 % CI] | win rate | '
-              'diverged | effort median |', '| --- | --- | --- | --- | --- | --- | --- | --- |']
-        for fam, c, g, p, e, div, eff in summary:
+              'diverged | crashed | effort median |',
+              '| --- | --- | --- | --- | --- | --- | --- | --- | --- |']
+        for fam, c, g, p, e, div, crash, eff in summary:
             er = ('(reference)' if c == ref else '—' if e is None else
                   f'{_fmt(e["median_ratio"])} [{_fmt(e["ci_low"])}, {_fmt(e["ci_high"])}]')
             wr = '' if e is None else f'{_fmt(100 * e["win_rate"], 3)} %'
-            sm.append(f'| {fam} | {c} | {g} | {p} | {er} | {wr} | {100 * div:.0f} % | {_fmt(eff)} |')
+            sm.append(f'| {fam} | {c} | {g} | {p} | {er} | {wr} | {100 * div:.0f} % | '
+                      f'{100 * crash:.0f} % | {_fmt(eff)} |')
         md[head_len:head_len] = sm + ['']
     failed = [r for r in rows if r['status'] in ('error', 'lost')]
     if failed:

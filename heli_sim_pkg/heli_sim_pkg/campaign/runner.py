@@ -46,7 +46,23 @@ IDENTITY_COLUMNS = (('run_index', 'int64'), ('run_id', 'string'), ('run_hash', '
                     ('seed', 'int64'), ('duration_s', 'float64'), ('window', 'string'))
 STATUS_COLUMNS = (('status', 'string'), ('diverged', 'bool'), ('diverged_reason', 'string'),
                   ('error', 'string'), ('sim_time_s', 'float64'), ('wall_time_s', 'float64'),
-                  ('cpu_time_s', 'float64'), ('real_time_factor', 'float64'))
+                  ('cpu_time_s', 'float64'), ('real_time_factor', 'float64'),
+                  ('crashed', 'bool'), ('crash_time_s', 'float64'), ('impact_speed_m_s', 'float64'),
+                  ('crash_descent_rate_m_s', 'float64'), ('crash_roll_deg', 'float64'),
+                  ('crash_pitch_deg', 'float64'))
+_NO_CRASH = {'crashed': False, 'crash_time_s': math.nan, 'impact_speed_m_s': math.nan,
+             'crash_descent_rate_m_s': math.nan, 'crash_roll_deg': math.nan,
+             'crash_pitch_deg': math.nan}
+
+
+def _crash_columns(crash):
+    """The crash columns of a row (a ground contact record or None)."""
+    if not crash:
+        return dict(_NO_CRASH)
+    return {'crashed': True, 'crash_time_s': float(crash['t_s']),
+            'impact_speed_m_s': float(crash['impact_speed_m_s']),
+            'crash_descent_rate_m_s': float(crash['descent_rate_m_s']),
+            'crash_roll_deg': float(crash['roll_deg']), 'crash_pitch_deg': float(crash['pitch_deg'])}
 METRIC_COLUMNS = tuple(
     [(f'attitude_{s}_error_deg_{a}', 'float64') for s in STATS for a in AXES_ATT]
     + [(f'position_{s}_error_m_{a}', 'float64') for s in STATS for a in AXES_POS]
@@ -130,8 +146,9 @@ def run_one(run: Run, campaign: str = '') -> dict:
     -------
     dict
         Column -> value (see :func:`table_schema`). ``status`` is ``ok``, ``diverged`` (the
-        simulator left its envelope: metrics cover the flown part) or ``error`` (``error``
-        holds the exception).
+        simulator left its envelope: metrics cover the flown part), ``crashed`` (the skids
+        touched the ground: ``crash_*`` columns; metrics cover the flown part) or ``error``
+        (``error`` holds the exception).
     """
     from heli_sim_pkg.inprocess import run_scenario
     from heli_sim_pkg.scenario import scenario_from_dict
@@ -153,7 +170,7 @@ def run_one(run: Run, campaign: str = '') -> dict:
         row.update(status='error', diverged=False, diverged_reason=None,
                    error=f'{type(exc).__name__}: {exc}', sim_time_s=0.0,
                    wall_time_s=time.perf_counter() - t0, cpu_time_s=time.process_time() - c0,
-                   real_time_factor=0.0)
+                   real_time_factor=0.0, **_NO_CRASH)
         return row
     finally:
         if tmp is not None:
@@ -177,10 +194,12 @@ def run_one(run: Run, campaign: str = '') -> dict:
                                      sort_keys=True)
     sim_t = float(res.t_s[-1]) if len(res.t_s) else 0.0
     wall = time.perf_counter() - t0
-    row.update(status='diverged' if res.diverged else 'ok', diverged=bool(res.diverged),
+    crash = getattr(res, 'crashed', None)
+    row.update(status='crashed' if crash else 'diverged' if res.diverged else 'ok',
+               diverged=bool(res.diverged),
                diverged_reason=res.diverged, error=None, sim_time_s=sim_t, wall_time_s=wall,
                cpu_time_s=time.process_time() - c0,
-               real_time_factor=sim_t / wall if wall > 0 else 0.0)
+               real_time_factor=sim_t / wall if wall > 0 else 0.0, **_crash_columns(crash))
     return row
 
 
@@ -218,7 +237,7 @@ def _lost_row(run: Run, campaign: str, exc) -> dict:
     row = _base_row(run, campaign)
     row.update(status='lost', diverged=False, diverged_reason=None,
                error=f'worker lost: {type(exc).__name__}: {exc}', sim_time_s=0.0,
-               wall_time_s=0.0, cpu_time_s=0.0, real_time_factor=0.0)
+               wall_time_s=0.0, cpu_time_s=0.0, real_time_factor=0.0, **_NO_CRASH)
     return row
 
 
@@ -401,7 +420,7 @@ def run_campaign(spec, out_dir, scheduler=None, workers=None, progress=True,
 
     def tick(row):
         nonlocal n_div, n_err
-        n_div += row['status'] == 'diverged'
+        n_div += row['status'] in ('diverged', 'crashed')
         n_err += row['status'] in ('error', 'lost')
         if bar is not None:
             bar.set_postfix(diverged=n_div, failed=n_err, refresh=False)

@@ -16,6 +16,28 @@ from ..memo import FileMemo
 DEFAULT_PARAMS_PATH = os.path.normpath(os.path.join(
     os.path.dirname(os.path.abspath(__file__)), '..', '..', 'config', 'align_e1_plus.yaml'))
 
+#: The folder of the shipped aircraft files (``config/NAME.yaml``; ``profile_*.yaml`` there are
+#: aircraft profiles, not aircraft).
+CONFIG_DIR = os.path.dirname(DEFAULT_PARAMS_PATH)
+
+
+def aircraft_names():
+    """Names of the shipped aircraft files (``align_e1_plus``, ``ardupilot_sitl_heli``, ...)."""
+    try:
+        files = os.listdir(CONFIG_DIR)
+    except FileNotFoundError:
+        return ()
+    return tuple(sorted(f[:-5] for f in files
+                        if f.endswith('.yaml') and not f.startswith('profile_')))
+
+
+def aircraft_file(name):
+    """Path of the shipped aircraft file ``name`` (ValueError naming the known ones)."""
+    if name not in aircraft_names():
+        raise ValueError(f"aircraft {name!r}: expected one of {', '.join(aircraft_names())}")
+    return os.path.join(CONFIG_DIR, name + '.yaml')
+
+
 # field name -> kind: 'pos' (finite > 0), 'finite', 'int_pos', 'pos_or_none', 'nonneg'
 _FIELD_KINDS = {
     'gravity_m_s2': 'pos',
@@ -54,6 +76,7 @@ _FIELD_KINDS = {
     'lat_cyclic_max_rad': 'pos',
     'tail_collective_min_rad': 'finite',
     'tail_collective_max_rad': 'finite',
+    'skid_height_m': 'nonneg',
 }
 
 
@@ -102,6 +125,7 @@ class HeliParams:
     lat_cyclic_max_rad: float
     tail_collective_min_rad: float
     tail_collective_max_rad: float
+    skid_height_m: float
 
     @property
     def tau_flap_s(self):
