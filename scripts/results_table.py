@@ -35,7 +35,7 @@ def one(job):
     pos = ev.get('position_m')
     act = r.command_activity['windows'].get(window) or r.command_activity['run']
     return {'scenario': scenario, 'controller': controller, 'profile': r.profile, 'gains': r.gains,
-            'diverged': r.diverged, 'sim_s': float(r.t_s[-1]), 'window': window,
+            'diverged': r.diverged or (f"t = {r.crashed['t_s']:.3f} s (crashed): ground contact" if r.crashed else None), 'sim_s': float(r.t_s[-1]), 'window': window,
             'att_max_deg': [att[a]['max_abs'] for a in ('roll', 'pitch', 'yaw')],
             'pos_max_m': [pos[a]['max_abs'] for a in ('x', 'y', 'z')] if pos else None,
             'tv_per_s': {ch: act[ch]['tv_per_s'] for ch in act},

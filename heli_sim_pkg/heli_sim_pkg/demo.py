@@ -153,7 +153,7 @@ def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLE
             if res['metrics'] is not None:
                 bags.append(bag)
             state = res['outcome'] + (f' at t = {res["diverged_at_s"]:.2f} s'
-                                      if res['outcome'] == 'diverged' else '')
+                                      if res['outcome'] in ('diverged', 'crashed') else '')
             echo(f'demo: {sc.name}/{ctrl}: {state}, {wall:.1f} s wall')
         if bags:
             try:

@@ -358,7 +358,8 @@ def evaluate_run(controller, gains_text, scenario_doc, duration_s=None):
     end = float(res.t_s[-1]) if len(res.t_s) else 0.0
     out['sim_time_s'] = end
     out['flown'] = min(1.0, end / dur) if dur > 0 else 0.0
-    out['diverged'] = bool(res.diverged)
+    # a crash (the skids touched the ground, issue 26) costs what a divergence costs
+    out['diverged'] = bool(res.diverged) or bool(getattr(res, 'crashed', None))
     wins = list(res.metrics.values())
 
     def agg(err, stat, red):
