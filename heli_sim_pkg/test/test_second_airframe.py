@@ -1,0 +1,126 @@
+"""The second airframe (issue 26 item 2): config/ardupilot_sitl_heli.yaml validated like the first,
+its retargeted gain sets (``*ap``) mapped onto it exactly, every controller type flying shipped
+scenarios on it in process, and a short campaign on it.
+"""
+
+import math
+import os
+
+import pytest
+import yaml
+
+from heli_sim_pkg.aircraft.retarget import plant_mapping, retarget_gains
+from heli_sim_pkg.campaign import read_table, run_campaign, spec_from_dict
+from heli_sim_pkg.inprocess import run_scenario
+from heli_sim_pkg.plant import aircraft_file, aircraft_names, load_params
+from heli_sim_pkg.scenario import known_gain_sets, load_scenario, scenario_from_dict
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+CFG = os.path.join(ROOT, 'feso_smc_controller_pkg', 'config')
+TYPES = ('smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro')
+AP_SETS = ('table5ap', 'table6ap', 'tuned5ap', 'tuned6ap', 'tuned5rap', 'tuned6rap')
+
+
+def _doc(name):
+    with open(os.path.join(CFG, name), encoding='utf-8') as fh:
+        return yaml.safe_load(fh)
+
+
+def test_the_second_aircraft_is_shipped_and_a_bad_field_is_named(tmp_path):
+    assert {'align_e1_plus', 'ardupilot_sitl_heli'} <= set(aircraft_names())
+    with open(aircraft_file('ardupilot_sitl_heli'), encoding='utf-8') as fh:
+        data = yaml.safe_load(fh)
+    p = load_params(aircraft_file('ardupilot_sitl_heli'))
+    assert p.mass_kg == 4.54 and p.flapping_time_constant_s == 0.068232
+    for change, field, reason in ((('skid_height_m', -0.1), 'skid_height_m', '>= 0'),
+                                  (('main_rotor_speed_rad_s', 'fast'), 'main_rotor_speed_rad_s',
+                                   'must be a number'),
+                                  (('tail_rotor_blades', 2.5), 'tail_rotor_blades', 'integer')):
+        bad = dict(data)
+        bad[change[0]] = change[1]
+        path = tmp_path / f'bad_{field}.yaml'
+        path.write_text(yaml.safe_dump(bad))
+        with pytest.raises(ValueError) as ei:
+            load_params(str(path))
+        assert str(path) in str(ei.value) and f"'{field}'" in str(ei.value) and reason in str(ei.value)
+    missing = {k: v for k, v in data.items() if k != 'skid_height_m'}
+    path = tmp_path / 'missing.yaml'
+    path.write_text(yaml.safe_dump(missing))
+    with pytest.raises(ValueError, match=r"missing field\(s\) \['skid_height_m'\]"):
+        load_params(str(path))
+
+
+def test_retargeting_onto_the_align_reproduces_its_shipped_files():
+    """The mapping is the one test_closed_loop_mapping checks: onto the ALIGN it gives the
+    shipped tuned6 values (within the files' 7 significant digits)."""
+    align = load_params()
+    for ctype in ('smc', 'feso_smc'):
+        doc = _doc(f'gains_tuned6_{ctype}.yaml')
+        new = retarget_gains(doc, align)
+        a0 = doc['attitude_controller']['ros__parameters']['attitude']
+        a1 = new['attitude_controller']['ros__parameters']['attitude']
+        for key in ('output_to_blade_pitch', 'u_min', 'u_max'):
+            assert a1[key] == pytest.approx(a0[key], rel=1e-4), key
+        assert a1['trim_rad'] == pytest.approx(a0['trim_rad'], abs=1e-6)
+        c0 = doc['position_controller']['ros__parameters']['collective']
+        c1 = new['position_controller']['ros__parameters']['collective']
+        assert c1 == pytest.approx(c0, rel=1e-5)
+        assert a1['c'] == a0['c'] and a1['b0'] == a0['b0']          # the gains are untouched
+
+
+@pytest.mark.parametrize('gain_set', AP_SETS)
+def test_shipped_ap_sets_are_the_retargeted_base_sets(gain_set):
+    assert gain_set in known_gain_sets()
+    ap = load_params(aircraft_file('ardupilot_sitl_heli'))
+    base = gain_set[:-2]
+    trim, qs = plant_mapping(ap)
+    for ctype in ('smc', 'feso_smc', 'smc_bl'):
+        shipped = _doc(f'gains_{gain_set}_{ctype}.yaml')
+        want = retarget_gains(_doc(f'gains_{base}_{ctype}.yaml'), ap, tag=gain_set)
+        assert shipped == want, f'gains_{gain_set}_{ctype}.yaml: regenerate with scripts/retarget_gains.py'
+        att = shipped['attitude_controller']['ros__parameters']['attitude']
+        assert att['output_to_blade_pitch'][0] == pytest.approx(att['b0'][0] / qs['roll'], rel=1e-12)
+    assert trim.inputs[0] == pytest.approx(0.0964560, abs=1e-6)   # docs/plant.md: 5.53 deg
+
+
+def _on_ap(name, gains, **extra):
+    d = load_scenario(name).to_dict()
+    d.pop('source_path')
+    d['plant']['aircraft'] = 'ardupilot_sitl_heli'
+    d['gains'] = gains
+    d.update(extra)
+    return scenario_from_dict(d, f'{name}_ap')
+
+
+@pytest.mark.parametrize('ctype', TYPES)
+def test_every_controller_type_flies_on_the_second_airframe(ctype):
+    att = run_scenario(_on_ap('short_gust_test', 'tuned5ap'), ctype, duration_s=2.0)
+    assert att.diverged is None and att.crashed is None and att.t_s[-1] == pytest.approx(2.0)
+    assert att.metrics['evaluation']['attitude_deg']['roll']['max_abs'] < 10.0
+    fig = run_scenario(_on_ap('tuned_figure8', 'tuned6ap'), ctype, duration_s=8.0)
+    assert fig.diverged is None and fig.crashed is None and fig.t_s[-1] == pytest.approx(8.0)
+    # flown, not tuned for this airframe: metres of error (docs/plant.md, "The second airframe")
+    assert max(fig.metrics['evaluation']['position_m'][a]['max_abs'] for a in 'xyz') < 8.0
+
+
+def test_a_short_campaign_on_the_second_airframe(tmp_path):
+    d = load_scenario('short_gust_test').to_dict()
+    d.pop('source_path')
+    d.update(name='short_gust_test_ap', gains='tuned5ap')
+    d['plant']['aircraft'] = 'ardupilot_sitl_heli'
+    sc_file = tmp_path / 'short_gust_test_ap.yaml'
+    sc_file.write_text(yaml.safe_dump(d))
+    spec = {
+        'name': 'ap_test', 'description': 'test: the 600-size airframe', 'seed': 2,
+        'replicates': 1, 'duration_s': 1.5, 'window': 'disturbance',
+        'controllers': ['smc', 'feso_smc'], 'gains': ['scenario'], 'profiles': ['ideal'],
+        'worst_runs': 0, 'scenarios': [{'scenario': str(sc_file), 'family': 'gust'}],
+        'randomize': [{'name': 'moment_nm', 'target': 'disturbances[0].moment_nm',
+                       'distribution': 'uniform', 'low': 1.0, 'high': 2.0}],
+    }
+    run_campaign(spec_from_dict(spec, 'ap_test', base_dir=tmp_path), tmp_path / 'out',
+                 scheduler='serial', progress=False)
+    rows = read_table(tmp_path / 'out').to_pylist()
+    assert [r['status'] for r in rows] == ['ok', 'ok']
+    assert all(r['gains_file'].endswith(f"gains_tuned5ap_{r['controller']}.yaml") for r in rows)
+    assert all(math.isfinite(r['attitude_max_abs_error_deg_roll']) for r in rows)
