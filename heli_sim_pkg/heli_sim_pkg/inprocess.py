@@ -266,7 +266,9 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
         ``compiled`` (:mod:`heli_sim_pkg.closed_loop`, the whole run in one numba call; a
         ValueError says why when it cannot serve the run), ``python`` (the loop below, the
         graph's code path step by step), ``auto`` (compiled where it can, else Python: a
-        recorder callback, or a run that meets a bad input). Both give the same numbers bit for
+        recorder callback, a run that meets a bad input, or a run that touches the ground: the
+        compiled loop has no ground, so such a run is flown again by the Python loop from the
+        start, which stops at the contact; ``compiled`` raises for it). Both give the same numbers bit for
         bit (test_closed_loop_compiled.py). Default: ``$HELI_INPROCESS_LOOP``, else ``auto``.
 
     Returns
