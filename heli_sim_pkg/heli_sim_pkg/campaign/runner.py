@@ -416,14 +416,15 @@ def run_campaign(spec, out_dir, scheduler=None, workers=None, progress=True,
         from tqdm import tqdm
         bar = tqdm(total=len(spec.runs), initial=len(done), desc=spec.name, unit='run',
                    file=sys.stderr, dynamic_ncols=True)
-    n_div = n_err = 0
+    n_div = n_crash = n_err = 0
 
     def tick(row):
-        nonlocal n_div, n_err
-        n_div += row['status'] in ('diverged', 'crashed')
+        nonlocal n_div, n_crash, n_err
+        n_div += row['status'] == 'diverged'
+        n_crash += row['status'] == 'crashed'
         n_err += row['status'] in ('error', 'lost')
         if bar is not None:
-            bar.set_postfix(diverged=n_div, failed=n_err, refresh=False)
+            bar.set_postfix(diverged=n_div, crashed=n_crash, failed=n_err, refresh=False)
             bar.update(1)
 
     serial = scheduler == 'serial' or (scheduler is None and workers is not None and int(workers) == 0)
