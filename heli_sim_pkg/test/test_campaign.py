@@ -319,7 +319,22 @@ def test_shipped_specs_are_valid_and_fair_comparison_is_large_enough():
         assert sum(r.controller == ct for r in fc.runs) >= 100
     train = {'tuned_attitude_gust', 'tuned_attitude_payload', 'train_position_steps',
              'train_short_pulse', 'short_gust_test'}
-    assert not {r.base_scenario for r in fc.runs} & train
+    # every shipped training set's scenarios, read from the sets themselves
+    from heli_sim_pkg.campaign.spec import spec_dir
+    from heli_sim_pkg.campaign.tuning import load_training_set
+    train_docs = [r['scenario'] for f in sorted((spec_dir() / 'train').glob('*.yaml'))
+                  for r in load_training_set(f).runs]
+    assert {'train_helix_climb_ramp', 'train_hover_payload_gust'} <= {d['name'] for d in train_docs}
+    train |= {d['name'] for d in train_docs}
+    for name in ('fair_comparison', 'fair_comparison_realistic'):
+        judged = load_spec(name)
+        assert not {r.base_scenario for r in judged.runs} & train, name
+    # nor their signatures: no figure-8, no Dryden turbulence, no hover under a payload ramp
+    for d in train_docs:
+        kinds = {e['type'] for e in d.get('disturbances') or []}
+        assert d['trajectory']['type'] != 'figure8_climb', d['name']
+        assert 'dryden' not in kinds, d['name']
+        assert not (d['trajectory']['type'] == 'hover_hold' and 'payload_ramp' in kinds), d['name']
     # the realistic one can start every set-up (rates fit the profile's sensors and delays)
     from heli_sim_pkg.campaign.runner import preflight
     preflight(load_spec('fair_comparison_realistic'))

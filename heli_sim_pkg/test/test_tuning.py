@@ -15,8 +15,8 @@ import pytest
 from feso_smc_controller_pkg.loops import gain_file, load_loops, read_gain_doc
 from heli_sim_pkg.campaign import SpecError
 from heli_sim_pkg.campaign.tuning import (GROUPS, MULT_HIGH, MULT_LOW, apply_multipliers,
-                                          evaluate_run, load_training_set, search_space,
-                                          trial_cost, tune)
+                                          convergence, evaluate_run, load_training_set,
+                                          search_space, trial_cost, tune)
 from heli_sim_pkg.scenario import scenario_from_dict
 
 TRAIN = """name: tiny
@@ -166,9 +166,88 @@ def test_multipliers_scale_groups_with_their_powers():
     assert a1['k'] == a0['k'] and a1['b0'] == a0['b0'] and a1['u_max'] == a0['u_max']
 
 
+def test_per_axis_space_splits_the_outer_loops_and_scales_only_its_channels():
+    for ct in ('smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro'):
+        doc = read_gain_doc(gain_file('optuna6r', ct))
+        flat = search_space(doc, ct, ('attitude', 'velocity', 'position'))
+        axis = search_space(doc, ct, ('attitude', 'velocity', 'position'), per_axis=True)
+        # the attitude loop as before; every outer-loop group twice, h and v
+        assert [n for n in axis if n.startswith('attitude.')] == \
+            [n for n in flat if n.startswith('attitude.')]
+        outer = [n for n in flat if not n.startswith('attitude.')]
+        assert [n for n in axis if not n.startswith('attitude.')] == \
+            [f'{n}.{a}' for n in outer for a in ('h', 'v')]
+    doc = read_gain_doc(gain_file('optuna6r', 'feso_smc'))
+    out = apply_multipliers(doc, {'position.k.v': 2.0, 'velocity.observer.h': 3.0,
+                                  'attitude.c': 0.5}, 'feso_smc', 't')
+    p0 = doc['position_controller']['ros__parameters']
+    p1 = out['position_controller']['ros__parameters']
+    assert p1['position']['k'][:2] == p0['position']['k'][:2]
+    assert p1['position']['k'][2] == pytest.approx(2 * p0['position']['k'][2], rel=1e-6)
+    for j, power in ((1, 1), (2, 2), (3, 3)):
+        b0, b1 = p0['velocity'][f'beta{j}'], p1['velocity'][f'beta{j}']
+        assert b1[:2] == [pytest.approx(3 ** power * x, rel=1e-6) for x in b0[:2]]
+        assert b1[2] == b0[2]
+    assert p1['velocity']['c'] == p0['velocity']['c'] and p1['position']['c'] == p0['position']['c']
+    a0 = doc['attitude_controller']['ros__parameters']['attitude']['c']
+    assert out['attitude_controller']['ros__parameters']['attitude']['c'] == \
+        [pytest.approx(0.5 * x, rel=1e-6) for x in a0]
+    with pytest.raises(ValueError, match='bad parameter name'):
+        apply_multipliers(doc, {'position.k.z': 2.0}, 'feso_smc', 't')
+
+
+def test_convergence_rule_on_known_curves():
+    # best 10 after trial 4 of 6 (m = 4): no gain over the last third -> converged
+    cv = convergence([12.0, 11.0, 10.5, 10.0, 10.2, 11.0])
+    assert (cv['n'], cv['m'], cv['best_before'], cv['best']) == (6, 4, 10.0, 10.0)
+    assert cv['converged'] and cv['improvement'] == 0.0
+    assert cv['curve'] == [12.0, 11.0, 10.5, 10.0, 10.0, 10.0]
+    # 2 % better in the last third: not converged at 1 %, converged at 3 %
+    vals = [10.0, 11.0, 12.0, 10.0, 13.0, 9.8]
+    assert convergence(vals)['improvement'] == pytest.approx(0.02)
+    assert not convergence(vals)['converged'] and convergence(vals, tol=0.03)['converged']
+    # failed trials (None, NaN) have no cost; a first finite cost late is an improvement
+    cv = convergence([None, math.nan, None, 5.0])
+    assert cv['m'] == 3 and not cv['converged'] and cv['best'] == 5.0
+    assert convergence([])['converged'] is False
+
+
+def test_the_stop_rule_stops_a_study_where_its_history_says(first_study, train_file, tmp_path):
+    """The rule stops after the first batch (from min_trials on) where the best cost improved
+    by less than the tolerance over the last third; the trials are those of the study without
+    the rule, and continuing it with a larger maximum goes on where it stopped."""
+    full = tune('feso_smc', 'ideal', 6, train_file, tmp_path / 'full.yaml', workers=0, seed=3,
+                batch=BATCH, progress=False)
+    hist = _trials(full.storage, full.study_name)
+    vals = [t[3] for t in hist]
+    imp4 = convergence(vals[:4])['improvement']
+    tol = imp4 + 1e-9                       # holds at 4 trials (the first batch end >= 4)
+    res = tune('feso_smc', 'ideal', 6, train_file, tmp_path / 'rule.yaml', workers=0, seed=3,
+               batch=BATCH, progress=False, until_converged=tol, min_trials=4)
+    assert res.trials_complete == 4 and res.convergence['converged']
+    assert res.convergence['rule'] == {'tol': tol, 'min_trials': 4, 'max_trials': 6}
+    assert _trials(res.storage, res.study_name) == hist[:4]
+    head = open(res.out_path).read()
+    assert '# stop_rule: best cost improved by < ' in head and '# trials_done: 4' in head
+    # continued without the rule: the same trials as the uninterrupted study
+    more = tune('feso_smc', 'ideal', 6, train_file, tmp_path / 'rule.yaml', storage=res.storage,
+                workers=0, seed=3, batch=BATCH, progress=False)
+    assert _trials(more.storage, more.study_name) == hist
+    if imp4 > 0:                            # a tolerance the history does not meet: the maximum
+        res2 = tune('feso_smc', 'ideal', 6, train_file, tmp_path / 'r2.yaml', workers=0, seed=3,
+                    batch=BATCH, progress=False, until_converged=imp4 * 0.999, min_trials=4)
+        assert res2.trials_complete == 6
+        assert res2.convergence['converged'] == convergence(vals, imp4 * 0.999)['converged']
+    with pytest.raises(ValueError, match='--until-converged'):
+        tune('feso_smc', 'ideal', 6, train_file, tmp_path / 'x.yaml', workers=0,
+             until_converged=-1.0, progress=False)
+
+
 @pytest.mark.parametrize('body, field, reason', [
     ('name: t\ndescription: x\nscenarios: [short_gust_test]\nseed: [0]\n', 'seed', 'unknown field'),
     ('name: t\ndescription: x\nscenarios: [short_gust_test]\nseeds: []\n', 'seeds', 'non-empty'),
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nsearch_space: per_channel\n',
+     'search_space', 'per_loop, per_axis'),
     ('name: t\ndescription: x\nscenarios: [{scenario: nope}]\n', 'scenarios[0].scenario',
      'no such scenario'),
     ('name: t\ndescription: x\nscenarios: [short_gust_test]\ncost: {activity_weigth: 1}\n',
@@ -202,6 +281,8 @@ def test_shipped_training_sets_load():
         assert ts.runs and ts.name == f.stem
     assert load_training_set(spec_dir() / 'train' / 'cascade.yaml').loops == \
         ('attitude', 'velocity', 'position')
+    assert load_training_set(spec_dir() / 'train' / 'cascade.yaml').search == 'per_loop'
+    assert load_training_set(spec_dir() / 'train' / 'track_realistic.yaml').search == 'per_axis'
 
 
 def test_the_shipped_realistic_cascade_recipe_reproduces_optuna6r(tmp_path):

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from trajectory_pkg.trajectories import (AttitudeStep, Figure8Climb, HoverHold, StepSequence,
+from trajectory_pkg.trajectories import (AttitudeStep, Figure8Climb, Helix, HoverHold, StepSequence,
                                          TrajectorySpecError, Waypoints, make_trajectory,
                                          normalize_trajectory_spec, wrap_angle_rad)
 
@@ -30,6 +30,29 @@ def test_figure8_derivatives_match_finite_differences_fixed_and_path_yaw():
     times = np.linspace(0.3, 59.7, 47)  # avoids the ramp end exactly (jerk jumps there)
     _fd_check(Figure8Climb(), times)
     _fd_check(Figure8Climb(yaw_mode='path', yaw_rad=0.2), times)
+
+
+def test_helix_derivatives_shape_speed_and_ramp_in():
+    times = np.linspace(0.3, 39.7, 31)
+    _fd_check(Helix(radius_m=8.0, period_s=16.0, climb_rate_m_s=0.8, vertical_amplitude_m=2.0), times)
+    _fd_check(Helix(direction='left', climb_rate_m_s=-0.5), times)
+    h = Helix(radius_m=10.0, period_s=20.0, climb_rate_m_s=1.0, start_ned=(1.0, 2.0, -10.0),
+              ramp_s=4.0)
+    s0 = h.sample(0.0)
+    np.testing.assert_allclose(s0.position_ned, [1, 2, -10])
+    np.testing.assert_allclose(s0.velocity_ned, 0.0, atol=1e-12)
+    w = 2 * math.pi / 20.0
+    for t in np.linspace(5.0, 40.0, 15):    # after the ramp: on the circle, speed R w, climb 1 m/s
+        s = h.sample(t)
+        assert math.hypot(s.position_ned[0] - 1.0, s.position_ned[1] - 12.0) == pytest.approx(10.0)
+        assert math.hypot(*s.velocity_ned[:2]) == pytest.approx(10.0 * w)
+        assert math.hypot(*s.accel_ned[:2]) == pytest.approx(10.0 * w * w)
+        assert s.velocity_ned[2] == pytest.approx(-1.0)
+        assert s.position_ned[2] == pytest.approx(-10.0 - 1.0 * (t - 2.0))
+    # left turn: centre on the left; the vertical wave adds +-A_z w to the climb rate
+    left = Helix(direction='left', vertical_amplitude_m=3.0, ramp_s=0.0, period_s=20.0)
+    assert left.sample(5.0).position_ned[1] == pytest.approx(-10.0)
+    assert left.sample(0.0 + 1e-9).velocity_ned[2] == pytest.approx(-3.0 * w, rel=1e-6)
 
 
 def test_figure8_shape_extent_crossing_and_climb_rate():
@@ -138,6 +161,10 @@ def test_make_trajectory_builds_every_type_and_fills_defaults():
     assert wp.sample(3.0).yaw_rad == pytest.approx(math.pi / 2)
     st = make_trajectory({'type': 'step_sequence', 'steps': [{'t_s': 1.0, 'yaw_deg': 10}]})
     assert st.sample(1.0).yaw_rad == pytest.approx(math.radians(10))
+    hx = make_trajectory({'type': 'helix', 'radius_m': 5, 'direction': 'left'},
+                         initial_position_ned=[0, 0, -7])
+    assert isinstance(hx, Helix) and hx.radius_m == 5.0
+    np.testing.assert_allclose(hx.sample(0.0).position_ned, [0, 0, -7])
     full = normalize_trajectory_spec({'type': 'figure8_climb', 'period_s': 30})
     assert full['period_s'] == 30.0 and full['size_x_m'] == 40.0 and full['yaw_mode'] == 'fixed'
 
@@ -151,6 +178,9 @@ def test_make_trajectory_builds_every_type_and_fills_defaults():
     ({'type': 'figure8_climb', 'period_s': '40 s'}, 'period_s'),
     ({'type': 'figure8_climb', 'yaw_mode': 'spin'}, 'yaw_mode'),
     ({'type': 'hover_hold', 'position_ned': [1, 2]}, 'position_ned'),
+    ({'type': 'helix', 'radius_m': 0}, 'radius_m'),
+    ({'type': 'helix', 'direction': 'up'}, 'direction'),
+    ({'type': 'helix', 'vertical_amplitude_m': -1}, 'vertical_amplitude_m'),
     ({'type': 'step_sequence'}, 'steps'),
     ({'type': 'step_sequence', 'steps': [{'t_s': 1, 'yaw_rad': 1}]}, 'steps[0].yaw_rad'),
     ({'type': 'waypoints', 'waypoints': [{'t_s': 0}]}, 'waypoints[0].position_ned'),

@@ -30,6 +30,7 @@ __all__ = [
     'TrajectorySpecError',
     'HoverHold',
     'Figure8Climb',
+    'Helix',
     'StepSequence',
     'Waypoints',
     'AttitudeStep',
@@ -306,6 +307,77 @@ class Figure8Climb:
         return pos, vel, acc, yaw, yaw_rate, yaw_acc
 
 
+class Helix(Figure8Climb):
+    """Circle (helix when climbing) with a vertical wave, ramped in from hover like the figure-8.
+
+    With the progress time tau of :class:`Figure8Climb` (same smoothstep ramp-in) and
+    phi = omega * tau (omega = 2 pi / period)::
+
+        x(tau) = x0 + R * sin(phi)
+        y(tau) = y0 + d * R * (1 - cos(phi))          (d = +1 turns right (clockwise seen from
+                                                        above, NED), -1 left)
+        z(tau) = z0 - climb_rate * tau - A_z * sin(phi)   (NED: climbing means z decreasing)
+
+    The path starts at (x0, y0, z0) heading north with zero speed; the circle's centre is R to
+    the right (d = +1) or left. Speed after the ramp: sqrt((R omega)^2 + (climb + A_z omega
+    cos phi)^2); horizontal acceleration R omega^2 (centripetal). A training path (issue 22):
+    a curve at constant turn rate, unlike the figure-8's alternating turns.
+
+    Parameters
+    ----------
+    radius_m : float
+        Circle radius R (m), > 0.
+    period_s : float
+        Time of one turn at full speed (s), > 0.
+    climb_rate_m_s : float
+        Mean climb rate (m/s), positive climbs; may be 0 or negative.
+    vertical_amplitude_m : float
+        Amplitude A_z of the vertical wave (m, one period per turn), >= 0 (0: a plain helix).
+    direction : {'right', 'left'}
+    start_ned, ramp_s, yaw_rad
+        As :class:`Figure8Climb` (yaw fixed).
+    """
+
+    def __init__(self, radius_m: float = 10.0, period_s: float = 20.0,
+                 climb_rate_m_s: float = 0.0, vertical_amplitude_m: float = 0.0,
+                 direction: str = 'right', start_ned: Sequence[float] = (0.0, 0.0, -10.0),
+                 ramp_s: float = 5.0, yaw_rad: float = 0.0):
+        r = _finite(radius_m, 'radius_m')
+        if r <= 0.0:
+            raise ValueError(f'radius_m: must be > 0, got {radius_m!r}')
+        super().__init__(2.0 * r, 1.0, period_s, climb_rate_m_s, start_ned, ramp_s, 'fixed',
+                         yaw_rad)
+        self.radius_m = r
+        self.vertical_amplitude_m = _finite(vertical_amplitude_m, 'vertical_amplitude_m')
+        if self.vertical_amplitude_m < 0.0:
+            raise ValueError(f'vertical_amplitude_m: must be >= 0, got {vertical_amplitude_m!r}')
+        if direction not in ('right', 'left'):
+            raise ValueError(f"direction: must be 'right' or 'left', got {direction!r}")
+        self.direction = direction
+        self._d = 1.0 if direction == 'right' else -1.0
+
+    def max_speed_m_s(self) -> float:
+        """Upper bound of the 3-D speed after the ramp (m/s)."""
+        w = self.omega_rad_s
+        return math.hypot(self.radius_m * w,
+                          abs(self.climb_rate_m_s) + self.vertical_amplitude_m * w)
+
+    def sample_floats(self, t_s: float):
+        """:meth:`sample` as plain floats (see :meth:`Figure8Climb.sample_floats`)."""
+        tau, tau_d, tau_dd = self.progress(t_s)
+        w, r, d, az = self.omega_rad_s, self.radius_m, self._d, self.vertical_amplitude_m
+        phi = w * tau
+        sp, cp = math.sin(phi), math.cos(phi)
+        p = (r * sp, d * r * (1.0 - cp), -self.climb_rate_m_s * tau - az * sp)
+        dp = (r * w * cp, d * r * w * sp, -self.climb_rate_m_s - az * w * cp)
+        ddp = (-r * w * w * sp, d * r * w * w * cp, az * w * w * sp)
+        s0, s1, s2 = self.start_ned.tolist()
+        pos = (s0 + p[0], s1 + p[1], s2 + p[2])
+        vel = (dp[0] * tau_d, dp[1] * tau_d, dp[2] * tau_d)
+        acc = tuple(ddp[i] * tau_d * tau_d + dp[i] * tau_dd for i in range(3))
+        return pos, vel, acc, wrap_angle_rad(self.yaw_rad), 0.0, 0.0
+
+
 class _Segments:
     """Piecewise minimum-jerk interpolation of a 4-vector (x, y, z, yaw) between knots.
 
@@ -508,6 +580,16 @@ _SPECS = {
         'yaw_mode': ('str', 'fixed'),
         'yaw_deg': ('float', None),
     },
+    'helix': {
+        'radius_m': ('float>0', 10.0),
+        'period_s': ('float>0', 20.0),
+        'climb_rate_m_s': ('float', 0.0),
+        'vertical_amplitude_m': ('float>=0', 0.0),
+        'direction': ('str', 'right'),
+        'start_ned': ('vec3', None),
+        'ramp_s': ('float>=0', 5.0),
+        'yaw_deg': ('float', None),
+    },
     'step_sequence': {
         'initial_position_ned': ('vec3', None),
         'initial_yaw_deg': ('float', None),
@@ -624,6 +706,8 @@ def normalize_trajectory_spec(spec: Mapping[str, Any],
             out[key] = yaw0
     if ttype == 'figure8_climb' and out['yaw_mode'] not in ('fixed', 'path'):
         raise TrajectorySpecError('yaw_mode', f"must be 'fixed' or 'path', got {out['yaw_mode']!r}")
+    if ttype == 'helix' and out['direction'] not in ('right', 'left'):
+        raise TrajectorySpecError('direction', f"must be 'right' or 'left', got {out['direction']!r}")
     if ttype == 'step_sequence':
         items = []
         for i, st in enumerate(out['steps']):
@@ -657,7 +741,7 @@ def make_trajectory(spec: Mapping[str, Any],
     Parameters
     ----------
     spec : mapping
-        ``type`` (``hover_hold``, ``figure8_climb``, ``step_sequence``, ``waypoints``,
+        ``type`` (``hover_hold``, ``figure8_climb``, ``helix``, ``step_sequence``, ``waypoints``,
         ``attitude_step``) and that type's fields; see docs/scenarios.md.
     initial_position_ned, initial_yaw_deg : optional
         Defaults for missing position/yaw fields (see :func:`normalize_trajectory_spec`).
@@ -680,6 +764,9 @@ def make_trajectory(spec: Mapping[str, Any],
     if t == 'figure8_climb':
         return Figure8Climb(s['size_x_m'], s['size_y_m'], s['period_s'], s['climb_rate_m_s'],
                             s['start_ned'], s['ramp_s'], s['yaw_mode'], r(s['yaw_deg']))
+    if t == 'helix':
+        return Helix(s['radius_m'], s['period_s'], s['climb_rate_m_s'], s['vertical_amplitude_m'],
+                     s['direction'], s['start_ned'], s['ramp_s'], r(s['yaw_deg']))
     if t == 'step_sequence':
         steps = [(st['t_s'], st['position_ned'],
                   None if st['yaw_deg'] is None else r(st['yaw_deg'])) for st in s['steps']]

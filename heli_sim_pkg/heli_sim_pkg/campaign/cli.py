@@ -101,14 +101,20 @@ def tune_main(argv=None):
     ap.add_argument('--batch', type=int, default=4,
                     help='trials per parallel round (part of the study definition; default 4)')
     ap.add_argument('--out', required=True, help='gain file to write (YAML)')
+    ap.add_argument('--until-converged', type=float, default=None, metavar='TOL',
+                    help='stop when the best cost improved by less than TOL (0.01 = 1 %%) over '
+                         'the last third of the trials; --trials is then the maximum')
+    ap.add_argument('--min-trials', type=int, default=None,
+                    help='fewest trials before --until-converged may stop (default 30)')
     a = ap.parse_args(argv)
-    from .tuning import load_training_set, tune
+    from .tuning import DEFAULT_MIN_TRIALS, load_training_set, tune
     _graceful_sigterm()
     try:
         train = load_training_set(a.train)
         res = tune(a.controller, a.profile, a.trials, train, a.out, storage=a.storage,
                    workers=a.workers, seed=a.seed, scheduler=a.scheduler, batch=a.batch,
-                   study_name=a.study)
+                   study_name=a.study, until_converged=a.until_converged,
+                   min_trials=DEFAULT_MIN_TRIALS if a.min_trials is None else a.min_trials)
     except KeyboardInterrupt:
         print('tune: interrupted; the finished trials are in the study: run the same command '
               'again to resume', file=sys.stderr)
@@ -121,6 +127,15 @@ def tune_main(argv=None):
           f'{res.best_trial}, cost {res.best_cost:.4g}')
     print('cost terms: ' + ', '.join(f'{k} {v:.4g}' for k, v in w.items()))
     print('multipliers: ' + ', '.join(f'{k} {v:.4g}' for k, v in res.best_params.items()))
+    cv = res.convergence or {}
+    if cv.get('rule'):
+        print(f'stop rule: {"converged" if cv["converged"] else "NOT converged (maximum reached)"}'
+              f' after {cv["n"]} trials: best {cv["best"]:.4g}, {100 * cv["improvement"]:.2f} % '
+              f'better than after trial {cv["m"]} (tolerance {100 * cv["rule"]["tol"]:g} %)')
+        curve = cv['curve']
+        marks = sorted({min(len(curve), max(1, round(len(curve) * f))) for f in
+                        (0.1, 0.2, 1 / 3, 0.5, 2 / 3, 0.8, 1.0)})
+        print('best-cost curve: ' + ', '.join(f'{i}: {curve[i - 1]:.4g}' for i in marks))
     print(f'gains: {res.out_path}')
     if res.seconds_per_trial == res.seconds_per_trial:
         print(f'time per trial: {res.seconds_per_trial:.2f} s (wall, this session)')

@@ -71,7 +71,18 @@ GROUPS = (('c', (('c', 1),)), ('k', (('k', 1),)), ('epsilon', (('epsilon', 1),))
           ('boundary_layer', (('boundary_layer', 1),)))
 _LOOP_NODE = {'attitude': 'attitude_controller', 'velocity': 'position_controller',
               'position': 'position_controller'}
-_TRAIN_FIELDS = ('name', 'description', 'base_gains', 'seeds', 'scenarios', 'cost')
+_TRAIN_FIELDS = ('name', 'description', 'base_gains', 'seeds', 'scenarios', 'cost',
+                 'search_space')
+SEARCH_SPACES = ('per_loop', 'per_axis')
+"""Search-space rules: ``per_loop`` (one multiplier per loop and group, all three channels:
+the studies before issue 22) and ``per_axis`` (in the position and velocity loops one multiplier
+per group and axis group, ``h`` = channels x, y and ``v`` = channel z; the attitude loop as
+``per_loop``)."""
+AXIS_GROUPS = {'h': (0, 1), 'v': (2,)}
+"""Channels of each axis group (position/velocity loops, ``per_axis``)."""
+PER_AXIS_LOOPS = ('position', 'velocity')
+DEFAULT_MIN_TRIALS = 30
+"""Fewest trials before the convergence rule may stop a study (:func:`convergence`)."""
 _TRAIN_SCEN = ('scenario', 'duration_s', 'weight')
 
 
@@ -119,6 +130,7 @@ class TrainingSet:
     loops: Tuple[str, ...]
     source_path: str
     sha1: str
+    search: str = 'per_loop'
 
 
 @dataclass
@@ -136,6 +148,7 @@ class TuneResult:
     wall_time_s: float
     seconds_per_trial: float = math.nan
     history: list = field(default_factory=list)
+    convergence: dict = field(default_factory=dict)
 
 
 # --------------------------------------------------------------------------------------
@@ -152,6 +165,7 @@ def load_training_set(path) -> TrainingSet:
         scenarios:
           - {scenario: tuned_attitude_gust, duration_s: 8.0, weight: 1.0}
         cost: {activity_weight: 0.01}   # overrides of CostWeights
+        search_space: per_axis       # per_loop (default) or per_axis (SEARCH_SPACES)
 
     Raises
     ------
@@ -188,6 +202,9 @@ def load_training_set(path) -> TrainingSet:
         if not _isnum(v) or v < 0:
             raise c(f'cost.{k}', f'expected a number >= 0, got {v!r}')
     cost = CostWeights(**{k: float(v) for k, v in cost_raw.items()})
+    search = raw.get('search_space', 'per_loop')
+    if search not in SEARCH_SPACES:
+        raise c('search_space', f'expected one of {", ".join(SEARCH_SPACES)}, got {search!r}')
     base = raw.get('base_gains', 'tuned5')
     if not isinstance(base, str) or not base:
         raise c('base_gains', f'expected a gain-set name or a path template, got {base!r}')
@@ -233,7 +250,7 @@ def load_training_set(path) -> TrainingSet:
         sha = hashlib.sha1(fh.read()).hexdigest()
     return TrainingSet(name=name, description=str(raw['description']).strip(), base_gains=base,
                        runs=tuple(runs), cost=cost, loops=tuple(loops), source_path=str(path),
-                       sha1=sha)
+                       sha1=sha, search=search)
 
 
 # --------------------------------------------------------------------------------------
@@ -275,8 +292,12 @@ def _tuner_enabled(doc, loop, controller):
     return bool(fz is not None and fz.enabled)
 
 
-def search_space(doc, controller, loops):
-    """Ordered parameter names (``<loop>.<group>``) of the search space for this base file."""
+def search_space(doc, controller, loops, per_axis=False):
+    """Ordered parameter names of the search space for this base file.
+
+    ``<loop>.<group>`` (all three channels), or with ``per_axis`` in the position and velocity
+    loops ``<loop>.<group>.h`` (channels x, y) and ``<loop>.<group>.v`` (channel z).
+    """
     names = []
     for loop in loops:
         sec = _section(doc, loop)
@@ -292,8 +313,21 @@ def search_space(doc, controller, loops):
                 continue
             if group == 'boundary_layer' and not any(float(x) != 0.0 for x in first):
                 continue
-            names.append(f'{loop}.{group}')
+            if per_axis and loop in PER_AXIS_LOOPS:
+                names.extend(f'{loop}.{group}.{ax}' for ax in AXIS_GROUPS)
+            else:
+                names.append(f'{loop}.{group}')
     return names
+
+
+def _split_name(name):
+    """(loop, group, channels or None) of a search-space parameter name."""
+    parts = name.split('.')
+    if len(parts) == 3 and parts[2] in AXIS_GROUPS:
+        return parts[0], parts[1], AXIS_GROUPS[parts[2]]
+    if len(parts) != 2:
+        raise ValueError(f'search space: bad parameter name {name!r}')
+    return parts[0], parts[1], None
 
 
 def _r(x, n=7):
@@ -304,7 +338,7 @@ def apply_multipliers(base_doc, multipliers, controller, tag):
     """The gain document with every searched group scaled (values rounded to 7 digits)."""
     doc = copy.deepcopy(base_doc)
     for name, m in multipliers.items():
-        loop, group = name.split('.', 1)
+        loop, group, chans = _split_name(name)
         sec = _section(doc, loop)
         for key, power in dict(GROUPS)[group]:
             parent = sec
@@ -313,7 +347,13 @@ def apply_multipliers(base_doc, multipliers, controller, tag):
                 parent = parent.get(p) if isinstance(parent, dict) else None
             if not isinstance(parent, dict) or parts[-1] not in parent:
                 continue
-            parent[parts[-1]] = [_r(float(v) * float(m) ** power) for v in parent[parts[-1]]]
+            f = float(m) ** power
+            vals = parent[parts[-1]]
+            if chans is not None and len(vals) != 3:
+                raise ValueError(f'{loop}.{key}: per-axis multiplier {name} needs 3 channel '
+                                 f'values, got {vals!r}')
+            parent[parts[-1]] = [_r(float(v) * f) if chans is None or i in chans else v
+                                 for i, v in enumerate(vals)]
     for node in ('attitude_controller', 'position_controller'):
         if node in doc:
             doc[node]['ros__parameters']['controller_type'] = controller
@@ -468,8 +508,41 @@ def write_gain_file(path, doc, provenance: dict):
     os.replace(tmp, path)
 
 
+def convergence(values, tol=0.01):
+    """The stop rule of a study: has the best cost improved by less than ``tol`` (relative)
+    over the last third of the trials?
+
+    ``values`` are the trial costs in trial-number order (``None``/NaN for a trial without a
+    cost). With n trials and m = ceil(2n/3), the best of the first m trials ``best_before`` and
+    the best of all n ``best``: ``improvement = (best_before - best) / |best_before|``, and the
+    study has converged when ``improvement < tol``. Returns a dict with ``n``, ``m``,
+    ``best_before``, ``best``, ``improvement``, ``converged`` and ``curve`` (the best cost after
+    each trial).
+    """
+    curve, best = [], math.inf
+    for v in values:
+        if v is not None and math.isfinite(v) and v < best:
+            best = float(v)
+        curve.append(best)
+    n = len(curve)
+    if n == 0:
+        return {'n': 0, 'm': 0, 'best_before': math.nan, 'best': math.nan,
+                'improvement': math.nan, 'converged': False, 'curve': []}
+    m = max(1, math.ceil(2 * n / 3))
+    before, best = curve[m - 1], curve[-1]
+    if not math.isfinite(before):
+        imp = math.inf if math.isfinite(best) else math.nan
+    elif before == 0.0:
+        imp = 0.0
+    else:
+        imp = (before - best) / abs(before)
+    return {'n': n, 'm': m, 'best_before': before, 'best': best, 'improvement': imp,
+            'converged': bool(imp == imp and imp < tol), 'curve': curve}
+
+
 def tune(controller, profile, trials, train, out, storage=None, workers=None, seed=0,
-         scheduler=None, batch=4, study_name=None, progress=True, _after_tell=None):
+         scheduler=None, batch=4, study_name=None, progress=True, _after_tell=None,
+         until_converged=None, min_trials=DEFAULT_MIN_TRIALS):
     """Tune ``controller`` on a training set; write the best gains to ``out``.
 
     Parameters
@@ -479,7 +552,8 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     profile : str
         Aircraft profile the training runs fly (``ideal``, ``realistic`` or a path).
     trials : int
-        Total number of trials of the study (a resumed study runs only the missing ones).
+        Total number of trials of the study (a resumed study runs only the missing ones); with
+        ``until_converged`` the maximum.
     train : TrainingSet or path
     out : path
         Gain file to write (a ROS 2 parameter file; both node sections).
@@ -498,6 +572,14 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
         Default ``<controller>-<profile>-<training set>-s<seed>``.
     progress : bool
         Print one line per trial on stderr.
+    until_converged : float, optional
+        Stop rule (:func:`convergence`): after each batch, once ``min_trials`` trials are done,
+        stop when the best cost has improved by less than this fraction (0.01 = 1 %) over the
+        last third of the trials; ``trials`` stays the maximum. The rule only decides when to
+        stop asking: the trials are those of the same study without it, so a converged study
+        continued with a larger maximum goes on where it stopped.
+    min_trials : int
+        Fewest trials before the stop rule may stop (default 30).
 
     Returns
     -------
@@ -518,9 +600,14 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     if int(batch) < 1:
         raise ValueError(f'--batch: must be >= 1, got {batch}')
     trials, batch = int(trials), int(batch)
+    if until_converged is not None and not (_isnum(until_converged) and until_converged > 0):
+        raise ValueError(f'--until-converged: expected a fraction > 0, got {until_converged!r}')
+    if int(min_trials) < 1:
+        raise ValueError(f'--min-trials: must be >= 1, got {min_trials}')
+    min_trials = int(min_trials)
     base_path = base_gain_path(train.base_gains, controller)
     base_doc = read_gain_doc(base_path)
-    space = search_space(base_doc, controller, train.loops)
+    space = search_space(base_doc, controller, train.loops, per_axis=train.search == 'per_axis')
     if not space:
         raise ValueError(f'{base_path}: no searchable gain group for {controller}')
     prof = profile
@@ -622,11 +709,28 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
             return sum(t.state in (TS.COMPLETE, TS.FAIL, TS.PRUNED)
                        for t in study.get_trials(deepcopy=False))
 
+        def conv():
+            done_trials = sorted((t for t in study.get_trials(deepcopy=False)
+                                  if t.state in (TS.COMPLETE, TS.FAIL, TS.PRUNED)),
+                                 key=lambda t: t.number)
+            return convergence([t.value if t.state == TS.COMPLETE else None
+                                for t in done_trials], until_converged or 0.01)
+
+        def stop_now(n):
+            if until_converged is None or n < min_trials:
+                return False
+            cv = conv()
+            if cv['converged'] and progress:
+                print(f'study {study_name}: converged after {n} trials (best {cv["best"]:.4g}, '
+                      f'{100 * cv["improvement"]:.2f} % better than after trial {cv["m"]}: '
+                      f'< {100 * until_converged:g} %)', file=sys.stderr, flush=True)
+            return cv['converged']
+
         done = n_done()
         if progress:
             print(f'study {study_name} ({storage}): {done} of {trials} trials done, space '
                   f'{", ".join(space)}', file=sys.stderr, flush=True)
-        while done < trials:
+        while done < trials and not stop_now(done):
             k = min(batch, trials - done)
             asked = []
             for _ in range(k):
@@ -657,16 +761,31 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
         'multipliers': {n: best.params[n] for n in space}, 'base_gains': base_path,
         'cost_weights': asdict(train.cost), 'git_commit': _git_commit(),
     }
+    if train.search != 'per_loop':
+        provenance['search_space_rule'] = train.search
+    if until_converged is not None:
+        cv0 = conv()
+        provenance['stop_rule'] = (f'best cost improved by < {100 * until_converged:g} % over '
+                                   f'the last third of the trials, after >= {min_trials}, at most '
+                                   f'{trials}')
+        provenance['trials_done'] = cv0['n']
+        provenance['converged'] = (f'{cv0["converged"]}: best {cv0["best"]:.6g} after '
+                                   f'{cv0["n"]} trials, {cv0["best_before"]:.6g} after '
+                                   f'{cv0["m"]} ({100 * cv0["improvement"]:.3f} %)')
     write_gain_file(out, doc, provenance)
     load_loops(out, controller)        # the written file loads (refuses a bad one loudly)
     hist = [(t.number, t.value) for t in study.get_trials(deepcopy=False)
             if t.state == optuna.trial.TrialState.COMPLETE]
+    cv = conv()
+    cv['rule'] = (None if until_converged is None else
+                  {'tol': float(until_converged), 'min_trials': min_trials, 'max_trials': trials})
     return TuneResult(study_name=study_name, storage=storage, best_trial=best.number,
                       best_cost=float(best.value), best_params=dict(best.params),
                       terms={'weighted': best.user_attrs.get('terms'),
                              'raw': best.user_attrs.get('raw')},
                       out_path=out, trials_complete=len(hist), wall_time_s=wall,
-                      seconds_per_trial=wall / n_eval if n_eval else math.nan, history=hist)
+                      seconds_per_trial=wall / n_eval if n_eval else math.nan, history=hist,
+                      convergence=cv)
 
 
 def read_text(path):
