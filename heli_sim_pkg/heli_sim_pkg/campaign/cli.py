@@ -46,6 +46,13 @@ def campaign_main(argv=None):
     ap.add_argument('--list', action='store_true', help='list the shipped specs and exit')
     ap.add_argument('--no-report', action='store_true', help='only the table, no report.md')
     ap.add_argument('--no-progress', action='store_true', help='no progress bar')
+    ap.add_argument('--seed', type=int, default=None,
+                    help="replace the spec's seed (another draw of every run: e.g. a second seed "
+                         "of a fair comparison)")
+    ap.add_argument('--gains', default=None,
+                    help="replace the spec's gains: comma-separated shipped set names or paths")
+    ap.add_argument('--controllers', default=None,
+                    help="replace the spec's controllers: comma-separated types")
     a = ap.parse_args(argv)
     if a.list:
         for name, desc, n in list_specs():
@@ -56,8 +63,15 @@ def campaign_main(argv=None):
     if a.workers is not None and a.workers < 0:
         print('run_campaign: --workers: must be >= 0', file=sys.stderr)
         return 2
+    overrides = {}
+    if a.seed is not None:
+        overrides['seed'] = a.seed
+    if a.gains is not None:
+        overrides['gains'] = [g.strip() for g in a.gains.split(',') if g.strip()]
+    if a.controllers is not None:
+        overrides['controllers'] = [c.strip() for c in a.controllers.split(',') if c.strip()]
     try:
-        spec = load_spec(a.spec)
+        spec = load_spec(a.spec, **overrides)
     except SpecError as exc:
         print(f'run_campaign: {exc}', file=sys.stderr)
         return 2
