@@ -8,6 +8,9 @@
         --study-files 'results/tune/gains_attitude_{controller}_realistic.yaml'
         # ships the scripts/tune.sh results: gains_<set>_<type>.yaml (the study's file) and
         # gains_<set with 6>_<type>.yaml (its attitude loop + the cascade base's outer loops)
+    python scripts/tune_study.py ship-cascade --set track6r \
+        --study-files 'results/tune22/gains_{controller}_realistic.yaml'
+        # ships whole-cascade studies as they are: gains_<set>_<type>.yaml (issue 22)
     python scripts/tune_study.py tuner [--out DIR]   # why FESO does not beat SMC: option sweep
 
 ``batch`` runs every scenario x controller in a multiprocessing pool (all cores) and writes
@@ -260,6 +263,27 @@ def ship_study(study_files, set_name, cascade_base, config_dir, controllers):
     return paths
 
 
+def ship_cascade(study_files, set_name, config_dir, controllers):
+    """Ship whole-cascade studies of scripts/tune.sh as gain set ``set_name`` (issue 22):
+    ``gains_<set>_<type>.yaml`` is the study's file as written (its provenance comments kept,
+    both sections' ``gain_table`` = the set)."""
+    import yaml
+    paths = []
+    for ctype in controllers:
+        src = study_files.format(controller=ctype)
+        with open(src, encoding='utf-8') as fh:
+            text = fh.read()
+        header = ''.join(ln + '\n' for ln in text.splitlines() if ln.startswith('#'))
+        doc = yaml.safe_load(text)
+        for node in doc.values():
+            node['ros__parameters']['gain_table'] = set_name
+        path = os.path.join(config_dir, f'gains_{set_name}_{ctype}.yaml')
+        write_tuned(path, doc, header + f'# shipped as gain set {set_name} by `scripts/tune_study.py '
+                                        f'ship-cascade` from {src}\n')
+        paths.append(path)
+    return paths
+
+
 def _set_fuzzy(doc, **kw):
     fz = doc['attitude_controller']['ros__parameters']['attitude']['fuzzy']
     for k, v in kw.items():
@@ -430,6 +454,13 @@ def main(argv=None):
     sh.add_argument('--config-dir', default=os.path.join(
         os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'feso_smc_controller_pkg',
         'config'))
+    sc = sub.add_parser('ship-cascade')
+    sc.add_argument('--set', required=True, help='gain-set name, e.g. track6r')
+    sc.add_argument('--study-files', required=True, help='path template with {controller}')
+    sc.add_argument('--controllers', default='smc,smc_bl,eso_smc,feso_smc,feso_smc_gyro,feso_smc_ro')
+    sc.add_argument('--config-dir', default=os.path.join(
+        os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'feso_smc_controller_pkg',
+        'config'))
     u = sub.add_parser('tuner')
     u.add_argument('--out', default='results/tuner')
     u.add_argument('--scenario', default='paper_attitude_gust')
@@ -441,6 +472,10 @@ def main(argv=None):
     if a.cmd == 'ship-study':
         for pth in ship_study(a.study_files, a.set, a.cascade_base, a.config_dir,
                               a.controllers.split(',')):
+            print(pth)
+        return 0
+    if a.cmd == 'ship-cascade':
+        for pth in ship_cascade(a.study_files, a.set, a.config_dir, a.controllers.split(',')):
             print(pth)
         return 0
     if a.cmd == 'tuner':

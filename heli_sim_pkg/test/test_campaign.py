@@ -338,3 +338,25 @@ def test_shipped_specs_are_valid_and_fair_comparison_is_large_enough():
     # the realistic one can start every set-up (rates fit the profile's sensors and delays)
     from heli_sim_pkg.campaign.runner import preflight
     preflight(load_spec('fair_comparison_realistic'))
+
+
+def test_campaign_cli_seed_gains_and_controllers_override_the_spec(tmp_path):
+    """--seed, --gains, --controllers replace the spec's fields (a second seed of a campaign
+    without copying its spec); the table holds exactly the runs of the overridden spec."""
+    import pyarrow.parquet as pq
+    out = tmp_path / 'smoke5'
+    cmd = [sys.executable, '-m', 'heli_sim_pkg.campaign.cli', 'campaign', '--spec', 'smoke',
+           '--seed', '5', '--controllers', 'smc', '--gains', 'tuned5', '--workers', '0',
+           '--no-report', '--no-progress', '--out', str(out)]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    want = load_spec('smoke', seed=5, controllers=['smc'], gains=['tuned5'])
+    base = load_spec('smoke')
+    t = pq.read_table(out / 'results.parquet').to_pylist()
+    assert sorted(r['run_hash'] for r in t) == sorted(r.run_hash for r in want.runs)
+    assert {r['controller'] for r in t} == {'smc'} and {r['gains'] for r in t} == {'tuned5'}
+    assert [r.params for r in want.runs] != [r.params for r in base.runs
+                                              if r.controller == 'smc'][:len(want.runs)]
+    p = subprocess.run(cmd[:6] + ['--controllers', 'smc,pid', '--out', str(tmp_path / 'x')],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and "controllers[1]: unknown controller 'pid'" in p.stderr
