@@ -308,3 +308,24 @@ def test_the_shipped_realistic_cascade_recipe_reproduces_optuna6r(tmp_path):
             section['ros__parameters'].pop('gain_table')
         return doc
     assert gains(res.out_path) == gains(shipped)
+
+
+def test_a_half_asked_trial_is_told_failed_on_resume(first_study, train_file, tmp_path):
+    """A run stopped while a trial's parameters were being suggested (possible before the asks
+    were made uninterruptible) left a RUNNING trial with only some parameters: the resumed study
+    tells it failed, says so, and goes on (it crashed with a KeyError)."""
+    import shutil
+    res1, d1 = first_study
+    db = tmp_path / 's.db'
+    shutil.copy(res1.storage.replace('sqlite:///', ''), db)
+    storage = f'sqlite:///{db}'
+    st = optuna.load_study(study_name=res1.study_name, storage=storage)
+    tr = st.ask()
+    first = next(iter(res1.best_params))
+    tr.suggest_float(first, MULT_LOW, MULT_HIGH, log=True)      # one of the parameters only
+    res = tune('feso_smc', 'ideal', TRIALS + 2, train_file, tmp_path / 'g.yaml', storage=storage,
+               workers=0, seed=3, batch=BATCH, progress=False)
+    states = [t.state.name for t in optuna.load_study(study_name=res1.study_name,
+                                                      storage=storage).get_trials()]
+    assert states[TRIALS] == 'FAIL' and states.count('COMPLETE') == TRIALS + 1
+    assert res.trials_complete == TRIALS + 1 and os.path.isfile(res.out_path)

@@ -486,6 +486,30 @@ def _sampler(seed, trial_number, trials):
                                       n_startup_trials=n_startup)
 
 
+class _deferred_interrupt:
+    """Hold SIGINT/SIGTERM back while a trial is asked (main thread only): a trial stopped
+    half-asked has no gain set to evaluate on resume. The signal is delivered on exit."""
+
+    def __enter__(self):
+        import signal
+        import threading
+        self._got, self._old = [], {}
+        if threading.current_thread() is not threading.main_thread():
+            return self
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            self._old[sig] = signal.getsignal(sig)
+            signal.signal(sig, lambda signum, frame: self._got.append(signum))
+        return self
+
+    def __exit__(self, *exc):
+        import signal
+        for sig, h in self._old.items():
+            signal.signal(sig, h)
+        if self._got:
+            os.kill(os.getpid(), self._got[0])
+        return False
+
+
 def _storage(url):
     import optuna
     if url.startswith('sqlite:') or '://' in url:
@@ -697,6 +721,18 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     try:
         TS = optuna.trial.TrialState
         stale = [t for t in study.get_trials(deepcopy=False) if t.state == TS.RUNNING]
+        partial = [t for t in stale if set(t.params) != set(space)]
+        if partial:
+            # asked but not every parameter suggested when the run was stopped (before the
+            # asks were made uninterruptible): no gain set to evaluate; told FAIL (no cost),
+            # so this study differs from an uninterrupted one by these trials
+            print(f'study {study_name}: {len(partial)} trial(s) left half-asked by an '
+                  f'interrupted run (trial {", ".join(str(t.number) for t in partial)}: '
+                  f'{len(partial[0].params)} of {len(space)} parameters): told as failed',
+                  file=sys.stderr, flush=True)
+            for t in partial:
+                study.tell(t.number, state=TS.FAIL)
+            stale = [t for t in stale if t not in partial]
         if stale:
             print(f'study {study_name}: re-evaluating {len(stale)} trial(s) left running by an '
                   f'interrupted run', file=sys.stderr, flush=True)
@@ -734,10 +770,11 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
             k = min(batch, trials - done)
             asked = []
             for _ in range(k):
-                study.sampler = _sampler(seed, len(study.get_trials(deepcopy=False)), trials)
-                tr = study.ask()
-                for n in space:
-                    tr.suggest_float(n, MULT_LOW, MULT_HIGH, log=True)
+                with _deferred_interrupt():      # a trial is asked whole or not at all
+                    study.sampler = _sampler(seed, len(study.get_trials(deepcopy=False)), trials)
+                    tr = study.ask()
+                    for n in space:
+                        tr.suggest_float(n, MULT_LOW, MULT_HIGH, log=True)
                 asked.append(tr)
             t0 = time.perf_counter()
             for tr, rt in zip(asked, evaluate(asked)):
