@@ -11,6 +11,7 @@
     python scripts/tune_study.py ship-cascade --set track6r \
         --study-files 'results/tune22/gains_{controller}_realistic.yaml'
         # ships whole-cascade studies as they are: gains_<set>_<type>.yaml (issue 22)
+    python scripts/tune_study.py verdict DIR [DIR ...]   # issue 22's targets from campaign tables
     python scripts/tune_study.py tuner [--out DIR]   # why FESO does not beat SMC: option sweep
 
 ``batch`` runs every scenario x controller in a multiprocessing pool (all cores) and writes
@@ -19,6 +20,7 @@ headline table on stdout.
 """
 import argparse
 import csv
+import json
 import math
 import multiprocessing as mp
 import os
@@ -284,6 +286,80 @@ def ship_cascade(study_files, set_name, config_dir, controllers):
     return paths
 
 
+POSITION_TARGETS = {'ratio': 1.0, 'ci_high': 1.2, 'effort_ratio': 0.6}
+ATTITUDE_TARGET = 0.7
+
+
+def verdict(dirs, ref='smc', ref_gains=None, pool=False):
+    """Markdown lines: per campaign table (``DIR/results.parquet``), family and controller the
+    paired median headline-error ratio against ``ref`` [95 % CI], the win rate, the median effort
+    and its ratio to the reference's median effort, and issue 22's targets (position families:
+    ratio <= 1.0, CI upper end <= 1.2, effort <= 0.6x; attitude families: ratio <= 0.7).
+    ``ref_gains``: pair against the reference with that gain set instead of the same set;
+    ``pool``: one table of the rows of every directory (campaigns of one spec and seed: the same
+    draws, checked)."""
+    import numpy as np
+    import pyarrow.parquet as pq
+
+    from heli_sim_pkg.campaign.report import headline_error, paired_comparison
+    md = []
+    tables = [(d, pq.read_table(os.path.join(d, 'results.parquet')).to_pylist()) for d in dirs]
+    if pool:
+        tables = [(' + '.join(dirs), [r for _, rows in tables for r in rows])]
+    for d, rows in tables:
+        draws = {}
+        for r in rows:
+            sc = json.loads(r['scenario_json'])
+            sc.pop('gains', None)
+            key = (r['label'], r['replicate'])
+            if draws.setdefault(key, sc) != sc:
+                raise ValueError(f'{d}: run {key} was drawn differently in two rows: pool only '
+                                 f'campaigns of one spec and seed')
+        md += [f'### {d}', '', '| family | controller | gains | error / ref [95 % CI] | wins | '
+               'effort | effort / ref | targets |', '| --- | --- | --- | --- | --- | --- | --- | --- |']
+        fams = []
+        for r in rows:
+            if r['family'] not in fams:
+                fams.append(r['family'])
+        for fam in fams:
+            fr = [r for r in rows if r['family'] == fam]
+            position = any(r['status'] == 'ok' and r['position_max_abs_error_m_x'] is not None
+                           and not math.isnan(r['position_max_abs_error_m_x']) for r in fr)
+            variants = []
+            for r in fr:
+                if (r['controller'], r['gains']) not in variants:
+                    variants.append((r['controller'], r['gains']))
+            for c, g in variants:
+                mine = {(r['label'], r['replicate']): r for r in fr if (r['controller'], r['gains']) == (c, g)}
+                refs = {(r['label'], r['replicate']): r for r in fr
+                        if (r['controller'], r['gains']) == (ref, ref_gains or g)}
+                eff = float(np.nanmedian([r['tv_per_s_sum'] if r['status'] == 'ok' else np.nan
+                                          for r in mine.values()]))
+                eff_ref = float(np.nanmedian([r['tv_per_s_sum'] if r['status'] == 'ok' else np.nan
+                                              for r in refs.values()])) if refs else math.nan
+                if c == ref and (ref_gains is None or g == ref_gains):
+                    med = float(np.median([headline_error(r, position) for r in mine.values()]))
+                    md.append(f'| {fam} | {c} | {g} | (reference: {med:.3g} '
+                              f'{"m" if position else "deg"}) | | {eff:.3g} | 1 | |')
+                    continue
+                common = sorted(set(mine) & set(refs))
+                e = paired_comparison([headline_error(mine[k], position) for k in common],
+                                      [headline_error(refs[k], position) for k in common])
+                er = eff / eff_ref if eff_ref else math.nan
+                if position:
+                    ok = (e['median_ratio'] <= POSITION_TARGETS['ratio']
+                          and e['ci_high'] <= POSITION_TARGETS['ci_high']
+                          and er <= POSITION_TARGETS['effort_ratio'])
+                else:
+                    ok = e['median_ratio'] <= ATTITUDE_TARGET
+                ndiv = sum(r['status'] != 'ok' for r in mine.values())
+                md.append(f'| {fam} | {c} | {g} | {e["median_ratio"]:.3g} [{e["ci_low"]:.3g}, '
+                          f'{e["ci_high"]:.3g}] | {100 * e["win_rate"]:.0f} % | {eff:.3g} | {er:.2f} '
+                          f'| {"met" if ok else "not met"}{f", {ndiv} not ok" if ndiv else ""} |')
+        md.append('')
+    return md
+
+
 def _set_fuzzy(doc, **kw):
     fz = doc['attitude_controller']['ros__parameters']['attitude']['fuzzy']
     for k, v in kw.items():
@@ -461,6 +537,11 @@ def main(argv=None):
     sc.add_argument('--config-dir', default=os.path.join(
         os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'feso_smc_controller_pkg',
         'config'))
+    v = sub.add_parser('verdict')
+    v.add_argument('dirs', nargs='+', help='campaign output directories (results.parquet)')
+    v.add_argument('--ref', default='smc')
+    v.add_argument('--ref-gains', default=None, help='pair against the reference with this set')
+    v.add_argument('--pool', action='store_true', help='one table of every directory\'s rows')
     u = sub.add_parser('tuner')
     u.add_argument('--out', default='results/tuner')
     u.add_argument('--scenario', default='paper_attitude_gust')
@@ -477,6 +558,9 @@ def main(argv=None):
     if a.cmd == 'ship-cascade':
         for pth in ship_cascade(a.study_files, a.set, a.config_dir, a.controllers.split(',')):
             print(pth)
+        return 0
+    if a.cmd == 'verdict':
+        print('\n'.join(verdict(a.dirs, a.ref, a.ref_gains, a.pool)))
         return 0
     if a.cmd == 'tuner':
         print('\n'.join(tuner_study(a.out, a.scenario)))
