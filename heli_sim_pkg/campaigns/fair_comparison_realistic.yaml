@@ -2,15 +2,15 @@
 # The flapping-lag draw (0.035-0.07 s: identified small helicopters) overrides the profile's
 # 0.05 s rotor lag (scenario field, docs/aircraft.md).
 name: fair_comparison_realistic
-description: "510 randomised runs (102 per controller type) on scenarios none was tuned on, realistic profile (sensors, servos, delays)"
+description: "612 randomised runs (102 per controller type) on scenarios none was tuned on, realistic profile (sensors, servos, delays)"
 seed: 2026
 replicates: 34
-controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro]
+controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro]
 reference_controller: smc
-# every type with the gains its own tune.sh studies found on this profile (same budget per
-# type: 30 trials of train/attitude_realistic.yaml, then 30 of train/cascade_realistic.yaml):
-# docs/results.md sec. 8
-gains: [optuna6r]
+# every type with the gains its own tune.sh study found on this profile (issue 22: the same
+# training set train/track_realistic.yaml, per-axis search space and stop rule for every type;
+# the earlier optuna6r studies: --gains optuna6r): docs/results.md sec. 8
+gains: [track6r]
 profiles: [realistic]
 worst_runs: 3
 scenarios:

@@ -5,9 +5,10 @@ name: fair_comparison_realistic_unseen
 description: "Check families no tuning saw (realistic profile): slow/fast rotors, disturbances on every axis, waypoint paths, other heights"
 seed: 2031
 replicates: 20
-controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro]
+controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro]
 reference_controller: smc
-gains: [optuna6r]
+# every type with its issue-22 study (train/track_realistic.yaml, docs/results.md sec. 8)
+gains: [track6r]
 profiles: [realistic]
 worst_runs: 2
 scenarios:
