@@ -13,10 +13,13 @@ bag under ``DIR/runs/<scenario>_<controller>/bag``; then per scenario
 on. ``--quick`` runs only the three paper scenarios (the tuned columns then read "not run").
 
 Then the fair comparison (issue 11): every controller type with the gain sets tuned for it by
-the same study budget, judged on randomised runs none was tuned on, in process on all cores
+the same study rules, judged on randomised runs none was tuned on, in process on all cores
 (:func:`heli_sim_pkg.campaign.run_campaign`, docs/campaigns.md): ``fair_comparison`` (ideal
-profile) and ``fair_comparison_realistic`` (realistic profile), 102 runs per controller type
-each; ``--quick`` runs their small versions (6 runs per type each). Each campaign's report is
+profile, gains ``optuna6``) and ``fair_comparison_realistic`` (realistic profile, gains
+``track6r``: issue 22's tracking training set, per-axis space and stop rule, six types with
+``feso_smc_ro``), 102 runs per controller type each; ``--quick`` runs their small versions
+(6 runs per type each). The gain sets are the specs' (``heli_sim_pkg/campaigns/``).
+Each campaign's report is
 ``DIR/campaign/<spec>/report.md``; its summary table is copied into ``DIR/report.md``.
 
 Imports no rclpy itself; the nodes run as processes of :mod:`heli_sim_pkg.experiment`.
@@ -205,8 +208,9 @@ def run_campaigns(out_dir, specs, echo=print, workers=None):
 def campaign_section(out_dir, campaigns):
     """Markdown lines for DIR/report.md: each campaign's summary table and a link to its report."""
     lines = ['', '## The fair comparison (randomised campaigns, every controller type)', '',
-             'Each controller type flies the gain set tuned for it by the same study budget '
-             '(docs/results.md), on randomised scenarios none was tuned on; errors beside effort, '
+             'Each controller type flies the gain set tuned for it by the same study rules '
+             '(docs/results.md sec. 8), on randomised scenarios none was tuned on; errors '
+             'beside effort, '
              'paired ratios against SMC on the same draws with bootstrap 95 % intervals. How to '
              'read: docs/campaigns.md.', '']
     for name, report, error in campaigns:
