@@ -22,7 +22,9 @@ scenarios:
       - {name: pulse_moment_nm, target: "disturbances[0].moment_nm", distribution: uniform, low: 3.0, high: 8.0}
       - {name: pulse_start_s, target: "disturbances[0].start_s", distribution: uniform, low: 3.0, high: 8.0}
       - {name: pulse_width_s, target: "disturbances[0].width_s", distribution: uniform, low: 0.5, high: 3.0}
-      - {name: start_height_ned_m, target: "initial_state.position_ned", distribution: uniform, low: [-0.01, -0.01, -40.0], high: [0.01, 0.01, -5.0]}
+      # the aircraft and the path's start together (one draw into both: before 2026-12-24 only
+      # the aircraft moved, and every run's headline error was its climb to the path, 0.5-26 m)
+      - {name: start_height_ned_m, target: ["initial_state.position_ned", "trajectory.start_ned"], distribution: uniform, low: [-0.01, -0.01, -40.0], high: [0.01, 0.01, -5.0]}
   # a climbing waypoint square (straight legs, stops) with a 1-cos gust and a moment pulse on
   # every axis; rotor lag 0.02-0.12 s
   - scenario: scenarios/unseen_waypoints_climb.yaml

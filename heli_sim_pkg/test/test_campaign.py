@@ -89,6 +89,34 @@ def test_spec_expands_to_paired_draws(spec):
         [r.params for r in spec.runs if r.controller == 'smc']
 
 
+def test_one_draw_into_several_fields():
+    """A list target sets the same draw into every field it names (and only one column)."""
+    sp = spec_from_dict(dict(SPEC, randomize=[
+        {'name': 'both', 'target': ['disturbances[0].moment_nm', 'disturbances[0].width_s'],
+         'distribution': 'uniform', 'low': 1.0, 'high': 2.0}]), 'x')
+    vals = set()
+    for r in sp.runs:
+        ev = r.scenario['disturbances'][0]
+        assert ev['moment_nm'] == ev['width_s'] == r.params['param_both']
+        vals.add(ev['moment_nm'])
+    assert len(vals) == 10
+
+
+def test_unseen_figure8_starts_its_path_where_the_aircraft_starts():
+    """fair_comparison_realistic_unseen draws the start height of the aircraft and of the
+    figure-8 together (drawn apart, each run's headline error was the climb to the path)."""
+    sp = load_spec('fair_comparison_realistic_unseen', controllers=['smc'])
+    runs = [r for r in sp.runs if r.family == 'figure8_slow_rotor_all_axes']
+    assert len(runs) == 20
+    heights = set()
+    for r in runs:
+        start = r.scenario['initial_state']['position_ned']
+        assert r.scenario['trajectory']['start_ned'] == start
+        heights.add(start[2])
+        assert -40.0 <= start[2] <= -5.0
+    assert len(heights) == 20
+
+
 def test_dask_tasks_are_draws_and_keep_every_run_once_in_order(spec):
     """One Dask task per draw (its controllers share the drawn scenario's tables), capped so
     that every worker gets two tasks or more."""
@@ -271,6 +299,11 @@ BAD = [
     ({'randomize': [{'name': 'w', 'target': 'disturbances[0].width_s',
                      'distribution': 'uniform', 'low': -2.0, 'high': -1.0}]},
      'scenarios (short_gust_test, replicate 0)', 'width_s: must be > 0'),
+    ({'randomize': [{'name': 'm', 'target': [], 'distribution': 'uniform', 'low': 1.0,
+                     'high': 2.0}]}, 'randomize[0].target', 'list of them'),
+    ({'randomize': [{'name': 'm', 'target': ['disturbances[0].moment_nm', 'disturbances[0].nope'],
+                     'distribution': 'uniform', 'low': 1.0, 'high': 2.0}]},
+     'randomize[0].target', "no field 'nope'"),
     ({'scenarios': [{'scenario': 'no_such_scenario'}]}, 'scenarios[0].scenario',
      'no such scenario file'),
     ({'scenarios': [{'scenario': 'short_gust_test', 'window': 'payload'}]},

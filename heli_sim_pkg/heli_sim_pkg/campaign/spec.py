@@ -87,7 +87,7 @@ class Randomization:
     """One randomised parameter: a distribution drawn into a scenario field."""
 
     name: str
-    target: str
+    target: Any                  # a field path, or a tuple of them (the same draw into each)
     distribution: str
     op: str = 'set'
     low: Any = None
@@ -96,6 +96,11 @@ class Randomization:
     sigma: Any = None
     values: Any = None
     weights: Any = None
+
+    @property
+    def targets(self) -> Tuple[str, ...]:
+        """The field paths this parameter is set into (one draw, every field)."""
+        return self.target if isinstance(self.target, tuple) else (self.target,)
 
     def draw(self, rng: np.random.Generator):
         """One draw (float, int, list of float, or one of ``values``)."""
@@ -307,13 +312,17 @@ def parse_randomization(c, item, fld) -> Randomization:
     if not isinstance(name, str) or not _NAME_RE.match(name):
         raise c(f'{fld}.name', f'expected a lower-case identifier, got {name!r}')
     target = item['target']
-    if not isinstance(target, str) or not target:
-        raise c(f'{fld}.target', f'expected a field path such as disturbances[0].moment_nm, '
-                                 f'got {target!r}')
-    try:
-        _split_target(target)
-    except ValueError as exc:
-        raise c(f'{fld}.target', str(exc)) from None
+    paths = target if isinstance(target, list) else [target]
+    if not paths or not all(isinstance(t, str) and t for t in paths):
+        raise c(f'{fld}.target', f'expected a field path such as disturbances[0].moment_nm (or a '
+                                 f'list of them: one draw set into every field), got {target!r}')
+    for t in paths:
+        try:
+            _split_target(t)
+        except ValueError as exc:
+            raise c(f'{fld}.target', str(exc)) from None
+    if isinstance(target, list):
+        target = tuple(target)
     dist = item['distribution']
     if dist not in DISTRIBUTIONS:
         raise c(f'{fld}.distribution', f'expected one of {", ".join(DISTRIBUTIONS)}, got {dist!r}'
@@ -777,10 +786,11 @@ def spec_from_dict(raw: Any, source: str = '<dict>', base_dir=None) -> CampaignS
         for j, r in enumerate(rz):
             where = (f'randomize[{j}]' if j < len(glob_rz)
                      else f'{fld}.randomize[{j - len(glob_rz)}]')
-            try:
-                resolve_target(base, r.target)
-            except ValueError as exc:
-                raise c(f'{where}.target', f'{r.target}: {exc} (scenario {sc.name})') from None
+            for t in r.targets:
+                try:
+                    resolve_target(base, t)
+                except ValueError as exc:
+                    raise c(f'{where}.target', f'{t}: {exc} (scenario {sc.name})') from None
         entries.append((label, family, sc, base, dur, window, rz,
                         [f'randomize[{j}]' if j < len(glob_rz)
                          else f'{fld}.randomize[{j - len(glob_rz)}]' for j in range(len(rz))]))
@@ -797,10 +807,11 @@ def spec_from_dict(raw: Any, source: str = '<dict>', base_dir=None) -> CampaignS
             doc['seed'] = int(rng_seed.integers(0, 2 ** 31 - 1))
             for r, wh in zip(rz, where):
                 val = r.draw(_stream(seed, label, rep, r.name))
-                try:
-                    apply_target(doc, r.target, val, r.op)
-                except ValueError as exc:
-                    raise c(f'{wh}', f'{r.target}: {exc} (scenario {sc.name})') from None
+                for t in r.targets:
+                    try:
+                        apply_target(doc, t, val, r.op)
+                    except ValueError as exc:
+                        raise c(f'{wh}', f'{t}: {exc} (scenario {sc.name})') from None
                 params.update(_param_columns(r, val))
             for k in params:
                 if k not in param_cols:
