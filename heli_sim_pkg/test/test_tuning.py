@@ -362,3 +362,32 @@ def test_a_half_asked_trial_is_told_failed_on_resume(first_study, train_file, tm
                                                       storage=storage).get_trials()]
     assert states[TRIALS] == 'FAIL' and states.count('COMPLETE') == TRIALS + 1
     assert res.trials_complete == TRIALS + 1 and os.path.isfile(res.out_path)
+
+
+@pytest.mark.parametrize('ctype', ['smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro',
+                                   'feso_smc_ro'])
+def test_shipped_track6r_is_its_study_best_trial_on_optuna6r(ctype):
+    """gains_track6r_<type>.yaml is what its header says: the header's multipliers (per-axis
+    names) applied to the type's optuna6r file, in the study's order (loop, then GROUPS: the
+    observer and fuzzy groups both scale the fuzzy delta-beta scales and each rounds to 7
+    digits, so the header's sorted order differs in the 7th digit), give its gains exactly
+    (Python floats and libm pow: another CPU could only differ at a 7-digit rounding tie); the
+    header states the track_realistic training set, the stop rule and whether it was met."""
+    import json
+    shipped = gain_file('track6r', ctype)
+    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(shipped)
+                  if line.startswith('# ') and ': ' in line)
+    assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis'
+    assert 'train/track_realistic.yaml' in header['training_set']
+    assert header['stop_rule'].startswith('best cost improved by < 1 % over the last third')
+    assert header['converged'].split(':')[0] in ('True', 'False')
+    mult = json.loads(header['multipliers'])
+    assert any(n.endswith('.h') for n in mult) and any(n.endswith('.v') for n in mult)
+    groups = [g for g, _ in GROUPS]
+    loops = ['attitude', 'velocity', 'position']
+    order = sorted(mult, key=lambda n: (loops.index(n.split('.')[0]),
+                                        groups.index(n.split('.')[1]), n))
+    want = apply_multipliers(read_gain_doc(gain_file('optuna6r', ctype)),
+                             {n: mult[n] for n in order}, ctype, 'track6r')
+    assert read_gain_doc(shipped) == want
+    load_loops(shipped, ctype)
