@@ -89,6 +89,34 @@ def test_spec_expands_to_paired_draws(spec):
         [r.params for r in spec.runs if r.controller == 'smc']
 
 
+def test_one_draw_into_several_fields():
+    """A list target sets the same draw into every field it names (and only one column)."""
+    sp = spec_from_dict(dict(SPEC, randomize=[
+        {'name': 'both', 'target': ['disturbances[0].moment_nm', 'disturbances[0].width_s'],
+         'distribution': 'uniform', 'low': 1.0, 'high': 2.0}]), 'x')
+    vals = set()
+    for r in sp.runs:
+        ev = r.scenario['disturbances'][0]
+        assert ev['moment_nm'] == ev['width_s'] == r.params['param_both']
+        vals.add(ev['moment_nm'])
+    assert len(vals) == 10
+
+
+def test_unseen_figure8_starts_its_path_where_the_aircraft_starts():
+    """fair_comparison_realistic_unseen draws the start height of the aircraft and of the
+    figure-8 together (drawn apart, each run's headline error was the climb to the path)."""
+    sp = load_spec('fair_comparison_realistic_unseen', controllers=['smc'])
+    runs = [r for r in sp.runs if r.family == 'figure8_slow_rotor_all_axes']
+    assert len(runs) == 20
+    heights = set()
+    for r in runs:
+        start = r.scenario['initial_state']['position_ned']
+        assert r.scenario['trajectory']['start_ned'] == start
+        heights.add(start[2])
+        assert -40.0 <= start[2] <= -5.0
+    assert len(heights) == 20
+
+
 def test_dask_tasks_are_draws_and_keep_every_run_once_in_order(spec):
     """One Dask task per draw (its controllers share the drawn scenario's tables), capped so
     that every worker gets two tasks or more."""
@@ -271,6 +299,11 @@ BAD = [
     ({'randomize': [{'name': 'w', 'target': 'disturbances[0].width_s',
                      'distribution': 'uniform', 'low': -2.0, 'high': -1.0}]},
      'scenarios (short_gust_test, replicate 0)', 'width_s: must be > 0'),
+    ({'randomize': [{'name': 'm', 'target': [], 'distribution': 'uniform', 'low': 1.0,
+                     'high': 2.0}]}, 'randomize[0].target', 'list of them'),
+    ({'randomize': [{'name': 'm', 'target': ['disturbances[0].moment_nm', 'disturbances[0].nope'],
+                     'distribution': 'uniform', 'low': 1.0, 'high': 2.0}]},
+     'randomize[0].target', "no field 'nope'"),
     ({'scenarios': [{'scenario': 'no_such_scenario'}]}, 'scenarios[0].scenario',
      'no such scenario file'),
     ({'scenarios': [{'scenario': 'short_gust_test', 'window': 'payload'}]},
@@ -319,7 +352,44 @@ def test_shipped_specs_are_valid_and_fair_comparison_is_large_enough():
         assert sum(r.controller == ct for r in fc.runs) >= 100
     train = {'tuned_attitude_gust', 'tuned_attitude_payload', 'train_position_steps',
              'train_short_pulse', 'short_gust_test'}
-    assert not {r.base_scenario for r in fc.runs} & train
+    # every shipped training set's scenarios, read from the sets themselves
+    from heli_sim_pkg.campaign.spec import spec_dir
+    from heli_sim_pkg.campaign.tuning import load_training_set
+    train_docs = [r['scenario'] for f in sorted((spec_dir() / 'train').glob('*.yaml'))
+                  for r in load_training_set(f).runs]
+    assert {'train_helix_climb_ramp', 'train_hover_payload_gust'} <= {d['name'] for d in train_docs}
+    train |= {d['name'] for d in train_docs}
+    for name in ('fair_comparison', 'fair_comparison_realistic'):
+        judged = load_spec(name)
+        assert not {r.base_scenario for r in judged.runs} & train, name
+    # nor their signatures: no figure-8, no Dryden turbulence, no hover under a payload ramp
+    for d in train_docs:
+        kinds = {e['type'] for e in d.get('disturbances') or []}
+        assert d['trajectory']['type'] != 'figure8_climb', d['name']
+        assert 'dryden' not in kinds, d['name']
+        assert not (d['trajectory']['type'] == 'hover_hold' and 'payload_ramp' in kinds), d['name']
     # the realistic one can start every set-up (rates fit the profile's sensors and delays)
     from heli_sim_pkg.campaign.runner import preflight
     preflight(load_spec('fair_comparison_realistic'))
+
+
+def test_campaign_cli_seed_gains_and_controllers_override_the_spec(tmp_path):
+    """--seed, --gains, --controllers replace the spec's fields (a second seed of a campaign
+    without copying its spec); the table holds exactly the runs of the overridden spec."""
+    import pyarrow.parquet as pq
+    out = tmp_path / 'smoke5'
+    cmd = [sys.executable, '-m', 'heli_sim_pkg.campaign.cli', 'campaign', '--spec', 'smoke',
+           '--seed', '5', '--controllers', 'smc', '--gains', 'tuned5', '--workers', '0',
+           '--no-report', '--no-progress', '--out', str(out)]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr
+    want = load_spec('smoke', seed=5, controllers=['smc'], gains=['tuned5'])
+    base = load_spec('smoke')
+    t = pq.read_table(out / 'results.parquet').to_pylist()
+    assert sorted(r['run_hash'] for r in t) == sorted(r.run_hash for r in want.runs)
+    assert {r['controller'] for r in t} == {'smc'} and {r['gains'] for r in t} == {'tuned5'}
+    assert [r.params for r in want.runs] != [r.params for r in base.runs
+                                              if r.controller == 'smc'][:len(want.runs)]
+    p = subprocess.run(cmd[:6] + ['--controllers', 'smc,pid', '--out', str(tmp_path / 'x')],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and "controllers[1]: unknown controller 'pid'" in p.stderr
