@@ -90,7 +90,7 @@ else
     fi
     "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r "$REQ" 2>&1 \
       | grep -v "is ignored: it is neither a file nor a directory" || true
-    "$VENV/bin/python" -c 'import rclpy, numpy, scipy, rosbags, matplotlib, yaml, colcon_core, numba' \
+    "$VENV/bin/python" -c 'import rclpy, numpy, scipy, rosbags, matplotlib, yaml, colcon_core, numba, diagnostic_msgs.msg' \
       || { rm -rf "$VENV"; die "package installation into $VENV failed (see pip's messages above); nothing kept"; }
     "$VENV/bin/python" "$ROOT/scripts/fix_wheel_cmake.py" "$VENV"
   else
@@ -115,7 +115,7 @@ fi
 # them needs no rebuild.  The build is redone when any of those inputs changed.
 BUILD_STAMP="$ROOT/install/.heli_build_stamp"
 inputs_hash() {
-  (cd "$ROOT" && find interfaces_pkg heli_sim_pkg feso_smc_controller_pkg trajectory_pkg \
+  (cd "$ROOT" && find interfaces_pkg heli_sim_pkg feso_smc_controller_pkg trajectory_pkg vendor \
       -path '*/test' -prune -o -type f \
       \( -name package.xml -o -name CMakeLists.txt -o -name '*.msg' -o -name setup.py -o -name setup.cfg \
          -o -path '*/resource/*' -o -path '*/heli_graph/*.py' -o -path '*/config/*' -o -path '*/scenarios/*' -o -path '*/launch/*' \) -print \
@@ -127,6 +127,14 @@ if [ "$FORCE" = 0 ] && [ -f "$BUILD_STAMP" ] && [ "$(cat "$BUILD_STAMP")" = "$wa
 else
   say "building the workspace with colcon"
   rm -f "$BUILD_STAMP"
+  # vendor/tf2_msgs (TFMessage, upstream's definition) only where no tf2_msgs is installed: a
+  # system ROS has its own, which an overlay must not shadow
+  SKIP=()
+  if [ "$MODE" = pypi ]; then
+    env -u PYTHONPATH AMENT_PREFIX_PATH="$VENV" "$VENV/bin/python" -c 'import tf2_msgs' 2>/dev/null && SKIP=(--packages-skip tf2_msgs)
+  else
+    "$VENV/bin/python" -c 'import tf2_msgs.msg' 2>/dev/null && SKIP=(--packages-skip tf2_msgs)
+  fi
   (
     if [ "$MODE" = pypi ]; then
       export VIRTUAL_ENV="$VENV" PATH="$VENV/bin:$PATH"
@@ -136,7 +144,7 @@ else
     fi
     colcon --log-base "$ROOT/log" build --base-paths "$ROOT" --build-base "$ROOT/build" \
       --install-base "$ROOT/install" --metas "$ROOT/colcon.meta" --symlink-install \
-      --event-handlers console_cohesion- summary+ \
+      --event-handlers console_cohesion- summary+ "${SKIP[@]}" \
       --cmake-args "-DPython3_EXECUTABLE=$VENV/bin/python"
   ) || die "colcon build failed (its log is under $ROOT/log/latest_build); fix the error and rerun — the next run rebuilds"
   echo "$want_build" > "$BUILD_STAMP"
