@@ -147,6 +147,7 @@ def test_lockstep_run_records_every_topic_estimate_is_truth_and_repeats_every_to
               for t in meta['rosbag2_bagfile_information']['topics_with_message_count']}
     # the sensor topics exist in every bag but carry nothing on the ideal profile (no sensors)
     assert counts.pop('/heli/imu') == 0 and counts.pop('/heli/gnss') == 0
+    assert counts.pop('/heli/gnss/fix') == 0 and counts.pop('/heli/gnss/velocity') == 0
     assert counts == {t: len(v) for t, v in bag_a.items()}, 'metadata.yaml disagrees with the files'
     assert [m.step for m in states(bag_a)] == list(range(201))
     assert {m.header.frame_id for m in states(bag_a)} == {f'ned;run={RUN_ID}'}

@@ -16,6 +16,7 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 
 from .core.cascade import AttitudeSetpoint as CoreSetpoint
+from .diagnostics import ControllerDiagnostics
 from .core.gains import CONTROLLER_TYPES, config_from_params, flatten_params
 from .loops import AttitudeLoop, PositionLoop, gain_file
 
@@ -95,6 +96,7 @@ class ControllerNode(Node):
         graph.make_input(self, msg_type, topic,
                          lambda m: self.runs.accept(m, topic) and on_other(m),
                          latest=True, mode=self.mode)
+        self.diagnostics = ControllerDiagnostics(self)   # /diagnostics (issue 27)
         self.get_logger().info(f'{self.controller_type} at {self.loop_rate_hz:g} Hz (state '
                                f'{self.state_rate_hz:g} Hz, {self.mode}), gains {path}')
 
@@ -165,6 +167,7 @@ class ControllerNode(Node):
             state, telemetry, faults = answer[1]
             obs = convert.observer_state_msg(self.controller_type, telemetry, faults)
             self.pub_observer.publish(graph.copy_answer_fields(obs, state))
+            self.diagnostics.maybe_publish(state, faults)
 
 
 class PositionControllerNode(ControllerNode):

@@ -30,7 +30,7 @@ from rosbags.rosbag2.metadata import dump_qos_v9
 from ruamel.yaml import YAML
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-__all__ = ['GRAPH_TOPICS', 'INTERFACE_MSGS', 'HEADERLESS_TYPES', 'STORAGES', 'make_typestore',
+__all__ = ['GRAPH_TOPICS', 'ECOSYSTEM_TOPICS', 'RECORDED_TOPICS', 'INTERFACE_MSGS', 'HEADERLESS_TYPES', 'STORAGES', 'make_typestore',
            'interfaces_msg_dir', 'header_stamp_ns', 'SimStamper', 'graph_offered_qos',
            'SplitBagWriter', 'BagWriteError', 'BAG_VERSION', 'recover_bag', 'salvage_mcap',
            'recover_storage_file', 'unfinished_splits', 'build_metadata', 'write_metadata']
@@ -53,6 +53,19 @@ GRAPH_TOPICS: Dict[str, str] = {
 }
 """Every topic of the graph (docs/graph.md) and its ROS 2 type name."""
 
+ECOSYSTEM_TOPICS: Dict[str, str] = {
+    '/tf': 'tf2_msgs/msg/TFMessage',
+    '/tf_static': 'tf2_msgs/msg/TFMessage',
+    '/diagnostics': 'diagnostic_msgs/msg/DiagnosticArray',
+    '/heli/reference_pose': 'geometry_msgs/msg/PoseStamped',
+    '/heli/gnss/fix': 'sensor_msgs/msg/NavSatFix',
+    '/heli/gnss/velocity': 'geometry_msgs/msg/TwistWithCovarianceStamped',
+}
+"""The topics in the ROS ecosystem's own dialect (heli_graph.conventions, docs/graph.md)."""
+
+RECORDED_TOPICS: Dict[str, str] = {**GRAPH_TOPICS, **ECOSYSTEM_TOPICS}
+"""What a run's bag records (experiment.node_parameters) and the recorder accepts."""
+
 INTERFACE_MSGS = ('RotorInputs', 'HeliState', 'RotorCommand', 'AttitudeSetpoint',
                   'TrajectoryReference', 'Disturbance', 'ObserverChannel', 'ObserverState',
                   'GnssFix')
@@ -62,9 +75,9 @@ GRAPH_DEPTH = 1000
 """History depth of the graph's data topics and /clock (heli_graph.GRAPH_DEPTH)."""
 LATCHED_DEPTH = 1
 """History depth of the latched status topics (heli_graph.LATCHED_DEPTH)."""
-LATCHED_TOPICS = ('/heli/sim_status', '/heli/run_info')
+LATCHED_TOPICS = ('/heli/sim_status', '/heli/run_info', '/tf_static')
 
-HEADERLESS_TYPES = frozenset({'std_msgs/msg/String'})
+HEADERLESS_TYPES = frozenset({'std_msgs/msg/String', 'tf2_msgs/msg/TFMessage'})
 """Types without a leading Header/Time: stamped with the latest stamp seen (:class:`SimStamper`)."""
 
 STORAGES = {'mcap': StoragePlugin.MCAP, 'sqlite3': StoragePlugin.SQLITE3}

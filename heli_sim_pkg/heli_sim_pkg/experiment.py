@@ -25,6 +25,7 @@ import yaml
 
 from feso_smc_controller_pkg.core.gains import CONTROLLER_TYPES
 
+from .bag import RECORDED_TOPICS
 from .inprocess import resolve_rates
 from .scenario import ScenarioError, list_scenarios, load_scenario
 
@@ -93,7 +94,8 @@ def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', s
                         'duration_s': float(sc.duration_s), 'mode': mode},
         'position_controller': dict(controller, position_rate_hz=r['position_rate_hz']),
         'attitude_controller': dict(controller, attitude_rate_hz=r['attitude_rate_hz']),
-        'recorder': {'output': str(bag_dir), 'storage': storage},
+        # the graph's topics and the ecosystem's (/tf, /tf_static, /diagnostics: docs/recording.md)
+        'recorder': {'output': str(bag_dir), 'storage': storage, 'topics': list(RECORDED_TOPICS)},
     }
     if run_id:
         graph_check_run_id(run_id)

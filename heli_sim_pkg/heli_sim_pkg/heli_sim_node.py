@@ -20,6 +20,7 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import Imu
 from std_msgs.msg import String
 
+from . import ros_outputs
 from .aircraft.layer import resolve_params
 from .aircraft.profile import load_profile
 from .plant import DEFAULT_PARAMS_PATH, load_params
@@ -164,6 +165,7 @@ class HeliSimNode(Node):
         # latched: a late `ros2 topic echo --once` gets the current value, nothing older
         self.pub_status = graph.make_publisher(self, String, graph.TOPIC_SIM_STATUS, graph.latched_qos())
         self.pub_info = graph.make_publisher(self, String, graph.TOPIC_RUN_INFO, graph.latched_qos())
+        self.ros_out = ros_outputs.SimRosOutputs(self)   # /tf, /tf_static, /diagnostics (issue 27)
         # volatile inputs: `ros2 topic pub` (default QoS) matches, so do the graph's publishers
         # realtime: best effort, newest only (heli_graph.input_qos); lockstep: reliable, every one
         self.sub_cmd = graph.make_input(self, RotorCommand, graph.TOPIC_ROTOR_CMD, self._on_command,
@@ -250,10 +252,12 @@ class HeliSimNode(Node):
         state = messages.state_msg(out)
         state.header.frame_id = self.frame_id
         layer = self.sim.layer
+        est_out = None
         if layer is None:
             estimate = state                  # ideal profile: the controllers see the truth
         else:
-            estimate = messages.state_msg(self.sim.estimate())
+            est_out = self.sim.estimate()
+            estimate = messages.state_msg(est_out)
             estimate.header.frame_id = self.frame_id
         if self.mode == 'realtime':
             # what the controllers read first: the inner loop's hop starts at once
@@ -269,7 +273,9 @@ class HeliSimNode(Node):
             if self.pub_gnss is not None and layer.last_gnss is not None:
                 self.pub_gnss.publish(messages.gnss_msg(layer.last_gnss, self.sim.step,
                                                         self.sim.step_ns))
+                self.ros_out.publish_gnss(layer.last_gnss, layer.gnss.sigmas, self.sim.step_ns)
         self.pub_odom.publish(messages.odometry_msg(out))
+        self.ros_out.publish_tf(out, est_out)
         clock = ClockMsg()
         graph.set_stamp(clock.clock, out['stamp_ns'])
         self.pub_clock.publish(clock)
@@ -309,6 +315,7 @@ class HeliSimNode(Node):
         self.check_other_simulators()
         data = self.status()
         self.pub_status.publish(graph.status_message(String, data))
+        self.ros_out.publish_diagnostics(self.sim.time_ns, data, final=force)
         self.get_logger().info(
             f'progress: sim {data["sim_time_s"]:.2f} s, wall {data["wall_time_s"]:.2f} s, '
             f'real-time factor {data["realtime_factor"]:.2f}, missed {data["missed_commands"]}, '
@@ -584,6 +591,7 @@ class HeliSimNode(Node):
         info = dict(self.run_info_obj) if self.run_info_obj else {'mode': self.mode}
         info['run_id'] = self.run_id
         self.pub_info.publish(String(data=json.dumps(info)))
+        self.ros_out.publish_static()
         try:
             if self.mode == 'lockstep':
                 self.run_lockstep(executor, stop)

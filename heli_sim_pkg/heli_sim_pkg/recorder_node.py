@@ -12,7 +12,8 @@ storage : str
 split_duration_s : float
     Sim-time length of one storage file (default 5.0).
 topics : string array
-    Topics to record (default: every topic of ``heli_sim_pkg.bag.GRAPH_TOPICS``).
+    Topics to record (default: every topic of ``heli_sim_pkg.bag.GRAPH_TOPICS``; also accepted:
+    ``ECOSYSTEM_TOPICS``, /tf, /tf_static, /diagnostics, which a run records: docs/recording.md).
 flush_duration_s : float
     Sim time after which the open MCAP chunk / sqlite3 transaction is written to the file
     (default 1.0): a SIGKILL or crash loses less than this once ``scripts/recover_bag.py``
@@ -53,7 +54,8 @@ from rclpy.node import Node  # noqa: E402
 from rclpy.qos import QoSPolicyKind, QoSProfile  # noqa: E402
 from rclpy.signals import SignalHandlerOptions  # noqa: E402
 
-from heli_sim_pkg.bag import BagWriteError, GRAPH_TOPICS, SimStamper, SplitBagWriter  # noqa: E402
+from heli_sim_pkg.bag import (BagWriteError, GRAPH_TOPICS, RECORDED_TOPICS, SimStamper,  # noqa: E402
+                              SplitBagWriter)
 
 DRAIN_MAX_S = 0.5
 """After a stop signal the recorder takes what is already queued for at most this long (wall)."""
@@ -115,11 +117,11 @@ class Recorder(Node):
         self.flush_period_s = float(self.get_parameter('flush_period_s').value or 0.0)
         if not output:
             raise ValueError('output: the parameter is required (the bag directory to write)')
-        unknown = [t for t in topics if t not in GRAPH_TOPICS]
+        unknown = [t for t in topics if t not in RECORDED_TOPICS]
         if unknown:
             raise ValueError(f'topics: {unknown} are not graph topics (known: '
-                             f'{", ".join(GRAPH_TOPICS)})')
-        chosen = {t: GRAPH_TOPICS[t] for t in topics}
+                             f'{", ".join(RECORDED_TOPICS)})')
+        chosen = {t: RECORDED_TOPICS[t] for t in topics}
         self.writer = SplitBagWriter(output, storage=storage, split_duration_s=split,
                                      topics=chosen, flush_duration_s=flush_sim)
         self.stamper = SimStamper(chosen)

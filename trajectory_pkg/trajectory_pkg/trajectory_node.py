@@ -8,6 +8,8 @@ pure function of sim time.
 import math
 
 import heli_graph as graph
+from geometry_msgs.msg import PoseStamped
+from heli_graph import conventions
 from heli_graph.convert import reference_msg
 from interfaces_pkg.msg import HeliState, TrajectoryReference
 from rclpy.node import Node
@@ -37,6 +39,8 @@ class TrajectoryNode(Node):
                              'numbers (m)')
         self.trajectory = make_trajectory(spec_dict, list(position), yaw_deg)
         self.pub = graph.make_publisher(self, TrajectoryReference, graph.TOPIC_REFERENCE)
+        # the reference as a pose in map (ENU/FLU) for RViz/Foxglove (issue 27, docs/graph.md)
+        self.pub_pose = graph.make_publisher(self, PoseStamped, conventions.TOPIC_REFERENCE_POSE)
         self.join = graph.StepJoin(('state',), self._answer)
         self.mode = graph.declare_mode(self)
         graph.make_input(self, HeliState, graph.TOPIC_STATE, self._on_state, latest=True,
@@ -55,6 +59,7 @@ class TrajectoryNode(Node):
     def _publish(self, answer):
         if answer is not None:
             self.pub.publish(answer)
+            self.pub_pose.publish(conventions.reference_pose_from_msg(answer))
 
 
 def main(args=None):
