@@ -7,7 +7,9 @@
 - the diagnostics levels from the simulator's status (pure): ERROR for a dead controller, WARN for
   late commands; and over DDS a run whose attitude controller never answers ends in ERROR.
 """
+import json
 import math
+import re
 import pathlib
 import subprocess
 import sys
@@ -277,3 +279,76 @@ end = time.monotonic() + 90
 while time.monotonic() < end and conventions.ERROR not in seen:
     rclpy.spin_once(node, timeout_sec=0.1)
 '''
+
+
+# ---------------------------------------------------------------------- layouts (docs/layouts/)
+LAYOUTS = WS / 'docs' / 'layouts'
+
+
+def _field_type(store, typ, parts, where):
+    """Walk ``parts`` (field names, each with an optional [i] / [:]{filter}) through ``typ``."""
+    for i, part in enumerate(parts):
+        m = re.fullmatch(r'([A-Za-z_]\w*)((?:\[[^\]]*\])?(?:\{[^}]*\})?)', part)
+        assert m, f'{where}: cannot read {part!r}'
+        name, index = m.groups()
+        fields = dict(store.fielddefs[typ][1])
+        assert name in fields, f'{where}: {typ} has no field {name!r} (fields: {", ".join(fields)})'
+        kind, detail = fields[name]
+        if kind.name in ('ARRAY', 'SEQUENCE'):
+            assert index, f'{where}: {name} is an array: an index or a filter is needed'
+            kind, detail = detail[0]
+        else:
+            assert not index, f'{where}: {name} is not an array'
+        if kind.name == 'BASE':
+            assert i == len(parts) - 1, f'{where}: {name} is a {detail[0]}, it has no fields'
+            assert detail[0] not in ('string',), f'{where}: {name} is a string, not a number to plot'
+            return detail[0]
+        typ = detail
+    raise AssertionError(f'{where}: ends at the message {typ}, not at a number')
+
+
+def test_the_foxglove_layout_parses_and_names_recorded_topics_and_fields():
+    from heli_sim_pkg.bag import RECORDED_TOPICS
+    doc = json.loads((LAYOUTS / 'foxglove_heli.json').read_text())
+    panels = doc['configById']
+
+    def leaves(node):
+        return [node] if isinstance(node, str) else leaves(node['first']) + leaves(node['second'])
+    assert sorted(leaves(doc['layout'])) == sorted(panels)        # every panel placed, none missing
+    store = make_typestore()
+    checked = 0
+    for pid, cfg in panels.items():
+        for path in (p['value'] for p in cfg.get('paths', [])):
+            topic = max((t for t in RECORDED_TOPICS if path.startswith(t + '.')), key=len, default=None)
+            assert topic, f'{pid}: {path} names no recorded topic'
+            _field_type(store, RECORDED_TOPICS[topic], re.split(r'\.(?![^{]*})', path[len(topic) + 1:]),
+                        f'{pid}: {path}')
+            checked += 1
+        for key in ('topicToRender',):
+            if key in cfg:
+                assert cfg[key] in RECORDED_TOPICS, f'{pid}: {cfg[key]}'
+        for topic in cfg.get('topics', {}):
+            assert topic in RECORDED_TOPICS, f'{pid}: {topic}'
+        for frame in cfg.get('transforms', {}):
+            assert frame.split(':', 1)[1] in FRAMES, f'{pid}: {frame}'
+    assert checked >= 20
+    assert any(k.startswith('3D!') for k in panels) and any(k.startswith('Diagnostic') for k in panels)
+
+
+FRAMES = {conventions.FRAME_MAP, conventions.FRAME_BASE, conventions.FRAME_ESTIMATE,
+          conventions.FRAME_FRD, conventions.FRAME_IMU, conventions.FRAME_GNSS}
+
+
+def test_the_plotjuggler_layout_parses_and_names_recorded_topics_and_fields():
+    import xml.etree.ElementTree as ET
+    from heli_sim_pkg.bag import RECORDED_TOPICS
+    root = ET.parse(LAYOUTS / 'plotjuggler_heli.xml').getroot()
+    curves = [c.get('name') for c in root.iter('curve')]
+    assert len(curves) >= 20 and root.find('tabbed_widget') is not None
+    store = make_typestore()
+    for name in curves:
+        topic = max((t for t in RECORDED_TOPICS if name.startswith(t + '/')), key=len, default=None)
+        assert topic, f'{name} names no recorded topic'
+        _field_type(store, RECORDED_TOPICS[topic], name[len(topic) + 1:].split('/'), name)
+    for area in root.iter('DockSplitter'):
+        assert int(area.get('count')) == len(area.findall('DockArea')) == len(area.get('sizes').split(';'))
