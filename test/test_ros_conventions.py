@@ -352,3 +352,41 @@ def test_the_plotjuggler_layout_parses_and_names_recorded_topics_and_fields():
         _field_type(store, RECORDED_TOPICS[topic], name[len(topic) + 1:].split('/'), name)
     for area in root.iter('DockSplitter'):
         assert int(area.get('count')) == len(area.findall('DockArea')) == len(area.get('sizes').split(';'))
+
+
+# ---------------------------------------------------------------------- use_sim_time
+LATE_CLOCK_READER = '''
+import sys, time, rclpy
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+rclpy.init()
+node = Node('late_user', parameter_overrides=[Parameter('use_sim_time', Parameter.Type.BOOL, True)])
+end = time.monotonic() + 20
+seen = []
+while time.monotonic() < end and len(seen) < 5:
+    rclpy.spin_once(node, timeout_sec=0.05)
+    now = node.get_clock().now().nanoseconds
+    if now > 0 and (not seen or now > seen[-1]):
+        seen.append(now)
+        print('NOW', now, flush=True)
+'''
+
+
+def test_a_late_node_with_use_sim_time_sees_the_runs_clock(ros_env, procs):
+    """A realtime simulator alone (open loop on the trim); a node started later with
+    use_sim_time:=true reads the run's sim time from /clock (seconds since the start, not the
+    wall clock), as rclpy's TimeSource defines it."""
+    sim = procs.start('heli_sim', [str(WS / 'scripts' / 'node.sh'), 'heli_sim', '--ros-args',
+                                   '-p', 'mode:=realtime', '-p', 'duration_s:=30.0',
+                                   '-p', 'controller_wait_s:=0.0'], env=ros_env)
+    import time
+    deadline = time.monotonic() + 90
+    while 'progress: sim' not in procs.output(sim):
+        assert sim.poll() is None and time.monotonic() < deadline, procs.output(sim)
+        time.sleep(0.2)
+    out = subprocess.run([sys.executable, '-c', LATE_CLOCK_READER], env=ros_env, capture_output=True,
+                         text=True, timeout=60)
+    nows = [int(ln.split()[1]) for ln in out.stdout.splitlines() if ln.startswith('NOW ')]
+    assert len(nows) >= 3, out.stdout + out.stderr
+    assert all(0 < t < 30e9 for t in nows), nows          # sim time of a 30-s run, not 1.7e18 ns
+    assert nows == sorted(nows)

@@ -40,7 +40,10 @@ class TrajectoryNode(Node):
         self.trajectory = make_trajectory(spec_dict, list(position), yaw_deg)
         self.pub = graph.make_publisher(self, TrajectoryReference, graph.TOPIC_REFERENCE)
         # the reference as a pose in map (ENU/FLU) for RViz/Foxglove (issue 27, docs/graph.md)
-        self.pub_pose = graph.make_publisher(self, PoseStamped, conventions.TOPIC_REFERENCE_POSE)
+        self.pub_pose = (graph.make_publisher(self, PoseStamped, conventions.TOPIC_REFERENCE_POSE)
+                         if graph.declare(self, 'reference_pose', True, 'Also publish '
+                                          f'{conventions.TOPIC_REFERENCE_POSE} (PoseStamped in map).',
+                                          read_only=True) else None)
         self.join = graph.StepJoin(('state',), self._answer)
         self.mode = graph.declare_mode(self)
         graph.make_input(self, HeliState, graph.TOPIC_STATE, self._on_state, latest=True,
@@ -59,7 +62,8 @@ class TrajectoryNode(Node):
     def _publish(self, answer):
         if answer is not None:
             self.pub.publish(answer)
-            self.pub_pose.publish(conventions.reference_pose_from_msg(answer))
+            if self.pub_pose is not None:
+                self.pub_pose.publish(conventions.reference_pose_from_msg(answer))
 
 
 def main(args=None):
