@@ -63,6 +63,12 @@ fi
 
 # --- the Python environment ------------------------------------------------------------------
 VENV_STAMP="$VENV/.heli_setup_stamp"
+# Work trees may share one environment (.venv a link to it): one setup at a time reads and
+# updates it (the lock is released after the environment step; the builds are per tree).
+if [ -d "$VENV" ] && command -v flock >/dev/null 2>&1; then
+  exec 9>"$VENV/.heli_setup_lock"
+  flock 9
+fi
 if [ "$MODE" = pypi ]; then
   want="pypi $(sha256sum "$REQ" | cut -d' ' -f1) $("$PY" -c 'import sys; print(sys.version.split()[0])')"
 else
@@ -77,7 +83,11 @@ else
   # A venv made by an earlier successful run of the same mode and interpreter is updated in place
   # (a changed requirements file); anything else (half-made, other mode) is made anew.
   old="$(cat "$VENV_STAMP" 2>/dev/null || true)"
-  if [ -e "$VENV" ] && { [ "${old%% *}" != "${want%% *}" ] || [ "${old##* }" != "${want##* }" ]; }; then
+  if [ -L "$VENV" ] && [ -x "$VENV/bin/python" ] && [ "${old%% *}" != system ] && [ "$MODE" = pypi ]; then
+    # a link to an environment shared by several work trees: never removed from here (an empty
+    # stamp may be another tree's update under way); updated in place
+    say "$VENV links to a shared environment ($(readlink -f "$VENV")): updating it in place"
+  elif [ -e "$VENV" ] && { [ "${old%% *}" != "${want%% *}" ] || [ "${old##* }" != "${want##* }" ]; }; then
     say "removing stale or half-made $VENV"; rm -rf "$VENV"
   fi
   rm -f "$VENV_STAMP"
@@ -108,6 +118,8 @@ else
   fi
   echo "$want" > "$VENV_STAMP"
 fi
+
+exec 9>&-   # the environment lock (above), if taken
 
 # --- the colcon build --------------------------------------------------------------------------
 # The build depends on the package manifests, the CMake file, the messages and setup.py/cfg
