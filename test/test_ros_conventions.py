@@ -390,3 +390,43 @@ def test_a_late_node_with_use_sim_time_sees_the_runs_clock(ros_env, procs):
     assert len(nows) >= 3, out.stdout + out.stderr
     assert all(0 < t < 30e9 for t in nows), nows          # sim time of a 30-s run, not 1.7e18 ns
     assert nows == sorted(nows)
+
+
+# answers every state estimate with the state's own applied (trim) inputs, but stamped as the
+# answer to a state 5 steps older: every command is late (realtime counts it, the command holds)
+LATE_CONTROLLER = '''
+import rclpy, heli_graph as graph
+from interfaces_pkg.msg import HeliState, RotorCommand
+rclpy.init()
+node = rclpy.create_node('attitude_controller')
+pub = graph.make_publisher(node, RotorCommand, graph.TOPIC_ROTOR_CMD)
+def on_state(m):
+    cmd = graph.copy_answer_fields(RotorCommand(), m)
+    cmd.inputs = m.applied_inputs
+    cmd.state_step = max(0, m.step - 5)
+    pub.publish(cmd)
+graph.make_input(node, HeliState, graph.TOPIC_STATE_ESTIMATE, on_state, mode='realtime')
+try:
+    rclpy.spin(node)
+except BaseException:
+    pass
+'''
+
+
+def test_late_commands_make_the_simulators_diagnostics_warn(ros_env, procs):
+    """Over DDS, realtime: a controller whose every command answers an older state; the
+    simulator's /diagnostics turn WARN naming the late commands (the run itself goes on)."""
+    procs.python('late_controller', ['-c', LATE_CONTROLLER], ros_env)
+    listener = procs.python('diag_listener', ['-c', DIAG_LISTENER], ros_env)
+    sim = subprocess.run(
+        [str(WS / 'scripts' / 'node.sh'), 'heli_sim', '--ros-args', '-p', 'mode:=realtime',
+         '-p', 'duration_s:=2.5', '-p', 'status_period_s:=0.5', '-p', 'controller_wait_s:=30.0'],
+        env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120)
+    assert sim.returncode == 0, sim.stdout
+    import time
+    time.sleep(1.0)
+    procs.stop(listener)
+    lines = [ln for ln in procs.output(listener).splitlines() if ln.startswith('DIAG ')]
+    warns = [ln for ln in lines if ln.split()[1] == str(conventions.WARN)]
+    assert warns and all('late commands' in ln for ln in warns), lines
+    assert lines[-1].split()[1] == str(conventions.WARN), lines   # the end's report: the whole run
