@@ -96,7 +96,8 @@ def assert_transform_is_state(tf, state):
 
 def test_a_recorded_bag_has_tf_equal_to_the_state_at_every_step_static_frames_and_diagnostics(
         ros_env, tmp_path):
-    code, out = run_graph(ros_env, scenario_file(tmp_path, 0.25), tmp_path / 'run')
+    scenario = scenario_file(tmp_path, 0.25)
+    code, out = run_graph(ros_env, scenario, tmp_path / 'run')
     assert code == 0, out
     bag = read_bag(tmp_path / 'run' / 'bag')
     states = [m for _, m in bag['/heli/state']]
@@ -149,6 +150,18 @@ def test_a_recorded_bag_has_tf_equal_to_the_state_at_every_step_static_frames_an
         r = ENU_OF_NED.T @ rot_of_quat(pose.pose.orientation) @ FLU_OF_FRD
         np.testing.assert_allclose(r, rot_ned_frd(ref.attitude.x, ref.attitude.y, ref.attitude.z),
                                    rtol=0, atol=1e-12)
+
+    # the in-process runner's bag (heli_sim_pkg.inprocess_bag) has the same /tf, pose and NavSatFix
+    from heli_sim_pkg.inprocess_bag import run_to_bag
+    run_to_bag(str(scenario), 'feso_smc', tmp_path / 'ip', run_id='conv')
+    ip = read_bag(tmp_path / 'ip')
+
+    def values(topic, src):
+        return [repr(m) for _, m in src[topic]]
+    for topic in ('/tf', '/tf_static', '/heli/reference_pose', '/heli/gnss/fix', '/heli/gnss/velocity'):
+        assert values(topic, ip) == values(topic, bag), topic
+    ip_diag = ip['/diagnostics'][-1][1].status[0]
+    assert conventions.level_of(ip_diag) == conventions.OK and ip_diag.name == 'inprocess: simulator'
 
     # GNSS as users read it: a NavSatFix and a velocity twist beside every GnssFix
     from heli_sim_pkg.aircraft.profile import load_profile

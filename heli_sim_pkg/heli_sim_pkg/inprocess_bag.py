@@ -10,18 +10,20 @@ differ from the graph's wire bytes in CDR padding and trailing alignment only (d
 What differs from a graph bag: ``/heli/sim_status`` is written once, at the end (the graph's
 simulator publishes it every second of wall time), and ``ObserverState.fault_count`` is 0 (the
 loops' fault counters are not passed to the recorder callback; a fault still shows in the run's
-result).
+result). The ecosystem's topics (issue 27: ``/tf``, ``/tf_static``, ``/heli/reference_pose``,
+NavSatFix and the GNSS twist) are written as the nodes publish them; ``/diagnostics`` once, at
+the end, from the final status.
 """
 import json
 
-from heli_graph import convert
+from heli_graph import conventions, convert
 from heli_graph import copy_answer_fields, tag_frame
 from heli_graph.convert import FRAME_NED
 from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
-from .bag import SplitBagWriter
+from .bag import RECORDED_TOPICS, SplitBagWriter
 
 
 class InProcessBagRecorder:
@@ -42,7 +44,7 @@ class InProcessBagRecorder:
     """
 
     def __init__(self, bag_dir, scenario, controller_type, rates, storage='mcap', run_id=''):
-        self.writer = SplitBagWriter(bag_dir, storage=storage)
+        self.writer = SplitBagWriter(bag_dir, storage=storage, topics=RECORDED_TOPICS)
         self.controller_type = controller_type
         self.info = {'scenario': scenario.to_dict(), 'controller': controller_type,
                      'mode': 'inprocess', 'rates': rates, 'run_id': run_id}
@@ -60,6 +62,7 @@ class InProcessBagRecorder:
         state.header.frame_id = self.frame_id
         if step == 0:
             self._write('/heli/run_info', t, String(data=json.dumps(self.info)))
+            self._write(conventions.TOPIC_TF_STATIC, t, conventions.static_tf_message())
         self._write('/heli/state', t, state)
         # as heli_sim publishes them: the estimate (the truth's message on the ideal profile),
         # the IMU sample of the step, a GNSS fix when one is delivered
@@ -75,11 +78,19 @@ class InProcessBagRecorder:
         if layer is not None and layer.last_gnss is not None:
             msg = convert.gnss_msg(layer.last_gnss, step, self.step_ns)
             self._write('/heli/gnss', int(layer.last_gnss.measured_step) * self.step_ns, msg)
+            t_fix = int(layer.last_gnss.measured_step) * self.step_ns
+            self._write(conventions.TOPIC_NAVSAT, t_fix, conventions.navsat_msg(
+                layer.last_gnss, layer.gnss.sigmas, self.step_ns))
+            self._write(conventions.TOPIC_GNSS_VELOCITY, t_fix, conventions.gnss_twist_msg(
+                layer.last_gnss, layer.gnss.sigmas, self.step_ns))
         self._write('/heli/odom', t, convert.odometry_msg(out))
+        self._write(conventions.TOPIC_TF, t, conventions.tf_message(out, est if layer is not None else None))
         clock = Clock()
         clock.clock = state.header.stamp
         self._write('/clock', t, clock)
-        self._write('/heli/reference', t, copy_answer_fields(convert.reference_msg(ref), state))
+        ref_msg = copy_answer_fields(convert.reference_msg(ref), state)
+        self._write('/heli/reference', t, ref_msg)
+        self._write(conventions.TOPIC_REFERENCE_POSE, t, conventions.reference_pose_from_msg(ref_msg))
         self._write('/heli/disturbance', t, copy_answer_fields(convert.disturbance_msg(d), state))
         self._write('/heli/attitude_setpoint', t, copy_answer_fields(convert.setpoint_msg(sp), state))
         self._write('/heli/observer/position', t, copy_answer_fields(
@@ -96,6 +107,10 @@ class InProcessBagRecorder:
                   'error': result.diverged, 'missed_commands': 0, 'late_commands': 0}
         status.update(result.sim_counters)
         self._write('/heli/sim_status', self.last_ns, String(data=json.dumps(status, sort_keys=True)))
+        level, text = conventions.sim_level(status)
+        self._write(conventions.TOPIC_DIAGNOSTICS, self.last_ns, conventions.diagnostic_array(
+            self.last_ns, [conventions.diagnostic_status('inprocess: simulator', level, text, status,
+                                                         hardware_id='inprocess')]))
         self.writer.close()
 
 
