@@ -8,6 +8,8 @@ pure function of sim time.
 import math
 
 import heli_graph as graph
+from geometry_msgs.msg import PoseStamped
+from heli_graph import conventions
 from heli_graph.convert import reference_msg
 from interfaces_pkg.msg import HeliState, TrajectoryReference
 from rclpy.node import Node
@@ -38,6 +40,11 @@ class TrajectoryNode(Node):
                              'numbers (m)')
         self.trajectory = make_trajectory(spec_dict, list(position), yaw_deg)
         self.pub = graph.make_publisher(self, TrajectoryReference, graph.TOPIC_REFERENCE)
+        # the reference as a pose in map (ENU/FLU) for RViz/Foxglove (issue 27, docs/graph.md)
+        self.pub_pose = (graph.make_publisher(self, PoseStamped, conventions.TOPIC_REFERENCE_POSE)
+                         if graph.declare(self, 'reference_pose', True, 'Also publish '
+                                          f'{conventions.TOPIC_REFERENCE_POSE} (PoseStamped in map).',
+                                          read_only=True) else None)
         self.join = graph.StepJoin(('state',), self._answer)
         self.mode = graph.declare_mode(self)
         # every waiting state is checked for its run id (counted if refused), the newest accepted answered
@@ -60,6 +67,8 @@ class TrajectoryNode(Node):
     def _publish(self, answer):
         if answer is not None:
             self.pub.publish(answer)
+            if self.pub_pose is not None:
+                self.pub_pose.publish(conventions.reference_pose_from_msg(answer))
 
 
 def main(args=None):
