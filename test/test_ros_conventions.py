@@ -13,6 +13,7 @@ import re
 import pathlib
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -288,6 +289,7 @@ def on(msg):
         print('DIAG', conventions.level_of(s), s.message, flush=True)
         seen.append(conventions.level_of(s))
 node.create_subscription(DiagnosticArray, conventions.TOPIC_DIAGNOSTICS, on, graph.graph_qos())
+print('READY', flush=True)
 end = time.monotonic() + 90
 while time.monotonic() < end and conventions.ERROR not in seen:
     rclpy.spin_once(node, timeout_sec=0.1)
@@ -431,12 +433,18 @@ def test_late_commands_make_the_simulators_diagnostics_warn(ros_env, procs):
     simulator's /diagnostics turn WARN naming the late commands (the run itself goes on)."""
     procs.python('late_controller', ['-c', LATE_CONTROLLER], ros_env)
     listener = procs.python('diag_listener', ['-c', DIAG_LISTENER], ros_env)
+    # the listener subscribed before the simulator starts; the simulator waits for the late
+    # controller's estimate reader (min_estimate_subscribers), so it is not "alone" (a simulator
+    # alone steps at once: issue 23) and its discovery period lets the listener match too
+    deadline = time.monotonic() + 120     # a hang guard
+    while 'READY' not in procs.output(listener) and time.monotonic() < deadline:
+        time.sleep(0.1)
     sim = subprocess.run(
         [str(WS / 'scripts' / 'node.sh'), 'heli_sim', '--ros-args', '-p', 'mode:=realtime',
-         '-p', 'duration_s:=2.5', '-p', 'status_period_s:=0.5', '-p', 'controller_wait_s:=30.0'],
+         '-p', 'duration_s:=2.5', '-p', 'status_period_s:=0.5', '-p', 'controller_wait_s:=30.0',
+         '-p', 'min_estimate_subscribers:=1'],
         env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=120)
     assert sim.returncode == 0, sim.stdout
-    import time
     time.sleep(1.0)
     procs.stop(listener)
     lines = [ln for ln in procs.output(listener).splitlines() if ln.startswith('DIAG ')]

@@ -1026,8 +1026,11 @@ OPTIONAL_STEP_TOPICS = ('/heli/imu',)
 GAP_MIN_S = 0.1
 """The answering nodes' topics (commands, setpoints, references, disturbances, observers) are
 checked for gaps: no message for longer than this or 5 of the topic's own median periods."""
-UNCHECKED_TOPICS = ('/heli/sim_status', '/heli/run_info', '/heli/gnss')
-"""Latched (depth 1: not one message per step) or event-driven (GNSS deliveries): not checked."""
+UNCHECKED_TOPICS = ('/heli/sim_status', '/heli/run_info', '/tf_static', '/diagnostics', '/heli/gnss',
+                    '/heli/gnss/fix', '/heli/gnss/velocity')
+"""Latched (depth 1: not one message per step), paced by wall time (``/diagnostics``: 1 Hz of
+wall time and on events, so a fast lockstep run has seconds of sim time between two) or
+event-driven (GNSS deliveries, and their NavSatFix and twist): not checked."""
 
 
 def _spans(missing_steps: Sequence[int], step_ns: int) -> List[List[float]]:
