@@ -21,6 +21,8 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped, TransformStamped
 from tf2_msgs.msg import TFMessage
 
+from .convert import _set_stamp, enu_pose
+
 TOPIC_TF = '/tf'
 TOPIC_TF_STATIC = '/tf_static'
 TOPIC_DIAGNOSTICS = '/diagnostics'
@@ -36,30 +38,6 @@ FRAME_GNSS = 'gnss_link'
 # diagnostic_msgs/DiagnosticStatus levels (bytes in rclpy)
 OK, WARN, ERROR, STALE = 0, 1, 2, 3
 LEVEL_NAMES = {OK: 'OK', WARN: 'WARN', ERROR: 'ERROR', STALE: 'STALE'}
-
-
-def _set_stamp(stamp, t_ns):
-    stamp.sec, stamp.nanosec = divmod(int(t_ns), 1_000_000_000)
-
-
-def quat_zyx(roll, pitch, yaw):
-    """Quaternion (w, x, y, z) of R = Rz(yaw) Ry(pitch) Rx(roll)."""
-    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    return (cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy,
-            cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy)
-
-
-def enu_pose(position_ned, euler_ned_frd):
-    """A NED position and NED/FRD Euler angles -> ((x, y, z) ENU, (w, x, y, z) of FLU in ENU).
-
-    The same mapping as nav_msgs/Odometry on /heli/odom (heli_graph.convert.odometry_msg): NED ->
-    ENU swaps x and y and negates z; the FLU attitude is roll, -pitch, pi/2 - yaw.
-    """
-    n, e, d = (float(x) for x in position_ned)
-    roll, pitch, yaw = (float(x) for x in euler_ned_frd)
-    return (e, n, -d), quat_zyx(roll, -pitch, math.pi / 2 - yaw)
 
 
 def transform(stamp_ns, parent, child, xyz=(0.0, 0.0, 0.0), wxyz=(1.0, 0.0, 0.0, 0.0)):

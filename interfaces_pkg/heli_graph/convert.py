@@ -92,13 +92,25 @@ def gnss_msg(fix, delivered_step, step_ns):
     return msg
 
 
-def _quat_zyx(roll, pitch, yaw):
+def quat_zyx(roll, pitch, yaw):
     """Quaternion (w, x, y, z) of R = Rz(yaw) Ry(pitch) Rx(roll)."""
     cr, sr = math.cos(roll / 2), math.sin(roll / 2)
     cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
     cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
     return (cr * cp * cy + sr * sp * sy, sr * cp * cy - cr * sp * sy,
             cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy)
+
+
+def enu_pose(position_ned, euler_ned_frd):
+    """A NED position and NED/FRD Euler angles -> ((x, y, z) ENU, (w, x, y, z) of FLU in ENU).
+
+    NED -> ENU swaps x and y and negates z; FRD -> FLU negates y and z, so the ENU/FLU attitude
+    is roll' = roll, pitch' = -pitch, yaw' = pi/2 - yaw (/heli/odom, and /tf in
+    heli_graph.conventions).
+    """
+    n, e, d = (float(x) for x in position_ned)
+    roll, pitch, yaw = (float(x) for x in euler_ned_frd)
+    return (e, n, -d), quat_zyx(roll, -pitch, math.pi / 2 - yaw)
 
 
 def odometry_msg(out, world_frame='map', body_frame='base_link'):
@@ -111,12 +123,10 @@ def odometry_msg(out, world_frame='map', body_frame='base_link'):
     _set_stamp(msg.header.stamp, out['stamp_ns'])
     msg.header.frame_id = world_frame
     msg.child_frame_id = body_frame
-    n, e, d = out['position_ned_m']
-    msg.pose.pose.position.x, msg.pose.pose.position.y, msg.pose.pose.position.z = e, n, -d
-    roll, pitch, yaw = out['euler_rad']
-    w, x, y, z = _quat_zyx(roll, -pitch, math.pi / 2 - yaw)
+    (x, y, z), (w, qx, qy, qz) = enu_pose(out['position_ned_m'], out['euler_rad'])
+    msg.pose.pose.position.x, msg.pose.pose.position.y, msg.pose.pose.position.z = x, y, z
     q = msg.pose.pose.orientation
-    q.w, q.x, q.y, q.z = w, x, y, z
+    q.w, q.x, q.y, q.z = w, qx, qy, qz
     u, v, wb = out['velocity_body_m_s']
     msg.twist.twist.linear = _vec((u, -v, -wb))
     p, qr, r = out['body_rates_rad_s']
