@@ -223,6 +223,25 @@ def make_gains(config_dir):
     return paths
 
 
+def _ship_as_set(study_files, ctype, set_name, config_dir, command):
+    """Write a study's gain file for ``ctype`` as ``gains_<set_name>_<ctype>.yaml`` in
+    ``config_dir`` (its provenance comments kept, each section's ``gain_table`` = the set, a line
+    saying which ``tune_study.py`` command shipped it); returns (written path, source path,
+    document, header)."""
+    import yaml
+    src = study_files.format(controller=ctype)
+    with open(src, encoding='utf-8') as fh:
+        text = fh.read()
+    header = ''.join(ln + '\n' for ln in text.splitlines() if ln.startswith('#'))
+    doc = yaml.safe_load(text)
+    for node in doc.values():
+        node['ros__parameters']['gain_table'] = set_name
+    path = os.path.join(config_dir, f'gains_{set_name}_{ctype}.yaml')
+    write_tuned(path, doc, header + f'# shipped as gain set {set_name} by `scripts/tune_study.py '
+                                    f'{command}` from {src}\n')
+    return path, src, doc, header
+
+
 def ship_study(study_files, set_name, cascade_base, config_dir, controllers):
     """Ship attitude-loop studies of scripts/tune.sh as gain sets (docs/results.md, sec. 8).
 
@@ -238,16 +257,7 @@ def ship_study(study_files, set_name, cascade_base, config_dir, controllers):
     set6 = set_name.replace('5', '6', 1)
     paths = []
     for ctype in controllers:
-        src = study_files.format(controller=ctype)
-        with open(src, encoding='utf-8') as fh:
-            text = fh.read()
-        header = ''.join(ln + '\n' for ln in text.splitlines() if ln.startswith('#'))
-        doc = yaml.safe_load(text)
-        for node in doc.values():
-            node['ros__parameters']['gain_table'] = set_name
-        path = os.path.join(config_dir, f'gains_{set_name}_{ctype}.yaml')
-        write_tuned(path, doc, header + f'# shipped as gain set {set_name} by `scripts/tune_study.py '
-                                        f'ship-study` from {src}\n')
+        path, src, doc, header = _ship_as_set(study_files, ctype, set_name, config_dir, 'ship-study')
         paths.append(path)
         with open(gain_file(cascade_base, ctype), encoding='utf-8') as fh:
             base = yaml.safe_load(fh)
@@ -269,21 +279,8 @@ def ship_cascade(study_files, set_name, config_dir, controllers):
     """Ship whole-cascade studies of scripts/tune.sh as gain set ``set_name`` (issue 22):
     ``gains_<set>_<type>.yaml`` is the study's file as written (its provenance comments kept,
     both sections' ``gain_table`` = the set)."""
-    import yaml
-    paths = []
-    for ctype in controllers:
-        src = study_files.format(controller=ctype)
-        with open(src, encoding='utf-8') as fh:
-            text = fh.read()
-        header = ''.join(ln + '\n' for ln in text.splitlines() if ln.startswith('#'))
-        doc = yaml.safe_load(text)
-        for node in doc.values():
-            node['ros__parameters']['gain_table'] = set_name
-        path = os.path.join(config_dir, f'gains_{set_name}_{ctype}.yaml')
-        write_tuned(path, doc, header + f'# shipped as gain set {set_name} by `scripts/tune_study.py '
-                                        f'ship-cascade` from {src}\n')
-        paths.append(path)
-    return paths
+    return [_ship_as_set(study_files, ctype, set_name, config_dir, 'ship-cascade')[0]
+            for ctype in controllers]
 
 
 POSITION_TARGETS = {'ratio': 1.0, 'ci_high': 1.2, 'effort_ratio': 0.6}
