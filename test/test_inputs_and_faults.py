@@ -33,24 +33,12 @@ from rclpy.serialization import deserialize_message
 from std_msgs.msg import String
 
 from test_graph_run import graph_processes, read_bag, scenario_file, start_graph
+from test_inputs_and_isolation import _script, _sim
 
 WS = pathlib.Path(__file__).resolve().parents[1]
 NODES = WS / 'test' / 'nodes'
 SCRIPTS = WS / 'scripts'
 HANG_GUARD_S = 180.0
-
-
-def _script(tmp_path, name, code):
-    path = tmp_path / f'{name}.py'
-    path.write_text(code)
-    return path
-
-
-def _sim(procs, env, tag, params):
-    args = ['--ros-args']
-    for k, v in params.items():
-        args += ['-p', f'{k}:={v}']
-    return procs.start(f'{tag}_sim', ['bash', SCRIPTS / 'start_heli_sim.sh', *args], env)
 
 
 def _wait_for(predicate, what, timeout_s=HANG_GUARD_S):
