@@ -327,36 +327,31 @@ class HeliSimNode(Node):
     def _on_command(self, msg):
         """Lockstep: checked, then filed under its step; a rejected answer still answers its step
         (the last valid command holds, no wait), a valid one always wins over it."""
-        if not self.runs.accept(msg, graph.TOPIC_ROTOR_CMD):
-            return
-        inputs = messages.rotor_inputs_tuple(msg.inputs)
-        reason = self.sim.check_command(inputs)
-        k = msg.state_step
-        if reason:
-            self._reject('command', msg, reason)
-            if k >= self.sim.step:
-                self.commands.setdefault(k, None)
-            return
-        if k < self.sim.step:
-            self.counters['stale_messages'] += 1
-            return
-        self.commands[k] = inputs
+        if self.runs.accept(msg, graph.TOPIC_ROTOR_CMD):
+            inputs = messages.rotor_inputs_tuple(msg.inputs)
+            self._answer_for_step('command', msg, inputs, self.sim.check_command(inputs),
+                                  self.commands)
 
     def _on_disturbance(self, msg):
-        if not self.runs.accept(msg, graph.TOPIC_DISTURBANCE):
-            return
-        args = messages.disturbance_args(msg)
-        reason = self.sim.check_disturbance(**args)
+        if self.runs.accept(msg, graph.TOPIC_DISTURBANCE):
+            args = messages.disturbance_args(msg)
+            self._answer_for_step('disturbance', msg, args, self.sim.check_disturbance(**args),
+                                  self.disturbances)
+
+    def _answer_for_step(self, kind, msg, value, reason, table):
+        """Lockstep: file a checked answer under its state step in ``table``. A rejected one
+        (``reason``) is counted and logged, and still answers its step (``None``: the last valid
+        input holds); an answer to a step already flown is stale."""
         k = msg.state_step
         if reason:
-            self._reject('disturbance', msg, reason)
+            self._reject(kind, msg, reason)
             if k >= self.sim.step:
-                self.disturbances.setdefault(k, None)
+                table.setdefault(k, None)
             return
         if k < self.sim.step:
             self.counters['stale_messages'] += 1
             return
-        self.disturbances[k] = args
+        table[k] = value
 
     def _command_taken(self, step):
         self.got_command = True
