@@ -467,37 +467,40 @@ def test_second_simulator_on_the_domain_is_refused_and_a_spoofed_state_publisher
 
 
 FOREIGN = '''
-import math, time
+import math
 import heli_graph as graph
 import rclpy
-from interfaces_pkg.msg import RotorCommand
+from interfaces_pkg.msg import HeliState, RotorCommand
 rclpy.init()
 node = rclpy.create_node('foreign_run')
-pub = node.create_publisher(RotorCommand, graph.TOPIC_ROTOR_CMD, 10)
-sent = 0
-while rclpy.ok():
-    for k in range(sent % 50, sent % 50 + 3):   # answers of another run to this one's steps: NaN
-        cmd = RotorCommand()
-        cmd.header.frame_id = graph.tag_frame('ned', 'runB')
-        cmd.state_step = k
-        cmd.inputs.collective = math.nan
-        pub.publish(cmd)
-    sent += 1
-    if sent == 1:
-        print('foreign publishing', flush=True)
-    time.sleep(0.1)
+pub = graph.make_publisher(node, RotorCommand, graph.TOPIC_ROTOR_CMD)
+
+
+def on_state(s):
+    # an answer of another run to each of this run's steps (NaN: it must never be integrated).
+    # Answering each state, rather than publishing on a timer, puts foreign answers in every
+    # step's wait however fast the lockstep run goes (a 10-Hz timer once sent none in 0.25 s).
+    cmd = graph.copy_answer_fields(RotorCommand(), s)
+    cmd.header.frame_id = graph.tag_frame('ned', 'runB')
+    cmd.inputs.collective = math.nan
+    pub.publish(cmd)
+
+
+graph.make_subscription(node, HeliState, graph.TOPIC_STATE, on_state)
+print('foreign listening', flush=True)
+rclpy.spin(node)
 '''
 
 
 def test_messages_of_another_run_are_ignored_and_counted(ros_env, procs, tmp_path):
     logger, log_file = _logger(procs, ros_env, tmp_path, 'runs', ['/heli/state:interfaces_pkg/HeliState'])
     foreign = procs.python('foreign', [_script(tmp_path, 'foreign', FOREIGN)], ros_env)
-    _wait_for(lambda: 'foreign publishing' in procs.output(foreign), 'the foreign publisher')
+    _wait_for(lambda: 'foreign listening' in procs.output(foreign), 'the foreign node')
     cmdr = procs.python('cmdr', [NODES / 'commander.py'], ros_env)
     # the trajectory node of run A answers only states of run A
     traj = procs.start('traj', ['bash', SCRIPTS / 'node.sh', 'trajectory', '--ros-args',
                                 '-p', 'run_id:=runA'], ros_env)
-    sim = _sim(procs, ros_env, 'runs', {'duration_s': 0.25, 'min_state_subscribers': 3,
+    sim = _sim(procs, ros_env, 'runs', {'duration_s': 0.25, 'min_state_subscribers': 4,
                                         'run_id': 'runA', 'command_timeout_s': 30.0})
     sim.wait(timeout=HANG_GUARD_S)
     for p in (foreign, cmdr, traj, logger):
