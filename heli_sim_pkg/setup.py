@@ -28,10 +28,10 @@ setup(
     tests_require=['pytest'],
     entry_points={
         'console_scripts': [
-            'heli_sim = heli_sim_pkg.heli_sim_node:main',
-            'disturbance = heli_sim_pkg.disturbance_node:main',
-            'recorder = heli_sim_pkg.recorder_node:main',
-            'composed = heli_sim_pkg.composed_node:main',
+            'heli_sim = heli_sim_pkg.nodes.heli_sim_node:main',
+            'disturbance = heli_sim_pkg.nodes.disturbance_node:main',
+            'recorder = heli_sim_pkg.nodes.recorder_node:main',
+            'composed = heli_sim_pkg.nodes.composed_node:main',
         ],
     },
 )

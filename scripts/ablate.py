@@ -167,7 +167,7 @@ def innovations_p95(gains_path, controller, duration_s):
     expected innovation of fal's zone rule)."""
     import numpy as np
 
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.run.inprocess import run_scenario
     res = run_scenario(FIG8, controller, gains=gains_path, duration_s=duration_s)
     i1, im = 2, 1         # TEL_FIELDS: x1_hat, measurement
     out = {}
@@ -207,7 +207,7 @@ def fly(variant, gains_path, case, truth_path, duration_s):
     from heli_sim_pkg.campaign.spec import Run
     _cid, _fam, run = case
     if run is None:       # realistic_figure8 as a one-off Run of the same row function
-        from heli_sim_pkg.scenario import load_scenario
+        from heli_sim_pkg.world.scenario import load_scenario
         sc = load_scenario(FIG8).to_dict()
         run = Run(0, FIG8, '', FIG8, FIG8, FIG8, variant.controller, 'ablation', gains_path,
                   'realistic', 0, sc.get('seed', 0), None, sc, {}, os.path.join(WS, 'heli_sim_pkg',
@@ -293,7 +293,7 @@ def measure_acceleration(taus=(0.01, 0.02, 0.05, 0.1), controller='feso_smc_ro',
     after the first second. Returns the table's lines."""
     import numpy as np
 
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.run.inprocess import run_scenario
     g0 = 9.80665
     rec = []
 

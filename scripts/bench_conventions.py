@@ -36,9 +36,9 @@ def main():
     os.environ.setdefault('ROS_DOMAIN_ID', str(80 + os.getpid() % 10))
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     import yaml
-    from heli_sim_pkg import experiment
-    from heli_sim_pkg.bag import GRAPH_TOPICS
-    from heli_sim_pkg.scenario import load_scenario
+    from heli_sim_pkg.run import experiment
+    from heli_sim_pkg.recording.bag import GRAPH_TOPICS
+    from heli_sim_pkg.world.scenario import load_scenario
 
     scenario = load_scenario(opts.scenario)
     d = float(opts.duration)

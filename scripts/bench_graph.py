@@ -27,7 +27,7 @@ TARGET_X = 4.0   # issue 12: the recorded lockstep graph at the default settings
 
 
 def one(label, scenario, controller, mode, record, root, compose):
-    from heli_sim_pkg.experiment import final_status, run
+    from heli_sim_pkg.run.experiment import final_status, run
     out = pathlib.Path(root) / label
     captured = []
     code = run(scenario, controller, mode, out, record=record, echo=captured.append, compose=compose)
@@ -81,7 +81,7 @@ def main():
     opts = ap.parse_args()
     os.environ.setdefault('ROS_DOMAIN_ID', str(90 + os.getpid() % 10))
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
-    from heli_sim_pkg.scenario import load_scenario
+    from heli_sim_pkg.world.scenario import load_scenario
     import dataclasses
     scenario = load_scenario(opts.scenario)
     if opts.duration:

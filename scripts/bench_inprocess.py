@@ -41,7 +41,7 @@ TARGETS = {'ideal': 100.0, 'realistic': 60.0}
 
 def _worker(spec):
     """Run one measurement in this process; print one JSON line."""
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.run.inprocess import run_scenario
     kw = dict(gains=spec['gains'], profile=spec['profile'])
     if spec.get('loop'):
         kw['loop'] = spec['loop']
@@ -96,7 +96,7 @@ def main(argv=None):
     gains = a.gains or None
     cases = [(c, p) for c in a.controllers.split(',') for p in a.profiles.split(',')]
     if a.profile:
-        from heli_sim_pkg.inprocess import run_scenario
+        from heli_sim_pkg.run.inprocess import run_scenario
         for c, prof in cases:
             run_scenario(a.scenario, c, gains=gains, profile=prof, duration_s=2.0)
             pr = cProfile.Profile()

@@ -25,7 +25,7 @@ import time
 
 
 def _scenario(name, profile):
-    from heli_sim_pkg.scenario import load_scenario, scenario_from_dict
+    from heli_sim_pkg.world.scenario import load_scenario, scenario_from_dict
     sc = load_scenario(name)
     doc = sc.to_dict()
     doc['plant'] = dict(doc['plant'], profile=profile)
@@ -33,7 +33,7 @@ def _scenario(name, profile):
 
 
 def in_process(scenario, controller, duration, repeats):
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.run.inprocess import run_scenario
     best = {}
     for _ in range(repeats):
         for profile in ('ideal', 'realistic'):
@@ -86,8 +86,8 @@ def parts():
 
 
 def graph(scenario, controller, duration):
-    from heli_sim_pkg.experiment import choose_domain, final_status, run
-    from heli_sim_pkg.scenario import load_scenario
+    from heli_sim_pkg.run.experiment import choose_domain, final_status, run
+    from heli_sim_pkg.world.scenario import load_scenario
     # a free domain claimed (claim_domain_id returns (id, lock): the lock is kept for the runs),
     # or the one set, locked like run_experiment.sh's
     choose_domain(prog='bench_profiles')

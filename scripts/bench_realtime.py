@@ -79,7 +79,7 @@ def host_probe():
 
 def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy, join=False,
              record=True, join_durability='TRANSIENT_LOCAL'):
-    from heli_sim_pkg.experiment import check_coverage, final_status, prepare_graph
+    from heli_sim_pkg.run.experiment import check_coverage, final_status, prepare_graph
 
     out_dir = pathlib.Path(out_dir)
     burner = None
@@ -174,7 +174,7 @@ def main(argv=None):
     opts = ap.parse_args(argv)
 
     from heli_graph import claim_domain_id
-    from heli_sim_pkg.scenario import load_scenario
+    from heli_sim_pkg.world.scenario import load_scenario
 
     if not os.environ.get('ROS_DOMAIN_ID'):
         domain, _lock = claim_domain_id()
@@ -184,7 +184,7 @@ def main(argv=None):
     if opts.gains:
         import dataclasses
 
-        from heli_sim_pkg.scenario import known_gain_sets
+        from heli_sim_pkg.world.scenario import known_gain_sets
         if opts.gains not in known_gain_sets():
             ap.error(f'--gains: expected one of {", ".join(known_gain_sets())}, got {opts.gains!r}')
         scenario = dataclasses.replace(scenario, gains=opts.gains)
@@ -195,7 +195,7 @@ def main(argv=None):
           f'{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}, '
           f'ROS_DOMAIN_ID={os.environ["ROS_DOMAIN_ID"]}, out {base}')
     if opts.command_timeout is not None:
-        import heli_sim_pkg.experiment as experiment
+        import heli_sim_pkg.run.experiment as experiment
         original = experiment.node_parameters
 
         def with_timeout(*a, **kw):

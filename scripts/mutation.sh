@@ -4,7 +4,7 @@
 #   scripts/mutation.sh plant            # heli_sim_pkg/heli_sim_pkg/plant/, with heli_sim_pkg/test/test_plant_*.py
 #   scripts/mutation.sh core             # feso_smc_controller_pkg/feso_smc_controller_pkg/core/, with
 #                                        #   feso_smc_controller_pkg/test/test_core_*.py
-#   scripts/mutation.sh loop             # heli_sim_pkg/heli_sim_pkg/closed_loop.py (the runner's compiled
+#   scripts/mutation.sh loop             # heli_sim_pkg/heli_sim_pkg/run/closed_loop.py (the runner's compiled
 #                                        #   loop), with test/test_closed_loop_compiled.py
 #   scripts/mutation.sh all              # plant, core and loop, one after the other
 #   MUTATION_JOBS=2 scripts/mutation.sh plant     # parallel mutant workers (default 1)
@@ -59,8 +59,8 @@ run_target() {
            # 33 s per run (scikit-fuzzy's centroid over a fine universe, an external cross-check of
            # the tuner): rerun per tuner mutant it would dominate; the pinned tests cover the tuner
            deselect="--deselect=tests/test_core_feso.py::test_tuner_centroid_against_skfuzzy_mamdani" ;;
-    loop)  pkg_root=heli_sim_pkg; pkg=heli_sim_pkg; module=heli_sim_pkg.closed_loop
-           only="heli_sim_pkg/closed_loop.py"; tests=("$ROOT"/test/test_closed_loop_compiled.py) ;;
+    loop)  pkg_root=heli_sim_pkg; pkg=heli_sim_pkg; module=heli_sim_pkg.run.closed_loop
+           only="heli_sim_pkg/run/closed_loop.py"; tests=("$ROOT"/test/test_closed_loop_compiled.py) ;;
     *) echo "mutation.sh: unknown target '$target' (plant, core, loop, all)" >&2; return 2 ;;
   esac
   # The plant's hot path is a numba kernel (heli_sim_pkg/plant/kernel.py): mutants run as Python

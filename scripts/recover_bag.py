@@ -18,7 +18,7 @@ Exit status: 0 recovered (or nothing to do), 2 not a bag / nothing readable.
 import argparse
 import sys
 
-from heli_sim_pkg.bag import recover_bag
+from heli_sim_pkg.recording.bag import recover_bag
 
 
 def main(argv=None) -> int:

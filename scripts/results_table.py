@@ -21,7 +21,7 @@ import sys
 
 def one(job):
     scenario, controller, gains = job
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.run.inprocess import run_scenario
     try:
         r = run_scenario(scenario, controller, gains=gains.format(controller=controller) if gains else None)
     except Exception as exc:  # a row with the reason, never a lost table

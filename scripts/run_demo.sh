@@ -28,6 +28,6 @@ start=$(date +%s)
 . "$HERE/env.sh"
 export MPLBACKEND=Agg
 status=0
-python -m heli_sim_pkg.demo "$@" || status=$?
+python -m heli_sim_pkg.campaign.demo "$@" || status=$?
 echo "run_demo: total $(( $(date +%s) - start )) s (setup included)"
 exit $status

@@ -9,4 +9,4 @@ HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 [ -f "$HERE/../install/.heli_build_stamp" ] || "$HERE/setup.sh" >&2
 # shellcheck disable=SC1091
 . "$HERE/env.sh"
-exec python -m heli_sim_pkg.experiment "$@"
+exec python -m heli_sim_pkg.run.experiment "$@"

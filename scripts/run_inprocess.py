@@ -5,7 +5,7 @@
     python scripts/run_inprocess.py --scenario my.yaml --controller smc --json out.json
     python scripts/run_inprocess.py --scenario paper_figure8 --controller smc --bag /tmp/run1/bag
 
-Metrics (heli_sim_pkg.inprocess.compute_metrics): per window and axis, max |error|, RMS,
+Metrics (heli_sim_pkg.run.inprocess.compute_metrics): per window and axis, max |error|, RMS,
 peak-to-peak and drift; attitude error = state Euler - setpoint of the same step (yaw wrapped,
 deg), position error = state position - reference (m).
 """
@@ -64,10 +64,10 @@ def main(argv=None):
     ap.add_argument('--bag', default=None, help='also record the run to this (new) bag directory, '
                     'with the graph\'s topics (scripts/analyze_bag.py reads it)')
     a = ap.parse_args(argv)
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.run.inprocess import run_scenario
     try:
         if a.bag:
-            from heli_sim_pkg.inprocess_bag import run_to_bag
+            from heli_sim_pkg.run.inprocess_bag import run_to_bag
             res = run_to_bag(a.scenario, a.controller, a.bag, gains=a.gains, duration_s=a.duration)
         else:
             res = run_scenario(a.scenario, a.controller, gains=a.gains, duration_s=a.duration)

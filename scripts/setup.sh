@@ -163,14 +163,14 @@ else
 fi
 # --- the compiled kernels ----------------------------------------------------------------------
 # The plant (heli_sim_pkg/plant/kernel.py), the control law (feso_smc_controller_pkg/core/
-# kernel.py) and the in-process runner's compiled loop (heli_sim_pkg/closed_loop.py) are
+# kernel.py) and the in-process runner's compiled loop (heli_sim_pkg/run/closed_loop.py) are
 # numba-compiled and cached in __pycache__ beside their sources. Compiling them takes ~20-40 s; done here once per change of either source (or of the venv), so that the first
 # node started afterwards (and the first test) loads them from the cache in a second instead of
 # compiling while its peers wait for it.
 KERNEL_STAMP="$ROOT/install/.heli_kernel_stamp"
 want_kernels="$( (cd "$ROOT" && cat heli_sim_pkg/heli_sim_pkg/plant/kernel.py \
   feso_smc_controller_pkg/feso_smc_controller_pkg/core/kernel.py \
-  heli_sim_pkg/heli_sim_pkg/closed_loop.py; echo "$want") | sha256sum | cut -d' ' -f1)"
+  heli_sim_pkg/heli_sim_pkg/run/closed_loop.py; echo "$want") | sha256sum | cut -d' ' -f1)"
 if [ "$FORCE" = 0 ] && [ -f "$KERNEL_STAMP" ] && [ "$(cat "$KERNEL_STAMP")" = "$want_kernels" ]; then
   say "compiled kernels up to date"
 else
@@ -182,7 +182,7 @@ else
     cd "${TMPDIR:-/tmp}"
     python - <<'PY'
 from feso_smc_controller_pkg.core.gains import CONTROLLER_TYPES
-from heli_sim_pkg.inprocess import run_scenario
+from heli_sim_pkg.run.inprocess import run_scenario
 for ctype in CONTROLLER_TYPES:          # every law, both cascade paths, the plant's kernels
     for loop in ('python', 'compiled'):   # the nodes' step-by-step calls; the runner's loop
         run_scenario('tuned_figure8', ctype, gains='tuned6', duration_s=0.05, loop=loop)

@@ -9,4 +9,4 @@ HERE="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 [ $# -eq 1 ] || { echo "usage: scripts/stop_graph.sh DIR   (the --out of start_graph.sh)" >&2; exit 2; }
 # shellcheck disable=SC1091
 . "$HERE/env.sh"
-exec python -m heli_sim_pkg.experiment --stop "$1"
+exec python -m heli_sim_pkg.run.experiment --stop "$1"

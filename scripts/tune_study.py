@@ -401,7 +401,7 @@ def _tuner_job(job):
     d = tempfile.mkdtemp(prefix='tuner_')
     path = os.path.join(d, f'g_{kind}.yaml')
     write_tuned(path, doc)
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.run.inprocess import run_scenario
     try:
         r = run_scenario(scenario, ctype, gains=path)
     except Exception as exc:  # noqa: BLE001 - reported in the table
@@ -450,7 +450,7 @@ def headline(metrics):
 
 def _one(job):
     scenario, ctype, gains, overrides = job
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.run.inprocess import run_scenario
     try:
         r = run_scenario(scenario, ctype, gains=gains, plant_overrides=overrides or None)
     except Exception as exc:  # noqa: BLE001 - reported in the table

@@ -1,4 +1,4 @@
-"""The compiled lockstep loop (heli_sim_pkg.closed_loop) against the Python loop, bit for bit.
+"""The compiled lockstep loop (heli_sim_pkg.run.closed_loop) against the Python loop, bit for bit.
 
 The compiled loop is a second implementation of the runner's per-step bookkeeping (loops'
 decimation and hold, setpoint and telemetry rows, the simulator's command intake and counters)
@@ -15,9 +15,9 @@ import os
 import numpy as np
 import pytest
 
-from heli_sim_pkg import closed_loop as CL
-from heli_sim_pkg.inprocess import run_scenario
-from heli_sim_pkg.scenario import load_scenario
+from heli_sim_pkg.run import closed_loop as CL
+from heli_sim_pkg.run.inprocess import run_scenario
+from heli_sim_pkg.world.scenario import load_scenario
 
 from heli_sim_pkg.campaign.spec import spec_dir
 
@@ -89,7 +89,7 @@ CASES = [
 
 
 def _scenario(name, trajectory, disturbances, duration_s=8.0, **extra):
-    from heli_sim_pkg.scenario import scenario_from_dict
+    from heli_sim_pkg.world.scenario import scenario_from_dict
     doc = {'name': name, 'description': name, 'duration_s': duration_s, 'mode': 'trajectory',
            'trajectory': trajectory, 'disturbances': disturbances,
            'initial_state': {'position_ned': [0.0, 0.0, -10.0], 'yaw_deg': 30.0},
@@ -295,7 +295,7 @@ def test_a_bad_reference_makes_the_run_fall_back_to_python_with_the_same_result(
 
 def test_the_kernel_returns_fallback_at_the_step_of_a_non_finite_reference():
     """closed_loop itself: the step it stops at, and that it records nothing beyond it."""
-    from heli_sim_pkg.inprocess import _setup
+    from heli_sim_pkg.run.inprocess import _setup
     sc = load_scenario('tuned_figure8')
     run = _setup(sc, 'feso_smc', None, 1.0, None, None, None, None, None)
     pc, ac, sim = run.pos_loop.core, run.att_loop.core, run.sim
@@ -324,7 +324,7 @@ def test_the_kernel_returns_fallback_at_the_step_of_a_non_finite_reference():
 @pytest.mark.parametrize('column', range(12, 21))
 def test_a_non_finite_attitude_reference_falls_back_at_its_step(column):
     """Attitude mode reads the reference's attitude, rate and acceleration (columns 12..20)."""
-    from heli_sim_pkg.inprocess import _setup
+    from heli_sim_pkg.run.inprocess import _setup
     run = _setup(load_scenario('tuned_attitude_gust'), 'feso_smc', None, 1.0, None, None, None,
                  None, None)
     ac, sim = run.att_loop.core, run.sim
@@ -417,7 +417,7 @@ def test_tables_kept_between_runs_give_a_fresh_runs_bytes_and_no_run_changes_ano
     """The per-step tables (reference, disturbance, mass constants) are kept per scenario
     (inprocess._TABLES): a run that takes them from another run's must give the bytes of a run
     that computes them, and writing into one run's result must not reach the next run."""
-    from heli_sim_pkg import inprocess
+    from heli_sim_pkg.run import inprocess
     memo = inprocess._TABLES
     sc = load_scenario('spray_dryden_hover')        # Dryden, steady wind, a payload ramp
     kw = dict(loop='compiled', duration_s=12.0)     # the ramp starts at 10 s

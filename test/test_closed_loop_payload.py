@@ -3,7 +3,7 @@
 The paper's other claim, FESO-SMC 1/5 of SMC under the attitude gust, does not hold on this
 plant (docs/results.md sec. 1, 6); test_closed_loop_runs.py asserts the measured ordering there.
 """
-from heli_sim_pkg.inprocess import run_scenario
+from heli_sim_pkg.run.inprocess import run_scenario
 
 
 def test_feso_smc_payload_drop_attitude_ptp_at_least_10x_smaller_than_smc():

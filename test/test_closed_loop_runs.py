@@ -7,7 +7,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from heli_sim_pkg.inprocess import TEL_FIELDS, run_scenario
+from heli_sim_pkg.run.inprocess import TEL_FIELDS, run_scenario
 from test_closed_loop_compiled import _assert_bits   # bytes, dtypes and types compared
 
 # the only fields of a RunResult that depend on the machine, not on the run

@@ -5,7 +5,7 @@ the tilt in the calm ramp-in; the full 60 s is measured in docs/results.md, not 
 import numpy as np
 import pytest
 
-from heli_sim_pkg.inprocess import run_scenario
+from heli_sim_pkg.run.inprocess import run_scenario
 
 TILT_LIMIT_RAD = 0.35   # velocity.command_limit of the tuned6 files
 

@@ -33,7 +33,7 @@ def test_demo_driver_one_short_scenario_two_controllers(tmp_path, ros_env):
     out = tmp_path / 'demo'
     env = dict(ros_env, MPLBACKEND='Agg')
     t0 = time.monotonic()
-    proc = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.demo', '--out', str(out),
+    proc = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.campaign.demo', '--out', str(out),
                            '--scenarios', str(scenario), '--controllers', 'smc', 'feso_smc'],
                           env=env, cwd=WS, capture_output=True, text=True, timeout=600)
     wall = time.monotonic() - t0
@@ -61,7 +61,7 @@ def test_demo_driver_one_short_scenario_two_controllers(tmp_path, ros_env):
     assert '(demo_short/report.md)' in text
     # the report can be rebuilt from the runs' result.json without running anything
     (out / 'report.md').unlink()
-    again = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.demo', '--out', str(out),
+    again = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.campaign.demo', '--out', str(out),
                             '--scenarios', str(scenario), '--report-only'], env=env, cwd=WS,
                            capture_output=True, text=True, timeout=60)
     assert again.returncode == 0, again.stderr
@@ -71,7 +71,7 @@ def test_demo_driver_one_short_scenario_two_controllers(tmp_path, ros_env):
     foreign = tmp_path / 'foreign'
     foreign.mkdir()
     (foreign / 'keep.txt').write_text('x')
-    bad = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.demo', '--out', str(foreign),
+    bad = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.campaign.demo', '--out', str(foreign),
                           '--scenarios', str(scenario)], env=env, cwd=WS, capture_output=True,
                          text=True, timeout=60)
     assert bad.returncode == 2 and 'refusing to write into it' in bad.stderr
@@ -105,7 +105,7 @@ def test_demo_runs_a_campaign_and_puts_its_summary_in_the_report(tmp_path, ros_e
     spec = tmp_path / 'demo_tiny.yaml'
     spec.write_text(CAMPAIGN.format(scenario=scenario))
     out = tmp_path / 'demo'
-    proc = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.demo', '--out', str(out),
+    proc = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.campaign.demo', '--out', str(out),
                            '--scenarios', str(scenario), '--controllers', 'feso_smc',
                            '--campaigns', str(spec)], env=dict(ros_env, MPLBACKEND='Agg'), cwd=WS,
                           capture_output=True, text=True, timeout=600)
@@ -125,7 +125,7 @@ def test_demo_refuses_a_bad_campaign_spec_before_any_run(tmp_path, ros_env):
     spec = tmp_path / 'demo_bad.yaml'
     spec.write_text(CAMPAIGN.format(scenario=scenario).replace('name: demo_tiny', 'name: demo_bad')
                     .replace('controllers: [smc, feso_smc]', 'controllers: [smc, pid]'))
-    proc = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.demo', '--out', str(tmp_path / 'o'),
+    proc = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.campaign.demo', '--out', str(tmp_path / 'o'),
                            '--scenarios', str(scenario), '--campaigns', str(spec)], env=ros_env,
                           cwd=WS, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 2, proc.stdout + proc.stderr
@@ -137,7 +137,7 @@ def test_demo_driver_rejects_bad_scenario_before_any_run(tmp_path, ros_env):
     bad = tmp_path / 'bad_case.yaml'
     bad.write_text(SCENARIO.replace('name: demo_short', 'name: bad_case')
                    .replace('duration_s: 1.0', 'duration_s: -1.0'))
-    proc = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.demo', '--out',
+    proc = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.campaign.demo', '--out',
                            str(tmp_path / 'o'), '--scenarios', str(bad)], env=ros_env, cwd=WS,
                           capture_output=True, text=True, timeout=60)
     assert proc.returncode == 2

@@ -2,7 +2,7 @@
 
 - a short lockstep scenario: every topic in the bag at the expected count, and a second run,
   composed (--compose), gives byte-identical payloads on every per-step topic;
-- the same scenario in process (heli_sim_pkg.inprocess) gives the same states, sample for sample;
+- the same scenario in process (heli_sim_pkg.run.inprocess) gives the same states, sample for sample;
 - Ctrl-C in the middle: a readable bag, complete up to the signal, no process left;
 - a controller killed in the middle: the run names it, exits non-zero, leaves a readable bag.
 """
@@ -21,7 +21,7 @@ import yaml
 from rosbags.highlevel import AnyReader
 
 import heli_graph as graph
-from heli_sim_pkg.bag import make_typestore
+from heli_sim_pkg.recording.bag import make_typestore
 
 WS = pathlib.Path(__file__).resolve().parents[1]
 RUN = WS / 'scripts' / 'run_experiment.sh'
@@ -187,7 +187,7 @@ def test_lockstep_run_records_every_topic_estimate_is_truth_and_repeats_every_to
 
 
 def test_graph_run_equals_in_process_run(ros_env, tmp_path, short_scenario):
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.run.inprocess import run_scenario
     code, out = finish(start_run(ros_env, short_scenario, tmp_path / 'g'))
     assert code == 0, out
     graph_states = states(read_bag(tmp_path / 'g' / 'bag'))
@@ -369,7 +369,7 @@ def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env
     from rclpy.serialization import deserialize_message
     from interfaces_pkg.msg import RotorCommand
     from std_msgs.msg import String
-    from heli_sim_pkg.experiment import REALTIME_FIFO, process_priority
+    from heli_sim_pkg.run.experiment import REALTIME_FIFO, process_priority
     out = tmp_path / 'rt'
     proc = start_run(ros_env, short_scenario, out, extra=('--mode', 'realtime'))
     seen = {}

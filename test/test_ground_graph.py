@@ -12,8 +12,8 @@ from rclpy.serialization import deserialize_message
 from rosbags.highlevel import AnyReader
 from std_msgs.msg import String
 
-from heli_sim_pkg.bag import make_typestore
-from heli_sim_pkg.inprocess import run_scenario
+from heli_sim_pkg.recording.bag import make_typestore
+from heli_sim_pkg.run.inprocess import run_scenario
 
 WS = pathlib.Path(__file__).resolve().parents[1]
 RUN = WS / 'scripts' / 'run_experiment.sh'

@@ -97,8 +97,8 @@ def test_incompatible_qos_is_reported_with_topic_and_policy(ros_env, procs, tmp_
     assert 'incompatible QoS on /clock' in log and 'DURABILITY' in log.upper(), log
 
 
-PURE_MODULES = ['heli_sim_pkg.plant', 'heli_sim_pkg.simulator', 'heli_sim_pkg.disturbances',
-                'heli_sim_pkg.scenario', 'heli_sim_pkg.analysis', 'heli_sim_pkg.bag',
+PURE_MODULES = ['heli_sim_pkg.plant', 'heli_sim_pkg.sim.simulator', 'heli_sim_pkg.world.disturbances',
+                'heli_sim_pkg.world.scenario', 'heli_sim_pkg.analysis', 'heli_sim_pkg.recording.bag',
                 'feso_smc_controller_pkg.core', 'feso_smc_controller_pkg.loops',
                 'trajectory_pkg.trajectories', 'trajectory_pkg.reference']
 

@@ -9,8 +9,8 @@ import yaml
 from rclpy.serialization import deserialize_message
 from rosbags.highlevel import AnyReader
 
-from heli_sim_pkg.bag import make_typestore
-from heli_sim_pkg.inprocess_bag import run_to_bag
+from heli_sim_pkg.recording.bag import make_typestore
+from heli_sim_pkg.run.inprocess_bag import run_to_bag
 from interfaces_pkg.msg import AttitudeSetpoint, HeliState
 
 WS = pathlib.Path(__file__).resolve().parents[1]

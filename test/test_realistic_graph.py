@@ -45,7 +45,7 @@ def read_messages(bag_dir):
     from rosbags.highlevel import AnyReader
     from sensor_msgs.msg import Imu
 
-    from heli_sim_pkg.bag import make_typestore
+    from heli_sim_pkg.recording.bag import make_typestore
     types = {'/heli/state': HeliState, '/heli/state_estimate': HeliState, '/heli/imu': Imu,
              '/heli/gnss': GnssFix, '/heli/rotor_cmd': RotorCommand,
              '/heli/attitude_setpoint': AttitudeSetpoint, '/heli/reference': TrajectoryReference,
@@ -59,7 +59,7 @@ def read_messages(bag_dir):
 
 
 def test_realistic_figure8_graph_equals_in_process_on_every_sim_topic(ros_env, tmp_path):
-    from heli_sim_pkg.inprocess_bag import run_to_bag
+    from heli_sim_pkg.run.inprocess_bag import run_to_bag
     scenario = realistic_scenario(tmp_path)
     code, out = finish(start_run(ros_env, scenario, tmp_path / 'g', controller='feso_smc'))
     assert code == 0, out
@@ -124,7 +124,7 @@ def test_new_controller_types_fly_in_a_real_graph_as_in_process(ros_env, tmp_pat
     """Each controller type beyond the paper's runs through the nodes, equal to the in-process run
     (one in lockstep's default layout, composed, one with --separate: the realistic profile's
     sensor topics and estimate reach the composed controllers as they reach separate ones)."""
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.run.inprocess import run_scenario
     doc = {
         'name': 'realistic_types', 'description': 'graph test: attitude hold with a pulse, realistic',
         'duration_s': 1.0, 'mode': 'attitude',
@@ -158,8 +158,8 @@ def test_the_engineered_outer_loops_fly_the_realistic_figure8_over_dds_as_in_pro
     from interfaces_pkg.msg import ObserverState
     from rosbags.highlevel import AnyReader
 
-    from heli_sim_pkg.bag import make_typestore
-    from heli_sim_pkg.inprocess_bag import run_to_bag
+    from heli_sim_pkg.recording.bag import make_typestore
+    from heli_sim_pkg.run.inprocess_bag import run_to_bag
     scenario = realistic_scenario(tmp_path, 'realistic_ro')
     doc = yaml.safe_load(scenario.read_text())
     doc['gains'] = 'optuna6r'
@@ -208,8 +208,8 @@ def test_the_structure_fields_reach_the_controller_nodes(ros_env, tmp_path):
     from rosbags.highlevel import AnyReader
 
     from feso_smc_controller_pkg.loops import gain_file
-    from heli_sim_pkg.bag import make_typestore
-    from heli_sim_pkg.inprocess import run_scenario
+    from heli_sim_pkg.recording.bag import make_typestore
+    from heli_sim_pkg.run.inprocess import run_scenario
     doc = yaml.safe_load(open(gain_file('optuna6r', 'feso_smc')))
     pc = doc['position_controller']['ros__parameters']
     pc['position'].update(observer_order='full', feed_forward=False)

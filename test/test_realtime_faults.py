@@ -27,7 +27,7 @@ import time
 import pytest
 from rosbags.highlevel import AnyReader
 
-from heli_sim_pkg.bag import make_typestore
+from heli_sim_pkg.recording.bag import make_typestore
 
 WS = pathlib.Path(__file__).resolve().parents[1]
 HANG_S = 300.0
@@ -184,7 +184,7 @@ def test_default_qos_publishers_are_recorded(ros_env, procs, tmp_path):
     the bag: the recorder's /heli/rotor_cmd has a volatile subscription beside its transient-local
     one, its /heli/state is volatile; each message is written once."""
     bag = tmp_path / 'bag'
-    rec = procs.python('recorder', ['-m', 'heli_sim_pkg.recorder_node', '--ros-args', '-p',
+    rec = procs.python('recorder', ['-m', 'heli_sim_pkg.nodes.recorder_node', '--ros-args', '-p',
                                     f'output:={bag}'], ros_env)
     wait_for(lambda: 'recorder ready' in procs.output(rec), 'recorder ready')
     pub = procs.python('hand_sender', ['-c', _DEFAULT_QOS_PUB], ros_env)
@@ -230,8 +230,8 @@ def test_sigint_to_every_node_at_once_exits_0_within_5_s_with_the_final_status(r
     simulator waited up to 5 s per publisher for it (issue 23 item 10); now 2 s in all, and its
     final status is logged first. Every node exits 0 within 5 s; the recorder's figure is timed
     from the signal."""
-    from heli_sim_pkg.experiment import prepare_graph
-    from heli_sim_pkg.scenario import load_scenario
+    from heli_sim_pkg.run.experiment import prepare_graph
+    from heli_sim_pkg.world.scenario import load_scenario
     out = tmp_path / 'g'
     graph = prepare_graph(load_scenario('tuned_attitude_gust'), 'feso_smc', 'realtime', out,
                           duration_s=0.0, run_id='rtfaults')

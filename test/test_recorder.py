@@ -14,7 +14,7 @@ import time
 import yaml
 from rosbags.highlevel import AnyReader
 
-from heli_sim_pkg.bag import GRAPH_TOPICS, header_stamp_ns, make_typestore
+from heli_sim_pkg.recording.bag import GRAPH_TOPICS, header_stamp_ns, make_typestore
 
 WS = pathlib.Path(__file__).resolve().parents[1]
 
@@ -34,7 +34,7 @@ def _wait_for(procs, proc, text, timeout=START_TIMEOUT_S):
 
 
 def _start_recorder(procs, ros_env, name, bag, *params):
-    args = ['-m', 'heli_sim_pkg.recorder_node', '--ros-args', '-p', f'output:={bag}']
+    args = ['-m', 'heli_sim_pkg.nodes.recorder_node', '--ros-args', '-p', f'output:={bag}']
     for p in params:
         args += ['-p', p]
     return procs.python(name, args, ros_env)
@@ -126,7 +126,7 @@ def test_recorder_refuses_an_existing_bag_dir(ros_env, procs, tmp_path):
     bag = tmp_path / 'old'
     bag.mkdir()
     (bag / 'metadata.yaml').write_text('keep me')
-    rec = procs.python('recorder', ['-m', 'heli_sim_pkg.recorder_node', '--ros-args',
+    rec = procs.python('recorder', ['-m', 'heli_sim_pkg.nodes.recorder_node', '--ros-args',
                                     '-p', f'output:={bag}'], ros_env)
     assert rec.wait(START_TIMEOUT_S) != 0
     out = procs.output(rec)
@@ -135,7 +135,7 @@ def test_recorder_refuses_an_existing_bag_dir(ros_env, procs, tmp_path):
 
 
 def test_recorder_requires_output(ros_env, procs):
-    rec = procs.python('recorder', ['-m', 'heli_sim_pkg.recorder_node'], ros_env)
+    rec = procs.python('recorder', ['-m', 'heli_sim_pkg.nodes.recorder_node'], ros_env)
     assert rec.wait(START_TIMEOUT_S) != 0
     assert 'output: the parameter is required' in procs.output(rec)
 

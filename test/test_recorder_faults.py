@@ -28,7 +28,7 @@ import pytest
 import yaml
 from rosbags.highlevel import AnyReader
 
-from heli_sim_pkg.bag import GRAPH_TOPICS, HEADERLESS_TYPES, header_stamp_ns, make_typestore
+from heli_sim_pkg.recording.bag import GRAPH_TOPICS, HEADERLESS_TYPES, header_stamp_ns, make_typestore
 
 WS = pathlib.Path(__file__).resolve().parents[1]
 HANG_S = 120.0          # hang guard for starting / ending processes
@@ -50,7 +50,7 @@ def _wait(cond, what, timeout=HANG_S, proc=None, procs=None):
 
 
 def _recorder(procs, ros_env, bag, *params, name='recorder'):
-    args = ['-m', 'heli_sim_pkg.recorder_node', '--ros-args', '-p', f'output:={bag}']
+    args = ['-m', 'heli_sim_pkg.nodes.recorder_node', '--ros-args', '-p', f'output:={bag}']
     for p in params:
         args += ['-p', p]
     rec = procs.python(name, args, ros_env)
@@ -270,7 +270,7 @@ def test_recorder_disk_full_clear_error_and_everything_before_readable(ros_env, 
 def test_policy_names_are_rclpy_bit_flags():
     from rclpy.qos import QoSPolicyKind
 
-    from heli_sim_pkg.recorder_node import policy_name
+    from heli_sim_pkg.nodes.recorder_node import policy_name
     assert policy_name(QoSPolicyKind.DURABILITY) == policy_name(2) == 'DURABILITY'
     assert policy_name(16) == 'RELIABILITY' and policy_name(32) == 'HISTORY'
     assert policy_name(4) == 'DEADLINE' and policy_name(8) == 'LIVELINESS'

@@ -21,7 +21,7 @@ import yaml
 from rosbags.highlevel import AnyReader
 
 from heli_graph import conventions
-from heli_sim_pkg.bag import make_typestore
+from heli_sim_pkg.recording.bag import make_typestore
 
 WS = pathlib.Path(__file__).resolve().parents[1]
 RUN = WS / 'scripts' / 'run_experiment.sh'
@@ -152,8 +152,8 @@ def test_a_recorded_bag_has_tf_equal_to_the_state_at_every_step_static_frames_an
         np.testing.assert_allclose(r, rot_ned_frd(ref.attitude.x, ref.attitude.y, ref.attitude.z),
                                    rtol=0, atol=1e-12)
 
-    # the in-process runner's bag (heli_sim_pkg.inprocess_bag) has the same /tf, pose and NavSatFix
-    from heli_sim_pkg.inprocess_bag import run_to_bag
+    # the in-process runner's bag (heli_sim_pkg.run.inprocess_bag) has the same /tf, pose and NavSatFix
+    from heli_sim_pkg.run.inprocess_bag import run_to_bag
     run_to_bag(str(scenario), 'feso_smc', tmp_path / 'ip', run_id='conv')
     ip = read_bag(tmp_path / 'ip')
 
@@ -323,7 +323,7 @@ def _field_type(store, typ, parts, where):
 
 
 def test_the_foxglove_layout_parses_and_names_recorded_topics_and_fields():
-    from heli_sim_pkg.bag import RECORDED_TOPICS
+    from heli_sim_pkg.recording.bag import RECORDED_TOPICS
     doc = json.loads((LAYOUTS / 'foxglove_heli.json').read_text())
     panels = doc['configById']
 
@@ -356,7 +356,7 @@ FRAMES = {conventions.FRAME_MAP, conventions.FRAME_BASE, conventions.FRAME_ESTIM
 
 def test_the_plotjuggler_layout_parses_and_names_recorded_topics_and_fields():
     import xml.etree.ElementTree as ET
-    from heli_sim_pkg.bag import RECORDED_TOPICS
+    from heli_sim_pkg.recording.bag import RECORDED_TOPICS
     root = ET.parse(LAYOUTS / 'plotjuggler_heli.xml').getroot()
     curves = [c.get('name') for c in root.iter('curve')]
     assert len(curves) >= 20 and root.find('tabbed_widget') is not None

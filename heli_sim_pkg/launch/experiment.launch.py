@@ -2,12 +2,12 @@
    [out:=DIR] [record:=true] [run_id:=ID]
 
 The same graph as scripts/run_experiment.sh, for users with the ros2 CLI: the node parameters come
-from heli_sim_pkg.experiment.node_parameters (one source for both). The simulator ends the run at the
+from heli_sim_pkg.run.experiment.node_parameters (one source for both). The simulator ends the run at the
 scenario's duration; the launch then shuts the graph down (the recorder closes its bag on SIGINT).
 The offline analysis is not run here: scripts/analyze_bag.py OUT/bag --out OUT/analysis.
 
 As run_experiment.sh does, the run is tagged with a run id (default: a fresh one, printed;
-``run_id:=''`` for none) and takes a domain lock (heli_sim_pkg.experiment.choose_domain): with
+``run_id:=''`` for none) and takes a domain lock (heli_sim_pkg.run.experiment.choose_domain): with
 ROS_DOMAIN_ID unset, a free domain is claimed and set for every node; with it set, that
 domain's lock is taken, and a domain held by another run on this machine refuses the launch
 before any node starts. The launch process holds the lock until it exits.
@@ -25,9 +25,9 @@ from launch_ros.actions import Node
 
 
 def _graph(context):
-    from heli_sim_pkg.experiment import (choose_domain, graph_check_run_id, new_run_id,
-                                         node_parameters, write_params_file)
-    from heli_sim_pkg.scenario import load_scenario
+    from heli_sim_pkg.run.experiment import (choose_domain, graph_check_run_id, new_run_id,
+                                             node_parameters, write_params_file)
+    from heli_sim_pkg.world.scenario import load_scenario
 
     scenario = load_scenario(LaunchConfiguration('scenario').perform(context))
     controller = LaunchConfiguration('controller').perform(context)

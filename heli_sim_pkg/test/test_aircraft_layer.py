@@ -6,9 +6,9 @@ import pytest
 
 from heli_sim_pkg.aircraft.layer import is_ideal, resolve_params
 from heli_sim_pkg.aircraft.profile import load_profile, profile_from_dict
-from heli_sim_pkg.inprocess import run_scenario
+from heli_sim_pkg.run.inprocess import run_scenario
 from heli_sim_pkg.plant import load_params
-from heli_sim_pkg.simulator import Simulator
+from heli_sim_pkg.sim.simulator import Simulator
 
 
 def _profile(**changes):

@@ -253,7 +253,7 @@ def _bag_signals():
 
 
 def _write_activity_bag(path, with_estimate=True, profile='realistic'):
-    from heli_sim_pkg.bag import GRAPH_TOPICS, SplitBagWriter, make_typestore
+    from heli_sim_pkg.recording.bag import GRAPH_TOPICS, SplitBagWriter, make_typestore
     store = make_typestore()
     T_ = store.types
     hs = 'interfaces_pkg/msg/HeliState'
@@ -323,7 +323,7 @@ def _raw_commands(bag):
     """Independent of load_run: the last command of each state step and its state's stamp."""
     from rosbags.highlevel import AnyReader
 
-    from heli_sim_pkg.bag import make_typestore
+    from heli_sim_pkg.recording.bag import make_typestore
     cmds, stamps = {}, {}
     with AnyReader([bag], default_typestore=make_typestore()) as reader:
         for conn, _t, raw in reader.messages():

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from heli_sim_pkg.analysis import BagError, analyze, compute_metrics, load_run
-from heli_sim_pkg.bag import GRAPH_TOPICS, SplitBagWriter, make_typestore
+from heli_sim_pkg.recording.bag import GRAPH_TOPICS, SplitBagWriter, make_typestore
 
 WS = Path(__file__).resolve().parents[2]
 STORE = make_typestore()

@@ -1,8 +1,8 @@
-"""The end-of-run coverage check (heli_sim_pkg.bag.topic_coverage, bag_stamps): a bag that misses
+"""The end-of-run coverage check (heli_sim_pkg.recording.bag.topic_coverage, bag_stamps): a bag that misses
 messages of the steps flown is named topic by topic with its sim-time gaps."""
 import pytest
 
-from heli_sim_pkg.bag import GRAPH_TOPICS, SplitBagWriter, bag_stamps, topic_coverage
+from heli_sim_pkg.recording.bag import GRAPH_TOPICS, SplitBagWriter, bag_stamps, topic_coverage
 
 STEP = 5_000_000   # 200 Hz
 
@@ -59,7 +59,7 @@ def test_imu_is_checked_per_step_when_the_bag_has_it():
 
 
 def test_bag_stamps_reads_a_written_bag_and_names_an_unreadable_one(tmp_path):
-    from heli_sim_pkg.bag import make_typestore
+    from heli_sim_pkg.recording.bag import make_typestore
     ts = make_typestore()
     Clock = ts.types['rosgraph_msgs/msg/Clock']
     Time = ts.types['builtin_interfaces/msg/Time']
@@ -79,7 +79,7 @@ def _run_dir(tmp_path, mode, drop_cmd=(), drop_state=()):
     a bag (payloads are placeholders: the check reads timestamps only)."""
     import json
     import yaml
-    from heli_sim_pkg.bag import make_typestore
+    from heli_sim_pkg.recording.bag import make_typestore
     out = tmp_path / mode
     (out / 'logs').mkdir(parents=True)
     (out / 'params.yaml').write_text(yaml.safe_dump(
@@ -103,7 +103,7 @@ def _run_dir(tmp_path, mode, drop_cmd=(), drop_state=()):
                                                 ('realtime', True, 'WARNING')])
 def test_check_coverage_a_node_silence_is_an_error_in_lockstep_a_warning_in_realtime(
         tmp_path, mode, expect, word):
-    from heli_sim_pkg.experiment import check_coverage
+    from heli_sim_pkg.run.experiment import check_coverage
     out = _run_dir(tmp_path, mode, drop_cmd=range(100, 150))
     lines = []
     assert check_coverage(out, echo=lines.append, prog='t') is expect
@@ -112,7 +112,7 @@ def test_check_coverage_a_node_silence_is_an_error_in_lockstep_a_warning_in_real
 
 
 def test_check_coverage_a_missing_state_is_an_error_in_realtime_too(tmp_path):
-    from heli_sim_pkg.experiment import check_coverage
+    from heli_sim_pkg.run.experiment import check_coverage
     out = _run_dir(tmp_path, 'realtime', drop_state=[7])
     lines = []
     assert check_coverage(out, echo=lines.append, prog='t') is False

@@ -19,7 +19,7 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 from heli_sim_pkg.analysis import BagError, analyze, compute_metrics, load_run
 from heli_sim_pkg.analysis.coverage import coverage_report_lines
 from heli_sim_pkg.analysis.run import DamagedBagWarning
-from heli_sim_pkg.bag import GRAPH_TOPICS, SplitBagWriter, make_typestore, recover_bag
+from heli_sim_pkg.recording.bag import GRAPH_TOPICS, SplitBagWriter, make_typestore, recover_bag
 
 WS = Path(__file__).resolve().parents[2]
 STORE = make_typestore()
@@ -228,7 +228,7 @@ _KILLED = r'''
 import sys, time
 sys.path.insert(0, sys.argv[3])
 from test_bag_damaged import TOPICS, STORE, messages
-from heli_sim_pkg.bag import SplitBagWriter
+from heli_sim_pkg.recording.bag import SplitBagWriter
 w = SplitBagWriter(sys.argv[1], storage=sys.argv[2], split_duration_s=1.0, topics=TOPICS,
                    typestore=STORE, flush_duration_s=0.25)
 for topic, t_ns, raw in messages(250):

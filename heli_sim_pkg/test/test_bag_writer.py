@@ -10,9 +10,9 @@ import pytest
 import yaml
 from rosbags.highlevel import AnyReader
 
-import heli_sim_pkg.bag as bagmod
-from heli_sim_pkg.bag import (GRAPH_TOPICS, SimStamper, SplitBagWriter, header_stamp_ns,
-                              make_typestore)
+import heli_sim_pkg.recording.bag as bagmod
+from heli_sim_pkg.recording.bag import (GRAPH_TOPICS, SimStamper, SplitBagWriter, header_stamp_ns,
+                                        make_typestore)
 
 STORE = make_typestore()
 
@@ -119,7 +119,7 @@ def test_bag_writer_refuses_bad_arguments(tmp_path):
 
 _CRASH_SCRIPT = r'''
 import sys, time
-from heli_sim_pkg.bag import SplitBagWriter, make_typestore
+from heli_sim_pkg.recording.bag import SplitBagWriter, make_typestore
 store = make_typestore()
 Time = store.types['builtin_interfaces/msg/Time']
 Clock = store.types['rosgraph_msgs/msg/Clock']

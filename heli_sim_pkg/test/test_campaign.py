@@ -20,8 +20,8 @@ from heli_sim_pkg.campaign import (SpecError, list_specs, load_spec, read_table,
                                    spec_from_dict, write_report)
 from heli_sim_pkg.campaign.report import bootstrap_median_ci, paired_comparison
 from heli_sim_pkg.campaign.runner import VOLATILE_COLUMNS
-from heli_sim_pkg.inprocess import run_scenario
-from heli_sim_pkg.scenario import load_scenario
+from heli_sim_pkg.run.inprocess import run_scenario
+from heli_sim_pkg.world.scenario import load_scenario
 
 SPEC = {
     'name': 'test_twenty', 'description': 'test: 20 runs of 1.5 s',

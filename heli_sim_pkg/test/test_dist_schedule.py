@@ -1,4 +1,4 @@
-"""Tests of heli_sim_pkg.disturbances: timing, payloads, winds, Dryden spectrum and repeatability."""
+"""Tests of heli_sim_pkg.world.disturbances: timing, payloads, winds, Dryden spectrum and repeatability."""
 
 import math
 
@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from scipy.signal import welch
 
-from heli_sim_pkg.disturbances import (Dryden, DisturbanceSchedule, DisturbanceSpecError, Gust1Cos,
-                                       PayloadRamp, PayloadStep, Pulse, SteadyWind, dryden_parameters,
-                                       dryden_psd, make_event)
+from heli_sim_pkg.world.disturbances import (Dryden, DisturbanceSchedule, DisturbanceSpecError, Gust1Cos,
+                                             PayloadRamp, PayloadStep, Pulse, SteadyWind, dryden_parameters,
+                                             dryden_psd, make_event)
 
 
 def test_pulse_is_on_in_half_open_interval_exactly_in_sim_time():

@@ -10,11 +10,11 @@ import pytest
 import yaml
 
 from heli_sim_pkg.campaign import read_table, run_campaign, spec_from_dict, write_report
-from heli_sim_pkg.inprocess import run_scenario
+from heli_sim_pkg.run.inprocess import run_scenario
 from heli_sim_pkg.plant import load_params
 from heli_sim_pkg.plant.ground import crash_reason, ground_contact, skid_clearance_m
-from heli_sim_pkg.scenario import ScenarioError, load_scenario, scenario_from_dict
-from heli_sim_pkg.simulator import SimulationCrashed, SimulationDiverged, Simulator
+from heli_sim_pkg.world.scenario import ScenarioError, load_scenario, scenario_from_dict
+from heli_sim_pkg.sim.simulator import SimulationCrashed, SimulationDiverged, Simulator
 
 DESCENT = {
     'name': 'ground_descent',
@@ -121,7 +121,7 @@ def test_descent_crashes_in_process_the_same_in_both_loops(descent_file, tmp_pat
 
 def test_crash_in_an_inprocess_bag(descent_file, tmp_path):
     from heli_sim_pkg.analysis import compute_metrics, load_run
-    from heli_sim_pkg.inprocess_bag import run_to_bag
+    from heli_sim_pkg.run.inprocess_bag import run_to_bag
     res = run_to_bag(str(descent_file), 'smc', tmp_path / 'bag')
     run = load_run(tmp_path / 'bag')
     assert run.sim_status['crashed'] == res.crashed          # JSON keeps floats exactly

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from heli_sim_pkg.aircraft.profile import ProfileError, load_profile, profile_dirs
-from heli_sim_pkg.memo import FileMemo, ValueMemo
+from heli_sim_pkg.common.memo import FileMemo, ValueMemo
 from heli_sim_pkg.plant import load_params
 from heli_sim_pkg.plant.params import DEFAULT_PARAMS_PATH
 

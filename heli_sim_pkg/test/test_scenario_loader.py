@@ -1,4 +1,4 @@
-"""Tests of heli_sim_pkg.scenario and scenario_cli: shipped files, every validation error, CLI."""
+"""Tests of heli_sim_pkg.world.scenario and scenario_cli: shipped files, every validation error, CLI."""
 
 import json
 import os
@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
-from heli_sim_pkg.scenario import ScenarioError, list_scenarios, load_scenario, scenario_dir
+from heli_sim_pkg.world.scenario import ScenarioError, list_scenarios, load_scenario, scenario_dir
 
 REPO = Path(__file__).resolve().parents[2]
 PAPER = ('paper_attitude_gust', 'paper_attitude_payload', 'paper_figure8')
@@ -153,7 +153,7 @@ def _cli(*args):
     env = dict(os.environ)
     env['PYTHONPATH'] = os.pathsep.join(str(REPO / p) for p in
                                         ('heli_sim_pkg', 'trajectory_pkg', 'feso_smc_controller_pkg'))
-    return subprocess.run([sys.executable, '-m', 'heli_sim_pkg.scenario_cli', *args],
+    return subprocess.run([sys.executable, '-m', 'heli_sim_pkg.world.scenario_cli', *args],
                           capture_output=True, text=True, env=env, timeout=60)
 
 
@@ -178,7 +178,7 @@ def test_run_ids_and_parameter_files_never_hand_rcl_a_number_for_a_string(tmp_pa
     and every node refused it. New ids never read as a number, and params.yaml quotes any string
     that would (the graph test starts a whole graph with that id)."""
     import yaml
-    from heli_sim_pkg.experiment import _reads_as_non_string, new_run_id, write_params_file
+    from heli_sim_pkg.run.experiment import _reads_as_non_string, new_run_id, write_params_file
     for text in ('510876e5', '12345678', '1e3', 'true', 'Off', '.inf', '00012'):
         assert _reads_as_non_string(text), text
     for text in ('abc', 'deadbeef', '51087e5f', 'ned', ''):
@@ -195,7 +195,7 @@ def test_run_ids_and_parameter_files_never_hand_rcl_a_number_for_a_string(tmp_pa
 def test_graph_layout_composed_in_lockstep_by_default_a_process_per_node_in_realtime(tmp_path):
     """Lockstep runs composed unless --separate; realtime always a process per node (its FIFO
     tiers), so --compose with realtime is refused before anything is written."""
-    from heli_sim_pkg.experiment import COMPOSED, NODES, prepare_graph
+    from heli_sim_pkg.run.experiment import COMPOSED, NODES, prepare_graph
     sc = load_scenario('paper_attitude_gust')
     assert prepare_graph(sc, 'smc', 'lockstep', tmp_path / 'a').compose is True
     assert prepare_graph(sc, 'smc', 'lockstep', tmp_path / 'b', compose=False).compose is False
@@ -207,7 +207,7 @@ def test_graph_layout_composed_in_lockstep_by_default_a_process_per_node_in_real
     # the composed processes hold every answering node once
     assert sorted(n for group in COMPOSED.values() for n in group) == sorted(
         n for n in NODES if n not in ('heli_sim', 'recorder'))
-    r = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.experiment', '--scenario',
+    r = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.run.experiment', '--scenario',
                         'paper_attitude_gust', '--compose', '--separate', '--out', str(tmp_path / 'f')],
                        capture_output=True, text=True)
     assert r.returncode == 2 and 'not allowed with argument' in r.stderr, r.stderr

@@ -11,9 +11,9 @@ import yaml
 
 from heli_sim_pkg.aircraft.retarget import plant_mapping, retarget_gains
 from heli_sim_pkg.campaign import read_table, run_campaign, spec_from_dict
-from heli_sim_pkg.inprocess import run_scenario
+from heli_sim_pkg.run.inprocess import run_scenario
 from heli_sim_pkg.plant import aircraft_file, aircraft_names, load_params
-from heli_sim_pkg.scenario import known_gain_sets, load_scenario, scenario_from_dict
+from heli_sim_pkg.world.scenario import known_gain_sets, load_scenario, scenario_from_dict
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CFG = os.path.join(ROOT, 'feso_smc_controller_pkg', 'config')

@@ -6,8 +6,8 @@ import math
 import pytest
 
 from heli_sim_pkg.plant import load_params
-from heli_sim_pkg.simulator import (MASS_OVERRIDE_FACTOR, MAX_DISTURBANCE_FORCE_N,
-                                    MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S, Simulator)
+from heli_sim_pkg.sim.simulator import (MASS_OVERRIDE_FACTOR, MAX_DISTURBANCE_FORCE_N,
+                                        MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S, Simulator)
 
 Z = (0.0, 0.0, 0.0)
 

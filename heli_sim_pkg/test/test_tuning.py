@@ -18,7 +18,7 @@ from heli_sim_pkg.campaign import SpecError
 from heli_sim_pkg.campaign.tuning import (GROUPS, MULT_HIGH, MULT_LOW, apply_multipliers,
                                           convergence, evaluate_run, load_training_set,
                                           search_space, trial_cost, tune)
-from heli_sim_pkg.scenario import scenario_from_dict
+from heli_sim_pkg.world.scenario import scenario_from_dict
 
 TRAIN = """name: tiny
 description: "test: 1 s of the CI gust scenario"

@@ -150,7 +150,7 @@ def state_from_msg(msg):
 
 
 def disturbance_msg(sample):
-    """heli_sim_pkg.disturbances.DisturbanceSample -> interfaces_pkg/Disturbance (no stamp)."""
+    """heli_sim_pkg.world.disturbances.DisturbanceSample -> interfaces_pkg/Disturbance (no stamp)."""
     msg = Disturbance()
     msg.force = _vec(sample.force_body_n)
     msg.moment = _vec(sample.moment_body_nm)

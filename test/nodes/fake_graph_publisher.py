@@ -21,8 +21,8 @@ from rclpy.serialization import serialize_message
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 import msg_fill  # noqa: E402
 
-from heli_sim_pkg.bag import GRAPH_TOPICS  # noqa: E402
-from heli_sim_pkg.recorder_node import msg_class  # noqa: E402
+from heli_sim_pkg.recording.bag import GRAPH_TOPICS  # noqa: E402
+from heli_sim_pkg.nodes.recorder_node import msg_class  # noqa: E402
 
 
 def graph_qos(topic):

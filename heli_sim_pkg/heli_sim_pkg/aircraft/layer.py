@@ -1,6 +1,6 @@
 """The aircraft around the plant for one run: command delay, servos, sensors, estimator.
 
-Pure Python (no rclpy). :class:`heli_sim_pkg.simulator.Simulator` owns one
+Pure Python (no rclpy). :class:`heli_sim_pkg.sim.simulator.Simulator` owns one
 :class:`AircraftLayer` when the run's profile is not ideal; the ``heli_sim`` node and the
 in-process runner therefore apply exactly the same layer (docs/aircraft.md, docs/sensors.md).
 

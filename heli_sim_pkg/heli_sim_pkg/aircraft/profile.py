@@ -38,7 +38,7 @@ from typing import Any, List, Mapping, NamedTuple, Optional, Tuple, Union
 
 import yaml
 
-from ..memo import FileMemo
+from ..common.memo import FileMemo
 
 __all__ = ['ProfileError', 'ServoSpec', 'NoiseSpec', 'ImuSpec', 'GnssSpec', 'AltimeterSpec',
            'Profile', 'load_profile', 'list_profiles', 'profile_from_dict', 'profile_dirs',

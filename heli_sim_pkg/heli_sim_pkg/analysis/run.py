@@ -25,9 +25,9 @@ import numpy as np
 import yaml
 from rosbags.highlevel import AnyReader
 
-from heli_sim_pkg.bag import (GRAPH_TOPICS, build_metadata, file_entry_and_topics,
-                              make_typestore, recover_storage_file, unfinished_splits,
-                              write_metadata)
+from heli_sim_pkg.recording.bag import (GRAPH_TOPICS, build_metadata, file_entry_and_topics,
+                                        make_typestore, recover_storage_file, unfinished_splits,
+                                        write_metadata)
 
 __all__ = ['BagError', 'DamagedBagWarning', 'Run', 'load_run', 'resolve_scenario', 'align',
            'ANALYSED_TOPICS', 'bag_coverage']
@@ -236,7 +236,7 @@ def _window_end(value, duration_s: float) -> float:
 def resolve_scenario(scenario: Union[None, str, Path, Mapping], bag, t_end_s: float) -> dict:
     """The scenario dict used for windows/events: given dict, a name/file, or the whole run.
 
-    A name or a file is loaded with :func:`heli_sim_pkg.scenario.load_scenario`. Adds
+    A name or a file is loaded with :func:`heli_sim_pkg.world.scenario.load_scenario`. Adds
     ``evaluation`` ([0, duration_s] unless given) and turns ``end`` in windows into duration_s.
     """
     if scenario is None:
@@ -245,7 +245,7 @@ def resolve_scenario(scenario: Union[None, str, Path, Mapping], bag, t_end_s: fl
     elif isinstance(scenario, Mapping):
         sc = dict(scenario)
     else:
-        from heli_sim_pkg.scenario import load_scenario  # lazy: needs trajectory_pkg
+        from heli_sim_pkg.world.scenario import load_scenario  # lazy: needs trajectory_pkg
         try:
             sc = load_scenario(scenario).to_dict()
         except (ValueError, OSError) as exc:

@@ -150,8 +150,8 @@ def run_one(run: Run, campaign: str = '') -> dict:
         touched the ground: ``crash_*`` columns; metrics cover the flown part) or ``error``
         (``error`` holds the exception).
     """
-    from heli_sim_pkg.inprocess import run_scenario
-    from heli_sim_pkg.scenario import scenario_from_dict
+    from heli_sim_pkg.run.inprocess import run_scenario
+    from heli_sim_pkg.world.scenario import scenario_from_dict
 
     t0 = time.perf_counter()
     c0 = time.process_time()
@@ -213,8 +213,8 @@ def preflight(spec: CampaignSpec, runs=None):
     SpecError
         ``<spec>: <field>: <reason>`` naming the run.
     """
-    from heli_sim_pkg.inprocess import run_scenario
-    from heli_sim_pkg.scenario import scenario_from_dict
+    from heli_sim_pkg.run.inprocess import run_scenario
+    from heli_sim_pkg.world.scenario import scenario_from_dict
 
     from .spec import SpecError
     seen = set()
@@ -456,7 +456,7 @@ def run_many(runs, campaign: str = '') -> list:
 def draw_chunks(todo, n_workers):
     """``todo`` in consecutive chunks, one per draw: the runs of a (family, label, replicate,
     profile) fly the same drawn scenario (every controller and gain set), so one task on one
-    worker computes its per-step tables once (heli_sim_pkg.inprocess keeps them) and writes
+    worker computes its per-step tables once (heli_sim_pkg.run.inprocess keeps them) and writes
     one part file. A chunk has at most ceil(len(todo) / (2 n_workers)) runs, so every worker
     gets at least two chunks."""
     cap = max(1, math.ceil(len(todo) / (2 * max(1, n_workers))))

@@ -2,7 +2,7 @@
 
 Pure core (PyYAML, numpy, the scenario loader); no rclpy, no Dask. A spec is validated and
 expanded into its full list of runs *before* any run starts: every drawn scenario is built and
-validated with :func:`heli_sim_pkg.scenario.scenario_from_dict`, so a bad spec (unknown field,
+validated with :func:`heli_sim_pkg.world.scenario.scenario_from_dict`, so a bad spec (unknown field,
 empty range, unknown controller, a target field a scenario lacks, a draw that makes an invalid
 scenario) is refused with ``<file>: <field>: <reason>`` and nothing runs.
 
@@ -235,7 +235,7 @@ def list_specs() -> List[Tuple[str, str, int]]:
 
 
 def _read_yaml(path: Path, file: str):
-    from heli_sim_pkg.scenario import _UniqueKeyLoader   # duplicate keys refused, as scenarios
+    from heli_sim_pkg.world.scenario import _UniqueKeyLoader   # duplicate keys refused, as scenarios
     if not path.is_file():
         names = ', '.join(p.stem for p in sorted(spec_dir().glob('*.yaml')))
         raise SpecError(file, '', f'no such spec file (shipped specs: {names})')
@@ -670,7 +670,7 @@ def spec_from_dict(raw: Any, source: str = '<dict>', base_dir=None) -> CampaignS
     base_dir : path, optional
         Relative paths (scenarios, gain files, profiles) are resolved against it (default cwd).
     """
-    from heli_sim_pkg.scenario import ScenarioError, load_scenario, scenario_from_dict
+    from heli_sim_pkg.world.scenario import ScenarioError, load_scenario, scenario_from_dict
 
     file = str(source)
     base_dir = Path(base_dir) if base_dir is not None else Path.cwd()

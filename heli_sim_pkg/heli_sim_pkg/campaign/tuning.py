@@ -172,7 +172,7 @@ def load_training_set(path) -> TrainingSet:
     SpecError
         ``<file>: <field>: <reason>``.
     """
-    from heli_sim_pkg.scenario import ScenarioError, load_scenario
+    from heli_sim_pkg.world.scenario import ScenarioError, load_scenario
     path = Path(path)
     file = str(path)
     raw = _read_yaml(path, file)
@@ -376,8 +376,8 @@ def evaluate_run(controller, gains_text, scenario_doc, duration_s=None):
     'activity' (rad/s, NaN if unavailable), 'limit' (max at_limit_fraction), 'diverged' (bool),
     'flown' (fraction of the run flown), 'error' (str or None), 'wall_time_s', 'sim_time_s'}``.
     """
-    from heli_sim_pkg.inprocess import run_scenario
-    from heli_sim_pkg.scenario import scenario_from_dict
+    from heli_sim_pkg.run.inprocess import run_scenario
+    from heli_sim_pkg.world.scenario import scenario_from_dict
     t0 = time.perf_counter()
     fd, tmp = tempfile.mkstemp(prefix='heli_trial_', suffix='.yaml')
     with os.fdopen(fd, 'w', encoding='utf-8') as fh:
@@ -642,7 +642,7 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
         d['plant']['profile'] = prof
         runs.append((d, r['duration_s']))
     # validated now (an unknown profile is refused before any trial)
-    from heli_sim_pkg.scenario import ScenarioError, scenario_from_dict
+    from heli_sim_pkg.world.scenario import ScenarioError, scenario_from_dict
     for d, _ in runs:
         try:
             scenario_from_dict(d, f'{train.source_path} ({d["name"]})')

@@ -3,7 +3,7 @@
 One source for every caller: :func:`heli_sim_pkg.plant.model.make_derivative` (trim,
 effectiveness, the aircraft layer's accelerometer, tests) calls :func:`derivative_kernel`, and
 :meth:`heli_sim_pkg.plant.model.HeliPlant.step` / ``advance`` (the ``heli_sim`` node and the
-in-process runner through :class:`heli_sim_pkg.simulator.Simulator`) call :func:`advance_kernel`,
+in-process runner through :class:`heli_sim_pkg.sim.simulator.Simulator`) call :func:`advance_kernel`,
 which integrates all the sub-steps of one state period in one compiled call.
 
 Bit-identical to the pure-Python plant it replaced (docs/plant.md, "Compiled kernel"): the same

@@ -10,7 +10,7 @@ import os
 
 import yaml
 
-from ..memo import FileMemo
+from ..common.memo import FileMemo
 
 #: Default parameter file (ALIGN E1 PLUS, paper Table 4 + our choices).
 DEFAULT_PARAMS_PATH = os.path.normpath(os.path.join(

@@ -33,15 +33,15 @@ from feso_smc_controller_pkg.core.gains import BOUND_TYPES
 from feso_smc_controller_pkg.loops import gain_path, loop_configs, loops_from_configs
 from trajectory_pkg.reference import reference_at, reference_rows
 
-from .aircraft.layer import resolve_params
-from .analysis.activity import activity_limits, command_activity
-from .aircraft.profile import Profile, load_profile
-from .memo import ValueMemo
-from .plant import check_envelope, load_params
-from .plant.ground import skid_clearance_m
-from .scenario import Scenario, load_scenario
-from .simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
-                        SimulationCrashed, SimulationDiverged, Simulator)
+from ..aircraft.layer import resolve_params
+from ..analysis.activity import activity_limits, command_activity
+from ..aircraft.profile import Profile, load_profile
+from ..common.memo import ValueMemo
+from ..plant import check_envelope, load_params
+from ..plant.ground import skid_clearance_m
+from ..world.scenario import Scenario, load_scenario
+from ..sim.simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
+                             SimulationCrashed, SimulationDiverged, Simulator)
 
 __all__ = ['RunResult', 'run_scenario', 'compute_metrics', 'DEFAULT_RATES', 'TEL_FIELDS']
 
@@ -225,7 +225,7 @@ def _rates(scenario, overrides):
 def resolve_rates(scenario, overrides=None):
     """The rates of a run (Hz): defaults, then the scenario's ``rates``, then ``overrides``.
 
-    Shared with the graph (``heli_sim_pkg.experiment``), so both run at the same rates.
+    Shared with the graph (``heli_sim_pkg.run.experiment``), so both run at the same rates.
     """
     return _rates(scenario, overrides)
 
@@ -238,7 +238,7 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
     Parameters
     ----------
     scenario : Scenario or str
-        A loaded scenario, or a name/path for :func:`heli_sim_pkg.scenario.load_scenario`.
+        A loaded scenario, or a name/path for :func:`heli_sim_pkg.world.scenario.load_scenario`.
     controller_type : str
         One of ``feso_smc_controller_pkg.core.gains.CONTROLLER_TYPES``.
     recorder : callable, optional
@@ -263,7 +263,7 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
         Sensor-noise seed (default: the scenario's ``seed``).
     loop : {'auto', 'compiled', 'python'}, optional
         Which implementation of the lockstep loop runs (``RunResult.loop`` says which did):
-        ``compiled`` (:mod:`heli_sim_pkg.closed_loop`, the whole run in one numba call; a
+        ``compiled`` (:mod:`heli_sim_pkg.run.closed_loop`, the whole run in one numba call; a
         ValueError says why when it cannot serve the run), ``python`` (the loop below, the
         graph's code path step by step), ``auto`` (compiled where it can, else Python: a
         recorder callback, a run that meets a bad input, or a run that touches the ground: the
@@ -525,7 +525,7 @@ def _sim_disturbance(d_key):
 
 
 def _compiled_loop(run):
-    """The lockstep loop as one compiled call (:mod:`heli_sim_pkg.closed_loop`); None when the
+    """The lockstep loop as one compiled call (:mod:`heli_sim_pkg.run.closed_loop`); None when the
     run meets a case that loop leaves to Python (the caller then runs :func:`_python_loop`)."""
     from . import closed_loop as CL
     r, sim, traj, sched, N = run.rates, run.sim, run.traj, run.sched, run.N
@@ -677,7 +677,7 @@ def _touches_ground(run, rec):
     return False
 
 
-#: Tables kept between runs (heli_sim_pkg.memo.ValueMemo): reference, disturbance, mass rows.
+#: Tables kept between runs (heli_sim_pkg.common.memo.ValueMemo): reference, disturbance, mass rows.
 _TABLES = ValueMemo(max_bytes=96 << 20)
 
 

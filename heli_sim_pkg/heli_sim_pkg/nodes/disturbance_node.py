@@ -1,6 +1,6 @@
 """Node ``disturbance``: plays a disturbance schedule on sim time, on /heli/disturbance.
 
-Thin shell around :class:`heli_sim_pkg.disturbances.DisturbanceSchedule`: for each
+Thin shell around :class:`heli_sim_pkg.world.disturbances.DisturbanceSchedule`: for each
 ``/heli/state`` (step k, stamp t_k) it publishes ``schedule.sample(t_k)`` stamped as the answer
 to that state (docs/graph.md). The schedule is a pure function of time and seed, so a run
 repeats exactly. Run heli_sim with ``wait_for_disturbance:=true`` in lockstep so every step
@@ -13,7 +13,7 @@ from heli_graph.convert import disturbance_msg
 from interfaces_pkg.msg import Disturbance, HeliState
 from rclpy.node import Node
 
-from .disturbances import DisturbanceSchedule, make_event
+from ..world.disturbances import DisturbanceSchedule, make_event
 
 
 def schedule_from_json(text, seed, duration_s):

@@ -1,7 +1,7 @@
 """rosbag2 bags of the simulation graph: topic table, typestore, sim-time stamps, a split writer.
 
 Pure core: rosbags, PyYAML and the standard library; no rclpy. The recorder node
-(:mod:`heli_sim_pkg.recorder_node`) wraps :class:`SplitBagWriter`; the offline analysis
+(:mod:`heli_sim_pkg.nodes.recorder_node`) wraps :class:`SplitBagWriter`; the offline analysis
 (:mod:`heli_sim_pkg.analysis`) reads the bags with :func:`make_typestore`.
 
 Bag layout (docs/analysis.md): ONE rosbag2 directory, several storage files

@@ -2,10 +2,10 @@
 
 ``scripts/run_demo.sh`` is this module's command line (after ``scripts/setup.sh``)::
 
-    python -m heli_sim_pkg.demo [--out DIR] [--quick] [--scenarios NAME_OR_FILE ...]
+    python -m heli_sim_pkg.campaign.demo [--out DIR] [--quick] [--scenarios NAME_OR_FILE ...]
                                 [--controllers smc feso_smc] [--campaigns SPEC ... | --no-campaign]
 
-For each scenario and controller, :func:`heli_sim_pkg.experiment.run` (lockstep) records one
+For each scenario and controller, :func:`heli_sim_pkg.run.experiment.run` (lockstep) records one
 bag under ``DIR/runs/<scenario>_<controller>/bag``; then per scenario
 :func:`heli_sim_pkg.analysis.analyze` writes metrics, overlaid figures and report.md into
 ``DIR/<scenario>/``; then :func:`heli_sim_pkg.analysis.paper_report.write_paper_report` writes
@@ -22,7 +22,7 @@ profile, gains ``optuna6``) and ``fair_comparison_realistic`` (realistic profile
 Each campaign's report is
 ``DIR/campaign/<spec>/report.md``; its summary table is copied into ``DIR/report.md``.
 
-Imports no rclpy itself; the nodes run as processes of :mod:`heli_sim_pkg.experiment`.
+Imports no rclpy itself; the nodes run as processes of :mod:`heli_sim_pkg.run.experiment`.
 """
 import argparse
 import json
@@ -34,7 +34,7 @@ import time
 
 from heli_graph import claim_domain_id
 
-from .scenario import ScenarioError, load_scenario
+from ..world.scenario import ScenarioError, load_scenario
 
 PAPER_SCENARIOS = ('paper_attitude_gust', 'paper_attitude_payload', 'paper_figure8')
 TUNED_SCENARIOS = ('tuned_attitude_gust', 'tuned_attitude_payload', 'tuned_figure8')
@@ -47,7 +47,7 @@ MARKER = '.heli_demo'
 
 
 def _workspace():
-    from .experiment import workspace
+    from ..run.experiment import workspace
     return workspace()
 
 
@@ -103,10 +103,10 @@ def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLE
         A scenario that does not load (ScenarioError names file and field), an unknown
         controller, an empty list, or a refused ``out_dir``.
     """
-    from .analysis import BagError, analyze
-    from .analysis.paper_report import (failed_run_result, run_result_from_bag,
-                                        write_paper_report)
-    from .experiment import CONTROLLERS, new_run_id, run
+    from ..analysis import BagError, analyze
+    from ..analysis.paper_report import (failed_run_result, run_result_from_bag,
+                                         write_paper_report)
+    from ..run.experiment import CONTROLLERS, new_run_id, run
     if not scenarios:
         raise ValueError('scenarios: give at least one scenario')
     if not controllers:
@@ -116,7 +116,7 @@ def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLE
             raise ValueError(f"controllers: {c!r} is not one of {', '.join(CONTROLLERS)}")
     loaded = [load_scenario(s) for s in scenarios]  # every scenario checked before any run
     if campaigns:
-        from .campaign import load_spec
+        from . import load_spec
         for name in campaigns:
             load_spec(name)  # every spec checked before any run (SpecError names the field)
     out = prepare_out_dir(out_dir)
@@ -186,7 +186,7 @@ def run_campaigns(out_dir, specs, echo=print, workers=None):
     flies what is missing. Returns ``[(name, report path or None, error or None)]``; a failed
     campaign is reported, not fatal.
     """
-    from .campaign import load_spec, run_campaign, write_report
+    from . import load_spec, run_campaign, write_report
     done = []
     for name in specs:
         spec = load_spec(name)
@@ -238,7 +238,7 @@ def rebuild_report(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CON
     ValueError
         No result.json for any of the given runs.
     """
-    from .analysis.paper_report import write_paper_report
+    from ..analysis.paper_report import write_paper_report
     out = pathlib.Path(out_dir)
     results = []
     for sc in scenarios:

@@ -39,8 +39,8 @@ from trajectory_pkg.trajectories import (TrajectorySpecError, make_trajectory,
                                          normalize_trajectory_spec)
 
 from heli_sim_pkg.aircraft.profile import ProfileError, load_profile
-from heli_sim_pkg.disturbances import (DisturbanceSchedule, DisturbanceSpecError, make_event,
-                                       normalize_event_spec)
+from heli_sim_pkg.world.disturbances import (DisturbanceSchedule, DisturbanceSpecError, make_event,
+                                             normalize_event_spec)
 
 __all__ = ['Scenario', 'InitialState', 'PlantOverrides', 'Ground', 'Rates', 'ScenarioError',
            'load_scenario', 'scenario_from_dict', 'list_scenarios', 'scenario_dir',
@@ -143,7 +143,7 @@ class Ground:
 
     @property
     def height_or_none(self):
-        """The height for :class:`~heli_sim_pkg.simulator.Simulator` (None: no ground)."""
+        """The height for :class:`~heli_sim_pkg.sim.simulator.Simulator` (None: no ground)."""
         return float(self.height_m) if self.enabled else None
 
 
@@ -320,7 +320,7 @@ def scenario_dir() -> Path:
     FileNotFoundError
         If neither exists.
     """
-    src = Path(__file__).resolve().parent.parent / 'scenarios'
+    src = Path(__file__).resolve().parents[2] / 'scenarios'
     if src.is_dir():
         return src
     try:

@@ -1,6 +1,6 @@
 """Node ``heli_sim``: the 6-DOF helicopter, stepped in lockstep with the controllers or in real time.
 
-A thin shell around :class:`heli_sim_pkg.simulator.Simulator` (docs/graph.md for the protocol):
+A thin shell around :class:`heli_sim_pkg.sim.simulator.Simulator` (docs/graph.md for the protocol):
 it turns parameters into a Simulator, RotorCommand/Disturbance messages into its intake calls, and
 its outputs into HeliState, Odometry and Clock messages.
 """
@@ -22,10 +22,10 @@ from sensor_msgs.msg import Imu
 from std_msgs.msg import String
 
 from . import ros_outputs
-from .aircraft.layer import resolve_params
-from .aircraft.profile import load_profile
-from .plant import DEFAULT_PARAMS_PATH, load_params
-from .simulator import SimulationCrashed, SimulationDiverged, Simulator
+from ..aircraft.layer import resolve_params
+from ..aircraft.profile import load_profile
+from ..plant import DEFAULT_PARAMS_PATH, load_params
+from ..sim.simulator import SimulationCrashed, SimulationDiverged, Simulator
 
 MODES = ('lockstep', 'realtime')
 NAME_WAIT_S = 5.0

@@ -1,6 +1,6 @@
 """The in-process runner's lockstep closed loop, compiled (numba): plant, both loops, records.
 
-:func:`heli_sim_pkg.inprocess.run_scenario` runs a lockstep step in this order (its module
+:func:`heli_sim_pkg.run.inprocess.run_scenario` runs a lockstep step in this order (its module
 docstring): state k -> reference -> disturbance -> position loop -> attitude loop -> command
 intake -> ``advance``. In Python that costs ~120 µs per state step, of which the compiled plant
 and control law are ~20; the rest is glue (dicts, named tuples, per-step checks). This module
@@ -13,7 +13,7 @@ runs the same step sequence for a whole run in one compiled call, on the same co
   ``attitude_step`` on the loops' own state rows (``PositionVelocityController._P/_S/...``);
 - around them, written out here, the bookkeeping of :class:`~feso_smc_controller_pkg.loops.
   PositionLoop` / ``AttitudeLoop`` (decimation and hold, the setpoint, the telemetry rows), of
-  :class:`~heli_sim_pkg.simulator.Simulator` (command checks, clip, counters, the envelope
+  :class:`~heli_sim_pkg.sim.simulator.Simulator` (command checks, clip, counters, the envelope
   flag) and of the aircraft layer's actuation (the command delay line, ``ServoBank.update``).
   The reference and the disturbance are sampled in Python beforehand (the trajectory and
   disturbance code itself) and handed over as tables; with sensors, the runner calls
@@ -55,7 +55,7 @@ from feso_smc_controller_pkg.core.kernel import (QS_COLLECTIVE, QS_OUT_VCMD0, QS
                                                  AS_LAT, AS_LON, AS_TAIL, AS_YAW_CONT, S_T_X1)
 from trajectory_pkg.reference import ROW_FIELDS
 
-from .plant import kernel as PK
+from ..plant import kernel as PK
 
 __all__ = ['closed_loop', 'FINISHED', 'ENVELOPE', 'FALLBACK', 'STEPPED', 'N_REF']
 
@@ -343,7 +343,7 @@ def _compile(py_func):
     try:
         return PK.njit(cache=True)(py_func)
     except RuntimeError as exc:
-        warnings.warn(f'heli_sim_pkg.closed_loop: numba cannot cache {py_func.__name__} ({exc}); '
+        warnings.warn(f'heli_sim_pkg.run.closed_loop: numba cannot cache {py_func.__name__} ({exc}); '
                       'it is compiled at each start', RuntimeWarning, stacklevel=2)
         return PK.njit(py_func)
 

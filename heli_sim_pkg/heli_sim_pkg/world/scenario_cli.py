@@ -2,21 +2,21 @@
 
 Usage::
 
-    python -m heli_sim_pkg.scenario_cli --list
-    python -m heli_sim_pkg.scenario_cli --validate FILE_OR_NAME   # exit 0, or 1 + error on stderr
-    python -m heli_sim_pkg.scenario_cli --dump FILE_OR_NAME       # resolved scenario as JSON
+    python -m heli_sim_pkg.world.scenario_cli --list
+    python -m heli_sim_pkg.world.scenario_cli --validate FILE_OR_NAME   # exit 0, or 1 + error on stderr
+    python -m heli_sim_pkg.world.scenario_cli --dump FILE_OR_NAME       # resolved scenario as JSON
 """
 
 import argparse
 import json
 import sys
 
-from heli_sim_pkg.scenario import ScenarioError, list_scenarios, load_scenario
+from heli_sim_pkg.world.scenario import ScenarioError, list_scenarios, load_scenario
 
 
 def main(argv=None) -> int:
     """Run the CLI; returns the exit code (0 ok, 1 invalid scenario, 2 usage error)."""
-    parser = argparse.ArgumentParser(prog='python -m heli_sim_pkg.scenario_cli',
+    parser = argparse.ArgumentParser(prog='python -m heli_sim_pkg.world.scenario_cli',
                                      description='List, validate and dump scenario files.')
     group = parser.add_mutually_exclusive_group(required=True)
     group.add_argument('--list', action='store_true', help='print each named scenario and its description')

@@ -1,6 +1,6 @@
 """The simulator's outputs in the ROS ecosystem's own dialect: /tf, /tf_static, /diagnostics.
 
-A thin publisher helper of :class:`heli_sim_pkg.heli_sim_node.HeliSimNode` (issue 27): the
+A thin publisher helper of :class:`heli_sim_pkg.nodes.heli_sim_node.HeliSimNode` (issue 27): the
 messages are built by :mod:`heli_graph.conventions` (no rclpy); this only declares the switch,
 makes the publishers and calls it. docs/graph.md ("The ecosystem's topics") for rates and frames.
 """

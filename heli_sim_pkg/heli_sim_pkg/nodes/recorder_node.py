@@ -1,6 +1,6 @@
 """Node ``recorder``: every graph topic, raw (serialized, never decoded), into one split bag.
 
-Thin shell around :class:`heli_sim_pkg.bag.SplitBagWriter`; the bag layout and the analysis
+Thin shell around :class:`heli_sim_pkg.recording.bag.SplitBagWriter`; the bag layout and the analysis
 are described in docs/analysis.md.
 
 Parameters
@@ -12,7 +12,7 @@ storage : str
 split_duration_s : float
     Sim-time length of one storage file (default 5.0).
 topics : string array
-    Topics to record (default: every topic of ``heli_sim_pkg.bag.GRAPH_TOPICS``; also accepted:
+    Topics to record (default: every topic of ``heli_sim_pkg.recording.bag.GRAPH_TOPICS``; also accepted:
     ``ECOSYSTEM_TOPICS``, /tf, /tf_static, /diagnostics, which a run records: docs/recording.md).
 flush_duration_s : float
     Sim time after which the open MCAP chunk / sqlite3 transaction is written to the file
@@ -30,7 +30,7 @@ closes the bag, logs the counts per topic and the time since the signal, and exi
 then exits 1 with every closed file listed and readable.
 
 Run: ``scripts/start_recorder.sh --ros-args -p output:=/tmp/run1`` or
-``python -m heli_sim_pkg.recorder_node --ros-args -p output:=/tmp/run1``.
+``python -m heli_sim_pkg.nodes.recorder_node --ros-args -p output:=/tmp/run1``.
 """
 
 import collections
@@ -57,8 +57,8 @@ from rclpy.node import Node  # noqa: E402
 from rclpy.qos import DurabilityPolicy, QoSPolicyKind, QoSProfile  # noqa: E402
 from rclpy.signals import SignalHandlerOptions  # noqa: E402
 
-from heli_sim_pkg.bag import (BagWriteError, GRAPH_TOPICS, RECORDED_TOPICS, SimStamper,  # noqa: E402
-                              SplitBagWriter)
+from heli_sim_pkg.recording.bag import (BagWriteError, GRAPH_TOPICS, RECORDED_TOPICS, SimStamper,  # noqa: E402
+                                        SplitBagWriter)
 
 DRAIN_MAX_S = 0.5
 """After a stop signal the recorder takes what is already queued for at most this long (wall)."""

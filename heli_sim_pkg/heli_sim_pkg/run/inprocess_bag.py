@@ -1,4 +1,4 @@
-"""Record an in-process run (heli_sim_pkg.inprocess) to a rosbag2 bag with the graph's topics.
+"""Record an in-process run (heli_sim_pkg.run.inprocess) to a rosbag2 bag with the graph's topics.
 
 The messages are built with the same conversions the nodes use (``heli_graph.convert``) and
 stamped as the graph stamps them (every answer carries the state's stamp and step), so
@@ -23,17 +23,17 @@ from rclpy.serialization import serialize_message
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import String
 
-from .bag import RECORDED_TOPICS, SplitBagWriter
+from ..recording.bag import RECORDED_TOPICS, SplitBagWriter
 
 
 class InProcessBagRecorder:
-    """``recorder`` callback of :func:`heli_sim_pkg.inprocess.run_scenario` writing a bag.
+    """``recorder`` callback of :func:`heli_sim_pkg.run.inprocess.run_scenario` writing a bag.
 
     Parameters
     ----------
     bag_dir : str or Path
         New bag directory.
-    scenario : heli_sim_pkg.scenario.Scenario
+    scenario : heli_sim_pkg.world.scenario.Scenario
     controller_type : str
     rates : dict
         The run's rates (``inprocess.resolve_rates``), for ``/heli/run_info``.
@@ -100,7 +100,7 @@ class InProcessBagRecorder:
             convert.observer_state_msg(self.controller_type, att_tel, 0), state))
 
     def close(self, result):
-        from .plant.ground import crash_reason
+        from ..plant.ground import crash_reason
         """Write the final ``/heli/sim_status`` from the RunResult and close the bag."""
         status = {'node': 'inprocess', 'mode': 'inprocess', 'step': len(result.t_s) - 1,
                   'sim_time_s': float(result.t_s[-1]), 'wall_time_s': result.wall_time_s,
@@ -123,7 +123,7 @@ def run_to_bag(scenario, controller_type, bag_dir, storage='mcap', run_id='', **
     ``run_id`` tags the messages as a graph run with that id does.
     """
     from .inprocess import resolve_rates, run_scenario
-    from .scenario import Scenario, load_scenario
+    from ..world.scenario import Scenario, load_scenario
 
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)

@@ -28,9 +28,9 @@ Rules (docs/graph.md, docs/plant.md):
 """
 import math
 
-from .aircraft.layer import NAN3, AircraftLayer, is_ideal
-from .plant import HeliPlant, check_envelope, clip_inputs, plant_outputs, trim_hover
-from .plant.ground import crash_reason, ground_contact, skid_clearance_m
+from ..aircraft.layer import NAN3, AircraftLayer, is_ideal
+from ..plant import HeliPlant, check_envelope, clip_inputs, plant_outputs, trim_hover
+from ..plant.ground import crash_reason, ground_contact, skid_clearance_m
 
 ZERO3 = (0.0, 0.0, 0.0)
 

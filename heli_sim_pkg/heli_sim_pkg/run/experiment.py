@@ -25,9 +25,9 @@ import yaml
 
 from feso_smc_controller_pkg.core.gains import CONTROLLER_TYPES
 
-from .bag import RECORDED_TOPICS
+from ..recording.bag import RECORDED_TOPICS
 from .inprocess import resolve_rates
-from .scenario import ScenarioError, list_scenarios, load_scenario
+from ..world.scenario import ScenarioError, list_scenarios, load_scenario
 
 CONTROLLERS = CONTROLLER_TYPES
 MODES = ('lockstep', 'realtime')
@@ -61,13 +61,13 @@ NODES = ('recorder', 'trajectory', 'disturbance', 'attitude_controller', 'positi
          'heli_sim')
 # Lockstep's default layout (--separate: a process per node): the answering nodes in two
 # processes, each node still its own node with its topics and parameters
-# (heli_sim_pkg.composed_node; docs/graph.md, "Composition")
+# (heli_sim_pkg.nodes.composed_node; docs/graph.md, "Composition")
 COMPOSED = {'environment': ('trajectory', 'disturbance'),
             'flight_computer': ('attitude_controller', 'position_controller')}
 
 
 def workspace():
-    return pathlib.Path(os.environ.get('HELI_WS') or pathlib.Path(__file__).resolve().parents[2])
+    return pathlib.Path(os.environ.get('HELI_WS') or pathlib.Path(__file__).resolve().parents[3])
 
 
 def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', storage='mcap',
@@ -523,12 +523,12 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
     """Check the run's bag against the steps the simulator flew (its final status); print the result.
 
     Every per-step topic of the simulator must hold every step 0 .. the final ``step``; the other
-    recorded topics must have no silence longer than :data:`heli_sim_pkg.bag.GAP_MIN_S` or 5 of
-    their periods (:func:`heli_sim_pkg.bag.topic_coverage`). Returns True (complete), False (an
+    recorded topics must have no silence longer than :data:`heli_sim_pkg.recording.bag.GAP_MIN_S` or 5 of
+    their periods (:func:`heli_sim_pkg.recording.bag.topic_coverage`). Returns True (complete), False (an
     error was printed, naming each incomplete topic and its sim-time gaps) or None (nothing to
     check: no bag, or no final status in ``OUT/logs/heli_sim.log``, which is said).
     """
-    from .bag import bag_stamps, topic_coverage
+    from ..recording.bag import bag_stamps, topic_coverage
     out_dir = pathlib.Path(out_dir)
     bag = out_dir / 'bag'
     if not (bag / 'metadata.yaml').exists():
@@ -556,7 +556,7 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
         echo(f'{prog}: bag complete: every recorded topic covers the {cov["steps"]} steps flown '
              f'({sum(c["messages"] for c in cov["topics"].values())} messages checked)')
         return True
-    from .bag import STEP_TOPICS
+    from ..recording.bag import STEP_TOPICS
     if mode == 'realtime' and not any(cov['topics'][t]['gaps_s'] for t in STEP_TOPICS
                                       if t in cov['topics']):
         # every state recorded: the recorder kept up (its queues would have lost states too);
@@ -572,7 +572,7 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
          'docs/recording.md, "Coverage check"):')
     for line in cov['problems']:
         echo(f'  {line}')
-    from .bag import unfinished_splits
+    from ..recording.bag import unfinished_splits
     if unfinished_splits(bag):
         echo(f'{prog}: the recorder did not finish its last split (killed?): '
              f'scripts/recover_bag.py {bag} recovers what it had written out')
