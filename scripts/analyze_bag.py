@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Analyse one or several bags of the graph: metrics.json, figures (PNG), report.md.
+"""Analyse one or several bags of the graph: metrics.json, figures (PNG), report.md
+(the command line of heli_sim_pkg.analysis.cli).
 
     . scripts/env.sh
     python scripts/analyze_bag.py BAG [BAG...] --out DIR [--scenario NAME_OR_FILE]
@@ -11,7 +12,6 @@ variation per second, steps at a travel or rate limit, power above 10 Hz), and a
 ``--scenario`` is used only for bags without /heli/run_info (e.g. ``ros2 bag record`` of a
 partial graph). Exit status 2 with the error message on a bad bag. See docs/analysis.md.
 """
-import argparse
 import pathlib
 import sys
 
@@ -22,24 +22,7 @@ except ImportError:  # not sourced: fall back to the source tree
     sys.path[:0] = [str(_ws / p) for p in ('heli_sim_pkg', 'trajectory_pkg',
                                            'feso_smc_controller_pkg')]
 
-from heli_sim_pkg.analysis import BagError, analyze  # noqa: E402
-
-
-def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
-    parser.add_argument('bags', nargs='+', help='rosbag2 bag directories')
-    parser.add_argument('--out', required=True, help='output directory')
-    parser.add_argument('--scenario', help='scenario name or YAML file (bags without run_info)')
-    args = parser.parse_args(argv)
-    try:
-        result = analyze(args.bags, args.out, scenario=args.scenario)
-    except (BagError, ValueError) as exc:
-        print(f'analyze_bag: {exc}', file=sys.stderr)
-        return 2
-    print(f'analyze_bag: {len(result["metrics"])} run(s) -> {result["report"]} '
-          f'({len(result["figures"])} figures)')
-    return 0
-
+from heli_sim_pkg.analysis.cli import main  # noqa: E402
 
 if __name__ == '__main__':
     sys.exit(main())

@@ -5,7 +5,7 @@
     python scripts/run_inprocess.py --scenario my.yaml --controller smc --json out.json
     python scripts/run_inprocess.py --scenario paper_figure8 --controller smc --bag /tmp/run1/bag
 
-Metrics (heli_sim_pkg.run.inprocess.compute_metrics): per window and axis, max |error|, RMS,
+Metrics (heli_sim_pkg.analysis.tracking.window_stats, the one metrics engine): per window and axis, max |error|, RMS,
 peak-to-peak and drift; attitude error = state Euler - setpoint of the same step (yaw wrapped,
 deg), position error = state position - reference (m).
 """

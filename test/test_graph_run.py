@@ -406,3 +406,62 @@ def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env
     code, text = finish(start_run(env, short_scenario, tmp_path / 'never', extra=('--mode', 'realtime')))
     assert code == 2 and 'HELI_REALTIME_PRIORITY: must be one of fifo, nice, none' in text, text
     assert not (tmp_path / 'never').exists(), 'something was started or written'
+
+
+def test_one_metrics_engine_a_graph_bag_and_the_in_process_run_give_the_same_metrics(ros_env, tmp_path):
+    """A 1.2-s trajectory scenario (position and attitude errors, yaw near 180 deg, a window
+    starting mid-run) through the lockstep graph, analysed by the driver in process (no call
+    into scripts/): the bag's metrics (bag_tracking_stats, and metrics.json's max/RMS) equal the
+    same scenario's in-process RunResult.metrics bit for bit, the command activity too.
+    Tolerance 0 on one machine: the graph's states equal the in-process run's bit for bit (the
+    test above), the bag keeps the float64 values, time is integer ns * 1e-9 on both sides and one
+    engine computes both; another CPU may differ in the last ulp of the run itself, not here."""
+    from heli_sim_pkg.analysis import bag_tracking_stats, load_run
+    from heli_sim_pkg.run.inprocess import run_scenario
+    doc = {'name': 'graph_metrics', 'description': 'graph test: one metrics engine',
+           'duration_s': 1.2, 'mode': 'trajectory',
+           'trajectory': {'type': 'figure8_climb', 'size_x_m': 40.0, 'size_y_m': 20.0,
+                          'period_s': 40.0, 'climb_rate_m_s': 0.3, 'ramp_s': 0.5,
+                          'yaw_mode': 'fixed', 'yaw_deg': 179.0},
+           'disturbances': [{'type': 'pulse', 'start_s': 0.3, 'width_s': 0.4, 'moment_nm': 10.0,
+                             'axes': ['x', 'y', 'z']}],
+           'initial_state': {'position_ned': [0.0, 0.0, -10.0], 'yaw_deg': 179.0},
+           'gains': 'tuned6', 'seed': 0, 'windows': {'disturbance': [0.3, 1.05]}}
+    scenario = tmp_path / 'graph_metrics.yaml'
+    scenario.write_text(yaml.safe_dump(doc))
+    proc = subprocess.Popen(['bash', str(RUN), '--scenario', str(scenario), '--controller',
+                             'feso_smc', '--out', str(tmp_path / 'g'), '--run-id', RUN_ID],
+                            env=ros_env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, start_new_session=True)
+    code, out = finish(proc)
+    assert code == 0, out
+    assert 'analyze_bag: 1 run(s) ->' in out and 'metrics and figures in' in out, out
+    result = run_scenario(str(scenario), 'feso_smc')
+    assert result.diverged is None and 'position_m' in result.metrics['evaluation']
+    run = load_run(tmp_path / 'g' / 'bag')
+    same(bag_tracking_stats(run), result.metrics)
+    metrics = json.loads((tmp_path / 'g' / 'analysis' / 'metrics.json').read_text())
+    same(metrics['command_activity'], json.loads(json.dumps(result.command_activity)))
+    for win, got in (('evaluation', metrics), ('disturbance', metrics['windows']['disturbance'])):
+        for key, err, stat in (('attitude_max_abs_error_deg', 'attitude_deg', 'max_abs'),
+                               ('attitude_rms_error_deg', 'attitude_deg', 'rms'),
+                               ('position_max_abs_error_m', 'position_m', 'max_abs'),
+                               ('position_rms_error_m', 'position_m', 'rms')):
+            assert got[key] == {ax: v[stat] for ax, v in result.metrics[win][err].items()}, (win, key)
+
+
+def same(a, b, path=''):
+    """a == b for nested dicts of floats, NaN (and JSON's null) equal to NaN; the path of the
+    first difference in the assertion."""
+    def nan(x):
+        return x is None or (isinstance(x, float) and math.isnan(x))
+    if isinstance(a, dict) and isinstance(b, dict):
+        assert sorted(a) == sorted(b), (path, sorted(a), sorted(b))
+        for k in a:
+            same(a[k], b[k], f'{path}.{k}')
+    elif isinstance(a, (list, tuple)) and isinstance(b, (list, tuple)):
+        assert len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            same(x, y, f'{path}[{i}]')
+    elif not (nan(a) and nan(b)):
+        assert a == b, (path, a, b)

@@ -18,7 +18,8 @@ _EXPORTS = {
     'coverage': ('coverage_metrics', 'coverage_report_lines'),
     'metrics': ('compute_metrics', 'attitude_errors_deg', 'position_errors_m', 'wrap_deg',
                 'bag_activity_limits', 'run_command_activity', 'estimation_errors',
-                'estimation_metrics'),
+                'estimation_metrics', 'bag_tracking_stats'),
+    'tracking': ('tracking_errors', 'window_stats'),
     'figures': ('plot_runs', 'write_report', 'event_marks', 'run_labels'),
     'activity': ('CHANNELS', 'command_activity', 'activity_limits', 'travel_limits'),
 }

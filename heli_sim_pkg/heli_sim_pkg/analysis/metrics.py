@@ -1,9 +1,13 @@
-"""Error metrics of a run over the scenario's evaluation span and named windows.
+"""Metrics of a bag (metrics.json), computed by the one metrics engine (:mod:`.tracking`).
 
 Definitions (docs/analysis.md): for each state step k with sim time t_k in [start_s, end_s):
 attitude error e_k = state Euler angle(k) - attitude setpoint answering k (yaw wrapped to
-[-180, 180) deg); position error = state position(k) - reference position answering k (NED, m).
-max_abs = max |e_k|, rms = sqrt(mean e_k^2) over the steps that have both.
+[-pi, pi) rad, then in deg); position error = state position(k) - reference position answering k
+(NED, m). A step counts when its three axes are finite. max_abs = max |e_k|, rms = sqrt(mean
+e_k^2) (:func:`~heli_sim_pkg.analysis.tracking.window_stats`, which the in-process runner calls
+on its own arrays). Time is the state's stamp in integer nanoseconds times 1e-9, as the runner's
+``k * step_ns * 1e-9``, so a run and its bag select the same steps: a test computes a lockstep
+graph run's metrics from its bag and the same run's in process and finds them equal.
 Command activity (effort) of /heli/rotor_cmd: :mod:`heli_sim_pkg.analysis.activity`.
 Estimation error: /heli/state_estimate(k) - /heli/state(k) per axis, when the bag has it.
 """
@@ -18,8 +22,10 @@ import numpy as np
 from heli_sim_pkg.analysis.activity import (ActivityLimitsError, activity_limits,
                                             command_activity, travel_limits)
 from heli_sim_pkg.analysis.run import BagError, Run, align
+from heli_sim_pkg.analysis.tracking import tracking_errors, window_stats, wrap_pi  # noqa: F401
 
-__all__ = ['compute_metrics', 'attitude_errors_deg', 'position_errors_m', 'wrap_deg',
+__all__ = ['compute_metrics', 'bag_tracking_stats',
+           'attitude_errors_deg', 'position_errors_m', 'wrap_deg',
            'ERROR_KEYS', 'STATUS_COUNTERS', 'ESTIMATION_GROUPS', 'estimation_errors',
            'commands_of', 'bag_activity_limits', 'run_command_activity', 'estimation_metrics',
            'estimate_is_truth']
@@ -47,17 +53,39 @@ def wrap_deg(angle_deg):
     return (np.asarray(angle_deg) + 180.0) % 360.0 - 180.0
 
 
+def _bag_errors(run: Run):
+    """:func:`tracking_errors` of a bag's steps: (t_s, errors); position errors only where the
+    step has a position reference (NaN rows elsewhere), none when no step has one."""
+    st = run.state
+    sp = align(run.setpoint, st['step'])
+    euler = np.column_stack([st[a] for a in _ATT])
+    setp = np.column_stack([sp[a] for a in _ATT])
+    pos = ref_pos = None
+    if run.reference is not None:
+        ref = align(run.reference, st['step'])
+        valid = ref['attitude_mode'] == 0.0  # NaN (missing) and 1 (attitude mode) are excluded
+        if valid.any():
+            pos = np.column_stack([st[a] for a in _POS])
+            ref_pos = np.column_stack([np.where(valid, ref[a], np.nan) for a in _POS])
+    return st['t_s'], tracking_errors(euler, setp, pos, ref_pos)
+
+
+def bag_tracking_stats(run: Run, samples=False) -> dict:
+    """:func:`window_stats` of a bag over the evaluation span and every scenario window: the
+    form of ``RunResult.metrics`` (``{'evaluation': ..., window: ...}``)."""
+    t, errors = _bag_errors(run)
+    windows = {'evaluation': tuple(run.scenario['evaluation']), **run.scenario['windows']}
+    return window_stats(t, errors, windows, samples=samples)
+
+
 def attitude_errors_deg(run: Run) -> Optional[Dict[str, np.ndarray]]:
     """``{'t_s', 'roll', 'pitch', 'yaw'}`` state minus setpoint per state step, deg (NaN where
-    the step has no setpoint); None without /heli/attitude_setpoint."""
+    the step has no setpoint; :func:`tracking_errors`); None without /heli/attitude_setpoint."""
     if run.setpoint is None:
         return None
-    sp = align(run.setpoint, run.state['step'])
-    out = {'t_s': run.state['t_s']}
-    for ax in _ATT:
-        out[ax] = np.degrees(run.state[ax] - sp[ax])
-    out['yaw'] = wrap_deg(out['yaw'])
-    return out
+    t, errors = _bag_errors(run)
+    att = errors['attitude_deg'][0]
+    return {'t_s': t, **{ax: att[:, i] for i, ax in enumerate(_ATT)}}
 
 
 def position_errors_m(run: Run) -> Optional[Dict[str, np.ndarray]]:
@@ -66,37 +94,34 @@ def position_errors_m(run: Run) -> Optional[Dict[str, np.ndarray]]:
     position reference."""
     if run.reference is None:
         return None
-    ref = align(run.reference, run.state['step'])
+    st = run.state
+    ref = align(run.reference, st['step'])
     valid = ref['attitude_mode'] == 0.0  # NaN (missing) and 1 (attitude mode) are excluded
     if not valid.any():
         return None
-    out = {'t_s': run.state['t_s']}
+    out = {'t_s': st['t_s']}
     for ax in _POS:
-        out[ax] = np.where(valid, run.state[ax] - ref[ax], np.nan)
+        out[ax] = np.where(valid, st[ax] - ref[ax], np.nan)
     return out
 
 
-def _stats(err: Optional[dict], axes, start_s, end_s):
-    if err is None:
-        return None, None, 0
-    mask = (err['t_s'] >= start_s) & (err['t_s'] < end_s)
-    mx, rms, n = {}, {}, 0
-    for ax in axes:
-        e = err[ax][mask]
-        e = e[np.isfinite(e)]
-        n = max(n, len(e))
-        mx[ax] = float(np.max(np.abs(e))) if len(e) else None
-        rms[ax] = float(math.sqrt(np.mean(e ** 2))) if len(e) else None
-    return mx, rms, n
+def _none_if_nan(x):
+    return None if math.isnan(x) else x
 
 
-def _span(att, pos, start_s, end_s) -> dict:
-    amax, arms, na = _stats(att, _ATT, start_s, end_s)
-    pmax, prms, npos = _stats(pos, _POS, start_s, end_s)
-    return {'start_s': start_s, 'end_s': end_s,
-            'attitude_max_abs_error_deg': amax, 'attitude_rms_error_deg': arms,
-            'position_max_abs_error_m': pmax, 'position_rms_error_m': prms,
-            'attitude_samples': na, 'position_samples': npos}
+def _span(stats) -> dict:
+    """metrics.json's error keys of one window of :func:`bag_tracking_stats` (``samples=True``):
+    max_abs and rms per axis (None without a step) and the sample counts."""
+    att, pos = stats['attitude_deg'], stats.get('position_m')
+
+    def per_axis(st, axes, what):
+        return None if st is None else {a: _none_if_nan(st[a][what]) for a in axes}
+
+    return {'attitude_max_abs_error_deg': per_axis(att, _ATT, 'max_abs'),
+            'attitude_rms_error_deg': per_axis(att, _ATT, 'rms'),
+            'position_max_abs_error_m': per_axis(pos, _POS, 'max_abs'),
+            'position_rms_error_m': per_axis(pos, _POS, 'rms'),
+            'attitude_samples': att['samples'], 'position_samples': 0 if pos is None else pos['samples']}
 
 
 def estimation_errors(run: Run) -> Optional[Dict[str, dict]]:
@@ -259,8 +284,7 @@ def compute_metrics(run: Run, limits=None) -> dict:
     if run.reference is None and run.scenario.get('mode') != 'attitude':
         raise BagError(run.path, 'missing: position metrics need it (only an attitude-only '
                                  'scenario may lack it)', '/heli/reference')
-    att = attitude_errors_deg(run)
-    pos = position_errors_m(run)
+    stats = bag_tracking_stats(run, samples=True)
     status = run.sim_status or {}
     t_last = float(run.state['t_s'][-1])
     ev = run.scenario['evaluation']
@@ -274,12 +298,11 @@ def compute_metrics(run: Run, limits=None) -> dict:
         'realtime_factor': status.get('realtime_factor'),
         'steps': int(status['step']) if 'step' in status else int(run.state['step'][-1]),
     }
-    span = _span(att, pos, ev[0], ev[1])
-    out['evaluation'] = [span.pop('start_s'), span.pop('end_s')]
-    out.update(span)
+    out['evaluation'] = [ev[0], ev[1]]
+    out.update(_span(stats['evaluation']))
     out['windows'] = {}
     for name, (start, end) in run.scenario['windows'].items():
-        out['windows'][name] = _span(att, pos, start, end)
+        out['windows'][name] = {'start_s': start, 'end_s': end, **_span(stats[name])}
     for key in STATUS_COUNTERS:
         out[key] = status.get(key) if run.sim_status is not None else None
     out['command_activity'] = run_command_activity(run, limits)

@@ -144,7 +144,7 @@ def align(table: Table, steps: np.ndarray) -> Table:
 
 
 def _stamp_s(t) -> float:
-    return t.sec + t.nanosec * 1e-9
+    return (t.sec * 1_000_000_000 + t.nanosec) * 1e-9   # integer ns, as the runner's k * step_ns * 1e-9
 
 
 def _dedupe(rows: list, key='step') -> Table:

@@ -916,7 +916,7 @@ def main(argv=None):
     ap.add_argument('--mode', choices=MODES, default='lockstep')
     ap.add_argument('--out', help='output directory (default results/<scenario>_<controller>_<mode>)')
     ap.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
-    ap.add_argument('--no-analysis', action='store_true', help='do not run analyze_bag.py on the bag')
+    ap.add_argument('--no-analysis', action='store_true', help='do not analyse the bag (metrics, figures, report)')
     ap.add_argument('--background', action='store_true',
                     help='start the graph and return (scripts/start_graph.sh); no analysis')
     ap.add_argument('--duration', type=float, help='with --background: sim duration, s (0: until stopped)')
@@ -984,9 +984,8 @@ def main(argv=None):
         print(f'run_experiment: {exc}', file=sys.stderr)
         return 2
     if status == 0 and not opts.no_analysis:
-        analysis = [sys.executable, str(workspace() / 'scripts' / 'analyze_bag.py'),
-                    str(pathlib.Path(out) / 'bag'), '--out', str(pathlib.Path(out) / 'analysis')]
-        status = subprocess.call(analysis)
+        from ..analysis.cli import analyze_to    # in process: no call into the source tree
+        status = analyze_to([str(pathlib.Path(out) / 'bag')], str(pathlib.Path(out) / 'analysis'))
         if status == 0:
             print(f'run_experiment: metrics and figures in {pathlib.Path(out) / "analysis"}')
     return status

@@ -35,6 +35,7 @@ from trajectory_pkg.reference import reference_at, reference_rows
 
 from ..aircraft.layer import resolve_params
 from ..analysis.activity import activity_limits, command_activity
+from ..analysis.tracking import tracking_errors, window_stats
 from ..aircraft.profile import Profile, load_profile
 from ..common.memo import ValueMemo
 from ..plant import check_envelope, load_params
@@ -43,7 +44,7 @@ from ..world.scenario import Scenario, load_scenario
 from ..sim.simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
                              SimulationCrashed, SimulationDiverged, Simulator)
 
-__all__ = ['RunResult', 'run_scenario', 'compute_metrics', 'DEFAULT_RATES', 'TEL_FIELDS']
+__all__ = ['RunResult', 'run_scenario', 'DEFAULT_RATES', 'TEL_FIELDS']
 
 LOOPS = ('auto', 'compiled', 'python')
 DEFAULT_RATES = {'state_rate_hz': 200.0, 'physics_rate_hz': 1000.0, 'attitude_rate_hz': 200.0,
@@ -80,7 +81,10 @@ class RunResult:
     telemetry : dict
         channel name -> ndarray (N, len(TEL_FIELDS)).
     metrics : dict
-        See :func:`compute_metrics`.
+        window -> error -> axis -> {max_abs, rms, ptp, drift}: the one metrics engine's
+        :func:`heli_sim_pkg.analysis.tracking.window_stats` of
+        :func:`~heli_sim_pkg.analysis.tracking.tracking_errors` (a bag of the run gives the same,
+        :func:`~heli_sim_pkg.analysis.metrics.bag_tracking_stats`).
     wall_time_s, real_time_factor : float
         Wall time of the closed loop (s) and simulated s per wall s.
     cpu_time_s : float
@@ -148,60 +152,6 @@ def _rows_array(rows, width):
     np.array on a list of tuples, the same values)."""
     return np.fromiter(itertools.chain.from_iterable(rows), dtype=float,
                        count=len(rows) * width).reshape(-1, width)
-
-
-def _wrap(a):
-    return (a + np.pi) % (2.0 * np.pi) - np.pi
-
-
-def _stats(err, mask, axes):
-    out = {}
-    if not mask.any():
-        return {a: {'max_abs': float('nan'), 'rms': float('nan'), 'ptp': float('nan')} for a in axes}
-    e = err[mask]
-    for i, a in enumerate(axes):
-        x = e[:, i]
-        out[a] = {'max_abs': float(np.max(np.abs(x))), 'rms': float(np.sqrt(np.mean(x * x))),
-                  'ptp': float(np.ptp(x))}
-    return out
-
-
-def compute_metrics(t_s, errors, windows, drift_span_s=1.0):
-    """Max abs, RMS, peak-to-peak and drift per axis, per window.
-
-    Parameters
-    ----------
-    t_s : ndarray (N,)
-    errors : dict
-        name -> (ndarray (N, 3), axis names); rows with NaN are ignored.
-    windows : dict
-        name -> (start_s, end_s), half-open [start, end).
-    drift_span_s : float
-        ``drift`` = mean error over the window's last ``drift_span_s`` minus the mean over
-        the ``drift_span_s`` before the window (0 if the window starts at 0).
-
-    Returns
-    -------
-    dict
-        window -> error name -> axis -> {max_abs, rms, ptp, drift}.
-    """
-    out = {}
-    for wname, (a, b) in windows.items():
-        w = {}
-        for ename, (err, axes) in errors.items():
-            valid = np.all(np.isfinite(err), axis=1)
-            mask = valid & (t_s >= a) & (t_s < b)
-            st = _stats(err, mask, axes)
-            last = valid & (t_s >= b - drift_span_s) & (t_s < b)
-            before = valid & (t_s >= a - drift_span_s) & (t_s < a)
-            for i, ax in enumerate(axes):
-                if last.any() and before.any():
-                    st[ax]['drift'] = float(np.mean(err[last, i]) - np.mean(err[before, i]))
-                else:
-                    st[ax]['drift'] = float('nan')
-            w[ename] = st
-        out[wname] = w
-    return out
 
 
 def _rates(scenario, overrides):
@@ -737,16 +687,14 @@ def _result(run, rec, scenario, controller_type, duration_s):
                     estimate={'position_ned_m': E[:, 0:3], 'velocity_ned_m_s': E[:, 3:6],
                               'euler_rad': E[:, 6:9], 'body_rates_rad_s': E[:, 9:12]},
                     loop=rec.loop, crashed=rec.crashed)
-    att_err = res.euler_rad - res.setpoint[:, :3]
-    att_err[:, 2] = _wrap(att_err[:, 2])
-    errors = {'attitude_deg': (np.degrees(att_err), AXES_ATT)}
-    if not attitude_mode:
-        errors['position_m'] = (res.position_ned_m - res.reference_position_ned_m, AXES_POS)
+    errors = tracking_errors(res.euler_rad, res.setpoint[:, :3],
+                             None if attitude_mode else res.position_ned_m,
+                             None if attitude_mode else res.reference_position_ned_m)
     windows = {k: (float(a), float(b)) for k, (a, b) in scenario.windows.items()}
     if duration_s is not None:
         windows = {k: (a, min(b, dur + 1e-9)) for k, (a, b) in windows.items() if a < dur}
     res.cpu_time_s = rec.cpu_s
-    res.metrics = compute_metrics(res.t_s, errors, windows)
+    res.metrics = window_stats(res.t_s, errors, windows)
     lower, upper, rate, source = activity_limits(params, profile, with_source=True)
     res.command_activity = command_activity(res.t_s, res.command, lower, upper, rate, windows,
                                             rate_limit_source=source)
