@@ -38,6 +38,7 @@ from typing import Any, List, Mapping, NamedTuple, Optional, Tuple, Union
 
 import yaml
 
+from ..common.errors import ValidationError
 from ..common.memo import FileMemo
 
 __all__ = ['ProfileError', 'ServoSpec', 'NoiseSpec', 'ImuSpec', 'GnssSpec', 'AltimeterSpec',
@@ -54,24 +55,9 @@ _NAME_RE = re.compile(r'^[a-z0-9][a-z0-9_]*$')
 _MS = 'probably milliseconds given as seconds'
 
 
-class ProfileError(ValueError):
-    """A profile is invalid.
-
-    Attributes
-    ----------
-    file : str
-        The file (or ``<dict>`` source) being loaded.
-    field : str
-        Field path, e.g. ``servos.tail.speed_s_per_60deg`` ('' for the file as a whole).
-    reason : str
-        What is wrong.
-    """
-
-    def __init__(self, file: str, field: str, reason: str):
-        self.file = str(file)
-        self.field = field
-        self.reason = reason
-        super().__init__(f'{file}: {field}: {reason}' if field else f'{file}: {reason}')
+class ProfileError(ValidationError):
+    """A profile is invalid (``file``, ``field``, ``reason``: :class:`ValidationError`; ``file``
+    is the file or ``<dict>`` source, ``field`` e.g. ``servos.tail.speed_s_per_60deg``)."""
 
 
 # --------------------------------------------------------------------------------------

@@ -49,6 +49,8 @@ from typing import Any, Dict, List, Mapping, Optional, Tuple
 import numpy as np
 import yaml
 
+from ..common.errors import ValidationError
+
 __all__ = ['SpecError', 'CampaignSpec', 'Run', 'Randomization', 'load_spec', 'spec_from_dict',
            'list_specs', 'spec_dir', 'DISTRIBUTIONS', 'apply_target', 'resolve_target']
 
@@ -69,17 +71,9 @@ _NAME_RE = re.compile(r'^[a-z0-9][a-z0-9_]*$')
 _TARGET_RE = re.compile(r'^[A-Za-z_][A-Za-z0-9_]*$|^\[(\d+|type=[a-z0-9_]+)\]$')
 
 
-class SpecError(ValueError):
-    """A campaign (or training-set) spec is invalid: ``<file>: <field>: <reason>``.
-
-    Attributes
-    ----------
-    file, field, reason : str
-    """
-
-    def __init__(self, file, field, reason):
-        self.file, self.field, self.reason = str(file), str(field), str(reason)
-        super().__init__(f'{file}: {field}: {reason}' if field else f'{file}: {reason}')
+class SpecError(ValidationError):
+    """A campaign (or training-set) spec is invalid: ``<file>: <field>: <reason>``
+    (:class:`ValidationError`)."""
 
 
 @dataclass(frozen=True)

@@ -1,1 +1,2 @@
-"""What every layer of heli_sim_pkg may use: the caches (``memo``). Imports nothing above it."""
+"""What every layer of heli_sim_pkg may use: the caches (``memo``) and the one validation error
+(``errors.ValidationError``). Imports nothing of the package."""

@@ -39,6 +39,7 @@ from trajectory_pkg.trajectories import (TrajectorySpecError, make_trajectory,
                                          normalize_trajectory_spec)
 
 from heli_sim_pkg.aircraft.profile import ProfileError, load_profile
+from heli_sim_pkg.common.errors import ValidationError
 from heli_sim_pkg.world.disturbances import (DisturbanceSchedule, DisturbanceSpecError, make_event,
                                              normalize_event_spec)
 
@@ -83,24 +84,9 @@ _RATE_FIELDS = ('state_rate_hz', 'attitude_rate_hz', 'position_rate_hz', 'physic
 _NAME_RE = re.compile(r'^[a-z0-9][a-z0-9_]*$')
 
 
-class ScenarioError(ValueError):
-    """A scenario file is invalid.
-
-    Attributes
-    ----------
-    file : str
-        The file (or name) being loaded.
-    field : str
-        Field path, e.g. ``disturbances[1].width_s`` ('' for the file as a whole).
-    reason : str
-        What is wrong.
-    """
-
-    def __init__(self, file: str, field: str, reason: str):
-        self.file = str(file)
-        self.field = field
-        self.reason = reason
-        super().__init__(f'{file}: {field}: {reason}' if field else f'{file}: {reason}')
+class ScenarioError(ValidationError):
+    """A scenario file is invalid (``file``, ``field``, ``reason``: :class:`ValidationError`;
+    ``file`` is the file or name being loaded, ``field`` e.g. ``disturbances[1].width_s``)."""
 
 
 @dataclass(frozen=True)
