@@ -132,6 +132,27 @@ def test_dask_tasks_are_draws_and_keep_every_run_once_in_order(spec):
     assert draw_chunks([], 2) == []
 
 
+def test_dask_tasks_are_draws_with_two_profiles():
+    """Issue 24: with two profiles the spec's order alternates the profiles innermost; a task
+    is still one draw (both profiles' runs of it: 1224 runs -> 102 tasks on 2 workers, as the
+    one-profile spec's 612 -> 102), never one run per task."""
+    from heli_sim_pkg.campaign.runner import draw_chunks
+    one = load_spec('fair_comparison_realistic')
+    two = load_spec('fair_comparison_realistic', profiles=['realistic', 'ideal'])
+    assert len(two.runs) == 2 * len(one.runs)
+    chunks = draw_chunks(list(two.runs), 2)
+    assert len(chunks) == len(draw_chunks(list(one.runs), 2)) == 102
+    assert sorted(r.index for c in chunks for r in c) == [r.index for r in two.runs]
+    for c in chunks:
+        assert len({(r.family, r.label, r.replicate) for r in c}) == 1
+        assert {r.profile for r in c} == {'realistic', 'ideal'}
+        assert [r.index for r in c] == sorted(r.index for r in c)
+    # a cap below a draw's size splits it, in order
+    small = draw_chunks(list(two.runs)[:24], 3)
+    assert [len(c) for c in small] == [4] * 6
+    assert [r.index for c in small for r in c] == list(range(24))
+
+
 def test_distributed_table_equals_the_serial_table(spec, serial_dir, client, tmp_path):
     t_serial = read_table(serial_dir)
     assert t_serial.num_rows == 20

@@ -454,20 +454,19 @@ def run_many(runs, campaign: str = '') -> list:
 
 
 def draw_chunks(todo, n_workers):
-    """``todo`` in consecutive chunks, one per draw: the runs of a (family, label, replicate,
-    profile) fly the same drawn scenario (every controller and gain set), so one task on one
-    worker computes its per-step tables once (heli_sim_pkg.run.inprocess keeps them) and writes
-    one part file. A chunk has at most ceil(len(todo) / (2 n_workers)) runs, so every worker
-    gets at least two chunks."""
+    """``todo`` in chunks, one per draw: the runs of a (family, label, replicate) fly the same
+    drawn scenario (every controller, gain set and profile: a profile changes the aircraft, not
+    the reference or the disturbance tables), so one task on one worker computes its per-step
+    tables once (heli_sim_pkg.run.inprocess keeps them) and writes one part file. The runs of a
+    draw need not be consecutive (the spec's order puts the profiles innermost, so with two
+    profiles a draw's runs alternate with another key); each chunk keeps them in ``todo``'s
+    order, and the chunks come in the order of their first run. A chunk has at most
+    ceil(len(todo) / (2 n_workers)) runs, so every worker gets at least two chunks."""
     cap = max(1, math.ceil(len(todo) / (2 * max(1, n_workers))))
-    chunks, key = [], None
+    draws = {}
     for r in todo:
-        k = (r.family, r.label, r.replicate, r.profile)
-        if not chunks or k != key or len(chunks[-1]) >= cap:
-            chunks.append([])
-        chunks[-1].append(r)
-        key = k
-    return chunks
+        draws.setdefault((r.family, r.label, r.replicate), []).append(r)
+    return [runs[i:i + cap] for runs in draws.values() for i in range(0, len(runs), cap)]
 
 
 def _run_dask(spec, todo, scheduler, workers, write, tick):
