@@ -13,14 +13,6 @@ from heli_sim_pkg.aircraft.profile import (MAX_PROFILE_BYTES, Profile, ProfileEr
                                            profile_from_dict)
 
 
-def _estimator_module_present():
-    try:
-        import heli_sim_pkg.aircraft.estimator  # noqa: F401
-    except ModuleNotFoundError:
-        return False
-    return True
-
-
 # --------------------------------------------------------------------------------------
 # the shipped profiles
 # --------------------------------------------------------------------------------------
@@ -279,7 +271,6 @@ def test_empty_sensors_section_means_ideal_sensing():
     assert p.ideal_sensing and p.estimator is None and p.servos is not None
 
 
-@pytest.mark.skipif(not _estimator_module_present(), reason='aircraft/estimator.py not there yet')
 def test_estimator_errors_are_wrapped_with_the_file(tmp_path):
     raw = _base()
     raw['estimator'] = {'no_such_estimator_field_s': 1.0}

@@ -178,7 +178,7 @@ def test_activity_limits_fall_back_to_the_realistic_profile(monkeypatch):
 
 
 def test_activity_limits_without_a_loadable_realistic_profile_is_a_clear_error(monkeypatch):
-    profile = pytest.importorskip('heli_sim_pkg.aircraft.profile')
+    from heli_sim_pkg.aircraft import profile
 
     def missing(name):
         raise ValueError(f'{name}: no profile named {name!r}')
@@ -189,11 +189,8 @@ def test_activity_limits_without_a_loadable_realistic_profile_is_a_clear_error(m
 
 
 def test_activity_limits_shipped_realistic_profile():
-    profile = pytest.importorskip('heli_sim_pkg.aircraft.profile')
-    try:
-        real = profile.load_profile('realistic')
-    except ValueError as exc:  # helper B's profile_realistic.yaml not shipped yet
-        pytest.skip(f'no shipped realistic profile yet: {exc}')
+    from heli_sim_pkg.aircraft import profile
+    real = profile.load_profile('realistic')     # shipped: its absence is a failure, not a skip
     _, _, rate = activity_limits(PARAMS, None)
     assert rate == (real.servos['swashplate'].rate_limit_rad_s,) * 3 + (
         real.servos['tail'].rate_limit_rad_s,)
