@@ -22,10 +22,10 @@ from sensor_msgs.msg import Imu
 from std_msgs.msg import String
 
 from . import ros_outputs
-from ..aircraft.layer import resolve_params
 from ..aircraft.profile import load_profile
 from ..plant import DEFAULT_PARAMS_PATH, load_params
-from ..sim.simulator import SimulationCrashed, SimulationDiverged, Simulator
+from ..sim.assembly import assemble
+from ..sim.simulator import SimulationCrashed, SimulationDiverged
 
 MODES = ('lockstep', 'realtime')
 NAME_WAIT_S = 5.0
@@ -167,11 +167,11 @@ class HeliSimNode(Node):
         except yaml.YAMLError as exc:
             raise ValueError(f"parameter 'aircraft_file': {aircraft_path}: not valid YAML "
                              f"({str(exc).splitlines()[0]})") from None
-        params = resolve_params(aircraft_params, profile, tau if tau >= 0.0 else None)
         try:
-            self.sim = Simulator(params, state_rate, physics_rate, tuple(position),
-                                 math.radians(yaw_deg), reject, profile=profile, seed=seed,
-                                 ground_height_m=ground_height if ground_enabled else None)
+            self.sim, params, _ = assemble(   # the one assembly, shared with the in-process runner
+                aircraft_params, profile, state_rate, physics_rate, position, math.radians(yaw_deg),
+                flapping_time_constant_s=tau if tau >= 0.0 else None, seed=seed,
+                ground_height_m=ground_height if ground_enabled else None, reject_limit_rad=reject)
         except ValueError as exc:
             if 'below the ground' not in str(exc):
                 raise

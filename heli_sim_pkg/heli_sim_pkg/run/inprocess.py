@@ -33,14 +33,14 @@ from feso_smc_controller_pkg.core.gains import BOUND_TYPES
 from feso_smc_controller_pkg.loops import gain_path, loop_configs, loops_from_configs
 from trajectory_pkg.reference import reference_at, reference_rows
 
-from ..aircraft.layer import resolve_params
 from ..analysis.activity import activity_limits, command_activity
 from ..analysis.tracking import tracking_errors, window_stats
-from ..aircraft.profile import Profile, load_profile
+from ..aircraft.profile import Profile
 from ..common.memo import ValueMemo
-from ..plant import check_envelope, load_params
+from ..plant import check_envelope
 from ..plant.ground import skid_clearance_m
 from ..world.scenario import Scenario, load_scenario
+from ..sim.assembly import assemble
 from ..sim.simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
                              SimulationCrashed, SimulationDiverged, Simulator)
 
@@ -243,21 +243,18 @@ def _setup(scenario, controller_type, gains, duration_s, rates, params, plant_ov
            seed):
     """Everything a run needs before its first step (a fresh simulator and fresh loops)."""
     r = _rates(scenario, rates)
-    if params is None:
-        params = load_params(scenario.plant.aircraft)
-    if not isinstance(profile, Profile):
-        profile = load_profile(profile or scenario.plant.profile)
-    params = resolve_params(params, profile, scenario.plant.flapping_time_constant_s)
-    if plant_overrides:
-        params = params.replace(**plant_overrides)
+    sim, params, profile = assemble(
+        scenario.plant.aircraft if params is None else params,
+        profile if isinstance(profile, Profile) else (profile or scenario.plant.profile),
+        r['state_rate_hz'], r['physics_rate_hz'], scenario.initial_state.position_ned,
+        scenario.initial_state.yaw_rad,
+        flapping_time_constant_s=scenario.plant.flapping_time_constant_s,
+        plant_overrides=plant_overrides, seed=scenario.seed if seed is None else int(seed),
+        ground_height_m=scenario.ground.height_or_none)
     gains = gains or scenario.gains
     pos_loop, att_loop = loops_from_configs(*_loop_configs(gains, controller_type),
                                             controller_type, r['state_rate_hz'],
                                             r['attitude_rate_hz'], r['position_rate_hz'])
-    sim = Simulator(params, r['state_rate_hz'], r['physics_rate_hz'],
-                    scenario.initial_state.position_ned, scenario.initial_state.yaw_rad,
-                    profile=profile, seed=scenario.seed if seed is None else int(seed),
-                    ground_height_m=scenario.ground.height_or_none)
     dur = scenario.duration_s if duration_s is None else min(float(duration_s), scenario.duration_s)
     return _Run(r, params, profile, gains, pos_loop, att_loop, sim, scenario.make_trajectory(),
                 scenario.make_disturbance_schedule(), scenario.mode == 'attitude', dur,

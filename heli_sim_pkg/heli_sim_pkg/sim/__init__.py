@@ -1,2 +1,3 @@
-"""The simulator (plant + aircraft layer + ground, one lockstep step at a time), shared by the
+"""The simulator (plant + aircraft layer + ground, one lockstep step at a time) and its one
+assembly (``assembly.assemble``: aircraft file, profile, flapping lag, overrides), shared by the
 ``heli_sim`` node and the in-process runner. No rclpy."""
