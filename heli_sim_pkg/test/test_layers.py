@@ -136,6 +136,11 @@ def test_no_import_cycle_at_module_level():
             if top and tgt is not None and tgt != name:
                 deps.add(tgt)
         graph[name] = deps
+    assert _cycles(graph) == []
+
+
+def _cycles(graph):
+    """The cycles a depth-first walk of ``graph`` ({node: set of nodes}) meets."""
     state, stack, cycles = {}, [], []
 
     def visit(n):
@@ -152,7 +157,12 @@ def test_no_import_cycle_at_module_level():
     for n in sorted(graph):
         if n not in state:
             visit(n)
-    assert cycles == []
+    return cycles
+
+
+def test_the_cycle_check_finds_a_cycle():
+    assert _cycles({'a': {'b'}, 'b': {'c'}, 'c': set()}) == []
+    assert _cycles({'a': {'b'}, 'b': {'c'}, 'c': {'a'}}) == [['a', 'b', 'c', 'a']]
 
 
 @pytest.mark.parametrize('foreign', ['rclpy', 'heli_graph'])
