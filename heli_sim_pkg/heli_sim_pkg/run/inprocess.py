@@ -33,17 +33,18 @@ from feso_smc_controller_pkg.core.gains import BOUND_TYPES
 from feso_smc_controller_pkg.loops import gain_path, loop_configs, loops_from_configs
 from trajectory_pkg.reference import reference_at, reference_rows
 
-from .aircraft.layer import resolve_params
-from .analysis.activity import activity_limits, command_activity
-from .aircraft.profile import Profile, load_profile
-from .memo import ValueMemo
-from .plant import check_envelope, load_params
-from .plant.ground import skid_clearance_m
-from .scenario import Scenario, load_scenario
-from .simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
-                        SimulationCrashed, SimulationDiverged, Simulator)
+from ..analysis.activity import activity_limits, command_activity
+from ..analysis.tracking import tracking_errors, window_stats
+from ..aircraft.profile import Profile
+from ..common.memo import ValueMemo
+from ..plant import check_envelope
+from ..plant.ground import skid_clearance_m
+from ..world.scenario import Scenario, load_scenario
+from ..sim.assembly import assemble
+from ..sim.simulator import (MAX_DISTURBANCE_FORCE_N, MAX_DISTURBANCE_MOMENT_NM, MAX_WIND_M_S,
+                             SimulationCrashed, SimulationDiverged, Simulator)
 
-__all__ = ['RunResult', 'run_scenario', 'compute_metrics', 'DEFAULT_RATES', 'TEL_FIELDS']
+__all__ = ['RunResult', 'run_scenario', 'DEFAULT_RATES', 'TEL_FIELDS']
 
 LOOPS = ('auto', 'compiled', 'python')
 DEFAULT_RATES = {'state_rate_hz': 200.0, 'physics_rate_hz': 1000.0, 'attitude_rate_hz': 200.0,
@@ -80,7 +81,10 @@ class RunResult:
     telemetry : dict
         channel name -> ndarray (N, len(TEL_FIELDS)).
     metrics : dict
-        See :func:`compute_metrics`.
+        window -> error -> axis -> {max_abs, rms, ptp, drift}: the one metrics engine's
+        :func:`heli_sim_pkg.analysis.tracking.window_stats` of
+        :func:`~heli_sim_pkg.analysis.tracking.tracking_errors` (a bag of the run gives the same,
+        :func:`~heli_sim_pkg.analysis.metrics.bag_tracking_stats`).
     wall_time_s, real_time_factor : float
         Wall time of the closed loop (s) and simulated s per wall s.
     cpu_time_s : float
@@ -150,60 +154,6 @@ def _rows_array(rows, width):
                        count=len(rows) * width).reshape(-1, width)
 
 
-def _wrap(a):
-    return (a + np.pi) % (2.0 * np.pi) - np.pi
-
-
-def _stats(err, mask, axes):
-    out = {}
-    if not mask.any():
-        return {a: {'max_abs': float('nan'), 'rms': float('nan'), 'ptp': float('nan')} for a in axes}
-    e = err[mask]
-    for i, a in enumerate(axes):
-        x = e[:, i]
-        out[a] = {'max_abs': float(np.max(np.abs(x))), 'rms': float(np.sqrt(np.mean(x * x))),
-                  'ptp': float(np.ptp(x))}
-    return out
-
-
-def compute_metrics(t_s, errors, windows, drift_span_s=1.0):
-    """Max abs, RMS, peak-to-peak and drift per axis, per window.
-
-    Parameters
-    ----------
-    t_s : ndarray (N,)
-    errors : dict
-        name -> (ndarray (N, 3), axis names); rows with NaN are ignored.
-    windows : dict
-        name -> (start_s, end_s), half-open [start, end).
-    drift_span_s : float
-        ``drift`` = mean error over the window's last ``drift_span_s`` minus the mean over
-        the ``drift_span_s`` before the window (0 if the window starts at 0).
-
-    Returns
-    -------
-    dict
-        window -> error name -> axis -> {max_abs, rms, ptp, drift}.
-    """
-    out = {}
-    for wname, (a, b) in windows.items():
-        w = {}
-        for ename, (err, axes) in errors.items():
-            valid = np.all(np.isfinite(err), axis=1)
-            mask = valid & (t_s >= a) & (t_s < b)
-            st = _stats(err, mask, axes)
-            last = valid & (t_s >= b - drift_span_s) & (t_s < b)
-            before = valid & (t_s >= a - drift_span_s) & (t_s < a)
-            for i, ax in enumerate(axes):
-                if last.any() and before.any():
-                    st[ax]['drift'] = float(np.mean(err[last, i]) - np.mean(err[before, i]))
-                else:
-                    st[ax]['drift'] = float('nan')
-            w[ename] = st
-        out[wname] = w
-    return out
-
-
 def _rates(scenario, overrides):
     r = dict(DEFAULT_RATES)
     for k in r:
@@ -225,7 +175,7 @@ def _rates(scenario, overrides):
 def resolve_rates(scenario, overrides=None):
     """The rates of a run (Hz): defaults, then the scenario's ``rates``, then ``overrides``.
 
-    Shared with the graph (``heli_sim_pkg.experiment``), so both run at the same rates.
+    Shared with the graph (``heli_sim_pkg.run.experiment``), so both run at the same rates.
     """
     return _rates(scenario, overrides)
 
@@ -238,7 +188,7 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
     Parameters
     ----------
     scenario : Scenario or str
-        A loaded scenario, or a name/path for :func:`heli_sim_pkg.scenario.load_scenario`.
+        A loaded scenario, or a name/path for :func:`heli_sim_pkg.world.scenario.load_scenario`.
     controller_type : str
         One of ``feso_smc_controller_pkg.core.gains.CONTROLLER_TYPES``.
     recorder : callable, optional
@@ -263,7 +213,7 @@ def run_scenario(scenario, controller_type, recorder=None, gains=None, duration_
         Sensor-noise seed (default: the scenario's ``seed``).
     loop : {'auto', 'compiled', 'python'}, optional
         Which implementation of the lockstep loop runs (``RunResult.loop`` says which did):
-        ``compiled`` (:mod:`heli_sim_pkg.closed_loop`, the whole run in one numba call; a
+        ``compiled`` (:mod:`heli_sim_pkg.run.closed_loop`, the whole run in one numba call; a
         ValueError says why when it cannot serve the run), ``python`` (the loop below, the
         graph's code path step by step), ``auto`` (compiled where it can, else Python: a
         recorder callback, a run that meets a bad input, or a run that touches the ground: the
@@ -293,21 +243,18 @@ def _setup(scenario, controller_type, gains, duration_s, rates, params, plant_ov
            seed):
     """Everything a run needs before its first step (a fresh simulator and fresh loops)."""
     r = _rates(scenario, rates)
-    if params is None:
-        params = load_params(scenario.plant.aircraft)
-    if not isinstance(profile, Profile):
-        profile = load_profile(profile or scenario.plant.profile)
-    params = resolve_params(params, profile, scenario.plant.flapping_time_constant_s)
-    if plant_overrides:
-        params = params.replace(**plant_overrides)
+    sim, params, profile = assemble(
+        scenario.plant.aircraft if params is None else params,
+        profile if isinstance(profile, Profile) else (profile or scenario.plant.profile),
+        r['state_rate_hz'], r['physics_rate_hz'], scenario.initial_state.position_ned,
+        scenario.initial_state.yaw_rad,
+        flapping_time_constant_s=scenario.plant.flapping_time_constant_s,
+        plant_overrides=plant_overrides, seed=scenario.seed if seed is None else int(seed),
+        ground_height_m=scenario.ground.height_or_none)
     gains = gains or scenario.gains
     pos_loop, att_loop = loops_from_configs(*_loop_configs(gains, controller_type),
                                             controller_type, r['state_rate_hz'],
                                             r['attitude_rate_hz'], r['position_rate_hz'])
-    sim = Simulator(params, r['state_rate_hz'], r['physics_rate_hz'],
-                    scenario.initial_state.position_ned, scenario.initial_state.yaw_rad,
-                    profile=profile, seed=scenario.seed if seed is None else int(seed),
-                    ground_height_m=scenario.ground.height_or_none)
     dur = scenario.duration_s if duration_s is None else min(float(duration_s), scenario.duration_s)
     return _Run(r, params, profile, gains, pos_loop, att_loop, sim, scenario.make_trajectory(),
                 scenario.make_disturbance_schedule(), scenario.mode == 'attitude', dur,
@@ -525,7 +472,7 @@ def _sim_disturbance(d_key):
 
 
 def _compiled_loop(run):
-    """The lockstep loop as one compiled call (:mod:`heli_sim_pkg.closed_loop`); None when the
+    """The lockstep loop as one compiled call (:mod:`heli_sim_pkg.run.closed_loop`); None when the
     run meets a case that loop leaves to Python (the caller then runs :func:`_python_loop`)."""
     from . import closed_loop as CL
     r, sim, traj, sched, N = run.rates, run.sim, run.traj, run.sched, run.N
@@ -677,7 +624,7 @@ def _touches_ground(run, rec):
     return False
 
 
-#: Tables kept between runs (heli_sim_pkg.memo.ValueMemo): reference, disturbance, mass rows.
+#: Tables kept between runs (heli_sim_pkg.common.memo.ValueMemo): reference, disturbance, mass rows.
 _TABLES = ValueMemo(max_bytes=96 << 20)
 
 
@@ -737,16 +684,14 @@ def _result(run, rec, scenario, controller_type, duration_s):
                     estimate={'position_ned_m': E[:, 0:3], 'velocity_ned_m_s': E[:, 3:6],
                               'euler_rad': E[:, 6:9], 'body_rates_rad_s': E[:, 9:12]},
                     loop=rec.loop, crashed=rec.crashed)
-    att_err = res.euler_rad - res.setpoint[:, :3]
-    att_err[:, 2] = _wrap(att_err[:, 2])
-    errors = {'attitude_deg': (np.degrees(att_err), AXES_ATT)}
-    if not attitude_mode:
-        errors['position_m'] = (res.position_ned_m - res.reference_position_ned_m, AXES_POS)
+    errors = tracking_errors(res.euler_rad, res.setpoint[:, :3],
+                             None if attitude_mode else res.position_ned_m,
+                             None if attitude_mode else res.reference_position_ned_m)
     windows = {k: (float(a), float(b)) for k, (a, b) in scenario.windows.items()}
     if duration_s is not None:
         windows = {k: (a, min(b, dur + 1e-9)) for k, (a, b) in windows.items() if a < dur}
     res.cpu_time_s = rec.cpu_s
-    res.metrics = compute_metrics(res.t_s, errors, windows)
+    res.metrics = window_stats(res.t_s, errors, windows)
     lower, upper, rate, source = activity_limits(params, profile, with_source=True)
     res.command_activity = command_activity(res.t_s, res.command, lower, upper, rate, windows,
                                             rate_limit_source=source)
