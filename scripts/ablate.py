@@ -334,7 +334,7 @@ def measure_acceleration(taus=(0.01, 0.02, 0.05, 0.1), controller='feso_smc_ro',
         lines.append(f'| {name} | ' + ' / '.join(f'{x:.3f}' for x in rms) + ' | '
                      + ' / '.join(f'{x:.2f}' for x in mx) + ' |')
     tr = np.sqrt((a_true[keep] ** 2).mean(axis=0))
-    lines.append(f'| (the true acceleration itself, RMS) | ' + ' / '.join(f'{x:.3f}' for x in tr)
+    lines.append('| (the true acceleration itself, RMS) | ' + ' / '.join(f'{x:.3f}' for x in tr)
                  + ' | |')
     return lines
 

@@ -78,7 +78,8 @@ def main():
     print(f'yardstick: plant RK4 step           {rk4:8.2f} us  (docs/plant.md: 24.2 us idle)')
 
     imu = Imu(imu_s, 1.0 / RATE_HZ, make_rng(0, 'imu'))
-    print(f'Imu.sample                          {_per_call_us(lambda n: [imu.sample(rates, f) for _ in range(n)], 20000):8.2f} us')
+    imu_us = _per_call_us(lambda n: [imu.sample(rates, f) for _ in range(n)], 20000)
+    print(f'Imu.sample                          {imu_us:8.2f} us')
     state = {'k': 0}
 
     def gnss_steps(n, gnss=Gnss(gnss_s, RATE_HZ, make_rng(0, 'gnss'))):

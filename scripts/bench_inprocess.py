@@ -10,7 +10,8 @@ simulated s / wall s of the closed loop (``RunResult.real_time_factor``), and si
 of the process (``time.process_time``: what one dedicated core would give; on this shared 2-core
 machine the wall figure drops with the other engineers' load, the CPU figure less), over the whole
 ``run_scenario`` call (the same for a baseline; it includes the metrics after the loop) and, in
-brackets, over the loop alone (``RunResult.cpu_time_s``, when the code has it). Each measurement runs in a fresh Python process (after a 2 s
+brackets, over the loop alone (``RunResult.cpu_time_s``, when the code has it). Each measurement
+runs in a fresh Python process (after a 2 s
 warm-up run in it, so the numba kernel's load is not counted); the best of ``--repeats``.
 
 ``--baseline REV`` (e.g. ``--baseline 3e1f2a0``, the commit before a change) also runs the same

@@ -35,7 +35,9 @@ def one(job):
     pos = ev.get('position_m')
     act = r.command_activity['windows'].get(window) or r.command_activity['run']
     return {'scenario': scenario, 'controller': controller, 'profile': r.profile, 'gains': r.gains,
-            'diverged': r.diverged or (f"t = {r.crashed['t_s']:.3f} s (crashed): ground contact" if r.crashed else None), 'sim_s': float(r.t_s[-1]), 'window': window,
+            'diverged': r.diverged or (f"t = {r.crashed['t_s']:.3f} s (crashed): ground contact"
+                                       if r.crashed else None),
+            'sim_s': float(r.t_s[-1]), 'window': window,
             'att_max_deg': [att[a]['max_abs'] for a in ('roll', 'pitch', 'yaw')],
             'pos_max_m': [pos[a]['max_abs'] for a in ('x', 'y', 'z')] if pos else None,
             'tv_per_s': {ch: act[ch]['tv_per_s'] for ch in act},
@@ -59,8 +61,8 @@ def table(rows):
         att = '/'.join(_f(x, 2) for x in r['att_max_deg'])
         pos = '/'.join(_f(x, 3) for x in r['pos_max_m']) if r['pos_max_m'] else '—'
         tv = '/'.join(_f(r['tv_per_s'][c], 2) for c in ('lon', 'lat', 'tail'))
-        lines.append(f"| {r['scenario']} | {r['profile']} | {r['window']} | {r['controller']} | {div} | {att} | {pos} | "
-                     f"{tv} | {_f(r['at_limit'], 3)} | {_f(r['at_rate_limit'], 3)} |")
+        lines.append(f"| {r['scenario']} | {r['profile']} | {r['window']} | {r['controller']} | {div} | {att} | {pos} "
+                     f"| {tv} | {_f(r['at_limit'], 3)} | {_f(r['at_rate_limit'], 3)} |")
     return '\n'.join(lines)
 
 

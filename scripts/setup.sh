@@ -74,7 +74,7 @@ if [ "$MODE" = pypi ]; then
 else
   # the pure-Python packages added on top of a system ROS (module:pip name); the list is part of
   # the stamp, so adding one (numba: the plant's compiled kernel) updates an existing venv
-  SYSTEM_PKGS="numpy:numpy scipy:scipy rosbags:rosbags matplotlib:matplotlib yaml:pyyaml pytest:pytest skfuzzy:scikit-fuzzy numba:numba"
+  SYSTEM_PKGS="numpy:numpy scipy:scipy rosbags:rosbags matplotlib:matplotlib yaml:pyyaml pytest:pytest skfuzzy:scikit-fuzzy numba:numba ruff:ruff==0.17.5"
   want="system $(echo "$SYSTEM_PKGS" | sha256sum | cut -c1-12) $ROS_DISTRO"
 fi
 if [ -f "$VENV_STAMP" ] && [ "$(cat "$VENV_STAMP")" = "$want" ] && [ -x "$VENV/bin/python" ]; then
@@ -101,6 +101,7 @@ else
     "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r "$REQ" 2>&1 \
       | grep -v "is ignored: it is neither a file nor a directory" || true
     "$VENV/bin/python" -c 'import rclpy, numpy, scipy, rosbags, matplotlib, yaml, colcon_core, numba, diagnostic_msgs.msg' \
+      && "$VENV/bin/python" -m ruff --version >/dev/null \
       || { rm -rf "$VENV"; die "package installation into $VENV failed (see pip's messages above); nothing kept"; }
     "$VENV/bin/python" "$ROOT/scripts/fix_wheel_cmake.py" "$VENV"
   else

@@ -5,6 +5,7 @@
 #   ./scripts/test.sh                 # everything
 #   ./scripts/test.sh -k lockstep     # extra arguments go to pytest
 #   ./scripts/test.sh test/           # only these paths
+#   HELI_LINT=0 ./scripts/test.sh ... # without the lint step (ruff check, run first by default)
 #
 # Tests that start ROS nodes each take a ROS_DOMAIN_ID of their own (test/conftest.py) with
 # discovery limited to localhost, and stop every process they started, also when they fail.
@@ -17,6 +18,13 @@ cd "$ROOT"
 # A default domain for anything that does not pick its own (the fixtures do).
 export ROS_DOMAIN_ID="${ROS_DOMAIN_ID:-$(( (RANDOM % 100) + 1 ))}"
 export MPLBACKEND=Agg
+# The linter first (scripts/lint.sh: ruff, pinned in requirements-jazzy.txt; rules in ruff.toml,
+# docs/testing.md "Lint"): on the whole tree, whatever paths are given, in well under a second.
+# A finding fails the command before any test runs. HELI_LINT=0 skips it (a quick local
+# iteration; CI never sets it).
+if [ "${HELI_LINT:-1}" != 0 ]; then
+  "$ROOT/scripts/lint.sh" || { echo "test.sh: no test was run (the lint step failed; HELI_LINT=0 skips it)" >&2; exit 1; }
+fi
 status=0
 # Every process the run starts carries this marker in its environment (test/conftest.py adds it to
 # every process a test starts; nodes inherit it even when they start sessions of their own), so

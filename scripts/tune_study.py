@@ -184,7 +184,7 @@ SMC_BL_HEADER = """# smc_bl gains, set {tag}: GENERATED from gains_{tag}_smc.yam
 # core.gains.boundary_layer_width: phi = (epsilon + (dU - dL)/2) / (0.2 * f_s), i.e. the
 # layer bandwidth K/phi at 1/5 of the loop rate (Slotine & Li 1991); f_s = 200 Hz attitude,
 # 100 Hz position/velocity (the shipped rates). docs/control.md, "smc_bl".
-"""
+"""  # noqa: E501 (the header of generated gain files, kept byte for byte)
 LOOP_RATE_HZ = {'attitude': 200.0, 'position': 100.0, 'velocity': 100.0}
 
 

@@ -99,7 +99,8 @@ def _scenario(name, trajectory, disturbances, duration_s=8.0, **extra):
 
 
 # shapes no shipped scenario has (the verdicts are also checked on unseen ones): yaw steps
-# across ±180 deg (the reported yaw wraps), waypoints, a wind that ends, a ramped gust on the cascade, a 500 Hz state rate
+# across ±180 deg (the reported yaw wraps), waypoints, a wind that ends, a ramped gust on the cascade,
+# a 500 Hz state rate
 UNSEEN = [
     pytest.param(lambda: _scenario(
         'yaw_steps', {'type': 'step_sequence', 'smoothing_s': 0.5, 'steps': [
@@ -312,7 +313,8 @@ def test_the_kernel_returns_fallback_at_the_step_of_a_non_finite_reference():
         0, N, N, np.array(sim.plant.state), np.zeros((sim.substeps, 13)),
         np.array([sim.plant._k]), np.zeros(N, dtype=np.int64), np.zeros((N, 9)),
         sim.dt_s / sim.substeps, sim.substeps, np.zeros(3), R, False, E, False, np.zeros(14), 0,
-        np.zeros((1, 4)), np.zeros(2, dtype=np.int64), np.zeros((4, 7)), np.zeros((3, 4)), pc._P, pc._S, pc._C, pc._Q, pc._QS, 2, 0.01, True,
+        np.zeros((1, 4)), np.zeros(2, dtype=np.int64), np.zeros((4, 7)), np.zeros((3, 4)),
+        pc._P, pc._S, pc._C, pc._Q, pc._QS, 2, 0.01, True,
         run.pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS, 1, 0.005, True,
         np.array(sim._limits + (sim.reject_limit_rad,)), S, C, Ta, Tp, np.zeros(14),
         np.zeros((3, 10)), np.zeros((6, 10)), counters)
@@ -381,8 +383,8 @@ def test_the_compiled_servo_update_is_servobank_update_bit_for_bit():
     lo, hi = (-0.1, -0.2, -0.2, -0.3), (0.3, 0.2, 0.2, 0.3)
     bank = ServoBank(specs, lo, hi, (0.05, 0.0, -0.01, 0.1), 0.001)
     SV, SS = np.zeros((4, 7)), np.zeros((3, 4))
-    for i, l, h, ideal, db, res, alpha, m in bank._chan:
-        SV[i] = (l, h, 1.0 if ideal else 0.0, db, res, alpha, m)
+    for i, low, h, ideal, db, res, alpha, m in bank._chan:
+        SV[i] = (low, h, 1.0 if ideal else 0.0, db, res, alpha, m)
     SS[0], SS[1] = bank._pos, bank._target
     row = np.zeros(13)
     limited = 0

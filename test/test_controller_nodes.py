@@ -1,7 +1,6 @@
 """The controller nodes as ROS users meet them: parameters over the parameter services."""
 import json
 import pathlib
-import sys
 
 WS = pathlib.Path(__file__).resolve().parents[1]
 

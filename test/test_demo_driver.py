@@ -6,7 +6,6 @@ import sys
 import time
 from pathlib import Path
 
-import pytest
 
 WS = Path(__file__).resolve().parents[1]
 

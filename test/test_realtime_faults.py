@@ -24,7 +24,6 @@ import subprocess
 import sys
 import time
 
-import pytest
 from rosbags.highlevel import AnyReader
 
 from heli_sim_pkg.bag import make_typestore

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from feso_smc_controller_pkg.core import (
-    ESO, FESO, RULE_TABLES, AttitudeController, AttitudeSetpoint, Cascade, ChannelController,
+    ESO, FESO, RULE_TABLES, AttitudeController, Cascade, ChannelController,
     ChannelGains, FuzzyConfig, FuzzyGainTuner, OutputLimiter, Reference, VehicleState, fal,
     load_gains)
 

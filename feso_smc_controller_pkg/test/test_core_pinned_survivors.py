@@ -92,7 +92,8 @@ def test_level_degrees_clip_the_inputs_to_the_universe_corners():
 
 
 def test_level_degrees_take_the_max_over_rules_of_one_level():
-    # e = de = 0.25: p = 2.5 -> ZO 0.5, PS 0.5 for both inputs; all four rules fire at 0.5. Table 1: ZO,ZO->ZO ZO,PS->ZO PS,ZO->PS PS,PS->PS => ZO 0.5, PS 0.5.
+    # e = de = 0.25: p = 2.5 -> ZO 0.5, PS 0.5 for both inputs; all four rules fire at 0.5.
+    # Table 1: ZO,ZO->ZO ZO,PS->ZO PS,ZO->PS PS,PS->PS => ZO 0.5, PS 0.5.
     s1, _, _ = FuzzyGainTuner().level_degrees(0.25, 0.25)
     assert s1 == [0.0, 0.0, 0.5, 0.5, 0.0]
 

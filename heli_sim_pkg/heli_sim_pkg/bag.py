@@ -30,8 +30,8 @@ from rosbags.rosbag2.metadata import dump_qos_v9
 from ruamel.yaml import YAML
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-__all__ = ['GRAPH_TOPICS', 'ECOSYSTEM_TOPICS', 'RECORDED_TOPICS', 'INTERFACE_MSGS', 'HEADERLESS_TYPES', 'STORAGES', 'make_typestore',
-           'interfaces_msg_dir', 'header_stamp_ns', 'SimStamper', 'graph_offered_qos',
+__all__ = ['GRAPH_TOPICS', 'ECOSYSTEM_TOPICS', 'RECORDED_TOPICS', 'INTERFACE_MSGS', 'HEADERLESS_TYPES', 'STORAGES',
+           'make_typestore', 'interfaces_msg_dir', 'header_stamp_ns', 'SimStamper', 'graph_offered_qos',
            'SplitBagWriter', 'BagWriteError', 'BAG_VERSION', 'recover_bag', 'salvage_mcap',
            'recover_storage_file', 'unfinished_splits', 'build_metadata', 'write_metadata']
 

@@ -26,7 +26,8 @@ Shutdown (docs/recording.md): SIGINT and SIGTERM are taken by a thread of their 
 arrival (:class:`StopSignal`); a drain pass in progress ends within 100 messages, then the spin
 loop drains what is already queued -- until one pass takes no message or ``DRAIN_MAX_S`` has
 passed since the signal arrived, whichever comes first, also while data keeps flowing --
-closes the bag, logs the counts per topic and the time since the signal, and exits 0. A write error (disk full) is logged naming the bag and the free space; the recorder
+closes the bag, logs the counts per topic and the time since the signal, and exits 0. A write
+error (disk full) is logged naming the bag and the free space; the recorder
 then exits 1 with every closed file listed and readable.
 
 Run: ``scripts/start_recorder.sh --ros-args -p output:=/tmp/run1`` or

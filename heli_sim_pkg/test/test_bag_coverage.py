@@ -12,7 +12,7 @@ def stamps(steps, drop=(), every=1, topics=('/heli/state', '/heli/state_estimate
     out = {}
     for t in topics:
         out[t] = [k * STEP for k in range(0, steps, every if t == '/heli/rotor_cmd' else 1)
-                  if not (t, k) in drop and k not in drop]
+                  if (t, k) not in drop and k not in drop]
     return out
 
 

@@ -3,11 +3,9 @@ what is missing is stated (``Run.coverage``, metrics.json ``coverage``); a forei
 as such; an unfinished split of a killed writer is recovered (in memory by load_run, in place by
 scripts/recover_bag.py) and then reads with rosbags' AnyReader."""
 import json
-import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest

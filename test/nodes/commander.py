@@ -11,7 +11,6 @@ import argparse
 import math
 
 import heli_graph as graph
-import rclpy
 from interfaces_pkg.msg import HeliState, RotorCommand
 from rclpy.node import Node
 

@@ -15,7 +15,6 @@ Channel definitions (see docs/control.md):
   δ = δ_trim + K·u.
 """
 
-import math
 from typing import NamedTuple
 
 import numpy as np

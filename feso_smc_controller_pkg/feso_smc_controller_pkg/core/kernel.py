@@ -14,9 +14,10 @@ out as CPython's did. Tests: ``test_core_kernel.py`` compares the compiled funct
 own Python source (``.py_func``) bit for bit on random inputs, and the pinned tests of the law
 are unchanged.
 
-Compiled with ``njit(cache=True)`` (at the end of this file): the machine code is cached in ``__pycache__`` beside this file, so only
-the first start after a clone or an edit compiles. With ``NUMBA_DISABLE_JIT=1`` (mutation
-testing, ``scripts/mutation.sh core``), or without numba, the same functions run as Python.
+Compiled with ``njit(cache=True)`` (at the end of this file): the machine code is cached in
+``__pycache__`` beside this file, so only the first start after a clone or an edit compiles.
+With ``NUMBA_DISABLE_JIT=1`` (mutation testing, ``scripts/mutation.sh core``), or without numba,
+the same functions run as Python.
 """
 
 import math

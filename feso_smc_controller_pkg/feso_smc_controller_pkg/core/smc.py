@@ -5,7 +5,7 @@ import math
 from typing import NamedTuple
 
 from . import kernel as K
-from .gains import (BOUND_TYPES, CONTROLLER_TYPES, FUZZY_TYPES, OBSERVER_ORDERS, ChannelGains,
+from .gains import (BOUND_TYPES, FUZZY_TYPES, OBSERVER_ORDERS, ChannelGains,
                     default_observer_order)
 from .observer import _NO_CELLS, ESO, FESO, ReducedESO, _optional_slot, _rows
 

@@ -121,7 +121,8 @@ def run_result_from_bag(bag, scenario_name, controller, exit_status=0, wall_time
     -------
     dict
         ``scenario``, ``controller``, ``outcome`` (``completed`` | ``diverged`` | ``crashed``
-        (ground contact) | ``failed``), ``diverged_at_s`` (also the contact time of a crash), ``error``, ``metrics`` (compute_metrics), ``drift_deg``
+        (ground contact) | ``failed``), ``diverged_at_s`` (also the contact time of a crash),
+        ``error``, ``metrics`` (compute_metrics), ``drift_deg``
         {window: {roll, pitch, yaw}}, ``info`` (gains, mode, rates, flapping τ), ``wall_time_s``,
         ``bag``, ``analysis_dir``, ``run_dir``. A bag that cannot be read gives
         :func:`failed_run_result` with the BagError's message.

@@ -234,7 +234,8 @@ def write_report(out_dir, spec=None, figures=True):
                 f'{_fmt(float(np.median(errs)))} [{_fmt(float(np.quantile(errs, 0.05)))}, '
                 f'{_fmt(float(np.quantile(errs, 0.95)))}]')
             md.append(f'| {v[0]} | {v[1]} | {v[2]} | {len(vr)} | {ndiv} ({100.0 * ndiv / len(vr):.0f} %) '
-                      f'| {ncrash} ({100.0 * ncrash / len(vr):.0f} %) | {nfail} | {e_txt} | {_fmt(float(np.nanmedian(effs)) if np.isfinite(effs).any() else math.nan)} '
+                      f'| {ncrash} ({100.0 * ncrash / len(vr):.0f} %) | {nfail} | {e_txt} '
+                      f'| {_fmt(float(np.nanmedian(effs)) if np.isfinite(effs).any() else math.nan)} '
                       f'| {_fmt(float(np.nanmedian(lim)) if np.isfinite(lim).any() else math.nan)} |')
         md.append('')
         # paired comparisons against the reference controller
