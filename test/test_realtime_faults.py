@@ -13,7 +13,7 @@ where they happen"), over real processes and real DDS:
 
 Each run is short (a few seconds of sim time). Timing bounds are loose guards against the
 failures the issue saw (a publish delayed by a reader: tens of ms or a stopped loop; a 22-s
-recorder stop; a 5-s flush per publisher), not speed targets (those: scripts/bench_realtime.py).
+recorder stop; a 5-s flush per publisher), not speed targets (those: scripts/bench/bench_realtime.py).
 """
 import json
 import os

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Benchmark of the campaign runner and the tuner (docs/campaigns.md, "Benchmark").
 
-    python scripts/bench_campaign.py [--spec quick] [--trials 4] [--no-tune]
+    python scripts/bench/bench_campaign.py [--spec quick] [--trials 4] [--no-tune]
 
 Prints:
 - campaign throughput (simulated s per wall s) of a plain loop over ``run_one`` (no table, no
@@ -13,12 +13,15 @@ Prints:
 Dask workers are warmed with one run first (imports, first gain-file parse): the figures are the
 steady state; the cluster start-up is printed apart.
 The machine's other load changes every figure: run it on a quiet machine, and read the ratios.
+The figures also go to a JSON file (scripts/bench/harness.py).
 """
 import argparse
 import os
 import sys
 import tempfile
 import time
+
+import harness  # beside this script
 
 
 def main(argv=None):
@@ -27,6 +30,7 @@ def main(argv=None):
     ap.add_argument('--trials', type=int, default=4)
     ap.add_argument('--no-tune', action='store_true')
     a = ap.parse_args(argv)
+    bench = harness.Bench('bench_campaign', argv)
 
     from distributed import Client, LocalCluster
 
@@ -80,9 +84,15 @@ def main(argv=None):
     print(f'\ncampaign: {sim_s:.1f} s simulated in {len(spec.runs)} runs')
     print('| runner | wall s | sim s / wall s | cluster start s |')
     print('| --- | --- | --- | --- |')
+    bench.figure('spec', spec.name, '', f'{len(spec.runs)} runs, {sim_s:.1f} s simulated')
+    keys = {'plain loop (run_one)': 'plain', 'run_campaign serial': 'serial',
+            'Dask LocalCluster, 1 worker(s)': 'dask1', 'Dask LocalCluster, 2 worker(s)': 'dask2'}
     for name, wall, start in lines:
         print(f'| {name} | {wall:.1f} | {sim_s / wall:.2f} | '
               f'{"" if start is None else f"{start:.1f}"} |')
+        bench.figure(f'sim_s_per_wall_s.{keys[name]}', sim_s / wall, 'sim s / wall s', name)
+        if start is not None:
+            bench.figure(f'cluster_start_s.{keys[name]}', start, 's', f'{name}: start-up')
     d1 = dict((n, w) for n, w, _ in lines)['Dask LocalCluster, 1 worker(s)']
     print(f'Dask overhead (1 worker vs plain loop): {100 * (d1 / plain - 1):+.1f} % '
           f'({(d1 - plain) / len(spec.runs) * 1e3:+.0f} ms per run)')
@@ -93,6 +103,13 @@ def main(argv=None):
     print(f'single-core throughput (sim s per CPU s of the runs): {sim_s / cpu_plain:.2f}; '
           f'2 workers: {sim_s / inside[2][1]:.2f} per worker')
     print(f'preflight (every distinct set-up built once, before any run): {pre:.1f} s')
+    bench.figure('dask_overhead_1_worker_pct', 100 * (d1 / plain - 1), '%',
+                 'wall(Dask, 1 worker) / wall(plain loop) - 1')
+    bench.figure('outside_runs_ms_per_run', (d1 - w1) / len(spec.runs) * 1e3, 'ms',
+                 'time outside the runs on 1 worker (scheduling, transfer, part files), per run')
+    bench.figure('sim_s_per_cpu_s.single_core', sim_s / cpu_plain, 'sim s / CPU s', 'plain loop, CPU of the runs')
+    bench.figure('sim_s_per_cpu_s.per_worker_of_2', sim_s / inside[2][1], 'sim s / CPU s', '2 Dask workers, per worker')
+    bench.figure('preflight_s', pre, 's', 'every distinct set-up built once, before any run')
 
     if not a.no_tune:
         from heli_sim_pkg.campaign.spec import spec_dir
@@ -118,6 +135,9 @@ def main(argv=None):
                     cluster.close()
                 print(f'| {"in process" if workers == 0 else f"{workers} Dask workers (warm)"} | '
                       f'{r.wall_time_s / a.trials:.2f} |')
+                bench.figure(f'tuning_s_per_trial.{"in_process" if workers == 0 else f"dask{workers}"}',
+                             r.wall_time_s / a.trials, 's', f'feso_smc, {a.trials} trials of smoke.yaml, batch 2')
+    bench.finish()
     return 0
 
 

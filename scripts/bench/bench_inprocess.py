@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Real-time factor of the in-process runner (issue 12 targets: ideal >= 100x, realistic >= 60x).
 
-    python scripts/bench_inprocess.py [--scenario tuned_figure8] [--controllers feso_smc]
+    python scripts/bench/bench_inprocess.py [--scenario tuned_figure8] [--controllers feso_smc]
                                       [--gains tuned6] [--duration 60] [--profiles ideal,realistic]
                                       [--baseline REV] [--repeats 2] [--profile]
 
@@ -24,6 +24,8 @@ is shared: trust the ratio of one invocation, not one absolute figure.
 loop side by side (``run_scenario(loop=...)``; each line says which loop ran).
 
 ``--profile`` prints a cProfile of one working-tree run per case instead (in this process).
+
+The figures also go to a JSON file (scripts/bench/harness.py; not with ``--profile``).
 """
 import argparse
 import cProfile
@@ -35,7 +37,9 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+import harness  # beside this script
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 PACKAGES = ('heli_sim_pkg', 'feso_smc_controller_pkg', 'trajectory_pkg')
 TARGETS = {'ideal': 100.0, 'realistic': 60.0}
 
@@ -107,6 +111,7 @@ def main(argv=None):
             pstats.Stats(pr).sort_stats('tottime').print_stats(25)
             print(f'{a.scenario} {c} {prof}: real-time factor {r.real_time_factor:.1f}x (profiled)')
         return 0
+    bench = harness.Bench('bench_inprocess', argv)
     with tempfile.TemporaryDirectory(prefix='bench_inprocess_') as tmp:
         loops = a.loops.split(',')
         variants = [('current' if len(loops) == 1 else f'current {lp}', ROOT, lp) for lp in loops]
@@ -136,13 +141,22 @@ def main(argv=None):
                 loop = f' [loop {best_loop[name]:.1f}x CPU]' if best_loop[name] else ''
                 print(f'{c:10s} {prof:10s} {name:22s} real-time factor {best[name]:6.1f}x wall, '
                       f'{best_cpu[name]:6.1f}x CPU{loop}, {ran[name]} loop{mark}')
+                key = f'{c}.{prof}.{name.replace(" ", "_")}'
+                what = f'{a.scenario} {a.duration:g} s, {c}, {prof}, {name} ({ran[name]} loop), best of {a.repeats}'
+                bench.figure(f'rtf_wall.{key}', best[name], 'x', what + ': sim s / wall s')
+                bench.figure(f'rtf_cpu.{key}', best_cpu[name], 'x', what + ': sim s / CPU s, whole call')
+                if best_loop[name]:
+                    bench.figure(f'rtf_loop_cpu.{key}', best_loop[name], 'x', what + ': sim s / CPU s, loop')
             if a.baseline:
                 b = variants[0][0]
                 for name, _, _ in variants[1:]:
                     cpu_ratio = f'x{best_cpu[name] / best_cpu[b]:.2f} CPU'
                     print(f'{c:10s} {prof:10s} {"speed-up":22s} x{best[name] / best[b]:.2f} wall, '
                           f'{cpu_ratio} ({name} / baseline, same invocation)')
+                    bench.figure(f'speedup_cpu.{c}.{prof}.{name.replace(" ", "_")}', best_cpu[name] / best_cpu[b], 'x',
+                                 f'{name} / {b}, CPU real-time factors of one invocation')
         print(f'load average at the end {os.getloadavg()[0]:.2f}')
+    bench.finish()
     return 0
 
 

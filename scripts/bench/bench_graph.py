@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Benchmark of the whole ROS graph (real processes, real DDS) on this machine; prints its figures.
 
-    scripts/bench_graph.py [--scenario tuned_figure8] [--controller feso_smc] [--duration S]
+    scripts/bench/bench_graph.py [--scenario tuned_figure8] [--controller feso_smc] [--duration S]
 
 1. Lockstep, recorded (the way run_experiment.sh runs): the graph's real-time factor at the
    default rates, where a step's wall time goes (the simulator's own work vs waiting for the
@@ -14,6 +14,7 @@
 3. Realtime mode at the scenario's rate: the late-command rate (commands that answered a state
    after the next state was already out).
 Runs in a ROS_DOMAIN_ID of its own (default: 90 + pid % 10) with localhost discovery.
+The figures also go to a JSON file (scripts/bench/harness.py).
 """
 import argparse
 import os
@@ -22,6 +23,7 @@ import shutil
 import sys
 import tempfile
 
+import harness  # beside this script
 
 TARGET_X = 4.0   # issue 12: the recorded lockstep graph at the default settings
 
@@ -79,6 +81,7 @@ def main():
     ap.add_argument('--pairs', type=int, default=1,
                     help='lockstep runs per layout (separate / composed), interleaved')
     opts = ap.parse_args()
+    bench = harness.Bench('bench_graph')
     os.environ.setdefault('ROS_DOMAIN_ID', str(90 + os.getpid() % 10))
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     from heli_sim_pkg.scenario import load_scenario
@@ -108,11 +111,22 @@ def main():
                   f'{", ".join(f"{x:.2f}" for x in b)}'
                   + (f'; composed / separate per pair {", ".join(f"{r:.2f}" for r in ratios)}'
                      if ratios else ''))
+            what = f'{scenario.name} {scenario.duration_s:g} s, {opts.controller}, lockstep {kind}'
+            bench.figure(f'rtf.{kind}.separate', a, 'x', what + ', a process per node (each run)')
+            bench.figure(f'rtf.{kind}.composed', b, 'x', what + ', composed: the default layout (each run)')
+            bench.figure(f'composed_over_separate.{kind}', ratios, '', what + ', per interleaved pair')
         default = factors.get(('recorded', True), [])
         if default:
             print(f'   target (issue 12): recorded, default layout, >= {TARGET_X:g}x real time: met in '
                   f'{sum(f >= TARGET_X for f in default)} of {len(default)} runs')
-        one('realtime', scenario, opts.controller, 'realtime', False, root, compose=False)
+            bench.figure('target_met_runs', [int(sum(f >= TARGET_X for f in default)), len(default)], 'of',
+                         f'recorded composed runs at >= {TARGET_X:g}x real time (issue 12)')
+        st = one('realtime', scenario, opts.controller, 'realtime', False, root, compose=False)
+        if st is not None:
+            bench.figure('realtime_late_commands_pct', 100.0 * st['late_commands'] / max(1, st['commands']), '%',
+                         f'realtime, unrecorded, a process per node: late of {st["commands"]} commands')
+            bench.figure('realtime_missed_commands', st['missed_commands'], '', 'realtime: missed commands')
+        bench.finish()
     finally:
         if not opts.keep:
             shutil.rmtree(root, ignore_errors=True)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """What the realistic aircraft costs: the ideal and the realistic profile measured in one run.
 
-    python scripts/bench_profiles.py [--scenario tuned_figure8] [--controller feso_smc]
+    python scripts/bench/bench_profiles.py [--scenario tuned_figure8] [--controller feso_smc]
                                      [--duration 20] [--repeats 3] [--graph] [--graph-duration 10]
 
 Prints, for the same scenario and controller on both profiles:
@@ -10,11 +10,12 @@ Prints, for the same scenario and controller on both profiles:
    noisy machine hits both alike) and the wall time per state step; the difference per step is
    what the aircraft layer (delay line, servos at every physics sub-step, IMU/GNSS/altimeter,
    the estimator, the extra derivative for the accelerometer) costs in process;
-2. the layer's parts, timed alone (``scripts/bench_aircraft.py`` has the detail);
+2. the layer's parts, timed alone (``scripts/bench/bench_aircraft.py`` has the detail);
 3. with ``--graph``: the lockstep graph's real-time factor (recorded, as run_experiment.sh runs
    it) on both profiles.
 
-Run after ``. scripts/env.sh``. Figures in docs/aircraft.md ("Cost").
+Run after ``. scripts/env.sh``. Figures in docs/aircraft.md ("Cost"); they also go to a JSON file
+(scripts/bench/harness.py).
 """
 import argparse
 import os
@@ -22,6 +23,8 @@ import pathlib
 import sys
 import tempfile
 import time
+
+import harness  # beside this script
 
 
 def _scenario(name, profile):
@@ -32,7 +35,7 @@ def _scenario(name, profile):
     return scenario_from_dict(doc, f'{name}@{profile}', base_dir=pathlib.Path(sc.source_path).parent)
 
 
-def in_process(scenario, controller, duration, repeats):
+def in_process(scenario, controller, duration, repeats, bench):
     from heli_sim_pkg.inprocess import run_scenario
     best = {}
     for _ in range(repeats):
@@ -45,12 +48,16 @@ def in_process(scenario, controller, duration, repeats):
     for profile, (per_step, rtf, div) in best.items():
         print(f'in-process {profile:9s}: {rtf:6.1f}x real time, {per_step * 1e6:7.1f} us per state step'
               + (f' (diverged: {div})' if div else ''))
+        what = f'in process, {scenario} {duration:g} s, {controller}, {profile}, best of {repeats}'
+        bench.figure(f'inprocess_rtf.{profile}', rtf, 'x', what)
+        bench.figure(f'inprocess_us_per_step.{profile}', per_step * 1e6, 'us', what + ': wall per state step')
     extra = best['realistic'][0] - best['ideal'][0]
     print(f'in-process aircraft layer: {extra * 1e6:+.1f} us per state step '
           f'(realistic / ideal wall = {best["realistic"][0] / best["ideal"][0]:.2f})')
+    bench.figure('inprocess_layer_us_per_step', extra * 1e6, 'us', 'the aircraft layer in process: realistic - ideal')
 
 
-def parts():
+def parts(bench):
     """The layer's parts alone, per state step (servos: 5 physics sub-steps)."""
     import numpy as np
 
@@ -82,10 +89,13 @@ def parts():
     print(f'layer parts per state step: delay + servos x5 {(t1 - t0) / n * 1e6:.1f} us, '
           f'sensors + estimator {(t2 - t1) / n * 1e6:.1f} us, accelerometer derivative '
           f'{(t3 - t2) / n * 1e6:.1f} us')
+    bench.figure('part_delay_servos_x5_us', (t1 - t0) / n * 1e6, 'us', 'delay line + servos x 5, per state step')
+    bench.figure('part_sensors_estimator_us', (t2 - t1) / n * 1e6, 'us', 'sensors + estimator, per state step')
+    bench.figure('part_accel_derivative_us', (t3 - t2) / n * 1e6, 'us', 'the extra derivative for the accelerometer')
     del np
 
 
-def graph(scenario, controller, duration):
+def graph(scenario, controller, duration, bench):
     from heli_sim_pkg.experiment import choose_domain, final_status, run
     from heli_sim_pkg.scenario import load_scenario
     # a free domain claimed (claim_domain_id returns (id, lock): the lock is kept for the runs),
@@ -114,6 +124,8 @@ def graph(scenario, controller, duration):
                 continue
             print(f'graph lockstep recorded {profile:9s}: {st["realtime_factor"]:.2f}x real time '
                   f'({st["sim_time_s"]:.1f} s simulated)')
+            bench.figure(f'graph_rtf.{profile}', st['realtime_factor'], 'x',
+                         f'lockstep graph, recorded, {scenario} {st["sim_time_s"]:.1f} s, {controller}, {profile}')
 
 
 def main(argv=None):
@@ -125,12 +137,13 @@ def main(argv=None):
     ap.add_argument('--graph', action='store_true')
     ap.add_argument('--graph-duration', type=float, default=10.0)
     a = ap.parse_args(argv)
-    print(f'python {sys.version.split()[0]}; scenario {a.scenario}, controller {a.controller}; '
-          f'load average {os.getloadavg()[0]:.1f}')
-    in_process(a.scenario, a.controller, a.duration, a.repeats)
-    parts()
+    bench = harness.Bench('bench_profiles', argv)
+    print(f'python {sys.version.split()[0]}; scenario {a.scenario}, controller {a.controller}')
+    in_process(a.scenario, a.controller, a.duration, a.repeats, bench)
+    parts(bench)
     if a.graph:
-        graph(a.scenario, a.controller, a.graph_duration)
+        graph(a.scenario, a.controller, a.graph_duration, bench)
+    bench.finish()
     return 0
 
 

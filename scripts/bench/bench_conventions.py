@@ -2,7 +2,7 @@
 """What the ecosystem's topics (issue 27: /tf, /tf_static, /diagnostics, /heli/reference_pose,
 NavSatFix) cost the recorded lockstep graph; prints its figures with a host probe.
 
-    scripts/bench_conventions.py [--scenario tuned_figure8] [--duration S] [--pairs N]
+    scripts/bench/bench_conventions.py [--scenario tuned_figure8] [--duration S] [--pairs N]
 
 Pairs of runs in lockstep's default layout (composed, recorded), interleaved: one as a run
 records today (the new topics published and recorded), one with them off (heli_sim
@@ -10,15 +10,17 @@ records today (the new topics published and recorded), one with them off (heli_s
 ``reference_pose:=false``, the recorder on ``GRAPH_TOPICS`` only: the graph before issue 27).
 Per run: the real-time factor, the bag's size on disk and its message count.
 Runs in a ROS_DOMAIN_ID of its own (default: 80 + pid % 10) with localhost discovery.
+The figures also go to a JSON file (scripts/bench/harness.py).
 """
 import argparse
 import dataclasses
 import os
 import pathlib
-import platform
 import shutil
 import sys
 import tempfile
+
+import harness  # beside this script
 
 
 def bag_bytes(bag):
@@ -33,6 +35,7 @@ def main():
     ap.add_argument('--pairs', type=int, default=2)
     ap.add_argument('--keep', help='keep the run directories here')
     opts = ap.parse_args()
+    bench = harness.Bench('bench_conventions')
     os.environ.setdefault('ROS_DOMAIN_ID', str(80 + os.getpid() % 10))
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     import yaml
@@ -55,8 +58,7 @@ def main():
         p['recorder']['topics'] = list(GRAPH_TOPICS)
         return p
 
-    print(f'host: {platform.node()}, {os.cpu_count()} cores, {platform.processor() or platform.machine()}, '
-          f'load average {os.getloadavg()[0]:.1f} at the start; {scenario.name} shortened to {d:g} s, '
+    print(f'{scenario.name} shortened to {d:g} s, '
           f'{opts.controller}, lockstep, composed, recorded')
     root = pathlib.Path(opts.keep or tempfile.mkdtemp(prefix='bench_conventions_'))
     rows = {'with': [], 'without': []}
@@ -92,6 +94,16 @@ def main():
         print(f'bag size: with {mean([r[1] for r in w]) / 1e6:.2f} MB, without '
               f'{mean([r[1] for r in wo]) / 1e6:.2f} MB (x{mean([r[1] for r in w]) / mean([r[1] for r in wo]):.3f}); '
               f'messages {w[0][2]} vs {wo[0][2]}')
+        what = f'{scenario.name} {d:g} s, {opts.controller}, lockstep composed recorded'
+        for kind, rs in (('with', w), ('without', wo)):
+            bench.figure(f'rtf.{kind}', [r[0] for r in rs], 'x', f'{what}, ecosystem topics {kind} (each run)')
+            bench.figure(f'bag_mb.{kind}', mean([r[1] for r in rs]) / 1e6, 'MB', f'{what}, {kind}: mean bag size')
+            bench.figure(f'messages.{kind}', rs[0][2], '', f'{what}, {kind}: messages in the bag')
+        bench.figure('rtf_ratio', mean([r[0] for r in w]) / mean([r[0] for r in wo]), '',
+                     'mean real-time factor with / without')
+        bench.figure('bag_size_ratio', mean([r[1] for r in w]) / mean([r[1] for r in wo]), '',
+                     'mean bag size with / without')
+    bench.finish()
     return 0
 
 

@@ -2,7 +2,7 @@
 """Realtime graph benchmark: late commands and bag coverage at 200 Hz, idle, with one core kept
 busy, and with processes joining and leaving the domain.
 
-    scripts/bench_realtime.py [--scenario tuned_figure8] [--controller feso_smc [smc ...]]
+    scripts/bench/bench_realtime.py [--scenario tuned_figure8] [--controller feso_smc [smc ...]]
                               [--gains NAME] [--duration 20] [--cases idle busy join]
                               [--no-record] [--command-timeout 0.05] [--out DIR]
 
@@ -19,7 +19,8 @@ publishes (``publish_max_ms``) and its steps over 2 ms, the failsafe state, the 
 whether the flight diverged, and the bag's coverage (experiment.check_coverage: the states
 recorded of the steps flown), and once the priority every node got (docs/graph.md, "Realtime
 protocol"; ``HELI_REALTIME_PRIORITY=nice|none`` asks for less). Not a test: the figures depend
-on the machine and its load.
+on the machine and its load. The figures also go to a JSON file (scripts/bench/harness.py,
+which also makes the host probe).
 """
 import argparse
 import json
@@ -31,7 +32,9 @@ import sys
 import tempfile
 import time
 
-WS = pathlib.Path(__file__).resolve().parents[1]
+import harness  # beside this script
+
+WS = pathlib.Path(__file__).resolve().parents[2]
 
 
 _JOINER = r'''
@@ -50,31 +53,6 @@ try:
 except KeyboardInterrupt:
     pass
 '''
-
-
-def host_probe():
-    """One line about the host: CPU model, cores, load average, the share of a core a busy loop
-    gets over 0.5 s, and the 99th percentile of a 1-ms sleep's overshoot (200 sleeps)."""
-    model = '?'
-    try:
-        model = next(ln.split(':', 1)[1].strip() for ln in open('/proc/cpuinfo')
-                     if ln.startswith('model name'))
-    except (OSError, StopIteration):
-        pass
-    w0, c0 = time.monotonic(), time.process_time()
-    while time.monotonic() - w0 < 0.5:
-        pass
-    share = (time.process_time() - c0) / (time.monotonic() - w0)
-    over = []
-    for _ in range(200):
-        t = time.monotonic()
-        time.sleep(0.001)
-        over.append(time.monotonic() - t - 0.001)
-    over.sort()
-    la = os.getloadavg()
-    return (f'host: {model}, {os.cpu_count()} cores, load average {la[0]:.1f} {la[1]:.1f} '
-            f'{la[2]:.1f}, a busy loop got {100 * share:.0f} % of a core, 1-ms sleep overshoot '
-            f'p99 {over[int(0.99 * len(over)) - 1] * 1e3:.2f} ms')
 
 
 def run_once(scenario, controller, duration_s, command_timeout_s, out_dir, busy, join=False,
@@ -172,6 +150,7 @@ def main(argv=None):
                     help='heli_sim command_timeout_s for the runs (default: the node\'s)')
     ap.add_argument('--out', default=None)
     opts = ap.parse_args(argv)
+    bench = harness.Bench('bench_realtime', argv)   # prints the host probe
 
     from heli_graph import claim_domain_id
     from heli_sim_pkg.scenario import load_scenario
@@ -189,7 +168,6 @@ def main(argv=None):
             ap.error(f'--gains: expected one of {", ".join(known_gain_sets())}, got {opts.gains!r}')
         scenario = dataclasses.replace(scenario, gains=opts.gains)
     base = pathlib.Path(opts.out or tempfile.mkdtemp(prefix='bench_realtime_'))
-    print(host_probe(), flush=True)
     print(f'bench_realtime: {scenario.name} (gains {scenario.gains}), {" ".join(opts.controller)}, '
           f'{opts.duration:g} s per run, '
           f'{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}, '
@@ -231,11 +209,19 @@ def main(argv=None):
               f'({st.get("slow_publishes")} > 2 ms), failsafe {st.get("failsafe")}, real-time '
               f'factor {st.get("realtime_factor", 0):.3f}, sim {st.get("sim_time_s", 0):.2f} s, '
               f'error {st.get("error")}, {cov_text}, load {os.getloadavg()[0]:.1f}', flush=True)
+        key = f'{k:02d}.{controller}.{case}'
+        what = f'{scenario.name} {opts.duration:g} s, {controller}, {label}'
+        bench.figure(f'late_pct.{key}', 100.0 * late / max(cmds, 1), '%', what + f': late of {cmds} commands')
+        bench.figure(f'missed.{key}', st.get('missed_commands'), '', what + ': watchdog-missed steps')
+        bench.figure(f'publish_max_ms.{key}', st.get('publish_max_ms'), 'ms', what + ': longest step of publishes')
+        bench.figure(f'rtf.{key}', st.get('realtime_factor'), 'x', what + ': real-time factor')
+        bench.figure(f'bag_complete.{key}', None if cov is None else cov.get('complete'), '', what + ': bag coverage')
         if cov is not None and cov['complete'] is not None and not cov.get('every_topic'):
             print('\n'.join('      ' + ln for ln in cov['lines'][1:6]), flush=True)
     (base / 'bench_realtime.json').write_text(json.dumps(
         [{'controller': c, 'case': b, 'status': s} for c, b, s in rows], indent=1,
         default=str))
+    bench.finish()
     return 0
 
 

@@ -7,7 +7,8 @@ steps where a GNSS fix arrives) and, if ``heli_sim_pkg.aircraft.servos`` exists,
 x 5 (one 200 Hz state step at 1 kHz physics). The plant's RK4 step is timed in the same run as a
 yardstick of the machine's speed at that moment (docs/plant.md: 24.2 us on an idle core).
 Times are CPU time of the process (``time.process_time``), best of 5.
-Run from a checkout: ``. scripts/env.sh && python scripts/bench_aircraft.py``.
+Run from a checkout: ``. scripts/env.sh && python scripts/bench/bench_aircraft.py``. The figures
+also go to a JSON file (scripts/bench/harness.py).
 """
 
 import math
@@ -16,9 +17,10 @@ import platform
 import sys
 import time
 
-_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(_ROOT, 'heli_sim_pkg'))
 
+import harness  # noqa: E402  (beside this script)
 from heli_sim_pkg.aircraft.estimator import EstimatorSpec, FlightEstimator  # noqa: E402
 from heli_sim_pkg.aircraft.sensors import (Altimeter, Gnss, Imu, make_rng,  # noqa: E402
                                            specific_force_body)
@@ -59,6 +61,7 @@ def _per_call_us(fn, n, repeats=5):
 
 
 def main():
+    bench = harness.Bench('bench_aircraft')
     params = load_params()
     trim = trim_hover(params)
     g = params.gravity_m_s2
@@ -69,6 +72,7 @@ def main():
     rates, pos, vel, yaw = (out['body_rates_rad_s'], out['position_ned_m'],
                             out['velocity_ned_m_s'], out['euler_rad'][2])
     print(f'python {platform.python_version()} on {platform.machine()}; sensors: {source}')
+    bench.figure('sensors_from', source, '', 'where the sensor figures came from')
 
     def plant_steps(n):
         for _ in range(n):
@@ -76,10 +80,12 @@ def main():
     rk4 = _per_call_us(plant_steps, 500)
     plant.set_state(trim.state)
     print(f'yardstick: plant RK4 step           {rk4:8.2f} us  (docs/plant.md: 24.2 us idle)')
+    bench.figure('yardstick_rk4_step_us', rk4, 'us', 'plant RK4 step in the same run (CPU time): the machine now')
 
     imu = Imu(imu_s, 1.0 / RATE_HZ, make_rng(0, 'imu'))
     imu_us = _per_call_us(lambda n: [imu.sample(rates, f) for _ in range(n)], 20000)
     print(f'Imu.sample                          {imu_us:8.2f} us')
+    bench.figure('imu_sample_us', imu_us, 'us', 'Imu.sample (CPU time, best of 5)')
     state = {'k': 0}
 
     def gnss_steps(n, gnss=Gnss(gnss_s, RATE_HZ, make_rng(0, 'gnss'))):
@@ -87,7 +93,8 @@ def main():
         for k in range(k0, k0 + n):
             gnss.step(k, pos, vel, yaw)
         state['k'] = k0 + n
-    print(f'Gnss.step (every state step)        {_per_call_us(gnss_steps, 20000):8.2f} us')
+    gnss_us = bench.figure('gnss_step_us', _per_call_us(gnss_steps, 20000), 'us', 'Gnss.step, every state step')
+    print(f'Gnss.step (every state step)        {gnss_us:8.2f} us')
     if alt_s is not None:
         state['ka'] = 0
 
@@ -96,7 +103,9 @@ def main():
             for k in range(k0, k0 + n):
                 alt.step(k, pos[2])
             state['ka'] = k0 + n
-        print(f'Altimeter.step (every state step)   {_per_call_us(alt_steps, 20000):8.2f} us')
+        alt_us = bench.figure('altimeter_step_us', _per_call_us(alt_steps, 20000), 'us',
+                              'Altimeter.step, every state step')
+        print(f'Altimeter.step (every state step)   {alt_us:8.2f} us')
 
     # a recorded sensor stream of 20 s at hover, replayed through fresh estimators
     n = int(20 * RATE_HZ)
@@ -127,11 +136,14 @@ def main():
         best_fix = min(best_fix, t_fix / max(n_fix, 1) * 1e6)
     print(f'FlightEstimator.update (mean)       {best:8.2f} us')
     print(f'FlightEstimator.update (fix steps)  {best_fix:8.2f} us  ({n_fix} fixes in {n} steps)')
+    bench.figure('estimator_update_us', best, 'us', 'FlightEstimator.update, mean over 20 s at 200 Hz')
+    bench.figure('estimator_update_fix_us', best_fix, 'us', f'FlightEstimator.update on the {n_fix} GNSS-fix steps')
 
     try:
         from heli_sim_pkg.aircraft.servos import ServoBank
     except ImportError:
         print('ServoBank: heli_sim_pkg.aircraft.servos not there; skipped')
+        bench.finish()
         return
     try:
         from heli_sim_pkg.aircraft.profile import load_profile
@@ -144,6 +156,7 @@ def main():
         bank = ServoBank(specs, lo, hi, trim.inputs, 1.0e-3)
     except Exception as exc:  # noqa: BLE001
         print(f'ServoBank: could not build from the realistic profile ({exc}); skipped')
+        bench.finish()
         return
     demand = tuple(u + 0.01 for u in trim.inputs)
     demand2 = tuple(u - 0.01 for u in trim.inputs)
@@ -153,7 +166,10 @@ def main():
             d = demand if (i // 20) % 2 else demand2
             for _ in range(5):
                 bank.update(d)
-    print(f'ServoBank.update x5 (1 state step)  {_per_call_us(servo_steps, 4000):8.2f} us')
+    servo_us = bench.figure('servo_bank_x5_us', _per_call_us(servo_steps, 4000), 'us',
+                            'ServoBank.update x 5 (one 200 Hz state step at 1 kHz physics)')
+    print(f'ServoBank.update x5 (1 state step)  {servo_us:8.2f} us')
+    bench.finish()
 
 
 if __name__ == '__main__':

@@ -7,7 +7,8 @@ start-up cost of the numba kernel: a cold start (empty cache: compile) and a cac
 from the cache), each the time of importing heli_sim_pkg.plant plus the first derivative and
 advance calls, in fresh processes (``--no-startup`` skips it), beside the same with
 ``NUMBA_DISABLE_JIT=1`` (pure Python). Runs from a checkout:
-``. scripts/env.sh && python scripts/bench_plant.py`` (or any Python with numpy, scipy, numba).
+``. scripts/env.sh && python scripts/bench/bench_plant.py`` (or any Python with numpy, scipy, numba).
+The figures also go to a JSON file (scripts/bench/harness.py).
 """
 
 import os
@@ -17,10 +18,11 @@ import sys
 import tempfile
 import time
 
-_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 for _pkg in ('heli_sim_pkg', 'feso_smc_controller_pkg', 'trajectory_pkg'):
     sys.path.insert(0, os.path.join(_ROOT, _pkg))
 
+import harness  # noqa: E402  (beside this script)
 import numpy as np  # noqa: E402
 
 from heli_sim_pkg.plant import HeliPlant, load_params, trim_hover  # noqa: E402
@@ -67,6 +69,7 @@ def _best_of(fn, repeats=5):
 
 
 def main():
+    bench = harness.Bench('bench_plant')
     params = load_params()
     trim = trim_hover(params)
     plant = HeliPlant(params, state=trim.state)   # default rate
@@ -120,8 +123,16 @@ def main():
     print(f"derivative kernel call (arrays)       : {us_kernel:8.2f} us")
     print(f"derivative via make_derivative's f    : {us_deriv:8.2f} us")
     print(f"RK4 step (HeliPlant.step): {us_step:8.2f} us")
+    bench.figure('physics_rate_hz', plant.physics_rate_hz, 'Hz', 'default physics rate')
+    bench.figure('numba', bool(K.HAVE_NUMBA) and os.environ.get('NUMBA_DISABLE_JIT', '0') != '1', '',
+                 'the compiled kernel in use')
+    bench.figure('derivative_kernel_us', us_kernel, 'us', 'derivative kernel call (arrays), best of 5')
+    bench.figure('derivative_wrapped_us', us_deriv, 'us', "derivative via make_derivative's f")
+    bench.figure('rk4_step_us', us_step, 'us', 'RK4 step (HeliPlant.step), default rate')
     print(f"real-time factor, plant alone, {plant.physics_rate_hz:.0f} Hz via advance(0.005 s): "
           f"{1.0 / wall_per_sim:8.1f} x")
+    bench.figure('rtf_plant_default_rate', 1.0 / wall_per_sim, 'x',
+                 'real-time factor of the plant alone at the default rate, advance(0.005 s)')
     p1000 = HeliPlant(params, physics_rate_hz=1000.0, state=trim.state)
 
     def time_1000():
@@ -131,15 +142,19 @@ def main():
             p1000.advance(0.005, trim.inputs, wind)
         return (time.perf_counter() - t0) / 10.0
 
-    print(f"real-time factor, plant alone, 1000 Hz via advance(0.005 s): "
-          f"{1.0 / _best_of(time_1000, 3):8.1f} x")
-
+    rtf_1000 = 1.0 / _best_of(time_1000, 3)
+    print(f"real-time factor, plant alone, 1000 Hz via advance(0.005 s): {rtf_1000:8.1f} x")
+    bench.figure('rtf_plant_1000hz', rtf_1000, 'x', 'real-time factor of the plant alone at 1000 Hz')
 
     if '--no-startup' not in sys.argv:
         print("start-up (median of 3 fresh processes): import heli_sim_pkg.plant | first "
               "derivative + advance")
         for name, (imp, first) in startup_costs().items():
             print(f"  {name:30s} {imp:6.2f} s | {first:6.2f} s")
+            key = name.split(' ')[0].replace('NUMBA_DISABLE_JIT=1', 'nojit')
+            bench.figure(f'startup_{key}_import_s', imp, 's', f'{name}: import heli_sim_pkg.plant (median of 3)')
+            bench.figure(f'startup_{key}_first_calls_s', first, 's', f'{name}: first derivative + advance')
+    bench.finish()
 
 
 if __name__ == '__main__':
