@@ -48,16 +48,16 @@ def cpu_model():
 
 
 def git_commit(root=ROOT):
-    """``(commit, dirty)`` of the checkout: the HEAD's hash and whether tracked files outside
-    docs/ differ from it (untracked files and edits of the docs do not change what is measured);
-    ``(None, None)`` outside a git checkout."""
+    """``(commit, dirty)`` of the checkout: the HEAD's hash and whether tracked files other than
+    the docs (``docs/``, ``*.md``) differ from it (untracked files and edits of the docs do not
+    change what is measured); ``(None, None)`` outside a git checkout."""
     try:
         head = subprocess.run(['git', '-C', str(root), 'rev-parse', 'HEAD'], capture_output=True,
                               text=True, timeout=30)
         if head.returncode != 0:
             return None, None
         status = subprocess.run(['git', '-C', str(root), 'status', '--porcelain', '--untracked-files=no',
-                                 '--', '.', ':!docs'], capture_output=True, text=True, timeout=30)
+                                 '--', '.', ':!docs', ':!*.md'], capture_output=True, text=True, timeout=30)
         return head.stdout.strip(), bool(status.stdout.strip())
     except (OSError, subprocess.SubprocessError):
         return None, None
