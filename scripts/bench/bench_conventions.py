@@ -9,7 +9,8 @@ records today (the new topics published and recorded), one with them off (heli_s
 ``ros_conventions:=false``, the controllers' ``diagnostics_period_s:=0``, the trajectory's
 ``reference_pose:=false``, the recorder on ``GRAPH_TOPICS`` only: the graph before issue 27).
 Per run: the real-time factor, the bag's size on disk and its message count.
-Runs in a ROS_DOMAIN_ID of its own (default: 80 + pid % 10) with localhost discovery.
+Runs in a ROS_DOMAIN_ID of its own with localhost discovery: a free one claimed (the lock the
+tests and the demo take), or the one set, locked (refused when another run holds it).
 The figures also go to a JSON file (scripts/bench/harness.py).
 """
 import argparse
@@ -36,7 +37,12 @@ def main():
     ap.add_argument('--keep', help='keep the run directories here')
     opts = ap.parse_args()
     bench = harness.Bench('bench_conventions')
-    os.environ.setdefault('ROS_DOMAIN_ID', str(80 + os.getpid() % 10))
+    from heli_sim_pkg.experiment import DomainInUse, choose_domain
+    try:   # a domain of its own, locked: a fixed unlocked one could meet a test's or another run's
+        choose_domain(prog='bench_conventions')
+    except DomainInUse as exc:
+        print(f'bench_conventions: {exc}', file=sys.stderr)
+        return 2
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     import yaml
     from heli_sim_pkg import experiment

@@ -13,7 +13,8 @@
    each pair is the figure to trust on a shared machine.
 3. Realtime mode at the scenario's rate: the late-command rate (commands that answered a state
    after the next state was already out).
-Runs in a ROS_DOMAIN_ID of its own (default: 90 + pid % 10) with localhost discovery.
+Runs in a ROS_DOMAIN_ID of its own with localhost discovery: a free one claimed (the lock the
+tests and the demo take), or the one set, locked (refused when another run holds it).
 The figures also go to a JSON file (scripts/bench/harness.py).
 """
 import argparse
@@ -82,7 +83,12 @@ def main():
                     help='lockstep runs per layout (separate / composed), interleaved')
     opts = ap.parse_args()
     bench = harness.Bench('bench_graph')
-    os.environ.setdefault('ROS_DOMAIN_ID', str(90 + os.getpid() % 10))
+    from heli_sim_pkg.experiment import DomainInUse, choose_domain
+    try:   # a domain of its own, locked: a fixed unlocked one could meet a test's or another run's
+        choose_domain(prog='bench_graph')
+    except DomainInUse as exc:
+        print(f'bench_graph: {exc}', file=sys.stderr)
+        return 2
     os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     from heli_sim_pkg.scenario import load_scenario
     import dataclasses
