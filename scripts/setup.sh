@@ -192,4 +192,39 @@ PY
   echo "$want_kernels" > "$KERNEL_STAMP"
 fi
 
+# --- a headless browser ------------------------------------------------------------------------
+# test/test_html_report.py opens the demo's and the campaigns' report.html in headless Chromium
+# (docs/testing.md). Debian's chromium-headless-shell is installed when no Chromium is on PATH
+# (CI runs as root on a clean clone); HELI_NO_BROWSER=1 sets up without one (that test then
+# fails and says so). Done last: the checks above name a missing compiler or Python first.
+browser=""
+for cand in chromium-headless-shell chromium chromium-browser; do
+  if command -v "$cand" >/dev/null 2>&1; then browser="$(command -v "$cand")"; break; fi
+done
+if [ -n "$browser" ]; then
+  say "headless browser: $browser"
+elif [ "${HELI_NO_BROWSER:-0}" = 1 ]; then
+  say "HELI_NO_BROWSER=1: no headless Chromium installed (test/test_html_report.py will fail)"
+elif ! command -v apt-get >/dev/null 2>&1; then
+  die "no Chromium on PATH (chromium-headless-shell or chromium) and no apt-get to install it: the report.html test opens the reports in headless Chromium. Install Chromium with your package manager, or set HELI_NO_BROWSER=1 to set up without it"
+else
+  SUDO=()
+  if [ "$(id -u)" != 0 ]; then
+    command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null \
+      || die "no Chromium on PATH and not root: run 'sudo apt-get install chromium-headless-shell' (Debian), or set HELI_NO_BROWSER=1 to set up without it"
+    SUDO=(sudo -n)
+  fi
+  say "installing Debian's chromium-headless-shell (the report.html test's browser; once)"
+  apt_log="$(mktemp)"
+  if ! { "${SUDO[@]}" apt-get update -qq && DEBIAN_FRONTEND=noninteractive "${SUDO[@]}" \
+           apt-get install -y -qq --no-install-recommends chromium-headless-shell; } >"$apt_log" 2>&1; then
+    tail -n 20 "$apt_log" >&2; rm -f "$apt_log"
+    die "apt-get could not install chromium-headless-shell (its messages above); install Chromium by hand or set HELI_NO_BROWSER=1"
+  fi
+  rm -f "$apt_log"
+  command -v chromium-headless-shell >/dev/null 2>&1 \
+    || die "chromium-headless-shell was installed but is not on PATH ($PATH)"
+  say "headless browser: $(command -v chromium-headless-shell)"
+fi
+
 say "ready. Use it with:  . scripts/env.sh"

@@ -174,9 +174,18 @@ def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLE
     if done:
         with open(report, 'a', encoding='utf-8') as fh:
             fh.write('\n'.join(campaign_section(out, done)) + '\n')
+    _write_html(report, out, results)
     echo(f'demo: {len(results)} runs in {total:.1f} s wall ({total / 60:.1f} min); '
          f'report: {report}')
     return {'report': report, 'results': results, 'total_wall_s': total}
+
+
+def _write_html(report, out, results):
+    """DIR/report.html: the report, linking the scenario and campaign pages, with every
+    analysed scenario's interactive time series (their timeseries.json; docs/report.md)."""
+    from .analysis.html_report import read_series, write_html_report
+    names = list(dict.fromkeys(r['scenario'] for r in results if r.get('analysis_dir')))
+    return write_html_report(report, series=read_series(out / n for n in names), collapsed=True)
 
 
 def run_campaigns(out_dir, specs, echo=print, workers=None):
@@ -251,7 +260,9 @@ def rebuild_report(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CON
         raise ValueError(f'--out {out}: no runs/<scenario>_<controller>/result.json to '
                          'rebuild the report from (run the demo first)')
     notes = list(notes) + ['Rebuilt with `--report-only` from the recorded run results.']
-    return write_paper_report(results, out, docs_dir=_workspace() / 'docs', notes=notes)
+    report = write_paper_report(results, out, docs_dir=_workspace() / 'docs', notes=notes)
+    _write_html(report, out, results)
+    return report
 
 
 def main(argv=None):

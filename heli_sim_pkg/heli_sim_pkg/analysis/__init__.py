@@ -41,7 +41,8 @@ def __dir__():
 
 
 def analyze(bags, out_dir, scenario=None) -> dict:
-    """Load every bag, write metrics JSON, the figures and report.md into ``out_dir``.
+    """Load every bag, write metrics JSON, the figures, report.md and report.html (the same with
+    the figures inlined and interactive time series, :mod:`.html_report`) into ``out_dir``.
 
     One bag: ``metrics.json`` is its metrics dict. Several: ``metrics_<label>.json`` per run and
     ``metrics.json`` = ``{"runs": [metrics, ...]}`` in the order given.
@@ -49,7 +50,7 @@ def analyze(bags, out_dir, scenario=None) -> dict:
     Returns
     -------
     dict
-        ``{'metrics': [...], 'figures': [paths], 'report': path}``.
+        ``{'metrics': [...], 'figures': [paths], 'report': path, 'html': path}``.
 
     Raises
     ------
@@ -74,4 +75,8 @@ def analyze(bags, out_dir, scenario=None) -> dict:
         (out / 'metrics.json').write_text(json.dumps({'runs': metrics}, indent=2) + '\n')
     figures = plot_runs(runs, out, metrics)
     report = write_report(runs, metrics, figures, out)
-    return {'metrics': metrics, 'figures': figures, 'report': report}
+    from heli_sim_pkg.analysis.html_report import run_series, write_html_report, write_series
+    series = run_series(runs, run_labels(runs))
+    write_series(series, out)            # timeseries.json: for the demo's top report.html
+    html = write_html_report(report, series=[series])
+    return {'metrics': metrics, 'figures': figures, 'report': report, 'html': html}

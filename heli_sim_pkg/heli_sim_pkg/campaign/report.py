@@ -138,7 +138,9 @@ def _box(ax, data, labels, title, ylabel):
 
 
 def write_report(out_dir, spec=None, figures=True):
-    """Write ``out_dir/report.md`` (+ figures, worst-run scenario files); return its path.
+    """Write ``out_dir/report.md`` (+ figures, worst-run scenario files) and ``report.html``
+    (the same page with the figures inlined, heli_sim_pkg.analysis.html_report); return the
+    Markdown report's path.
 
     Parameters
     ----------
@@ -334,4 +336,6 @@ def write_report(out_dir, spec=None, figures=True):
         md.append('')
     path = out_dir / 'report.md'
     path.write_text('\n'.join(md) + '\n', encoding='utf-8')
+    from heli_sim_pkg.analysis.html_report import write_html_report
+    write_html_report(path)          # report.html beside it: the same, figures inlined
     return path
