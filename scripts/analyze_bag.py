@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Analyse one or several bags of the graph: metrics.json, figures (PNG), report.md.
+"""Analyse one or several bags of the graph: metrics.json, figures (PNG), report.md, report.html.
 
     . scripts/env.sh
     python scripts/analyze_bag.py BAG [BAG...] --out DIR [--scenario NAME_OR_FILE]
@@ -37,7 +37,7 @@ def main(argv=None):
         print(f'analyze_bag: {exc}', file=sys.stderr)
         return 2
     print(f'analyze_bag: {len(result["metrics"])} run(s) -> {result["report"]} '
-          f'({len(result["figures"])} figures)')
+          f'({len(result["figures"])} figures); to open in a browser: {result["html"]}')
     return 0
 
 

@@ -9,7 +9,9 @@ For each scenario and controller, :func:`heli_sim_pkg.experiment.run` (lockstep)
 bag under ``DIR/runs/<scenario>_<controller>/bag``; then per scenario
 :func:`heli_sim_pkg.analysis.analyze` writes metrics, overlaid figures and report.md into
 ``DIR/<scenario>/``; then :func:`heli_sim_pkg.analysis.paper_report.write_paper_report` writes
-``DIR/report.md``. A run that diverges (or fails) is a result: it is reported and the demo goes
+``DIR/report.md``, and beside each Markdown report a self-contained ``report.html``
+(:mod:`heli_sim_pkg.analysis.html_report`; the top one collects every scenario's interactive
+time series). A run that diverges (or fails) is a result: it is reported and the demo goes
 on. ``--quick`` runs only the three paper scenarios (the tuned columns then read "not run").
 
 Then the fair comparison (issue 11): every controller type with the gain sets tuned for it by
@@ -323,7 +325,8 @@ def main(argv=None):
     finally:
         if lock is not None:
             lock.close()
-    print(f'run_demo: report in {result["report"]}')
+    print(f'run_demo: report in {result["report"]} (to open in a browser: '
+          f'{pathlib.Path(result["report"]).with_suffix(".html")})')
     return 0
 
 

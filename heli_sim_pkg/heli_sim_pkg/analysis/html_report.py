@@ -10,7 +10,7 @@ report (one source of truth: the same tables and the same figures), with:
 - optionally, interactive time series (:func:`run_series`): attitude and position errors and
   the four commands over sim time, one chart per axis with every controller overlaid, the
   charts of one scenario sharing their time axis. The viewer is a small hand-written canvas
-  script (:data:`VIEWER_JS`, ~9 kB) inlined in the page: drag to zoom in time, wheel to zoom
+  script (:data:`VIEWER_JS`, ~11 kB) inlined in the page: drag to zoom in time, wheel to zoom
   around the cursor, shift-drag to pan, double-click to reset, the legend toggles a controller,
   the cursor reads every trace's value.
 
