@@ -93,3 +93,18 @@ def test_unknown_argument_is_refused():
     res = run_setup(args=('--frobnicate',))
     assert res.returncode == 2
     assert "unknown argument '--frobnicate'" in res.stderr
+
+
+def test_no_browser_and_no_apt_is_named(tmp_path):
+    """After everything else is up to date, a machine with no Chromium and no apt-get stops with
+    a message that says what is missing and how to go on; HELI_NO_BROWSER=1 sets up without."""
+    assert run_setup().returncode == 0          # the workspace is set up (a no-op here)
+    env, _ = shim_path(tmp_path, drop=set())    # the shim has neither chromium nor apt-get
+    res = run_setup(env)
+    assert res.returncode != 0, res.stdout
+    assert 'no Chromium on PATH' in res.stderr and 'no apt-get' in res.stderr
+    assert 'HELI_NO_BROWSER=1' in res.stderr
+    env['HELI_NO_BROWSER'] = '1'
+    res = run_setup(env)
+    assert res.returncode == 0, res.stderr
+    assert 'HELI_NO_BROWSER=1: no headless Chromium installed' in res.stdout
