@@ -27,7 +27,9 @@ def test_decimation_keeps_every_bucket_extreme_in_time_order():
     td, vd = decimate_minmax(t, v, 3000)
     assert td.size <= 3000 and np.all(np.diff(td) > 0)
     assert 40.0 in vd and np.nanmin(vd) == np.nanmin(v)
-    edges = np.linspace(0, n, 1501).astype(int)
+    size = -(-n // 1500)                      # ceil(n / 1500) samples per bucket
+    edges = list(range(0, n, size)) + [n]
+    assert len(edges) - 1 <= 1500
     for a, b in zip(edges[:-1], edges[1:]):   # each bucket's min and max are among the kept
         seg = v[a:b]
         if np.isfinite(seg).any():

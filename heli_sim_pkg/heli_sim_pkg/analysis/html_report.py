@@ -19,12 +19,13 @@ and would be inlined into EVERY page (a demo writes one per scenario, one per ca
 top one), more than the data it shows; the charts here need lines, shaded event spans, zoom
 and a readout, which fit in a few kB of plain JavaScript with no dependency to pin.
 
-Decimation (what a screen shows): a trace with more than :data:`MAX_POINTS` samples is cut into
-``MAX_POINTS / 2`` equal buckets of consecutive samples and each bucket keeps its minimum and
-maximum, in time order (:func:`decimate_minmax`). 1500 buckets are more than the pixel columns
-of a chart on a 1920-px screen, so the zoomed-out picture is the full-rate one (every peak
-kept); zoomed in further than a bucket (a 60-s figure-8 at 200 Hz: 8 samples, 40 ms) it shows
-the bucket's envelope. Values are float32, little-endian, base64 in a JSON block.
+Decimation (what a screen shows): a trace of n > :data:`MAX_POINTS` samples is cut into buckets
+of ``ceil(n / 1500)`` consecutive samples and each bucket keeps its minimum and maximum, in
+time order (:func:`decimate_minmax`): at most 1500 buckets, about the pixel columns of the
+widest chart (the page is at most 1500 px wide), so the zoomed-out picture is the full-rate one
+with every peak; zoomed in further than a bucket (a 60-s figure-8 at 200 Hz: 12001 states, 1334
+buckets of 9 samples, 45 ms) it shows the bucket's envelope. Values are float32, little-endian,
+base64 in a JSON block.
 """
 
 from __future__ import annotations
@@ -57,9 +58,10 @@ _MIME = {'.png': 'image/png', '.svg': 'image/svg+xml', '.jpg': 'image/jpeg',
 
 # ----------------------------------------------------------------------------- decimation
 def decimate_minmax(t, v, max_points: int = MAX_POINTS):
-    """``(t, v)`` with at most ``max_points`` points: each of ``max_points // 2`` buckets of
-    consecutive samples keeps its min and max (finite values) in time order; a bucket of NaN
-    only keeps one NaN (a gap in the line). Shorter inputs are returned as they are.
+    """``(t, v)`` with at most ``max_points`` points: the samples are cut into buckets of
+    ``ceil(n / (max_points // 2))`` consecutive samples (the last one shorter), each keeping its
+    min and max (finite values) in time order; a bucket of NaN only keeps one NaN (a gap in the
+    line). Shorter inputs are returned as they are.
 
     Parameters
     ----------
@@ -83,21 +85,19 @@ def decimate_minmax(t, v, max_points: int = MAX_POINTS):
     n = t.size
     if n <= max_points:
         return t, v
-    buckets = max_points // 2
-    edges = np.linspace(0, n, buckets + 1).astype(int)
-    keep = []
-    for a, b in zip(edges[:-1], edges[1:]):
-        seg = v[a:b]
-        fin = np.isfinite(seg)
-        if not fin.any():
-            keep.append(a)
-            continue
-        idx = np.flatnonzero(fin)
-        i_min = a + idx[np.argmin(seg[idx])]
-        i_max = a + idx[np.argmax(seg[idx])]
-        keep.extend(sorted({i_min, i_max}))
-    keep = np.asarray(keep, int)
-    return t[keep], v[keep]
+    b = -(-n // (max_points // 2))         # samples per bucket: ceil(n / buckets)
+    nb = -(-n // b)                         # buckets (<= max_points // 2)
+    vb = np.concatenate([v, np.full(nb * b - n, np.nan)]).reshape(nb, b)
+    fin = np.isfinite(vb)
+    i_min = np.where(fin, vb, np.inf).argmin(axis=1)
+    i_max = np.where(fin, vb, -np.inf).argmax(axis=1)
+    base = np.arange(nb) * b
+    none = ~fin.any(axis=1)                 # a bucket of NaN only: its first sample (a gap)
+    first = np.where(none, 0, np.minimum(i_min, i_max)) + base
+    second = np.where(none, 0, np.maximum(i_min, i_max)) + base
+    idx = np.column_stack([first, second]).ravel()
+    idx = idx[np.r_[True, np.diff(idx) != 0]]
+    return t[idx], v[idx]
 
 
 def _b64_f32(x) -> str:
