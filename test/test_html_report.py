@@ -8,6 +8,7 @@ console or in the page, every chart drawn; parsed in Python: its tables are the 
 report's, its images the PNG files byte for byte, its time series the bag's values.
 """
 import base64
+import html
 import html.parser
 import json
 import re
@@ -218,3 +219,69 @@ def test_a_script_error_is_caught(tmp_path):
     attrs = root_attrs(dom)
     assert attrs.get('data-heli-errors') == '1' and '5 expected' in dom
     assert 'data-heli-charts' not in attrs
+
+
+INTERACT = """<script>
+(function () {
+  var c = document.querySelectorAll('canvas');
+  var r = c[0].getBoundingClientRect();
+  function ev(type, el, x, extra) {
+    var e = new MouseEvent(type, Object.assign({bubbles: true, clientX: r.left + x,
+                                                clientY: r.top + 50}, extra || {}));
+    el.dispatchEvent(e);
+  }
+  var out = {};
+  ev('mousedown', c[0], 200); ev('mousemove', c[0], 400); ev('mouseup', window, 400);
+  out.drag = Array.prototype.map.call(c, function (x) { return x.getAttribute('data-range'); });
+  c[1].dispatchEvent(new WheelEvent('wheel', {bubbles: true, cancelable: true, deltaY: 100,
+                                              clientX: r.left + 300, clientY: r.top + 50}));
+  out.wheel = c[1].getAttribute('data-range');
+  ev('dblclick', c[2], 300);
+  out.reset = c[0].getAttribute('data-range');
+  var before = c[0].getAttribute('data-drawn');
+  document.querySelector('.heli-legend span').click();
+  out.hidden = [before, c[0].getAttribute('data-drawn')];
+  document.documentElement.setAttribute('data-test', JSON.stringify(out));
+})();
+</script>"""
+
+
+def test_drag_wheel_reset_and_legend_act_on_every_chart_of_a_scenario(tmp_path):
+    """The viewer's interactions, driven by synthetic events in the real browser: a drag zooms
+    every chart of the group to the same narrower span, the wheel zooms out around the cursor,
+    a double-click restores the whole run, a legend click hides a controller's points."""
+    from heli_sim_pkg.analysis.html_report import run_series, write_html_report
+    from heli_sim_pkg.analysis.run import Run
+    n = 2001
+    t = np.arange(n) * 0.005
+    runs = []
+    for k, name in enumerate(('smc', 'feso_smc')):
+        state = {'step': np.arange(n, dtype=float), 't_s': t,
+                 **{a: np.full(n, 0.0) for a in ('x', 'y', 'z', 'vx', 'vy', 'vz', 'p', 'q', 'r')},
+                 'roll': 0.01 * (k + 1) * np.sin(t), 'pitch': 0.02 * np.cos(t),
+                 'yaw': np.zeros(n), 'mass': np.full(n, 30.0)}
+        sp = {'step': state['step'], **{a: np.zeros(n) for a in ('roll', 'pitch', 'yaw',
+                                                                 'collective')}}
+        runs.append(Run(path=f'/bags/{name}', controller=name, mode='lockstep',
+                        scenario={'name': 'synthetic', 'duration_s': 10.0, 'windows': {},
+                                  'evaluation': [0.0, 10.0], 'disturbances': [
+                                      {'type': 'pulse', 'start_s': 4.0, 'width_s': 1.0}]},
+                        run_info=None, sim_status=None, state=state, setpoint=sp))
+    md = tmp_path / 'report.md'
+    md.write_text('# synthetic\n')
+    page = write_html_report(md, series=[run_series(runs)])
+    page.write_text(page.read_text().replace('</body>', INTERACT + '</body>'))
+    dom, errors = open_page(page, tmp_path / 'p')
+    assert errors == [], errors
+    attrs = root_attrs(dom)
+    assert attrs.get('data-heli-charts') == '3' and 'data-heli-errors' not in attrs
+    out = json.loads(html.unescape(attrs['data-test']))
+    spans = [tuple(map(float, r.split(','))) for r in out['drag']]
+    assert len(set(spans)) == 1                              # one time axis per scenario
+    a, b = spans[0]
+    assert 0.0 < a < b < 10.0 and b - a < 5.0                # narrower than the run
+    wa, wb = map(float, out['wheel'].split(','))
+    assert wa <= a and wb >= b and (wb - wa) > (b - a)       # wheel down: zoom out
+    assert tuple(map(float, out['reset'].split(','))) == (0.0, 10.0)
+    before, after = map(int, out['hidden'])
+    assert 0 < after < before                                # smc hidden, feso_smc drawn

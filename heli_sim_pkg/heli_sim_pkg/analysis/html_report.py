@@ -529,6 +529,7 @@ VIEWER_JS = r"""
     }
     g.restore();
     this.drawn = drawn; this.canvas.setAttribute('data-drawn', String(drawn));
+    this.canvas.setAttribute('data-range', x0 + ',' + x1);
   };
   Chart.prototype.read = function () {
     if (this.hoverX === null) { this.readout.textContent = this.title; return; }
