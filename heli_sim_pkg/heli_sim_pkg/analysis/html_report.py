@@ -142,7 +142,8 @@ def run_series(runs, labels: Optional[Sequence[str]] = None, title: Optional[str
         raise ValueError('run_series: give at least one run')
     labels = list(labels) if labels is not None else run_labels(runs)
     marks = [[k, float(s), None if e is None else float(e), lab]
-             for k, s, e, lab in event_marks(runs[0].scenario)]
+             for k, s, e, lab in event_marks(runs[0].scenario)
+             if np.isfinite(s) and (e is None or np.isfinite(e))]   # JSON has no NaN
     charts = []
 
     def add(chart_title, unit, per_run):
@@ -561,7 +562,9 @@ VIEWER_JS = r"""
     this.full = [t0, t1]; this.range = [t0, t1];
     names.forEach(function (name) {
       var colour = '#000';
-      spec.charts.forEach(function (ch) { ch.traces.forEach(function (tr) { if (tr.name === name) { colour = tr.color; } }); });
+      spec.charts.forEach(function (ch) {
+        ch.traces.forEach(function (tr) { if (tr.name === name) { colour = tr.color; } });
+      });
       var s = document.createElement('span'), i = document.createElement('i');
       i.style.background = colour; s.appendChild(i); s.appendChild(document.createTextNode(name));
       s.title = 'show / hide ' + name;
@@ -675,11 +678,13 @@ def write_html_report(md_path, series: Optional[Sequence[Mapping]] = None, html_
         lines = md.splitlines()
         at = next((i for i, ln in enumerate(lines) if ln.strip() == '## Figures'), len(lines))
         body = (conv.convert('\n'.join(lines[:at])) + '\n'
-                + conv._heading(2, html.escape(series_title)) + '\n' + _series_html(groups, collapsed)
+                + conv._heading(2, series_title) + '\n'
+                + _series_html(groups, collapsed)
                 + '\n' + conv.convert('\n'.join(lines[at:])))
     else:
         body = conv.convert(md)
-    data = json.dumps({'groups': list(groups)}, separators=(',', ':')).replace('</', '<\\/')
+    data = json.dumps({'groups': list(groups)}, separators=(',', ':'),
+                      allow_nan=False).replace('</', '<\\/')
     page = ['<!DOCTYPE html>', '<html lang="en">', '<head>', '<meta charset="utf-8">',
             '<meta name="viewport" content="width=device-width, initial-scale=1">',
             f'<title>{html.escape(re.sub(r"[`*]", "", title))}</title>',
