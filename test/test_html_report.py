@@ -190,6 +190,19 @@ def test_demo_and_campaign_reports_open_in_a_headless_browser(demo, tmp_path):
     parsed, spec = check_page(camp, profile)
     assert spec is None and len(parsed.images) == 1
     assert any(row[:2] == ['gust', 'feso_smc'] for t in parsed.tables for row in t)
+    # ... and they are the table's: per controller one run, its error median = its headline
+    # error (an attitude family: the largest attitude max |error|), as results.parquet has it
+    from heli_sim_pkg.campaign.report import headline_error
+    from heli_sim_pkg.campaign.runner import read_table
+    rows = read_table(camp.parent).to_pylist()
+    family = next(t for t in parsed.tables if t[0][:4] == ['controller', 'gains', 'profile',
+                                                           'runs'])
+    col = family[0].index('error median [5 %, 95 %]')
+    assert sorted(r[0] for r in family[1:]) == sorted(r['controller'] for r in rows)
+    for r in family[1:]:
+        row = next(x for x in rows if x['controller'] == r[0])
+        assert r[3] == '1' and row['status'] == 'ok'
+        assert float(r[col].split(' ')[0]) == pytest.approx(headline_error(row, False), rel=2e-3)
     # the top page: its tables, the scenario's charts again, links to the other two pages
     _, spec = check_page(top, profile)
     assert [g['title'] for g in spec['groups']] == ['demo_short']
