@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Analyse one or several bags of the graph: metrics.json, figures (PNG), report.md
+"""Analyse one or several bags of the graph: metrics.json, figures (PNG), report.md, report.html
 (the command line of heli_sim_pkg.analysis.cli).
 
     . scripts/env.sh

@@ -1,4 +1,4 @@
-"""Analyse one or several bags of the graph: metrics.json, figures (PNG), report.md.
+"""Analyse one or several bags of the graph: metrics.json, figures (PNG), report.md, report.html.
 
     python scripts/analyze_bag.py BAG [BAG...] --out DIR [--scenario NAME_OR_FILE]
 
@@ -25,7 +25,7 @@ def analyze_to(bags, out, scenario=None, prog='analyze_bag'):
         print(f'{prog}: {exc}', file=sys.stderr)
         return 2
     print(f'{prog}: {len(result["metrics"])} run(s) -> {result["report"]} '
-          f'({len(result["figures"])} figures)')
+          f'({len(result["figures"])} figures); to open in a browser: {result["html"]}')
     return 0
 
 

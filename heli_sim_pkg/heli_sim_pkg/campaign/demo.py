@@ -9,7 +9,9 @@ For each scenario and controller, :func:`heli_sim_pkg.run.experiment.run` (locks
 bag under ``DIR/runs/<scenario>_<controller>/bag``; then per scenario
 :func:`heli_sim_pkg.analysis.analyze` writes metrics, overlaid figures and report.md into
 ``DIR/<scenario>/``; then :func:`heli_sim_pkg.analysis.paper_report.write_paper_report` writes
-``DIR/report.md``. A run that diverges (or fails) is a result: it is reported and the demo goes
+``DIR/report.md``, and beside each Markdown report a self-contained ``report.html``
+(:mod:`heli_sim_pkg.analysis.html_report`; the top one collects every scenario's interactive
+time series). A run that diverges (or fails) is a result: it is reported and the demo goes
 on. ``--quick`` runs only the three paper scenarios (the tuned columns then read "not run").
 
 Then the fair comparison (issue 11): every controller type with the gain sets tuned for it by
@@ -174,9 +176,18 @@ def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLE
     if done:
         with open(report, 'a', encoding='utf-8') as fh:
             fh.write('\n'.join(campaign_section(out, done)) + '\n')
+    _write_html(report, out, results)
     echo(f'demo: {len(results)} runs in {total:.1f} s wall ({total / 60:.1f} min); '
          f'report: {report}')
     return {'report': report, 'results': results, 'total_wall_s': total}
+
+
+def _write_html(report, out, results):
+    """DIR/report.html: the report, linking the scenario and campaign pages, with every
+    analysed scenario's interactive time series (their timeseries.json; docs/report.md)."""
+    from .analysis.html_report import read_series, write_html_report
+    names = list(dict.fromkeys(r['scenario'] for r in results if r.get('analysis_dir')))
+    return write_html_report(report, series=read_series(out / n for n in names), collapsed=True)
 
 
 def run_campaigns(out_dir, specs, echo=print, workers=None):
@@ -251,7 +262,9 @@ def rebuild_report(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CON
         raise ValueError(f'--out {out}: no runs/<scenario>_<controller>/result.json to '
                          'rebuild the report from (run the demo first)')
     notes = list(notes) + ['Rebuilt with `--report-only` from the recorded run results.']
-    return write_paper_report(results, out, docs_dir=_workspace() / 'docs', notes=notes)
+    report = write_paper_report(results, out, docs_dir=_workspace() / 'docs', notes=notes)
+    _write_html(report, out, results)
+    return report
 
 
 def main(argv=None):
@@ -312,7 +325,8 @@ def main(argv=None):
     finally:
         if lock is not None:
             lock.close()
-    print(f'run_demo: report in {result["report"]}')
+    print(f'run_demo: report in {result["report"]} (to open in a browser: '
+          f'{pathlib.Path(result["report"]).with_suffix(".html")})')
     return 0
 
 
