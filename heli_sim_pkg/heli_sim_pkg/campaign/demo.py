@@ -185,7 +185,7 @@ def run_demo(out_dir, scenarios=DEFAULT_SCENARIOS, controllers=DEFAULT_CONTROLLE
 def _write_html(report, out, results):
     """DIR/report.html: the report, linking the scenario and campaign pages, with every
     analysed scenario's interactive time series (their timeseries.json; docs/report.md)."""
-    from .analysis.html_report import read_series, write_html_report
+    from ..analysis.html_report import read_series, write_html_report
     names = list(dict.fromkeys(r['scenario'] for r in results if r.get('analysis_dir')))
     return write_html_report(report, series=read_series(out / n for n in names), collapsed=True)
 
