@@ -67,6 +67,7 @@ class Variant:
     truth: bool = False           # the controllers read the truth (no sensors)
     axis_gains: tuple = ()        # ((loop, key, axes, factor), ...)
     note: str = ''
+    flapping_lag_s: float = None  # the scenario's rotor lag overridden (None: the case's own)
 
 
 def _v(name, ctype, **kw):
@@ -99,6 +100,41 @@ VARIANTS = [
                    ('position', ('c', 'epsilon', 'k'), (0, 1), 2.0)),
        note='issue 22 hand gains: vertical velocity x4, horizontal position x2'),
 ]
+# --rotor-lag (issue 22 C): why the reduced-order loops lose with a slow rotor. Each row edits
+# one gain group of the shipped file (factors on c, k, b0 or the observer's β3: a factor m on β3
+# moves the reduced observer's L by m^(1/3), so ×8 doubles it) or the case's rotor lag.
+_ATT = (0, 1, 2)
+_H = (0, 1)
+ROTOR_VARIANTS = [
+    _v('smc', 'smc', note='reference'),
+    _v('smc/lag-0.05', 'smc', flapping_lag_s=0.05, note="the same draws at the profile's lag"),
+    _v('feso_smc_ro', 'feso_smc_ro', note='as shipped'),
+    _v('feso_smc_ro/lag-0.05', 'feso_smc_ro', flapping_lag_s=0.05,
+       note="the same draws at the profile's lag"),
+    _v('feso_smc_ro/acc-raw', 'feso_smc_ro', acceleration_filter_s=0.0,
+       note='velocity loop: acceleration unfiltered'),
+    _v('feso_smc_ro/acc-0.05', 'feso_smc_ro', acceleration_filter_s=0.05,
+       note='velocity loop: acceleration filter 0.05 s'),
+    _v('feso_smc_ro/vel-L-x2', 'feso_smc_ro', axis_gains=(('velocity', ('beta3',), _ATT, 8.0),),
+       note='velocity observer twice as fast'),
+    _v('feso_smc_ro/vel-L-x0.5', 'feso_smc_ro',
+       axis_gains=(('velocity', ('beta3',), _ATT, 0.125),), note='velocity observer half as fast'),
+    _v('feso_smc_ro/att-L-x0.5', 'feso_smc_ro',
+       axis_gains=(('attitude', ('beta3',), _ATT, 0.125),), note='attitude observer half as fast'),
+    _v('feso_smc_ro/att-ck-x0.5', 'feso_smc_ro',
+       axis_gains=(('attitude', ('c', 'k'), _ATT, 0.5),), note='attitude surface and reaching x0.5'),
+    _v('feso_smc_ro/att-b0-x2', 'feso_smc_ro', axis_gains=(('attitude', ('b0',), _ATT, 2.0),),
+       note='attitude b0 x2 (command gain halved)'),
+    _v('feso_smc_ro/vel-h-ck-x0.5', 'feso_smc_ro',
+       axis_gains=(('velocity', ('c', 'k'), _H, 0.5),), note='horizontal velocity c, k x0.5'),
+    _v('feso_smc_ro/pos-h-ck-x0.5', 'feso_smc_ro',
+       axis_gains=(('position', ('c', 'k'), _H, 0.5),), note='horizontal position c, k x0.5'),
+    _v('feso_smc_ro/pos-h-ck-x0.7', 'feso_smc_ro',
+       axis_gains=(('position', ('c', 'k'), _H, 0.7),), note='horizontal position c, k x0.7'),
+]
+ROTOR_FAMILIES = (('fair_comparison_realistic_unseen', 'figure8_slow_rotor_all_axes'),
+                  ('fair_comparison_realistic', 'figure8_variants'))
+FAMILY_LABEL['figure8_slow_rotor_all_axes'] = 'slow-rotor figure-8 draws (unseen)'
 QUICK = ('smc', 'feso_smc/full', 'feso_smc/reduced', 'feso_smc_gyro/full', 'feso_smc_ro',
          'feso_smc_ro/truth', 'feso_smc_ro/no-ff', 'feso_smc/full/fal-linear')
 
@@ -189,12 +225,18 @@ def _rms(row):
     return math.sqrt(sum(row[f'position_rms_error_m_{a}'] ** 2 for a in 'xyz'))
 
 
-def cases(draws, duration_s):
-    """(case id, family, campaign Run or None for realistic_figure8)."""
+def cases(draws, duration_s, families=None):
+    """(case id, family, campaign Run or None for realistic_figure8). ``families``: (spec,
+    family) pairs instead of realistic_figure8 and the fair comparison's two families."""
     from heli_sim_pkg.campaign.spec import load_spec
-    spec = load_spec('fair_comparison_realistic')
-    out = [(FIG8, FIG8, None)]
-    for fam in FAMILIES:
+    if families is None:
+        out = [(FIG8, FIG8, None)]
+        families = tuple(('fair_comparison_realistic', f) for f in FAMILIES)
+    else:
+        out = []
+    specs = {}
+    for spec_name, fam in families:
+        spec = specs.setdefault(spec_name, load_spec(spec_name))
         runs = sorted((r for r in spec.runs if r.family == fam and r.controller == 'smc'),
                       key=lambda r: r.replicate)[:draws]
         out += [(f'{fam}/r{r.replicate:03d}', fam, r) for r in runs]
@@ -213,6 +255,8 @@ def fly(variant, gains_path, case, truth_path, duration_s):
                   'realistic', 0, sc.get('seed', 0), None, sc, {}, os.path.join(WS, 'heli_sim_pkg',
                                                                               'scenarios'))
     scen = copy.deepcopy(run.scenario)
+    if variant.flapping_lag_s is not None:
+        scen.setdefault('plant', {})['flapping_time_constant_s'] = variant.flapping_lag_s
     if truth_path is not None:
         scen.setdefault('plant', {})['profile'] = truth_path
     if duration_s is not None:
@@ -358,6 +402,10 @@ def main(argv=None):
     ap.add_argument('--quick', action='store_true', help=f'only the variants {", ".join(QUICK)}')
     ap.add_argument('--variants', nargs='+', default=None, help='variant names (default: all)')
     ap.add_argument('--out', default=os.path.join(WS, 'results', 'ablate'), help='output directory')
+    ap.add_argument('--rotor-lag', action='store_true',
+                    help='instead of the structure table: why the reduced-order loops lose with a '
+                         'slow rotor (the unseen slow-rotor figure-8 draws and the fair '
+                         "comparison's figure-8 draws; variants ROTOR_VARIANTS; docs/results.md)")
     ap.add_argument('--acceleration', action='store_true',
                     help='instead: the velocity loop\'s acceleration sources against the truth '
                          '(docs/control.md, "Observer order")')
@@ -369,16 +417,21 @@ def main(argv=None):
         ap.error(f'--draws: must be >= 0, got {args.draws}')
     if args.duration is not None and not args.duration > 0:
         ap.error(f'--duration: must be > 0, got {args.duration}')
-    names = {v.name for v in VARIANTS}
-    wanted = args.variants or (QUICK if args.quick else [v.name for v in VARIANTS])
+    table_variants = ROTOR_VARIANTS if args.rotor_lag else VARIANTS
+    names = {v.name for v in table_variants}
+    wanted = args.variants or (QUICK if args.quick and not args.rotor_lag
+                               else [v.name for v in table_variants])
     unknown = [w for w in wanted if w not in names]
     if unknown:
-        ap.error(f'--variants: unknown {unknown} (known: {", ".join(v.name for v in VARIANTS)})')
-    variants = [v for v in VARIANTS if v.name in wanted or v.name == 'smc']
+        ap.error(f'--variants: unknown {unknown} (known: '
+                 f'{", ".join(v.name for v in table_variants)})')
+    variants = [v for v in table_variants if v.name in wanted or v.name == 'smc']
     os.makedirs(args.out, exist_ok=True)
     t0 = time.time()
-    case_list = cases(args.draws, args.duration)
-    fams = [f for f in (FIG8,) + FAMILIES if any(c[1] == f for c in case_list)]
+    case_list = cases(args.draws, args.duration, ROTOR_FAMILIES if args.rotor_lag else None)
+    fams = [f for f in (FIG8,) + FAMILIES + tuple(f for _s, f in ROTOR_FAMILIES)
+            if any(c[1] == f for c in case_list)]
+    fams = list(dict.fromkeys(fams))
     results, files = {}, {}
     with tempfile.TemporaryDirectory(prefix='ablate_') as tmp:
         truth = truth_profile(tmp)
@@ -395,7 +448,8 @@ def main(argv=None):
     table = summarise(results, case_list)
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')
     n = {f: sum(c[1] == f for c in case_list) for f in fams}
-    header = (f'Outer-loop structure ablation, {stamp}, commit {_git_commit()}, gains '
+    header = (('Rotor-lag ablation' if args.rotor_lag else 'Outer-loop structure ablation')
+              + f', {stamp}, commit {_git_commit()}, gains '
               f'{args.gains}; cases: ' + ', '.join(f'{FAMILY_LABEL[f]} ({n[f]})' for f in fams)
               + (f'; runs cut to {args.duration:g} s' if args.duration else '')
               + '. smc row: its median max and RMS position error (m); other rows: median '

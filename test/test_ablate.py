@@ -57,3 +57,26 @@ def test_ablate_refuses_an_unknown_variant(ros_env, tmp_path):
     assert proc.returncode == 2
     assert "--variants: unknown ['feso_smc/halved']" in proc.stderr
     assert not (tmp_path / 'ablation.json').exists()
+
+
+def test_ablate_rotor_lag_table_flies_the_slow_rotor_draws_with_its_edits(ros_env, tmp_path):
+    """--rotor-lag (issue 22 C): the unseen slow-rotor figure-8 draws and the fair comparison's
+    figure-8 draws; a lag variant flies the same draw at another rotor lag (other results, the
+    same gain file), a gain variant edits only its group (β3 ×8: the reduced observer's L ×2)."""
+    out = tmp_path / 'rl'
+    proc = subprocess.run([sys.executable, str(SCRIPT), '--rotor-lag', '--gains', 'track6r',
+                           '--draws', '1', '--duration', '3', '--variants', 'feso_smc_ro',
+                           'feso_smc_ro/lag-0.05', 'feso_smc_ro/vel-L-x2', '--out', str(out)],
+                          env=ros_env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    doc = json.loads((out / 'ablation.json').read_text())
+    assert doc['header'].startswith('Rotor-lag ablation')
+    assert doc['cases'] == ['figure8_slow_rotor_all_axes/r000', 'figure8_variants/r000']
+    res, files = doc['results'], doc['gain_files']
+    assert files['feso_smc_ro/lag-0.05'].replace('feso_smc_ro/lag-0.05', 'feso_smc_ro') == \
+        files['feso_smc_ro']                    # the same gains: only the header names the variant
+    assert res['feso_smc_ro/lag-0.05'] != res['feso_smc_ro']
+    vel = lambda n: yaml.safe_load(files[n])['position_controller']['ros__parameters']['velocity']  # noqa: E731,E501
+    assert [b / a for a, b in zip(vel('feso_smc_ro')['beta3'], vel('feso_smc_ro/vel-L-x2')['beta3'])] \
+        == [8.0] * 3
+    assert vel('feso_smc_ro/vel-L-x2')['c'] == vel('feso_smc_ro')['c']

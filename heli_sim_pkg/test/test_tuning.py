@@ -253,6 +253,17 @@ def test_the_stop_rule_stops_a_study_where_its_history_says(first_study, train_f
      'no such scenario'),
     ('name: t\ndescription: x\nscenarios: [short_gust_test]\ncost: {activity_weigth: 1}\n',
      'cost.activity_weigth', 'did you mean'),
+    # a training entry's plant override (issue 22 C): only the rotor lag, a number > 0
+    ('name: t\ndescription: x\nscenarios: [{scenario: short_gust_test, plant: {mass_kg: 3}}]\n',
+     'scenarios[0].plant.mass_kg', 'unknown field'),
+    ('name: t\ndescription: x\nscenarios: [{scenario: short_gust_test, plant: '
+     '{flapping_time_constant_s: -0.1}}]\n', 'scenarios[0].plant.flapping_time_constant_s',
+     'expected a number > 0'),
+    ('name: t\ndescription: x\nscenarios: [{scenario: short_gust_test, plant: '
+     '{flapping_time_constant_s: slow}}]\n', 'scenarios[0].plant.flapping_time_constant_s',
+     'expected a number > 0'),
+    ('name: t\ndescription: x\nscenarios: [{scenario: short_gust_test, plant: 0.1}]\n',
+     'scenarios[0].plant', 'expected a mapping'),
 ])
 def test_bad_training_set_is_refused_naming_field_and_reason(tmp_path, body, field, reason):
     p = tmp_path / 'bad.yaml'
@@ -284,6 +295,32 @@ def test_shipped_training_sets_load():
         ('attitude', 'velocity', 'position')
     assert load_training_set(spec_dir() / 'train' / 'cascade.yaml').search == 'per_loop'
     assert load_training_set(spec_dir() / 'train' / 'track_realistic.yaml').search == 'per_axis'
+
+
+def test_a_training_entrys_rotor_lag_reaches_its_run_and_its_run_only(tmp_path):
+    """The plant override of a training entry (issue 22 C: track_lag_realistic flies one
+    scenario at several rotor lags) is in that run's scenario, labelled, and in no other; the
+    simulation flies it (a slower rotor gives another cost)."""
+    from heli_sim_pkg.campaign.spec import spec_dir
+    from heli_sim_pkg.campaign.tuning import evaluate_run, read_text
+    from feso_smc_controller_pkg.loops import gain_file
+    p = tmp_path / 'lag.yaml'
+    p.write_text('name: lag\ndescription: x\nscenarios:\n  - {scenario: short_gust_test, '
+                 'duration_s: 0.5}\n  - {scenario: short_gust_test, duration_s: 0.5, '
+                 'plant: {flapping_time_constant_s: 0.12}}\n')
+    ts = load_training_set(p)
+    assert [r['label'] for r in ts.runs] == [
+        'short_gust_test/s0', 'short_gust_test+flapping_time_constant_s=0.12/s0']
+    assert ts.runs[0]['scenario']['plant'].get('flapping_time_constant_s') is None
+    assert ts.runs[1]['scenario']['plant']['flapping_time_constant_s'] == 0.12
+    text = read_text(gain_file('tuned5', 'smc'))
+    a, b = (evaluate_run('smc', text, r['scenario'], r['duration_s']) for r in ts.runs)
+    assert a['error'] is None and b['error'] is None
+    assert a['att_max'] != b['att_max'] and a['flown'] == b['flown'] == 1.0
+    lagged = load_training_set(spec_dir() / 'train' / 'track_lag_realistic.yaml')
+    lags = sorted({r['scenario']['plant'].get('flapping_time_constant_s') or 0.05
+                   for r in lagged.runs})       # None: the realistic profile's 0.05 s
+    assert lags == [0.025, 0.05, 0.1] and lagged.search == 'per_axis'
 
 
 # Across machines a study repeats only to rounding (docs/testing.md, "Exact on one machine, close

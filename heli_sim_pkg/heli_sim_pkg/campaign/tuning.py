@@ -83,7 +83,10 @@ AXIS_GROUPS = {'h': (0, 1), 'v': (2,)}
 PER_AXIS_LOOPS = ('position', 'velocity')
 DEFAULT_MIN_TRIALS = 30
 """Fewest trials before the convergence rule may stop a study (:func:`convergence`)."""
-_TRAIN_SCEN = ('scenario', 'duration_s', 'weight')
+_TRAIN_SCEN = ('scenario', 'duration_s', 'weight', 'plant')
+_TRAIN_PLANT = ('flapping_time_constant_s',)
+"""Plant fields a training entry may override (``plant:``; issue 22: a training set that spans
+rotor lags flies one scenario at several lags)."""
 
 
 @dataclass(frozen=True)
@@ -172,7 +175,7 @@ def load_training_set(path) -> TrainingSet:
     SpecError
         ``<file>: <field>: <reason>``.
     """
-    from heli_sim_pkg.scenario import ScenarioError, load_scenario
+    from heli_sim_pkg.scenario import ScenarioError, load_scenario, scenario_from_dict
     path = Path(path)
     file = str(path)
     raw = _read_yaml(path, file)
@@ -240,10 +243,23 @@ def load_training_set(path) -> TrainingSet:
             loops = ['attitude', 'velocity', 'position']
         doc = sc.to_dict()
         doc.pop('source_path', None)
+        over = it.get('plant') or {}
+        _mapping(c, over, f'{fld}.plant', _TRAIN_PLANT)
+        tag = ''
+        for k, v in over.items():
+            if not _isnum(v) or v <= 0:
+                raise c(f'{fld}.plant.{k}', f'expected a number > 0 (s), got {v!r}')
+            doc.setdefault('plant', {})[k] = float(v)
+            tag += f'+{k}={float(v):g}'
+        if over:
+            try:        # the scenario's own rules on the overridden value (e.g. its rate)
+                scenario_from_dict(doc, f'{file} ({fld})')
+            except ScenarioError as exc:
+                raise c(f'{fld}.plant', str(exc)) from None
         for s in seeds:
             d = copy.deepcopy(doc)
             d['seed'] = int(s)
-            runs.append({'label': f'{sc.name}/s{s}', 'scenario': d,
+            runs.append({'label': f'{sc.name}{tag}/s{s}', 'scenario': d,
                          'duration_s': None if dur is None or dur >= sc.duration_s else float(dur),
                          'weight': float(w), 'seed': int(s)})
     with open(path, 'rb') as fh:
