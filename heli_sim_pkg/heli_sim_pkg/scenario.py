@@ -49,8 +49,11 @@ __all__ = ['Scenario', 'InitialState', 'PlantOverrides', 'Ground', 'Rates', 'Sce
 
 
 def known_gain_sets():
-    """Gain-set names shipped with feso_smc_controller_pkg: those with both an ``smc`` and a
-    ``feso_smc`` file, ``config/gains_<name>_{smc,feso_smc}.yaml`` (e.g. table5, table6, tuned6)."""
+    """Gain-set names shipped with feso_smc_controller_pkg: those with an ``smc`` file and a
+    ``feso_smc`` file, ``config/gains_<name>_{smc,feso_smc}.yaml`` (e.g. table5, table6, tuned6),
+    or an ``smc`` file and a file of another observer type (issue 22 C: ``tracklag6r`` has
+    smc, smc_bl, feso_smc_gyro and feso_smc_ro; a type without a file is refused by
+    ``loops.gain_file``, naming the files it looked for)."""
     import glob
     import os
 
@@ -65,7 +68,8 @@ def known_gain_sets():
         name = os.path.basename(path)[len('gains_'):-len('_smc.yaml')]
         if name.endswith('_feso'):
             continue
-        if os.path.exists(os.path.join(here, f'gains_{name}_feso_smc.yaml')):
+        if any(os.path.exists(os.path.join(here, f'gains_{name}_{t}.yaml'))
+               for t in ('feso_smc', 'feso_smc_ro', 'feso_smc_gyro', 'eso_smc')):
             names.add(name)
     return tuple(sorted(names))
 """Gain-set names a scenario may ask for (paper Table 5: attitude tests; Table 6: cascade)."""

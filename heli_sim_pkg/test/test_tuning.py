@@ -428,3 +428,41 @@ def test_shipped_track6r_is_its_study_best_trial_on_optuna6r(ctype):
                              {n: mult[n] for n in order}, ctype, 'track6r')
     assert read_gain_doc(shipped) == want
     load_loops(shipped, ctype)
+
+
+TRACKLAG6R_TYPES = ['smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro']
+
+
+@pytest.mark.parametrize('ctype', TRACKLAG6R_TYPES)
+def test_shipped_tracklag6r_is_its_study_best_trial_on_track6r(ctype):
+    """gains_tracklag6r_<type>.yaml (issue 22 C) is what its header says: the header's
+    multipliers applied to the type's track6r file in the study's order give its gains exactly
+    (as for track6r above); the header names the rotor-lag training set and the stop rule."""
+    import json
+    shipped = gain_file('tracklag6r', ctype)
+    assert os.path.basename(shipped) == f'gains_tracklag6r_{ctype}.yaml'
+    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(shipped)
+                  if line.startswith('# ') and ': ' in line)
+    assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis'
+    assert 'train/track_lag_realistic.yaml' in header['training_set']
+    assert 'flapping_time_constant_s=0.1' in header['training_runs']
+    assert header['stop_rule'].startswith('best cost improved by < 1 % over the last third')
+    mult = json.loads(header['multipliers'])
+    groups = [g for g, _ in GROUPS]
+    loops = ['attitude', 'velocity', 'position']
+    order = sorted(mult, key=lambda n: (loops.index(n.split('.')[0]),
+                                        groups.index(n.split('.')[1]), n))
+    want = apply_multipliers(read_gain_doc(gain_file('track6r', ctype)),
+                             {n: mult[n] for n in order}, ctype, 'tracklag6r')
+    assert read_gain_doc(shipped) == want
+    load_loops(shipped, ctype)
+
+
+def test_tracklag6r_is_a_known_set_and_a_type_without_its_file_is_refused():
+    """A set of four types is a gain-set name a scenario may ask for; a type it has no file for
+    (eso_smc, feso_smc) is refused naming the files looked for, not flown with another set."""
+    from heli_sim_pkg.scenario import known_gain_sets
+    assert 'tracklag6r' in known_gain_sets() and 'track6r' in known_gain_sets()
+    for ctype in ('eso_smc', 'feso_smc'):
+        with pytest.raises(ValueError, match=f'no gain file for .tracklag6r. / .{ctype}.'):
+            gain_file('tracklag6r', ctype)
