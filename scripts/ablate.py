@@ -4,6 +4,7 @@
     python scripts/ablate.py                       # the table of docs/results.md
     python scripts/ablate.py --draws 2 --quick     # a short check (the suite runs a smaller one)
     python scripts/ablate.py --out results/ablate --variants feso_smc/full feso_smc_ro
+    python scripts/ablate.py --rotor-lag --gains track6r --draws 8   # issue 22 C: the slow rotor
 
 Every variant flies, in process, on the shipped code:
 
