@@ -181,9 +181,9 @@ else
     . "$ROOT/scripts/env.sh"
     cd "${TMPDIR:-/tmp}"
     python - <<'PY'
-from feso_smc_controller_pkg.core.gains import CONTROLLER_TYPES
+from feso_smc_controller_pkg.core.gains import BUILTIN_TYPES
 from heli_sim_pkg.inprocess import run_scenario
-for ctype in CONTROLLER_TYPES:          # every law, both cascade paths, the plant's kernels
+for ctype in BUILTIN_TYPES:             # every compiled law, both cascade paths, the plant's kernels
     for loop in ('python', 'compiled'):   # the nodes' step-by-step calls; the runner's loop
         run_scenario('tuned_figure8', ctype, gains='tuned6', duration_s=0.05, loop=loop)
     run_scenario('tuned_attitude_gust', ctype, duration_s=0.05, loop='compiled')

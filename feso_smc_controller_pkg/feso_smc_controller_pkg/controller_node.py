@@ -19,6 +19,7 @@ from .core.cascade import AttitudeSetpoint as CoreSetpoint
 from .diagnostics import ControllerDiagnostics
 from .core.gains import CONTROLLER_TYPES, config_from_params, flatten_params
 from .loops import AttitudeLoop, PositionLoop, gain_file
+from .plugins.registry import is_builtin, require
 
 
 # A hover, for warm_up: the first call of the compiled law loads numba's cached code (~0.5-0.7 s
@@ -46,11 +47,13 @@ class ControllerNode(Node):
 
     def __init__(self):
         super().__init__(self.node_name)
+        # the registry's types: the built-in ones, pid, and those of installed plugin packages
+        # (entry-point group heli_testbed.controllers, docs/plugins.md)
         self.controller_type = graph.declare(
-            self, 'controller_type', 'feso_smc', 'Control law.', read_only=True, choices=CONTROLLER_TYPES)
-        if self.controller_type not in CONTROLLER_TYPES:
-            raise ValueError(f"parameter controller_type = {self.controller_type!r} is not one of "
-                             f"{', '.join(CONTROLLER_TYPES)}")
+            self, 'controller_type', 'feso_smc', 'Control law (a registered controller type).',
+            read_only=True, choices=tuple(CONTROLLER_TYPES))
+        require(self.controller_type, 'parameter controller_type')
+        self.plugin = not is_builtin(self.controller_type)
         gains = graph.declare(self, 'gains', self.default_gains, 'Gain file: a shipped table name '
                               '(table5, table6, ...) or the path of a gain YAML.', read_only=True)
         self.state_rate_hz = graph.declare(self, 'state_rate_hz', 200.0, 'Rate of /heli/state, Hz '
@@ -191,6 +194,11 @@ class PositionControllerNode(ControllerNode):
 
     def make_loop(self):
         v = self.gain_values
+        if self.plugin:
+            from .plugins.loops import PluginPositionLoop
+            cfg = config_from_params(v, self.node_name, self.controller_type, self.gain_path)
+            return PluginPositionLoop(cfg, self.controller_type, self.state_rate_hz,
+                                      self.loop_rate_hz)
         if 'position.c' in v:
             cfg = config_from_params(v, self.node_name, self.controller_type, self.gain_path)
             return PositionLoop(cfg, self.controller_type, self.state_rate_hz, self.loop_rate_hz)
@@ -219,6 +227,10 @@ class AttitudeControllerNode(ControllerNode):
 
     def make_loop(self):
         cfg = config_from_params(self.gain_values, self.node_name, self.controller_type, self.gain_path)
+        if self.plugin:
+            from .plugins.loops import PluginAttitudeLoop
+            return PluginAttitudeLoop(cfg, self.controller_type, self.state_rate_hz,
+                                      self.loop_rate_hz)
         return AttitudeLoop(cfg, self.controller_type, self.state_rate_hz, self.loop_rate_hz)
 
     def compute(self, step, state, msgs):

@@ -18,7 +18,7 @@ from typing import NamedTuple
 
 from .core.cascade import (AttitudeController, AttitudeSetpoint, PositionVelocityController,
                            Reference, RotorCommand, VehicleState)
-from .core.gains import (BOUND_TYPES, CONTROLLER_TYPES, AttitudeConfig, PositionConfig,
+from .core.gains import (BOUND_TYPES, BUILTIN_TYPES, AttitudeConfig, PositionConfig,
                          gains_from_doc, read_gain_doc)
 
 __all__ = ['ChannelTelemetry', 'PositionLoop', 'AttitudeLoop', 'load_loops', 'loop_configs',
@@ -103,8 +103,16 @@ def _decimation(state_rate_hz, loop_rate_hz, what):
 
 
 def _check_type(controller_type):
-    if controller_type not in CONTROLLER_TYPES:
-        raise ValueError(f'controller_type: must be one of {CONTROLLER_TYPES}, got {controller_type!r}')
+    from .plugins.registry import require
+    require(controller_type)
+
+
+def _check_builtin(controller_type):
+    _check_type(controller_type)
+    if controller_type not in BUILTIN_TYPES:
+        raise ValueError(f'controller_type: {controller_type!r} is a plugin type: its loops are '
+                         'plugins.loops.PluginPositionLoop / PluginAttitudeLoop '
+                         '(loops_from_configs builds the right ones)')
 
 
 def _finite_all(values):
@@ -169,7 +177,7 @@ class PositionLoop:
 
     def __init__(self, config, controller_type, state_rate_hz=200.0, position_rate_hz=100.0,
                  collective_trim_rad=None):
-        _check_type(controller_type)
+        _check_builtin(controller_type)
         self.decimation = _decimation(state_rate_hz, position_rate_hz, 'position_rate_hz')
         self.dt_s = 1.0 / float(position_rate_hz)
         self.controller_type = controller_type
@@ -293,7 +301,7 @@ class AttitudeLoop:
     _period = _loop_period
 
     def __init__(self, config, controller_type, state_rate_hz=200.0, attitude_rate_hz=200.0):
-        _check_type(controller_type)
+        _check_builtin(controller_type)
         if not isinstance(config, AttitudeConfig):
             raise ValueError(f'config: must be an AttitudeConfig, got {type(config)}')
         if config.attitude.controller_type != controller_type:
@@ -380,6 +388,8 @@ def gain_file(table, controller_type):
     """
     import os
     _check_type(controller_type)
+    if controller_type not in BUILTIN_TYPES:
+        return _plugin_gain_file(table, controller_type)
     kind = controller_type if controller_type in BOUND_TYPES else 'feso_smc'
     name = str(table).replace('table', 'gains_table', 1) if str(table).startswith('table') \
         else f'gains_{table}'
@@ -399,6 +409,40 @@ def gain_file(table, controller_type):
         if os.path.isfile(c):
             return c
     raise ValueError(f'table: no gain file for {table!r} / {controller_type!r} (looked for {cands})')
+
+
+def _config_dirs():
+    import os
+    here = os.path.join(os.path.dirname(os.path.dirname(os.path.realpath(__file__))), 'config')
+    dirs = [here]
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        dirs.append(os.path.join(get_package_share_directory('feso_smc_controller_pkg'), 'config'))
+    except Exception:  # noqa: BLE001 - not installed / no ament: the source path only
+        pass
+    return dirs
+
+
+def _plugin_gain_file(table, controller_type):
+    """A plugin type's file for gain set ``table``: ``gains_<table>_<type>.yaml`` in its own
+    ``gain_dirs``, then in this package's config/; else the type's ``default_gains`` (a set
+    that has no file of this type, e.g. the paper's table5: the type's own default, and the
+    run records which file it read). docs/plugins.md."""
+    import os
+    from .plugins.registry import get
+    ct = get(controller_type)
+    name = f'gains_{table}_{controller_type}.yaml'
+    cands = [os.path.join(d, name) for d in tuple(ct.gain_dirs or ()) + tuple(_config_dirs())]
+    for c in cands:
+        if os.path.isfile(c):
+            return c
+    if ct.default_gains:
+        if not os.path.isfile(ct.default_gains):
+            raise ValueError(f'table: controller type {controller_type!r}: its default_gains '
+                             f'{ct.default_gains} is not a file')
+        return ct.default_gains
+    raise ValueError(f'table: no gain file for {table!r} / {controller_type!r} (looked for {cands}; '
+                     'the type declares no default_gains)')
 
 
 def load_loops(gain_file_or_table, controller_type, state_rate_hz=200.0, attitude_rate_hz=200.0,
@@ -435,6 +479,8 @@ def loop_configs(gain_file_or_table, controller_type):
     path = gain_path(gain_file_or_table, controller_type)
     doc = read_gain_doc(path)          # parsed once (libyaml when available)
     att = gains_from_doc(doc, path, 'attitude_controller', controller_type)
+    if controller_type not in BUILTIN_TYPES:       # a plugin type: both sections, always
+        return att, gains_from_doc(doc, path, 'position_controller', controller_type), None
     pc = (doc.get('position_controller') or {}).get('ros__parameters') or {}
     if 'position' in pc:
         pos_cfg = gains_from_doc(doc, path, 'position_controller', controller_type)
@@ -450,6 +496,11 @@ def loop_configs(gain_file_or_table, controller_type):
 
 def loops_from_configs(att, pos_cfg, trim, controller_type, state_rate_hz=200.0,
                        attitude_rate_hz=200.0, position_rate_hz=100.0):
-    """Fresh (PositionLoop, AttitudeLoop) from :func:`loop_configs`' configs."""
+    """Fresh (PositionLoop, AttitudeLoop) from :func:`loop_configs`' configs (a plugin type:
+    plugins.loops.PluginPositionLoop, PluginAttitudeLoop)."""
+    if controller_type not in BUILTIN_TYPES:
+        from .plugins.loops import PluginAttitudeLoop, PluginPositionLoop
+        return (PluginPositionLoop(pos_cfg, controller_type, state_rate_hz, position_rate_hz),
+                PluginAttitudeLoop(att, controller_type, state_rate_hz, attitude_rate_hz))
     return (PositionLoop(pos_cfg, controller_type, state_rate_hz, position_rate_hz, trim),
             AttitudeLoop(att, controller_type, state_rate_hz, attitude_rate_hz))

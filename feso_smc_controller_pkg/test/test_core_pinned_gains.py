@@ -5,7 +5,7 @@ import math
 
 import pytest
 
-from feso_smc_controller_pkg.core.gains import (CONTROLLER_TYPES, AttitudeConfig, PositionConfig,
+from feso_smc_controller_pkg.core.gains import (BUILTIN_TYPES, AttitudeConfig, PositionConfig,
                                                 config_from_params, flatten_params,
                                                 gains_from_doc, loop_from_params)
 
@@ -61,7 +61,7 @@ def test_defaults_and_every_field_per_channel():
         ['position.x', 'position.y', 'position.z']
 
 
-@pytest.mark.parametrize('ctype', CONTROLLER_TYPES)
+@pytest.mark.parametrize("ctype", BUILTIN_TYPES)     # the compiled family (plugins: test_plugins)
 def test_the_tuner_is_on_exactly_for_the_fuzzy_types(ctype):
     lg = loop_from_params(flat('attitude'), 'attitude', ctype)
     assert all(c.fuzzy.enabled == (ctype in ('feso_smc', 'feso_smc_gyro', 'feso_smc_ro'))

@@ -20,8 +20,10 @@ def test_rate_ratio_must_be_integer():
         load_loops('table6', 'smc', 200.0, 200.0, 150.0)
     with pytest.raises(ValueError, match='attitude_rate_hz'):
         load_loops('table6', 'smc', 200.0, 300.0, 100.0)
-    with pytest.raises(ValueError, match='controller_type'):
-        load_loops('table6', 'pid')
+    # an unknown type is refused naming the registered ones ('pid' is one since issue 25)
+    with pytest.raises(ValueError, match=r"controller_type: unknown controller type 'lqr' "
+                                         r"\(registered: smc, eso_smc, .*pid"):
+        load_loops('table6', 'lqr')
 
 
 @pytest.mark.parametrize('ctype', ['smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro',

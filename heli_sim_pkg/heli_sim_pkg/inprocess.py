@@ -29,7 +29,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from feso_smc_controller_pkg.core.gains import BOUND_TYPES
+from feso_smc_controller_pkg.core.gains import BOUND_TYPES, BUILTIN_TYPES
 from feso_smc_controller_pkg.loops import gain_path, loop_configs, loops_from_configs
 from trajectory_pkg.reference import reference_at, reference_rows
 
@@ -410,6 +410,9 @@ def _compiled_unsupported(run, recorder):
     """Why the compiled loop cannot run this one (None: it can)."""
     if recorder is not None:
         return 'a recorder callback is given (it is called with the Python objects of each step)'
+    if run.pos_loop.controller_type not in BUILTIN_TYPES:
+        return (f'{run.pos_loop.controller_type!r} is a plugin type (the compiled loop has the '
+                'built-in laws only; docs/plugins.md)')
     if run.pos_loop.core is None and not run.attitude_mode:
         return 'a trajectory reference with an attitude-only gain set'
     return None

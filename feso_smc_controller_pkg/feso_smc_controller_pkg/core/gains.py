@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from .observer import TUNER_ERRORS
 
-__all__ = ['CONTROLLER_TYPES', 'POSITION_OUTPUTS', 'VELOCITY_OUTPUTS', 'FuzzyConfig',
+__all__ = ['CONTROLLER_TYPES', 'BUILTIN_TYPES', 'POSITION_OUTPUTS', 'VELOCITY_OUTPUTS', 'FuzzyConfig',
            'ChannelGains', 'LoopGains', 'AttitudeConfig', 'PositionConfig', 'load_gains',
            'flatten_params', 'config_from_params', 'loop_from_params', 'read_gain_doc',
            'gains_from_doc', 'BOUND_TYPES', 'FUZZY_TYPES', 'boundary_layer_width',
@@ -30,7 +30,47 @@ __all__ = ['CONTROLLER_TYPES', 'POSITION_OUTPUTS', 'VELOCITY_OUTPUTS', 'FuzzyCon
 # reduced-order ESO for x3 only (observer.ReducedESO). feso_smc_ro (ours, issue 22): the same
 # reduced-order structure in every loop (x2 = the navigation filter's velocity in the position
 # loop, its acceleration in the velocity loop). docs/control.md derives them.
-CONTROLLER_TYPES = ('smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro')
+BUILTIN_TYPES = ('smc', 'eso_smc', 'feso_smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro')
+
+
+class _RegistryView(tuple):
+    """CONTROLLER_TYPES: the registry's names (plugins.registry.names(): the built-in types,
+    then ``pid`` and the types other packages register through entry points, docs/plugins.md),
+    read when asked (``in``, iteration, ``len``, indexing, ``repr``), so a type registered after
+    this module was imported is in it."""
+
+    def _names(self):
+        from ..plugins.registry import names
+        return names()
+
+    def __contains__(self, x):
+        return x in self._names()
+
+    def __iter__(self):
+        return iter(self._names())
+
+    def __len__(self):
+        return len(self._names())
+
+    def __getitem__(self, i):
+        return self._names()[i]
+
+    def __repr__(self):
+        return repr(self._names())
+
+    def __eq__(self, other):
+        return tuple(self._names()) == other
+
+    __hash__ = tuple.__hash__
+
+    def index(self, x, *a):
+        return self._names().index(x, *a)
+
+    def count(self, x):
+        return self._names().count(x)
+
+
+CONTROLLER_TYPES = _RegistryView()
 BOUND_TYPES = ('smc', 'smc_bl')                 # no observer: measured y, ẏ and the bounds dL, dU
 FUZZY_TYPES = ('feso_smc', 'feso_smc_gyro', 'feso_smc_ro')     # the fuzzy tuner is on
 # The observer's order per loop (gain-file field ``<loop>.observer_order``, docs/control.md,
@@ -252,8 +292,8 @@ class ChannelGains:
 
     def require(self, controller_type):
         """Raise ValueError if the gains do not suit ``controller_type``."""
-        if controller_type not in CONTROLLER_TYPES:
-            raise ValueError(f'{self.name}: controller_type must be one of {CONTROLLER_TYPES}, '
+        if controller_type not in BUILTIN_TYPES:
+            raise ValueError(f'{self.name}: controller_type must be one of {BUILTIN_TYPES}, '
                              f'got {controller_type!r}')
         if controller_type in BOUND_TYPES and not self.has_bounds:
             raise ValueError(f'{self.name}: controller_type {controller_type} needs d_lower and '
@@ -283,8 +323,8 @@ class LoopGains:
     observer_order: str = None
 
     def __post_init__(self):
-        if self.controller_type not in CONTROLLER_TYPES:
-            raise ValueError(f'{self.name}.controller_type: must be one of {CONTROLLER_TYPES}, '
+        if self.controller_type not in BUILTIN_TYPES:
+            raise ValueError(f'{self.name}.controller_type: must be one of {BUILTIN_TYPES}, '
                              f'got {self.controller_type!r}')
         if len(self.channels) != 3:
             raise ValueError(f'{self.name}: expected 3 channels, got {len(self.channels)}')
@@ -446,8 +486,8 @@ def loop_from_params(params, loop, controller_type, where='params'):
     -------
     LoopGains
     """
-    if controller_type not in CONTROLLER_TYPES:
-        raise ValueError(f'{where}: controller_type must be one of {CONTROLLER_TYPES}, '
+    if controller_type not in BUILTIN_TYPES:
+        raise ValueError(f'{where}: controller_type must be one of {BUILTIN_TYPES}, '
                          f'got {controller_type!r}')
     g = lambda key, default=None: _list3(params, f'{loop}.{key}', where, default)  # noqa: E731
     opt = lambda key: (_list3(params, f'{loop}.{key}', where)  # noqa: E731
@@ -499,7 +539,7 @@ def load_gains(path, node_name, controller_type=None):
 
     Returns
     -------
-    AttitudeConfig or PositionConfig
+    AttitudeConfig or PositionConfig (a plugin type: plugins.gainfile.PluginConfig)
 
     Raises
     ------
@@ -538,6 +578,15 @@ def config_from_params(params, node_name, controller_type=None, where='params'):
     ctype = controller_type or params.get('controller_type')
     if ctype is None:
         raise ValueError(f'{where}: missing parameter controller_type')
+    if ctype not in BUILTIN_TYPES:
+        # a plugin type: its own declaration validates the file (plugins.gainfile)
+        from ..plugins.gainfile import plugin_config
+        from ..plugins.registry import get, require
+        try:
+            require(ctype)
+        except ValueError as exc:
+            raise ValueError(f'{where}: {exc}') from None
+        return plugin_config(get(ctype), params, node_name, where)
     if node_name == 'attitude_controller':
         return AttitudeConfig(
             loop_from_params(params, 'attitude', ctype, where),

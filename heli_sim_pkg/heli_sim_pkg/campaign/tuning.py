@@ -56,7 +56,7 @@ import yaml
 from .spec import SpecError, _mapping, _isnum, _read_yaml
 
 __all__ = ['CostWeights', 'TrainingSet', 'TuneResult', 'load_training_set', 'search_space',
-           'apply_multipliers', 'evaluate_run', 'run_cost', 'tune', 'write_gain_file',
+           'apply_multipliers', 'search_ranges', 'evaluate_run', 'run_cost', 'tune', 'write_gain_file',
            'MULT_LOW', 'MULT_HIGH', 'GROUPS']
 
 MULT_LOW, MULT_HIGH = 0.25, 4.0
@@ -299,6 +299,9 @@ def search_space(doc, controller, loops, per_axis=False):
     loops ``<loop>.<group>.h`` (channels x, y) and ``<loop>.<group>.v`` (channel z).
     """
     names = []
+    plugin = _plugin_type(controller)
+    if plugin is not None:
+        return _plugin_search_space(doc, plugin, loops, per_axis)
     for loop in loops:
         sec = _section(doc, loop)
         if not isinstance(sec, dict):
@@ -320,6 +323,51 @@ def search_space(doc, controller, loops, per_axis=False):
     return names
 
 
+def _plugin_type(controller):
+    """The plugin type object of ``controller`` (None for a built-in type)."""
+    from feso_smc_controller_pkg.plugins.registry import get, is_builtin
+    return None if is_builtin(controller) else get(controller)
+
+
+def _plugin_search_space(doc, ctype, loops, per_axis):
+    """A plugin type's search space: every gain its declaration gives a ``tune`` range, in the
+    loops the training set exercises, whose base value is not all zero (a zero scaled stays
+    zero); per_axis splits 3-channel gains of the position and velocity loops into h / v."""
+    names = []
+    for loop in loops:
+        sec = _section(doc, loop) if loop in ctype.gains else None
+        if not isinstance(sec, dict):
+            sec = {}
+        for g in ctype.gains.get(loop, ()):
+            if g.tune is None:
+                continue
+            v = sec.get(g.name, g.default)
+            if v is None:
+                continue
+            vals = v if isinstance(v, (list, tuple)) else [v]
+            if not any(float(x) != 0.0 for x in vals):
+                continue
+            if per_axis and loop in PER_AXIS_LOOPS and g.size == 3:
+                names.extend(f'{loop}.{g.name}.{ax}' for ax in AXIS_GROUPS)
+            else:
+                names.append(f'{loop}.{g.name}')
+    return names
+
+
+def search_ranges(controller, space):
+    """{parameter: (low, high)} multiplier ranges: [MULT_LOW, MULT_HIGH] for the built-in
+    types' groups; a plugin type's declared ``tune`` range for its gains."""
+    plugin = _plugin_type(controller)
+    if plugin is None:
+        return {n: (MULT_LOW, MULT_HIGH) for n in space}
+    out = {}
+    for n in space:
+        loop, gname, _ = _split_name(n)
+        g = {x.name: x for x in plugin.gains[loop]}[gname]
+        out[n] = (float(g.tune[0]), float(g.tune[1]))
+    return out
+
+
 def _split_name(name):
     """(loop, group, channels or None) of a search-space parameter name."""
     parts = name.split('.')
@@ -337,9 +385,21 @@ def _r(x, n=7):
 def apply_multipliers(base_doc, multipliers, controller, tag):
     """The gain document with every searched group scaled (values rounded to 7 digits)."""
     doc = copy.deepcopy(base_doc)
+    plugin = _plugin_type(controller)
     for name, m in multipliers.items():
         loop, group, chans = _split_name(name)
         sec = _section(doc, loop)
+        if plugin is not None:
+            # a declared gain, scaled alone (power 1), kept within its declared bounds
+            g = {x.name: x for x in plugin.gains[loop]}[group]
+            if sec is None:
+                sec = doc[_LOOP_NODE[loop]]['ros__parameters'][loop] = {}
+            vals = sec.get(group, g.default)
+            vals = list(vals) if isinstance(vals, (list, tuple)) else [vals]
+            lo, hi = g.bounds
+            sec[group] = [min(hi, max(lo, _r(float(v) * float(m))))
+                          if chans is None or i in chans else v for i, v in enumerate(vals)]
+            continue
         for key, power in dict(GROUPS)[group]:
             parent = sec
             parts = key.split('.')
@@ -654,6 +714,9 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     definition = {'controller': controller, 'profile': prof, 'train_sha1': train.sha1,
                   'seed': int(seed), 'batch': batch, 'space': space,
                   'range': [MULT_LOW, MULT_HIGH], 'base_gains': read_text(base_path)}
+    ranges = search_ranges(controller, space)
+    if _plugin_type(controller) is not None:       # its declared ranges define the study
+        definition['range'] = {n: list(r) for n, r in ranges.items()}
     def_hash = hashlib.sha1(json.dumps(definition, sort_keys=True).encode()).hexdigest()
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
@@ -775,7 +838,7 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
                     study.sampler = _sampler(seed, len(study.get_trials(deepcopy=False)), trials)
                     tr = study.ask()
                     for n in space:
-                        tr.suggest_float(n, MULT_LOW, MULT_HIGH, log=True)
+                        tr.suggest_float(n, *ranges[n], log=True)
                 asked.append(tr)
             t0 = time.perf_counter()
             for tr, rt in zip(asked, evaluate(asked)):
@@ -795,7 +858,7 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
         'profile': prof, 'training_set': f'{train.source_path} (sha1 {train.sha1[:12]})',
         'training_runs': [r['label'] for r in train.runs], 'trials': trials, 'batch': batch,
         'sampler': 'optuna TPESampler(multivariate, constant_liar), seed ' + str(seed),
-        'search_space': {n: [MULT_LOW, MULT_HIGH] for n in space},
+        'search_space': {n: list(ranges[n]) for n in space},
         'multipliers': {n: best.params[n] for n in space}, 'base_gains': base_path,
         'cost_weights': asdict(train.cost), 'git_commit': _git_commit(),
     }
