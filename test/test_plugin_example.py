@@ -1,0 +1,143 @@
+"""The worked example (issue 25): a controller type from a separate package
+(examples/heli_example_controller, installed into a temporary site directory by the test, found
+through its entry point) flies a short scenario through the graph over DDS and in process (the
+same states, sample for sample), runs in a campaign, and gets its tuner space from its
+declaration. Nothing of the testbed is edited for it."""
+
+import json
+import math
+import os
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from plugin_site import EXAMPLE, WS, install
+from test_graph_run import finish, read_bag, start_run, states
+
+
+@pytest.fixture(scope='module')
+def example_site(tmp_path_factory):
+    return install(EXAMPLE, tmp_path_factory.mktemp('site') / 'site')
+
+
+@pytest.fixture
+def with_example(example_site, monkeypatch):
+    """The example importable in this process too, and the registry re-read."""
+    from feso_smc_controller_pkg.plugins import registry
+    monkeypatch.syspath_prepend(str(example_site))
+    registry.reload()
+    yield example_site
+    monkeypatch.undo()
+    for m in [m for m in sys.modules if m.startswith('heli_example_controller')]:
+        del sys.modules[m]
+    registry.reload()
+
+
+def site_env(env, site):
+    env = dict(env)
+    env['PYTHONPATH'] = f"{site}{os.pathsep}{env.get('PYTHONPATH', '')}"
+    return env
+
+
+def trajectory_scenario(tmp_path, duration_s=1.0):
+    doc = {'name': 'plugin_test', 'description': 'plugin test: the figure-8 start with a pulse',
+           'duration_s': duration_s, 'mode': 'trajectory',
+           'trajectory': {'type': 'figure8_climb'},
+           'disturbances': [{'type': 'pulse', 'start_s': 0.3, 'width_s': 0.3, 'moment_nm': 10.0,
+                             'axes': ['x', 'y', 'z']}],
+           'initial_state': {'position_ned': [0.0, 0.0, -10.0], 'yaw_deg': 0.0},
+           'gains': 'table6', 'seed': 0, 'windows': {'evaluation': [0.0, 'end']}}
+    path = tmp_path / 'plugin_test.yaml'
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+def test_the_example_is_found_through_its_entry_point(with_example):
+    from feso_smc_controller_pkg.core.gains import CONTROLLER_TYPES
+    from feso_smc_controller_pkg.loops import gain_file
+    from feso_smc_controller_pkg.plugins import registry
+    assert 'example_pd' in registry.plugin_names() and 'example_pd' in CONTROLLER_TYPES
+    assert not registry.refused()
+    # a set without a file of this type takes the type's default, which its package ships
+    assert gain_file('table6', 'example_pd') == os.path.join(
+        str(with_example), 'heli_example_controller', 'gains_default_example_pd.yaml')
+
+
+def test_the_example_flies_through_the_graph_and_in_process_the_same(ros_env, tmp_path,
+                                                                      with_example):
+    from rclpy.serialization import deserialize_message
+    from interfaces_pkg.msg import ObserverState
+    from heli_sim_pkg.inprocess import run_scenario
+    scenario = trajectory_scenario(tmp_path)
+    code, out = finish(start_run(site_env(ros_env, with_example), scenario, tmp_path / 'g',
+                                 controller='example_pd'))
+    assert code == 0, out
+    bag = read_bag(tmp_path / 'g' / 'bag')
+    graph_states = states(bag)
+    obs = [deserialize_message(r, ObserverState) for r in bag['/heli/observer/attitude']]
+    assert {o.controller_type for o in obs} == {'example_pd'}
+    assert [c.name for c in obs[-1].channels] == ['roll', 'pitch', 'yaw']
+    res = run_scenario(str(scenario), 'example_pd')
+    assert res.loop == 'python' and res.diverged is None and res.crashed is None
+    assert res.gains == 'table6'        # the scenario's set; its file: the type's default
+    assert len(res.t_s) == len(graph_states) == 201
+    for k, m in enumerate(graph_states):
+        assert (m.roll, m.pitch, m.yaw) == tuple(res.euler_rad[k]), f'attitude differs at step {k}'
+        assert (m.position.x, m.position.y, m.position.z) == tuple(res.position_ned_m[k]), k
+    # it flies: within a few cm and a degree of the reference over the second
+    pos = res.metrics['evaluation']['position_m']
+    assert max(pos[a]['max_abs'] for a in 'xyz') < 0.2, pos
+    with pytest.raises(ValueError, match='compiled loop not usable for this run: '
+                                         "'example_pd' is a plugin type"):
+        run_scenario(str(scenario), 'example_pd', loop='compiled')
+
+
+def test_the_example_runs_in_a_campaign_beside_a_builtin(tmp_path, example_site):
+    spec = {'name': 'plugin_campaign', 'description': 'smc and the example plugin, 2 runs',
+            'seed': 3, 'replicates': 1, 'duration_s': 1.0, 'controllers': ['smc', 'example_pd'],
+            'gains': ['scenario'], 'profiles': ['ideal'], 'worst_runs': 1,
+            'scenarios': [{'scenario': str(trajectory_scenario(tmp_path, 1.0)), 'family': 'f8'}],
+            'randomize': [{'name': 'pulse_nm', 'target': 'disturbances[0].moment_nm',
+                           'distribution': 'uniform', 'low': 5.0, 'high': 10.0}]}
+    sp = tmp_path / 'spec.yaml'
+    sp.write_text(yaml.safe_dump(spec))
+    env = site_env(os.environ, example_site)
+    r = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.campaign.cli', 'campaign', '--spec', str(sp),
+                        '--out', str(tmp_path / 'c'), '--workers', '0', '--no-progress'],
+                       env=env, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    import pyarrow.parquet as pq
+    t = pq.read_table(tmp_path / 'c' / 'results.parquet').to_pylist()
+    by = {row['controller']: row for row in t}
+    assert sorted(by) == ['example_pd', 'smc'], sorted(by)
+    assert by['example_pd']['diverged'] in (False, None, '') and \
+        by['example_pd']['gains_file'].endswith('gains_default_example_pd.yaml'), by['example_pd']
+    # an unknown type in a spec is refused listing the registered ones, the plugin among them
+    spec['controllers'] = ['smc', 'lqr']
+    sp.write_text(yaml.safe_dump(spec))
+    r = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.campaign.cli', 'campaign', '--spec', str(sp),
+                        '--out', str(tmp_path / 'd'), '--workers', '0', '--no-progress'],
+                       env=env, capture_output=True, text=True, timeout=120)
+    assert r.returncode != 0 and 'lqr' in r.stderr and 'example_pd' in r.stderr, r.stderr
+
+
+def test_the_tuner_takes_the_examples_space_and_ranges_from_its_declaration(with_example):
+    from feso_smc_controller_pkg.loops import gain_file, read_gain_doc
+    from heli_sim_pkg.campaign.tuning import apply_multipliers, search_ranges, search_space
+    doc = read_gain_doc(gain_file('x', 'example_pd'))
+    space = search_space(doc, 'example_pd', ('attitude', 'velocity', 'position'))
+    assert space == ['attitude.kp', 'attitude.kd', 'position.kp', 'position.kd']  # trims: no tune
+    assert search_ranges('example_pd', space) == {n: (0.25, 4.0) for n in space}
+    per_axis = search_space(doc, 'example_pd', ('position',), per_axis=True)
+    assert per_axis == ['position.kp.h', 'position.kp.v', 'position.kd.h', 'position.kd.v']
+    new = apply_multipliers(doc, {'attitude.kp': 2.0, 'position.kd.v': 0.5}, 'example_pd', 't')
+    a = new['attitude_controller']['ros__parameters']
+    p = new['position_controller']['ros__parameters']
+    assert a['attitude']['kp'] == [0.58, 0.78, 1.38] and a['controller_type'] == 'example_pd'
+    assert p['position']['kd'] == [1.0, 1.0, 1.0]
+    # the file the tuner writes is a valid gain file of the type (its declaration checks it)
+    from feso_smc_controller_pkg.core.gains import gains_from_doc
+    assert gains_from_doc(new, 'tuned', 'attitude_controller').gains['attitude']['kp'] == \
+        (0.58, 0.78, 1.38)
