@@ -124,12 +124,12 @@ def test_demo_refuses_a_bad_campaign_spec_before_any_run(tmp_path, ros_env):
     scenario.write_text(SCENARIO)
     spec = tmp_path / 'demo_bad.yaml'
     spec.write_text(CAMPAIGN.format(scenario=scenario).replace('name: demo_tiny', 'name: demo_bad')
-                    .replace('controllers: [smc, feso_smc]', 'controllers: [smc, pid]'))
+                    .replace('controllers: [smc, feso_smc]', 'controllers: [smc, lqr]'))
     proc = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.demo', '--out', str(tmp_path / 'o'),
                            '--scenarios', str(scenario), '--campaigns', str(spec)], env=ros_env,
                           cwd=WS, capture_output=True, text=True, timeout=600)
     assert proc.returncode == 2, proc.stdout + proc.stderr
-    assert 'controllers' in proc.stderr and 'pid' in proc.stderr
+    assert 'controllers' in proc.stderr and 'lqr' in proc.stderr
     assert not (tmp_path / 'o').exists()
 
 

@@ -278,7 +278,7 @@ def test_paired_statistics():
 
 
 BAD = [
-    ({'controllers': ['smc', 'pid']}, 'controllers[1]', "unknown controller 'pid'"),
+    ({'controllers': ['smc', 'lqr']}, 'controllers[1]', "unknown controller 'lqr'"),
     ({'colour': 'red'}, 'colour', 'unknown field'),
     ({'replicate': 3}, 'replicate', "did you mean 'replicates'"),
     ({'randomize': [{'name': 'm', 'target': 'disturbances[0].moment_nm',
@@ -311,7 +311,7 @@ BAD = [
     ({'profiles': ['imaginary']}, 'profiles[0]', 'imaginary'),
     ({'gains': ['table9']}, 'gains[0]', "gain set 'table9' has no file"),
     ({'reference_controller': 'eso_smc'}, 'reference_controller', 'not one of'),
-    ({'gains': [{'name': 'g', 'files': {'pid': 'x_{controller}.yaml'}}]}, 'gains[0].files.pid',
+    ({'gains': [{'name': 'g', 'files': {'lqr': 'x_{controller}.yaml'}}]}, 'gains[0].files.lqr',
      'unknown controller'),
     ({'gains': [{'name': 'g', 'file': 'nowhere_{controller}.yaml'}]}, 'gains[0]',
      'gain file not found'),
@@ -329,13 +329,13 @@ def test_bad_spec_is_refused_naming_field_and_reason(change, field, reason):
 
 def test_cli_refuses_a_bad_spec_before_any_run_and_lists_the_shipped_specs(tmp_path):
     bad = tmp_path / 'bad.yaml'
-    bad.write_text(yaml.safe_dump(dict(SPEC, controllers=['smc', 'pid'])))
+    bad.write_text(yaml.safe_dump(dict(SPEC, controllers=['smc', 'lqr'])))
     out = tmp_path / 'out'
     base = [sys.executable, '-m', 'heli_sim_pkg.campaign.cli', 'campaign']
     p = subprocess.run(base + ['--spec', str(bad), '--out', str(out)], capture_output=True,
                        text=True, timeout=120)
     assert p.returncode == 2
-    assert f"{bad}: controllers[1]: unknown controller 'pid'" in p.stderr
+    assert f"{bad}: controllers[1]: unknown controller 'lqr'" in p.stderr
     assert not out.exists()
     p = subprocess.run(base + ['--list'], capture_output=True, text=True, timeout=120)
     assert p.returncode == 0
@@ -390,6 +390,6 @@ def test_campaign_cli_seed_gains_and_controllers_override_the_spec(tmp_path):
     assert {r['controller'] for r in t} == {'smc'} and {r['gains'] for r in t} == {'tuned5'}
     assert [r.params for r in want.runs] != [r.params for r in base.runs
                                               if r.controller == 'smc'][:len(want.runs)]
-    p = subprocess.run(cmd[:6] + ['--controllers', 'smc,pid', '--out', str(tmp_path / 'x')],
+    p = subprocess.run(cmd[:6] + ['--controllers', 'smc,lqr', '--out', str(tmp_path / 'x')],
                        capture_output=True, text=True, timeout=120)
-    assert p.returncode == 2 and "controllers[1]: unknown controller 'pid'" in p.stderr
+    assert p.returncode == 2 and "controllers[1]: unknown controller 'lqr'" in p.stderr

@@ -265,11 +265,12 @@ def test_bad_training_set_is_refused_naming_field_and_reason(tmp_path, body, fie
 def test_tune_cli_refuses_an_unknown_controller_before_any_trial(train_file, tmp_path):
     out = tmp_path / 'g.yaml'
     p = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.campaign.cli', 'tune', '--controller',
-                        'pid', '--profile', 'ideal', '--trials', '2', '--train', str(train_file),
+                        'lqr', '--profile', 'ideal', '--trials', '2', '--train', str(train_file),
                         '--workers', '0', '--out', str(out)], capture_output=True, text=True,
                        timeout=120, env=dict(os.environ))
     assert p.returncode == 2
-    assert "--controller: unknown controller 'pid'" in p.stderr
+    assert "--controller: unknown controller 'lqr'" in p.stderr
+    assert 'feso_smc_ro, pid' in p.stderr        # the registry's types ('pid' since issue 25)
     assert not out.exists() and not (tmp_path / 'g.optuna.db').exists()
 
 
