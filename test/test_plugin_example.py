@@ -141,3 +141,24 @@ def test_the_tuner_takes_the_examples_space_and_ranges_from_its_declaration(with
     from feso_smc_controller_pkg.core.gains import gains_from_doc
     assert gains_from_doc(new, 'tuned', 'attitude_controller').gains['attitude']['kp'] == \
         (0.58, 0.78, 1.38)
+
+
+def test_pid_flies_the_graph_as_in_process_and_repeats_bit_for_bit(ros_env, tmp_path):
+    """The shipped plugin type through the same paths: the controller nodes over DDS, and in
+    process twice (a lockstep run repeats bit for bit), on the realistic profile in process."""
+    import numpy as np
+    from heli_sim_pkg.inprocess import run_scenario
+    scenario = trajectory_scenario(tmp_path)
+    code, out = finish(start_run(ros_env, scenario, tmp_path / 'g', controller='pid'))
+    assert code == 0, out
+    graph_states = states(read_bag(tmp_path / 'g' / 'bag'))
+    res = run_scenario(str(scenario), 'pid')
+    assert [(m.roll, m.pitch, m.yaw, m.position.x, m.position.y, m.position.z)
+            for m in graph_states] == [tuple(a) + tuple(p) for a, p in
+                                       zip(res.euler_rad.tolist(), res.position_ned_m.tolist())]
+    a = run_scenario(str(scenario), 'pid', profile='realistic')
+    b = run_scenario(str(scenario), 'pid', profile='realistic')
+    assert a.diverged is None and a.loop == 'python'
+    for f in ('position_ned_m', 'euler_rad', 'command', 'setpoint'):
+        assert np.array_equal(getattr(a, f), getattr(b, f)), f
+    assert np.array_equal(a.telemetry['roll'], b.telemetry['roll'], equal_nan=True)
