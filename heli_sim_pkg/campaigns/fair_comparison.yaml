@@ -2,13 +2,14 @@
 # scenarios none of them was tuned on (the training sets in train/ use moment pulses, payload
 # steps and position steps only). About 20 min on 2 cores.
 name: fair_comparison
-description: "510 randomised runs (102 per controller type) on scenarios none was tuned on: wind gusts, spraying in turbulence, figure-8 variants (ideal profile)"
+description: "612 randomised runs (102 per controller type) on scenarios none was tuned on: wind gusts, spraying in turbulence, figure-8 variants (ideal profile)"
 seed: 2026
 replicates: 34
-controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro]
+controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, pid]
 reference_controller: smc
 # every type with the gains its own tune.sh studies found on this profile (same budget per
-# type: 30 trials of train/attitude.yaml, then 30 of train/cascade.yaml): docs/results.md sec. 8
+# type: 30 trials of train/attitude.yaml, then 30 of train/cascade.yaml; pid since issue 25,
+# from its hand set): docs/results.md sec. 8
 gains: [optuna6]
 profiles: [ideal]
 worst_runs: 3

@@ -1,9 +1,9 @@
 # fair_comparison in small (2 draws per family and controller), for the demo's --quick.
 name: fair_comparison_quick
-description: "30 randomised runs (6 per controller type): fair_comparison in small, for run_demo.sh --quick"
+description: "36 randomised runs (6 per controller type): fair_comparison in small, for run_demo.sh --quick"
 seed: 2026
 replicates: 2
-controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro]
+controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, pid]
 reference_controller: smc
 # every type with the gains its own tune.sh studies found on this profile (same budget per
 # type: 30 trials of train/attitude.yaml, then 30 of train/cascade.yaml): docs/results.md sec. 8

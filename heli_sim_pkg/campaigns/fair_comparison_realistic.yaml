@@ -2,14 +2,15 @@
 # The flapping-lag draw (0.035-0.07 s: identified small helicopters) overrides the profile's
 # 0.05 s rotor lag (scenario field, docs/aircraft.md).
 name: fair_comparison_realistic
-description: "612 randomised runs (102 per controller type) on scenarios none was tuned on, realistic profile (sensors, servos, delays)"
+description: "714 randomised runs (102 per controller type) on scenarios none was tuned on, realistic profile (sensors, servos, delays)"
 seed: 2026
 replicates: 34
-controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro]
+controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro, pid]
 reference_controller: smc
 # every type with the gains its own tune.sh study found on this profile (issue 22: the same
 # training set train/track_realistic.yaml, per-axis search space and stop rule for every type;
-# the earlier optuna6r studies: --gains optuna6r): docs/results.md sec. 8
+# the earlier optuna6r studies: --gains optuna6r): docs/results.md sec. 8. pid (issue 25): the
+# same recipe, stopped at 296 trials, not converged (docs/results.md "pid"); it has no optuna6r
 gains: [track6r]
 profiles: [realistic]
 worst_runs: 3

@@ -3,10 +3,10 @@
 # The flapping-lag draw (0.035-0.07 s: identified small helicopters) overrides the profile's
 # 0.05 s rotor lag (scenario field, docs/aircraft.md).
 name: fair_comparison_realistic_quick
-description: "36 randomised runs (6 per controller type): fair_comparison_realistic in small, for run_demo.sh --quick"
+description: "42 randomised runs (6 per controller type): fair_comparison_realistic in small, for run_demo.sh --quick"
 seed: 2026
 replicates: 2
-controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro]
+controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro, pid]
 reference_controller: smc
 # every type with the gains its own tune.sh study found on this profile (issue 22: the same
 # training set train/track_realistic.yaml, per-axis search space and stop rule for every type;

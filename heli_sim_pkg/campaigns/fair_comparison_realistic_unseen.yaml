@@ -5,7 +5,7 @@ name: fair_comparison_realistic_unseen
 description: "Check families no tuning saw (realistic profile): slow/fast rotors, disturbances on every axis, waypoint paths, other heights"
 seed: 2031
 replicates: 20
-controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro]
+controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro, pid]
 reference_controller: smc
 # every type with its issue-22 study (train/track_realistic.yaml, docs/results.md sec. 8)
 gains: [track6r]
