@@ -4,8 +4,6 @@ through its entry point) flies a short scenario through the graph over DDS and i
 same states, sample for sample), runs in a campaign, and gets its tuner space from its
 declaration. Nothing of the testbed is edited for it."""
 
-import json
-import math
 import os
 import subprocess
 import sys
@@ -13,7 +11,7 @@ import sys
 import pytest
 import yaml
 
-from plugin_site import EXAMPLE, WS, install
+from plugin_site import EXAMPLE, install
 from test_graph_run import finish, read_bag, start_run, states
 
 

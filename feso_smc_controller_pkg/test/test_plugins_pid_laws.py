@@ -48,8 +48,7 @@ def test_attitude_law_two_steps_equal_the_documented_equations():
     ests = [Estimate((0, 0, -10), (0, 0, 0), (0.03, 0.02, -3.1), (0.2, -0.1, 0.3)),
             Estimate((0, 0, -10), (0, 0, 0), (0.035, 0.015, -3.09), (0.25, -0.12, 0.28))]
     # the independent recurrence, channel by channel
-    T = E = D = I = [None] * 3
-    T, E, D, I = [0.0] * 3, [0.0] * 3, [0.0] * 3, [0.0] * 3
+    T, E, D, Ii = [0.0] * 3, [0.0] * 3, [0.0] * 3, [0.0] * 3   # target, error, derivative, integrator
     for n, est in enumerate(ests):
         phi, th, psi = est.euler_rad
         err = np.array([sp.roll - phi, sp.pitch - th,
@@ -72,17 +71,17 @@ def test_attitude_law_two_steps_equal_the_documented_equations():
                 D[i] = D[i] + alpha(a['filt_d_hz'][i], dt) * ((e_new - E[i]) / dt - D[i])
                 E[i] = e_new
             lm, lr = a['i_leak_min'][i], a['i_leak_per_s'][i]
-            if lr > 0 and abs(I[i]) > lm:
-                I[i] = math.copysign(lm, I[i]) + (I[i] - math.copysign(lm, I[i])) * (1 - lr * dt)
-            I[i] = float(np.clip(I[i] + a['rate_i'][i] * E[i] * dt, -a['rate_imax'][i],
+            if lr > 0 and abs(Ii[i]) > lm:
+                Ii[i] = math.copysign(lm, Ii[i]) + (Ii[i] - math.copysign(lm, Ii[i])) * (1 - lr * dt)
+            Ii[i] = float(np.clip(Ii[i] + a['rate_i'][i] * E[i] * dt, -a['rate_imax'][i],
                                  a['rate_imax'][i]))
-            u = a['rate_p'][i] * E[i] + I[i] + a['rate_d'][i] * D[i] + a['rate_ff'][i] * T[i]
+            u = a['rate_p'][i] * E[i] + Ii[i] + a['rate_d'][i] * D[i] + a['rate_ff'][i] * T[i]
             expect.append(a['trim_rad'][i] + u)
         out, tel = law.step(sp, est, dt, DEFAULT_LIMITS)
         got = (out.lat_cyclic_rad, out.lon_cyclic_rad, out.tail_collective_rad)
         assert got == pytest.approx(expect, abs=1e-13, rel=1e-12), n
         assert [t.name for t in tel] == ['roll', 'pitch', 'yaw']
-        assert [t.x3_hat for t in tel] == pytest.approx(I, abs=1e-15)
+        assert [t.x3_hat for t in tel] == pytest.approx(Ii, abs=1e-15)
         assert [t.u for t in tel] == pytest.approx([x - t for x, t in zip(expect, a['trim_rad'])],
                                                    abs=1e-13)
     law.reset()

@@ -8,9 +8,10 @@ plugin type has.
                                           [--profiles ideal,realistic] [--repeats 2]
 
 Prints a host probe (scripts/bench/harness.py, which also writes the figures to a JSON file),
-then per case the real-time factor (simulated s / wall s of the closed loop) and simulated s / CPU s of the loop (``RunResult.cpu_time_s``: what one dedicated core
-would give); the best of ``--repeats``, after a 2-s warm-up run of the same case. The machine is
-shared: compare the lines of one invocation, not one figure with another day's.
+then per case the real-time factor (simulated s / wall s of the closed loop) and simulated s /
+CPU s of the loop (``RunResult.cpu_time_s``: what one dedicated core would give); the best of
+``--repeats``, after a 2-s warm-up run of the same case. The machine is shared: compare the
+lines of one invocation, not one figure with another day's.
 """
 import argparse
 import os
