@@ -252,6 +252,9 @@ class HeliSimNode(Node):
                        'first_state_after_s': None}   # node creation -> state 0 sent, wall s
         self.got_command = False
         self.got_disturbance = False
+        # realtime, while stepping: (arrival wall time, apply, value, step) of the inputs taken
+        # during the current period, applied by its batch at the sub-steps after their arrival
+        self.arrivals = None
         self.wall_start = None
         self.wall_end = None   # set when the stepping ends: the real-time factor excludes shutdown
         self.last_status_wall = 0.0
@@ -366,7 +369,19 @@ class HeliSimNode(Node):
         """Realtime: an accepted command (``_accept_command``), applied at the next sub-step."""
         if msg.state_step < self.sim.step:  # answers an older state than the one last published
             self.counters['late_commands'] += 1
-        self._apply_command(messages.rotor_inputs_tuple(msg.inputs), msg.state_step)
+        inputs = messages.rotor_inputs_tuple(msg.inputs)
+        if self.arrivals is None:           # not stepping (the start hold): applied at once
+            self._apply_command(inputs, msg.state_step)
+        else:   # stepping: filed with its arrival time, applied by the period's batch (run_realtime)
+            self.arrivals.append((time.monotonic(), self._apply_arrived_command, inputs,
+                                  msg.state_step))
+            self._command_taken(msg.state_step)   # the watchdog times its arrival
+
+    def _apply_arrived_command(self, inputs, step):
+        reason = self.sim.apply_command(inputs)
+        if reason:   # checked on intake: cannot happen; counted by apply_command if it did
+            self.get_logger().warning(f'rejected /heli/rotor_cmd for step {step}: {reason}',
+                                      throttle_duration_sec=1.0)
 
     def _apply_command(self, inputs, step):
         reason = self.sim.apply_command(inputs)
@@ -377,7 +392,12 @@ class HeliSimNode(Node):
             self._command_taken(step)
 
     def _take_disturbance(self, msg):
-        self._apply_disturbance(messages.disturbance_args(msg), msg.state_step)
+        args = messages.disturbance_args(msg)
+        if self.arrivals is None:
+            self._apply_disturbance(args, msg.state_step)
+        else:
+            self.arrivals.append((time.monotonic(), self._apply_disturbance, args, msg.state_step))
+            self.got_disturbance = True
 
     def _apply_disturbance(self, args, step):
         reason = self.sim.apply_disturbance(**args)
@@ -712,18 +732,34 @@ class HeliSimNode(Node):
         self.wall_start = time.monotonic()
         tick = self.wall_start
         consecutive = 0
+        arrivals = self.arrivals = []
 
-        def spin_until(i):  # physics sub-step i of the current period starts at tick + i*sub
-            while True:
-                remaining = tick + i * sub - time.monotonic()
-                if remaining <= 0:
-                    return
-                executor.spin_once(timeout_sec=remaining)
+        def apply_arrived(i):
+            """Before physics sub-step i of the period that started at ``tick``: apply every
+            input that arrived before the sub-step's wall time tick + i*sub, in arrival order."""
+            due = tick + i * sub
+            n = 0
+            for arrival in arrivals:
+                if arrival[0] >= due:
+                    break
+                arrival[1](arrival[2], arrival[3])
+                n += 1
+            if n:
+                del arrivals[:n]
 
         while not stop() and rclpy.ok() and not self.done():
-            self.sim.advance(spin_until)  # a command that arrived is applied at the next sub-step
-            tick += period
-            spin_until(0)
+            # one wake-up per message or at the period's end, not one per physics sub-step:
+            # the inputs taken meanwhile carry their arrival time, and the period's sub-steps
+            # are integrated at its end, each with the inputs that had arrived before its own
+            # wall time (the same as stepping each sub-step at its time; docs/graph.md)
+            end = tick + period
+            while True:
+                remaining = end - time.monotonic()
+                if remaining <= 0:
+                    break
+                executor.spin_once(timeout_sec=remaining)
+            self.sim.advance(apply_arrived)   # a command is applied at the next sub-step
+            tick = end
             consecutive = self.watchdog(consecutive)
             t_pub = time.perf_counter()
             self.publish_state()

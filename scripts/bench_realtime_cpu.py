@@ -1,0 +1,299 @@
+#!/usr/bin/env python3
+"""Realtime graph CPU benchmark: each process's CPU seconds per simulated second, and the total.
+
+    scripts/bench_realtime_cpu.py [--scenario tuned_figure8] [--controller feso_smc]
+                                  [--duration 20] [--cases idle busy] [--no-record]
+                                  [--py-spy PATH] [--out DIR]
+
+Runs the real node graph in realtime (``experiment.prepare_graph`` / ``start_all``: the layout,
+priorities and environment of ``run_experiment.sh --mode realtime``, recorded unless
+``--no-record``) for ``--duration`` s of sim time per case: ``idle`` as the machine is, ``busy``
+beside a ``while True: pass`` process at the default priority (one core kept busy).
+
+The CPU of every process (``/proc/<pid>/stat``: user + system, every thread) is read when the
+simulator's first progress line appears after ``--skip`` s of sim time and again at its last
+progress line, so start-up (imports, numba's cache, discovery) and shutdown are not counted; the
+sim time between the two lines is the divisor. Printed beside a host probe: the time of a
+1e7-step pure-Python loop (``x += i``; issue 29's target, <= 0.2 CPU-s per sim-s for the whole
+graph, is for a host where it takes about 0.7 s: the ``scaled`` figure is total x 0.7 / probe,
+with the probe's CPU time, the mean of the probes before and after the run; its wall time is
+printed too) and the load average, both before and after each run. Also printed: late commands (answers to an
+older state than the last published), watchdog-missed steps and the bag's coverage.
+
+``--py-spy PATH``: also sample every process with py-spy (``PATH``: the py-spy executable, e.g.
+from a scratch venv: it is not one of the project's requirements) over the measured interval and
+write ``OUT/<case>/profile/<process>.txt`` (collapsed stacks with their sample counts, native
+frames of the C extensions kept out) and print each process's top functions by their own and
+their cumulative share. Not a test: the figures depend on the machine and its load.
+"""
+import argparse
+import collections
+import json
+import os
+import pathlib
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+WS = pathlib.Path(__file__).resolve().parents[1]
+PROBE_REFERENCE_S = 0.7
+"""The host of issue 29's target: a 1e7-step Python loop in about this long."""
+TARGET_CPU_PER_SIM_S = 0.2
+
+
+def probe_loop_s():
+    """(wall s, CPU s) of one 1e7-step pure-Python loop (``x += i``), the host speed probe.
+
+    The CPU time is the host's speed; the wall time is that and the share of a core the probe
+    got: on a loaded machine (other processes runnable) the wall time grows and the CPU time
+    does not, so the figures are scaled by the CPU time."""
+    t, c = time.perf_counter(), time.process_time()
+    x = 0
+    for i in range(10_000_000):
+        x += i
+    return time.perf_counter() - t, time.process_time() - c
+
+
+def host_line():
+    wall, cpu = probe_loop_s()
+    la = os.getloadavg()
+    return cpu, (f'1e7-step loop {cpu:.2f} s CPU ({wall:.2f} s wall), load average '
+                 f'{la[0]:.2f} {la[1]:.2f} {la[2]:.2f}, {os.cpu_count()} cores')
+
+
+def cpu_s(pid):
+    """User + system CPU of process ``pid`` (every thread) so far, s; None if it is gone."""
+    try:
+        fields = pathlib.Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+    except (OSError, IndexError):
+        return None
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+
+def main_thread_cpu_s(pid):
+    """User + system CPU of the main thread of ``pid`` (the Python interpreter's; the others are
+    the DDS threads), s; None if it is gone."""
+    return cpu_s(f'{pid}/task/{pid}')
+
+
+PROGRESS = re.compile(r'progress: sim ([\d.]+) s')
+
+
+def _frame(frame):
+    """py-spy's 'function (path/file.py:123)' -> ('function', 'path/file.py', 123)."""
+    m = re.fullmatch(r'\s*(.*?) \((.*?)(?::(\d+))?\)\s*', frame)
+    if not m:
+        return frame.strip(), '', 0
+    return m.group(1), m.group(2), int(m.group(3) or 0)
+
+
+_IDLE = re.compile(r'\.wait\(|sleep\(|sigwait\(')
+_lines = {}
+
+
+def _source_line(path, line):
+    """The text of ``line`` of ``path`` (as py-spy names it: relative to an import root)."""
+    if (path, line) not in _lines:
+        text = ''
+        for root in [''] + sys.path:
+            f = pathlib.Path(root) / path
+            if f.is_file():
+                try:
+                    text = f.read_text(errors='replace').splitlines()[line - 1]
+                except (OSError, IndexError):
+                    pass
+                break
+        _lines[(path, line)] = text
+    return _lines[(path, line)]
+
+
+def summarise_profile(path, top=12):
+    """Lines about a py-spy raw profile (``--idle``: every sample of the Python threads): the
+    share of samples waiting (the leaf frame on a ``.wait(`` / ``sleep(`` line: the wait set,
+    the recorder's batch sleep) and, of the busy samples, each function's own and cumulative
+    share."""
+    own = collections.Counter()
+    cum = collections.Counter()
+    total = busy = 0
+    for line in pathlib.Path(path).read_text().splitlines():
+        stack, _, n = line.rpartition(' ')
+        if not stack or not n.isdigit():
+            continue
+        n = int(n)
+        total += n
+        frames = [_frame(f) for f in stack.split(';')]
+        func, file, lineno = frames[-1]
+        if _IDLE.search(_source_line(file, lineno)):
+            continue
+        busy += n
+        names = [f'{fn} ({fl.rsplit("/", 1)[-1]})' for fn, fl, _ in frames]
+        own[names[-1]] += n
+        for f in set(names):
+            cum[f] += n
+    if not total:
+        return ['    (no samples)']
+    lines = [f'    {total} samples, {100 * busy / total:.1f} % busy; of the busy ones, own time:']
+    lines += [f'      {100 * c / busy:5.1f} %  {f}' for f, c in own.most_common(top)]
+    lines.append('    cumulative:')
+    lines += [f'      {100 * c / busy:5.1f} %  {f}' for f, c in cum.most_common(top + 8)]
+    return lines
+
+
+def run_case(scenario, controller, duration_s, out_dir, busy, record, skip_s, py_spy=None):
+    from heli_sim_pkg.experiment import check_coverage, final_status, prepare_graph
+
+    out_dir = pathlib.Path(out_dir)
+    burner = None
+    if busy:
+        code = (f'import time\nend = time.monotonic() + {duration_s + 120.0}\n'
+                'while time.monotonic() < end: pass')
+        burner = subprocess.Popen([sys.executable, '-c', code])
+    spies = {}
+    first = last = None       # (sim s, {process: cpu s})
+    coverage = None
+    try:
+        graph = prepare_graph(scenario, controller, 'realtime', out_dir, record=record,
+                              duration_s=duration_s)
+        graph.start_all(record=record)
+        sim = graph.procs['heli_sim']
+        deadline = time.monotonic() + duration_s * 5 + 180.0   # hang guard
+        seen = 0
+        while sim.poll() is None and time.monotonic() < deadline and not graph.dead():
+            lines = PROGRESS.findall(graph.log_text('heli_sim'))
+            if len(lines) > seen:
+                seen = len(lines)
+                snap = {n: cpu_s(p.pid) for n, p in graph.procs.items()}
+                snap.update({f'{n}:main': main_thread_cpu_s(p.pid) for n, p in graph.procs.items()})
+                t_sim = float(lines[-1])
+                if None not in snap.values():
+                    if first is None and t_sim >= skip_s:
+                        first = (t_sim, snap)
+                        if py_spy:
+                            prof = out_dir / 'profile'
+                            prof.mkdir(exist_ok=True)
+                            for n, p in graph.procs.items():
+                                # above the graph's SCHED_FIFO levels: at the default priority
+                                # it samples only while the graph's threads sleep
+                                spies[n] = subprocess.Popen(
+                                    ['chrt', '-f', '90', py_spy, 'record', '--nonblocking',
+                                     '--idle', '-p', str(p.pid), '-r', '200', '-f', 'raw',
+                                     '-o', str(prof / f'{n}.txt'), '-d',
+                                     str(max(1, int(duration_s - t_sim - 2)))],
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                    elif first is not None:
+                        last = (t_sim, snap)
+            time.sleep(0.02)
+        for p in spies.values():
+            try:
+                p.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                p.send_signal(signal.SIGINT)
+                p.wait()
+        graph.stop_all()
+        if record:
+            ok = check_coverage(out_dir, echo=lambda *_: None, prog='bench_realtime_cpu')
+            try:
+                cov = json.loads((out_dir / 'coverage.json').read_text())
+                st = cov['topics']['/heli/state']
+                coverage = (f'bag states {cov["steps"] - st["missing_steps"]}/{cov["steps"]} '
+                            + ('complete' if ok else 'INCOMPLETE'))
+            except (OSError, KeyError, ValueError):
+                coverage = f'bag {"complete" if ok else "INCOMPLETE"}'
+    finally:
+        if burner is not None:
+            burner.kill()
+            burner.wait()
+    status = final_status(out_dir) or {}
+    if status.get('error') is None and not status:
+        log = (out_dir / 'logs' / 'heli_sim.log').read_text(errors='replace')
+        status = {'error': next((ln.split('stopped: ', 1)[1] for ln in log.splitlines()
+                                 if 'stopped:' in ln), 'no final status')}
+    per = None
+    if first is not None and last is not None and last[0] > first[0]:
+        span = last[0] - first[0]
+        per = {n: (last[1][n] - first[1][n]) / span for n in first[1]}
+        per['_span_s'] = span
+    return status, per, coverage, priorities_of(graph)
+
+
+def priorities_of(graph):
+    return dict(graph.priorities)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--scenario', default='tuned_figure8')
+    ap.add_argument('--controller', default='feso_smc')
+    ap.add_argument('--cases', nargs='+', choices=('idle', 'busy'), default=['idle', 'busy'])
+    ap.add_argument('--duration', type=float, default=20.0, help='sim seconds per run')
+    ap.add_argument('--skip', type=float, default=2.0,
+                    help='sim seconds at the start not counted (the loop settling)')
+    ap.add_argument('--no-record', action='store_true', help='run without the recorder')
+    ap.add_argument('--py-spy', default=None, metavar='PATH',
+                    help='py-spy executable: also profile every process (collapsed stacks)')
+    ap.add_argument('--out', default=None)
+    opts = ap.parse_args(argv)
+
+    from heli_graph import claim_domain_id
+    from heli_sim_pkg.scenario import load_scenario
+
+    if not os.environ.get('ROS_DOMAIN_ID'):
+        domain, _lock = claim_domain_id()
+        os.environ['ROS_DOMAIN_ID'] = str(domain)
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    scenario = load_scenario(opts.scenario)
+    base = pathlib.Path(opts.out or tempfile.mkdtemp(prefix='bench_realtime_cpu_'))
+    print(f'bench_realtime_cpu: {scenario.name}, {opts.controller}, realtime, '
+          f'{opts.duration:g} s per run ({opts.skip:g} s skipped), '
+          f'{"no recorder" if opts.no_record else "recorded"}, out {base}', flush=True)
+    rows = []
+    for k, case in enumerate(opts.cases):
+        probe0, before = host_line()
+        status, per, coverage, prio = run_case(
+            scenario, opts.controller, opts.duration, base / f'{k:02d}_{case}', case == 'busy',
+            not opts.no_record, opts.skip, opts.py_spy)
+        probe1, after = host_line()
+        probe = 0.5 * (probe0 + probe1)
+        if k == 0:
+            print('  realtime priorities: ' + ', '.join(f'{n} {p}' for n, p in prio.items()))
+        label = 'one core busy' if case == 'busy' else 'idle'
+        main = None
+        print(f'  {label}: host before: {before}; after: {after}', flush=True)
+        if per is None:
+            print(f'    no CPU figures (the run did not step long enough): error '
+                  f'{status.get("error")}', flush=True)
+        else:
+            span = per.pop('_span_s')
+            main = {n.split(':')[0]: per.pop(n) for n in list(per) if n.endswith(':main')}
+            total = sum(per.values())
+            scaled = total * PROBE_REFERENCE_S / probe
+            print(f'    CPU-s per sim-s over {span:.1f} s of sim time (the Python main thread\'s '
+                  'part in brackets, the rest is DDS threads): ' + ', '.join(
+                      f'{n} {c:.3f} ({main[n]:.3f})' for n, c in per.items())
+                  + f'; total {total:.3f}', flush=True)
+            print(f'    total scaled to a {PROBE_REFERENCE_S:g}-s probe: {scaled:.3f} '
+                  f'(target <= {TARGET_CPU_PER_SIM_S:g}: '
+                  f'{"met" if scaled <= TARGET_CPU_PER_SIM_S else "not met"})', flush=True)
+        cmds = status.get('commands', 0) or 0
+        late = status.get('late_commands', 0) or 0
+        print(f'    commands {cmds}, late {late} ({100.0 * late / max(cmds, 1):.2f} %), missed '
+              f'{status.get("missed_commands")}, failsafe {status.get("failsafe")}, sim '
+              f'{status.get("sim_time_s", 0):.2f} s, real-time factor '
+              f'{status.get("realtime_factor", 0):.3f}, error {status.get("error")}, '
+              f'{coverage or "not recorded"}', flush=True)
+        if opts.py_spy:
+            for f in sorted((base / f'{k:02d}_{case}' / 'profile').glob('*.txt')):
+                print(f'    profile {f.stem}:')
+                print('\n'.join(summarise_profile(f)), flush=True)
+        rows.append({'case': case, 'probe_s': probe, 'cpu_per_sim_s': per, 'main_thread_cpu_per_sim_s': main,
+                     'status': status,
+                     'coverage': coverage, 'priorities': prio})
+    (base / 'bench_realtime_cpu.json').write_text(json.dumps(rows, indent=1, default=str))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
