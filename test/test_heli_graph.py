@@ -281,3 +281,104 @@ def test_lean_executor_drain_ends_on_until_and_passes_message_info(ros_env):
                          text=True, timeout=120)
     assert res.returncode == 0, res.stderr
     assert 'until 200 all 250 seq True src True' in res.stdout, res.stdout + res.stderr
+
+
+def _random_state_msg(r):
+    from interfaces_pkg.msg import HeliState
+    m = HeliState()
+    m.header.frame_id = r.choice(['', 'ned', 'ned;run=' + 'x' * r.randrange(0, 64), 'né'])
+    m.header.stamp.sec, m.header.stamp.nanosec = r.randrange(0, 2**31), r.randrange(0, 10**9)
+    m.step = r.randrange(0, 2**64)
+    for f in ('position', 'velocity_body', 'velocity_ground', 'angular_velocity', 'inertia'):
+        v = getattr(m, f)
+        v.x, v.y, v.z = (r.uniform(-1e6, 1e6) for _ in range(3))
+    m.roll, m.pitch, m.yaw, m.flap_lon, m.flap_lat, m.mass = (r.uniform(-4, 4) for _ in range(6))
+    a = m.applied_inputs
+    a.collective, a.lon_cyclic, a.lat_cyclic, a.tail_collective = (r.uniform(-1, 1) for _ in range(4))
+    return m
+
+
+def test_state_view_reads_exactly_what_the_message_holds():
+    """StateView (the controllers', trajectory's and disturbance's reading of /heli/state) gives
+    the header, the step and convert.state_from_msg's dict of the serialized message, bit for
+    bit, for any frame_id length (the step's 8-byte alignment moves with it)."""
+    import random
+
+    from rclpy.serialization import serialize_message
+    r = random.Random(29)
+    for _ in range(500):
+        m = _random_state_msg(r)
+        v = graph.StateView(serialize_message(m))
+        assert (v.header.frame_id, v.step, v.header.stamp) == (m.header.frame_id, m.step,
+                                                               m.header.stamp)
+        assert v.stamp_ns == graph.stamp_ns(m.header.stamp)
+        assert v.values() == convert.state_from_msg(m)
+
+
+def test_state_view_refuses_bytes_that_are_not_a_state():
+    from interfaces_pkg.msg import HeliState
+    from rclpy.serialization import serialize_message
+    good = serialize_message(HeliState())
+    for bad, why in ((b'', 'encapsulation'), (good[:10], 'too short'),
+                     (b'\x00\x07' + good[2:], 'encapsulation'),
+                     (good[:-8], 'not this layout'),
+                     (good[:12] + (10**6).to_bytes(4, 'little') + good[16:], 'not this layout')):
+        with pytest.raises(ValueError, match=why):
+            graph.StateView(bad)
+
+
+VIEW_INPUT = r'''
+import time, rclpy, heli_graph as graph
+from interfaces_pkg.msg import HeliState
+rclpy.init()
+node = rclpy.create_node('view_input')
+got = []
+sub = graph.make_input(node, HeliState, '/view_state', got.append, latest=True,
+                       accept=lambda v: v.header.frame_id == 'ned', view=graph.StateView)
+pub = node.create_publisher(HeliState, '/view_state', graph.graph_qos())
+deadline = time.monotonic() + 30
+while pub.get_subscription_count() < 1 and time.monotonic() < deadline:
+    time.sleep(0.05)
+ex = graph.LeanExecutor(node)
+for k, frame in ((1, 'ned'), (2, 'other')):
+    m = HeliState(step=k)
+    m.header.frame_id = frame
+    m.position.x = 0.5 * k
+    pub.publish(m)
+    time.sleep(0.3)
+    ex.spin_once(5.0)
+pub.publish(b'\x00\x01\x00\x00garbage')        # serialized bytes that are no HeliState
+time.sleep(0.3)
+ex.spin_once(1.0)
+m = HeliState(step=3)
+m.header.frame_id = 'ned'
+pub.publish(m)
+time.sleep(0.3)
+ex.spin_once(5.0)
+print('got', [(type(v).__name__, v.step, v.values()['position_ned_m'][0]) for v in got],
+      'unreadable', sub.heli_unreadable)
+'''
+
+
+def test_an_input_read_as_a_view_is_checked_and_bad_bytes_are_counted(ros_env):
+    """make_input(view=StateView) over real DDS: the callback and the accept check get views
+    (the message's values), a refused one is not delivered, and bytes that are no HeliState are
+    counted in heli_unreadable and never delivered, the next good state still is."""
+    res = subprocess.run([sys.executable, '-c', VIEW_INPUT], env=ros_env, capture_output=True,
+                         text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert ("got [('StateView', 1, 0.5), ('StateView', 3, 0.0)] unreadable 1"
+            in res.stdout), res.stdout + res.stderr
+
+
+def test_sim_time_rate_lets_the_first_state_of_each_period_through():
+    """The realtime viewer rate (heli_graph.SimTimeRate): 50 Hz of 200 Hz states is every 4th
+    state from t = 0, a repeated state (the start's resends) is not sent twice, 0 = every state."""
+    rate = graph.SimTimeRate(50.0)
+    sent = [k for k in [0, 0, 0] + list(range(1, 41)) if rate.due(k * 5_000_000)]
+    assert sent == [0, 4, 8, 12, 16, 20, 24, 28, 32, 36, 40]
+    every = graph.SimTimeRate(0.0)
+    assert all(every.due(k * 5_000_000) for k in (0, 0, 1, 2))
+    third = graph.SimTimeRate(200.0 / 3)            # not a whole divisor: 3 or 4 steps apart
+    sent = [k for k in range(200) if third.due(k * 5_000_000)]
+    assert len(sent) == 67 and set(b - a for a, b in zip(sent, sent[1:])) <= {3, 4}

@@ -93,8 +93,9 @@ class ControllerNode(Node):
         # lockstep nothing is ever dropped (heli_graph.make_input)
         # every waiting message is checked for its run id first (counted if refused), the
         # newest accepted one is answered; non-finite values are the loop's faults (output held)
+        # the state read from its bytes (heli_graph.StateView: the same doubles, no message built)
         graph.make_input(self, HeliState, estimate, on_state, latest=True, mode=self.mode,
-                         accept=lambda m: self.runs.accept(m, estimate))
+                         accept=lambda m: self.runs.accept(m, estimate), view=graph.StateView)
         graph.make_input(self, msg_type, topic, on_other, latest=True, mode=self.mode,
                          accept=lambda m: self.runs.accept(m, topic))
         self.diagnostics = ControllerDiagnostics(self)   # /diagnostics (issue 27)
@@ -158,7 +159,8 @@ class ControllerNode(Node):
     def _answer(self, step, msgs):
         state = msgs['state']
         tick = self.loop._tick          # loops._loop_period moves it when a loop period starts
-        out, telemetry, faults = self.compute(step, convert.state_from_msg(state), msgs)
+        values = state.values() if isinstance(state, graph.StateView) else convert.state_from_msg(state)
+        out, telemetry, faults = self.compute(step, values, msgs)
         if faults > self.faults_logged:
             self.faults_logged = faults
             self.get_logger().warning(f'step {step}: non-finite input, output held '

@@ -48,9 +48,11 @@ class DisturbanceNode(Node):
         self.pub = graph.make_publisher(self, Disturbance, graph.TOPIC_DISTURBANCE)
         self.join = graph.StepJoin(('state',), self._answer)
         self.mode = graph.declare_mode(self)
-        # every waiting state is checked for its run id (counted if refused), the newest accepted answered
+        # every waiting state is checked for its run id (counted if refused), the newest accepted
+        # answered; read from its bytes (heli_graph.StateView: header and step, no message built)
         graph.make_input(self, HeliState, graph.TOPIC_STATE, self._on_state, latest=True,
-                         mode=self.mode, accept=lambda m: self.runs.accept(m, graph.TOPIC_STATE))
+                         mode=self.mode, accept=lambda m: self.runs.accept(m, graph.TOPIC_STATE),
+                         view=graph.StateView)
         self.get_logger().info(f'{len(self.schedule.events)} disturbance event(s), seed {seed}')
 
     def _on_state(self, m):

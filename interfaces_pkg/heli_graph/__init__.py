@@ -6,6 +6,7 @@
 | :mod:`.qos` | QoS profiles, incompatible-QoS logging, publishers/subscriptions/inputs built with them |
 | :mod:`.runs` | run ids in ``header.frame_id``, the filter that keeps runs of one domain apart |
 | :mod:`.stamps` | integer-nanosecond stamps, stamping a lockstep answer |
+| :mod:`.state_view` | a HeliState read from its serialized bytes (no message built) |
 | :mod:`.parameters` | declared and checked parameters, the ``mode`` parameter, JSON-object parameters |
 | :mod:`.joins` | the step joins (lockstep :class:`StepJoin`, realtime :class:`LatestJoin`) |
 | :mod:`.executor` | the lean wait loop, a node's ``main()``, composition, the flush at exit |
@@ -31,7 +32,8 @@ from .qos import (GRAPH_DEPTH, INPUT_DEPTH, LATCHED_DEPTH, REALTIME_INPUT_DEPTH,
                   graph_qos, input_qos, latched_qos, make_input, make_publisher,
                   make_subscription, publisher_events, subscription_events)
 from .runs import RUN_TAG, RunFilter, check_run_id, other_publishers, run_of, tag_frame
-from .stamps import copy_answer_fields, set_stamp, stamp_ns
+from .stamps import SimTimeRate, copy_answer_fields, set_stamp, stamp_ns
+from .state_view import StateView
 from .topics import (TOPIC_ATTITUDE_SETPOINT, TOPIC_CLOCK, TOPIC_DISTURBANCE, TOPIC_GNSS,
                      TOPIC_IMU, TOPIC_OBSERVER_ATTITUDE, TOPIC_OBSERVER_POSITION, TOPIC_ODOM,
                      TOPIC_REFERENCE, TOPIC_ROTOR_CMD, TOPIC_RUN_INFO, TOPIC_SIM_STATUS,
@@ -50,7 +52,9 @@ __all__ = [
     # runs
     'RUN_TAG', 'tag_frame', 'run_of', 'check_run_id', 'RunFilter', 'other_publishers',
     # stamps
-    'stamp_ns', 'set_stamp', 'copy_answer_fields',
+    'stamp_ns', 'set_stamp', 'copy_answer_fields', 'SimTimeRate',
+    # state_view
+    'StateView',
     # parameters
     'MODES', 'declare_mode', 'descriptor', 'ParameterError', 'declare', 'JSON_PARAMETER_NOTE',
     'declare_json_object', 'parse_json_object', 'settable', 'choice_validator', 'Parameter',

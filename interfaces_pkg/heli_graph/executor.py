@@ -3,6 +3,12 @@
 and the flush of publishers at exit.
 """
 import json
+import time
+
+EVENTS_PERIOD_S = 0.5
+"""How often :class:`LeanExecutor` looks at the QoS event handlers (incompatible QoS: a log line
+and a count), s: not on every pass (issue 29)."""
+
 
 class LeanExecutor:
     """A single-threaded wait loop for one node, much cheaper per message than rclpy's executors.
@@ -19,6 +25,12 @@ class LeanExecutor:
     each per pass, so a loop that waits between passes pays the wait set's cost
     once per batch instead of once per message. A ``make_input(latest=True)`` subscription is
     conflated there too: it gives its newest message once per pass.
+
+    The waitables (every publisher's and subscription's QoS event handlers: 8-20 per node, each
+    added through a Python lock and checked in Python) are in the wait set at most once every
+    :data:`EVENTS_PERIOD_S` of wall time, not on every pass: they were 15 % of a realtime
+    simulator's busy CPU (py-spy, docs/graph.md "Where a realtime step's CPU goes"), for events
+    that only log an incompatible QoS, now up to half a second later.
     """
 
     def __init__(self, node, drain=0, until=None):
@@ -30,6 +42,7 @@ class LeanExecutor:
         self.until = until
         self._key = None
         self._ws = None
+        self._events_due = 0.0    # monotonic time from which the event handlers are waited on
 
     def _rebuild(self):
         from rclpy.impl.implementation_singleton import rclpy_implementation as _rclpy
@@ -60,8 +73,14 @@ class LeanExecutor:
             ws.add_subscription(sub.handle)
         for srv in self.srvs:
             ws.add_service(srv.handle)
-        for w in self.waitables:
-            w.add_to_wait_set(ws)
+        events = bool(self.waitables) and time.monotonic() >= self._events_due
+        if events:
+            self._events_due = time.monotonic() + EVENTS_PERIOD_S
+            for w in self.waitables:
+                w.add_to_wait_set(ws)
+        elif self.waitables:   # no pass waits past the next look at the event handlers
+            due = max(0.0, self._events_due - time.monotonic())
+            timeout_sec = due if timeout_sec is None else min(timeout_sec, due)
         ws.wait(-1 if timeout_sec is None else int(timeout_sec * 1e9))
         if not n.context.ok():
             from rclpy.executors import ExternalShutdownException
@@ -73,7 +92,7 @@ class LeanExecutor:
         elif ready:
             for sub in self.subs:
                 if sub.handle.pointer in ready:
-                    info = sub.handle.take_message(sub.msg_type, sub.raw)
+                    info = self._take(sub)
                     if info is not None:
                         self._deliver(sub, info)
         ready = ws.get_ready_entities('service')
@@ -83,13 +102,31 @@ class LeanExecutor:
                     request, header = srv.handle.service_take_request(srv.srv_type.Request)
                     if header is not None:
                         srv.send_response(srv.callback(request, srv.srv_type.Response()), header)
-        for w in self.waitables:
+        for w in (self.waitables if events else ()):
             if w.is_ready(ws):
                 coro = w.execute(w.take_data())
                 try:
                     coro.send(None)
                 except StopIteration:
                     pass
+
+    @staticmethod
+    def _take(sub):
+        """The next message of ``sub`` as (message, info), or None; an input with a ``view``
+        (:func:`make_input`) gives (its view of the bytes, info), and bytes it cannot read are
+        counted (``sub.heli_unreadable``), logged and skipped."""
+        while True:
+            info = sub.handle.take_message(sub.msg_type, sub.raw)
+            view = getattr(sub, 'heli_view', None)
+            if info is None or view is None:
+                return info
+            try:
+                return view(info[0]), info[1]
+            except ValueError as exc:
+                sub.heli_unreadable += 1
+                sub.heli_node.get_logger().warning(
+                    f'rejected a message on {sub.topic_name}: {exc} ({sub.heli_unreadable} so '
+                    'far)', throttle_duration_sec=1.0)
 
     @staticmethod
     def _deliver(sub, info):
@@ -102,7 +139,7 @@ class LeanExecutor:
             return
         best = info[0] if accept(info[0]) else None
         while True:
-            newer = sub.handle.take_message(sub.msg_type, sub.raw)
+            newer = LeanExecutor._take(sub)
             if newer is None:
                 break
             if accept(newer[0]):
@@ -118,7 +155,7 @@ class LeanExecutor:
         (``make_input(latest=True)``) the newest one it holds, the older ones counted."""
         if getattr(sub, 'heli_latest', False):
             while True:
-                newer = sub.handle.take_message(sub.msg_type, sub.raw)
+                newer = LeanExecutor._take(sub)
                 if newer is None:
                     break
                 info = newer
@@ -147,7 +184,7 @@ class LeanExecutor:
         while subs and most > 0:
             left = []
             for sub in subs:
-                info = sub.handle.take_message(sub.msg_type, sub.raw)
+                info = LeanExecutor._take(sub)
                 if info is None:
                     continue
                 if not getattr(sub, 'heli_latest', False):

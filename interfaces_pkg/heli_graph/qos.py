@@ -123,7 +123,7 @@ def make_subscription(node, msg_type, topic, callback, qos=None, raw=False):
 
 
 def make_input(node, msg_type, topic, callback, raw=False, latest=False, mode='lockstep',
-               accept=None):
+               accept=None, view=None):
     """An input subscription of a graph node: :func:`input_qos`, incompatible-QoS logging.
 
     ``latest=True`` conflates it under :class:`LeanExecutor`: when several messages wait, the
@@ -138,13 +138,27 @@ def make_input(node, msg_type, topic, callback, raw=False, latest=False, mode='l
     message taken, before anything else; it counts and logs what it refuses, and the callback
     gets only accepted messages. Conflated, the callback gets the newest ACCEPTED message, so a
     rejected message is counted even when a newer one supersedes it, and never hides a good one.
+
+    ``view(raw bytes) -> object`` (e.g. :class:`StateView`): the input is taken serialized and
+    read by ``view`` instead of being built as a message (issue 29: building a HeliState was
+    most of a small node's CPU per state); ``accept`` and the callback get the view. Bytes it
+    cannot read (``ValueError``) are rejected, counted in ``sub.heli_unreadable`` and logged.
     """
     if accept is not None and raw:
         raise ValueError('make_input: accept needs deserialized messages (raw=False)')
+    if view is not None and raw:
+        raise ValueError('make_input: view reads the serialized bytes itself (raw=False)')
     wrapped = callback if accept is None else (lambda m: accept(m) and callback(m))
-    sub = make_subscription(node, msg_type, topic, wrapped, qos=input_qos(mode), raw=raw)
+    if view is not None:   # under another executor than LeanExecutor: read here
+        inner = wrapped
+        wrapped = lambda m: inner(view(m) if isinstance(m, (bytes, bytearray)) else m)  # noqa: E731
+    sub = make_subscription(node, msg_type, topic, wrapped, qos=input_qos(mode),
+                            raw=raw or view is not None)
     sub.heli_latest = bool(latest)
     sub.heli_conflated = 0
     sub.heli_accept = accept
     sub.heli_callback = callback
+    sub.heli_view = view
+    sub.heli_unreadable = 0
+    sub.heli_node = node
     return sub

@@ -24,3 +24,24 @@ def copy_answer_fields(answer, state_msg):
     answer.state_stamp = state_msg.header.stamp
     answer.state_step = state_msg.step
     return answer
+
+
+class SimTimeRate:
+    """A per-state stream thinned to ``rate_hz`` of sim time: :meth:`due` is true for the first
+    state of each period of ``1/rate_hz`` (counted from t = 0), false for the others and for a
+    repeated state; ``rate_hz`` 0: every state. For the viewer topics in realtime (issue 29:
+    every message costs its publisher and each reader CPU; docs/graph.md, "Realtime rates")."""
+
+    def __init__(self, rate_hz):
+        self.rate_hz = float(rate_hz)
+        self._millihertz = round(self.rate_hz * 1000)   # integer arithmetic on the stamps
+        self._last = None
+
+    def due(self, t_ns):
+        if self._millihertz <= 0:
+            return True
+        period = int(t_ns) * self._millihertz // 1_000_000_000_000
+        if period == self._last:
+            return False
+        self._last = period
+        return True

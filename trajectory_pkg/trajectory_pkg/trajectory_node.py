@@ -45,11 +45,18 @@ class TrajectoryNode(Node):
                          if graph.declare(self, 'reference_pose', True, 'Also publish '
                                           f'{conventions.TOPIC_REFERENCE_POSE} (PoseStamped in map).',
                                           read_only=True) else None)
+        self.pose_rate = graph.SimTimeRate(graph.declare(
+            self, 'viewer_rate_hz', 0.0, f'Rate of {conventions.TOPIC_REFERENCE_POSE} (for the '
+            'viewers) in sim time, Hz; 0 = with every reference. run_experiment.sh sets 50 in '
+            'realtime (docs/graph.md, "Realtime rates").', read_only=True,
+            float_range=(0.0, 2000.0)))
         self.join = graph.StepJoin(('state',), self._answer)
         self.mode = graph.declare_mode(self)
-        # every waiting state is checked for its run id (counted if refused), the newest accepted answered
+        # every waiting state is checked for its run id (counted if refused), the newest accepted
+        # answered; read from its bytes (heli_graph.StateView: header and step, no message built)
         graph.make_input(self, HeliState, graph.TOPIC_STATE, self._on_state, latest=True,
-                         mode=self.mode, accept=lambda m: self.runs.accept(m, graph.TOPIC_STATE))
+                         mode=self.mode, accept=lambda m: self.runs.accept(m, graph.TOPIC_STATE),
+                         view=graph.StateView)
         self.get_logger().info(f'trajectory {spec_dict.get("type")} ready')
 
     def _on_state(self, m):
@@ -67,7 +74,7 @@ class TrajectoryNode(Node):
     def _publish(self, answer):
         if answer is not None:
             self.pub.publish(answer)
-            if self.pub_pose is not None:
+            if self.pub_pose is not None and self.pose_rate.due(graph.stamp_ns(answer.state_stamp)):
                 self.pub_pose.publish(conventions.reference_pose_from_msg(answer))
 
 
