@@ -16,8 +16,8 @@ progress line, so start-up (imports, numba's cache, discovery) and shutdown are 
 sim time between the two lines is the divisor. Printed beside a host probe: the time of a
 1e7-step pure-Python loop (``x += i``; issue 29's target, <= 0.2 CPU-s per sim-s for the whole
 graph, is for a host where it takes about 0.7 s: the ``scaled`` figure is total x 0.7 / probe,
-with the probe's CPU time, the mean of the probes before and after the run; its wall time is
-printed too) and the load average, both before and after each run. Also printed: late commands (answers to an
+with the probe's CPU time measured while the graph runs (:class:`ConcurrentProbe`); the probe
+before and after the run, with its wall time, is printed too) and the load average. Also printed: late commands (answers to an
 older state than the last published), watchdog-missed steps and the bag's coverage.
 
 ``--py-spy PATH``: also sample every process with py-spy (``PATH``: the py-spy executable, e.g.
@@ -55,6 +55,35 @@ def probe_loop_s():
     for i in range(10_000_000):
         x += i
     return time.perf_counter() - t, time.process_time() - c
+
+
+class ConcurrentProbe:
+    """The probe while the graph runs: a thread of this process times a 1e6-step loop (its own
+    CPU time, x 10 for the 1e7 figure) every 0.5 s, ~4 % of a core. On a shared machine the CPU
+    time of a fixed piece of Python work changes by 2x within minutes (other work on the
+    sibling hyperthreads and caches); the median of these samples is the host speed during the
+    run itself, which the figures are scaled by."""
+
+    def __init__(self):
+        import threading
+        self.samples = []
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def _run(self):
+        while not self._stop.wait(0.5):
+            c = time.thread_time()
+            x = 0
+            for i in range(1_000_000):
+                x += i
+            self.samples.append(10.0 * (time.thread_time() - c))
+
+    def stop(self):
+        self._stop.set()
+        self._thread.join()
+        s = sorted(self.samples)
+        return s[len(s) // 2] if s else None
 
 
 def host_line():
@@ -252,16 +281,19 @@ def main(argv=None):
     rows = []
     for k, case in enumerate(opts.cases):
         probe0, before = host_line()
+        during = ConcurrentProbe()
         status, per, coverage, prio = run_case(
             scenario, opts.controller, opts.duration, base / f'{k:02d}_{case}', case == 'busy',
             not opts.no_record, opts.skip, opts.py_spy)
+        probe_during = during.stop()
         probe1, after = host_line()
-        probe = 0.5 * (probe0 + probe1)
+        probe = probe_during or 0.5 * (probe0 + probe1)
         if k == 0:
             print('  realtime priorities: ' + ', '.join(f'{n} {p}' for n, p in prio.items()))
         label = 'one core busy' if case == 'busy' else 'idle'
         main = None
-        print(f'  {label}: host before: {before}; after: {after}', flush=True)
+        print(f'  {label}: host before: {before}; after: {after}; during the run: 1e7-step '
+              f'loop {probe:.2f} s CPU (median of {len(during.samples)} samples)', flush=True)
         if per is None:
             print(f'    no CPU figures (the run did not step long enough): error '
                   f'{status.get("error")}', flush=True)

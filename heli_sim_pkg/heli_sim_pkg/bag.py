@@ -1075,7 +1075,8 @@ def bag_stamps(bag) -> Dict[str, List[int]]:
     return stamps
 
 
-def topic_coverage(stamps: Mapping[str, Sequence[int]], step_ns: int, last_step: int) -> dict:
+def topic_coverage(stamps: Mapping[str, Sequence[int]], step_ns: int, last_step: int,
+                   not_per_step: Sequence[str] = ()) -> dict:
     """Per-topic coverage of a run's bag against the steps flown (0 .. ``last_step``).
 
     Parameters
@@ -1086,6 +1087,9 @@ def topic_coverage(stamps: Mapping[str, Sequence[int]], step_ns: int, last_step:
         The state period (ns).
     last_step : int
         The simulator's last step (its final status ``step``): states 0 .. last_step were sent.
+    not_per_step : Sequence[str]
+        Topics of :data:`STEP_TOPICS` published at a lower rate in this run (the realtime
+        viewer rate of /heli/odom): checked for gaps as the other topics are.
 
     Returns
     -------
@@ -1099,7 +1103,8 @@ def topic_coverage(stamps: Mapping[str, Sequence[int]], step_ns: int, last_step:
     step_ns = int(step_ns)
     last_step = int(last_step)
     steps = last_step + 1
-    step_topics = list(STEP_TOPICS) + [t for t in OPTIONAL_STEP_TOPICS if stamps.get(t)]
+    step_topics = [t for t in STEP_TOPICS if t not in not_per_step] + [
+        t for t in OPTIONAL_STEP_TOPICS if stamps.get(t)]
     topics = {}
     problems = []
     for topic in step_topics:

@@ -70,6 +70,13 @@ def workspace():
     return pathlib.Path(os.environ.get('HELI_WS') or pathlib.Path(__file__).resolve().parents[2])
 
 
+REALTIME_VIEWER_RATE_HZ = 50.0
+"""Realtime: /heli/odom, /tf and /heli/reference_pose at this rate of sim time (every 4th state
+at 200 Hz): only viewers read them, and every message costs its publisher, the recorder and DDS
+CPU (issue 29; docs/graph.md, "Realtime rates"). The bag keeps every state; lockstep publishes
+them with every state."""
+
+
 def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', storage='mcap',
                     record=True, run_id=''):
     """The ROS parameters of every node for one run, as ``{node: {name: value}}``.
@@ -117,6 +124,9 @@ def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', s
         # the graph's topics and the ecosystem's (/tf, /tf_static, /diagnostics: docs/recording.md)
         'recorder': {'output': str(bag_dir), 'storage': storage, 'topics': list(RECORDED_TOPICS)},
     }
+    if mode == 'realtime':   # the viewers' topics at a lower rate (docs/graph.md, "Realtime rates")
+        params['heli_sim']['viewer_rate_hz'] = REALTIME_VIEWER_RATE_HZ
+        params['trajectory']['viewer_rate_hz'] = REALTIME_VIEWER_RATE_HZ
     if run_id:
         graph_check_run_id(run_id)
         for node in ('heli_sim', 'trajectory', 'disturbance', 'position_controller',
@@ -549,7 +559,10 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
     except (OSError, KeyError, TypeError, ValueError) as exc:
         echo(f'{prog}: ERROR: bag coverage cannot be checked: {exc}')
         return False
-    cov = topic_coverage(stamps, round(1e9 / rate), int(last))
+    sim = params['heli_sim']['ros__parameters']
+    # /heli/odom at a lower viewer rate (realtime) is checked for gaps, not for every step
+    thinned = ('/heli/odom',) if float(sim.get('viewer_rate_hz', 0.0) or 0.0) > 0 else ()
+    cov = topic_coverage(stamps, round(1e9 / rate), int(last), not_per_step=thinned)
     mode = params['heli_sim']['ros__parameters'].get('mode', 'lockstep')
     (out_dir / 'coverage.json').write_text(json.dumps(cov, indent=1))
     if cov['complete']:

@@ -155,6 +155,12 @@ class HeliSimNode(Node):
                                    float_range=(-1.0, 3600.0))
         self.status_period_s = d('status_period_s', 1.0, 'Wall-clock period of /heli/sim_status and '
                                  'of the progress log line, s.', float_range=(0.05, 3600.0))
+        self.viewer_rate_hz = d('viewer_rate_hz', 0.0, f'Rate of {graph.TOPIC_ODOM} and /tf (for '
+                                'the viewers: no node of the graph reads them) in sim time, Hz; 0 '
+                                '= with every state. run_experiment.sh sets 50 in realtime '
+                                '(docs/graph.md, "Realtime rates").', read_only=True,
+                                float_range=(0.0, 2000.0))
+        self.viewer_rate = graph.SimTimeRate(self.viewer_rate_hz)
 
         self._state_rate_hz = state_rate
         self.command_timeout_s = self.command_timeout_s     # negative: the mode's default
@@ -435,8 +441,9 @@ class HeliSimNode(Node):
                 self.pub_gnss.publish(messages.gnss_msg(layer.last_gnss, self.sim.step,
                                                         self.sim.step_ns))
                 self.ros_out.publish_gnss(layer.last_gnss, layer.gnss.sigmas, self.sim.step_ns)
-        self.pub_odom.publish(messages.odometry_msg(out))
-        self.ros_out.publish_tf(out, est_out)
+        if self.viewer_rate.due(out['stamp_ns']):
+            self.pub_odom.publish(messages.odometry_msg(out))
+            self.ros_out.publish_tf(out, est_out)
         if self.timing['first_state_after_s'] is None:
             self.timing['first_state_after_s'] = time.monotonic() - self.created_wall
         clock = ClockMsg()

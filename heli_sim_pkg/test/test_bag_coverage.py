@@ -51,6 +51,17 @@ def test_a_slower_topic_is_not_a_gap_and_a_missing_state_topic_is():
     assert cov['problems'] == ['/heli/odom: 400 of 400 steps missing (sim time 0.000-1.995 s)']
 
 
+def test_odometry_at_the_realtime_viewer_rate_is_checked_for_gaps_not_per_step():
+    s = stamps(400)
+    s['/heli/odom'] = [k * STEP for k in range(0, 400, 4)]          # 50 Hz: every 4th state
+    assert not topic_coverage(s, STEP, 399)['complete']             # per step: 300 missing
+    cov = topic_coverage(s, STEP, 399, not_per_step=('/heli/odom',))
+    assert cov['complete'] and cov['topics']['/heli/odom']['missing_steps'] is None
+    s['/heli/odom'] = [t for t in s['/heli/odom'] if not 1.0e9 <= t < 1.5e9]   # a 0.5-s silence
+    cov = topic_coverage(s, STEP, 399, not_per_step=('/heli/odom',))
+    assert cov['problems'] == ['/heli/odom: no message over sim time 0.980-1.500 s']
+
+
 def test_imu_is_checked_per_step_when_the_bag_has_it():
     s = stamps(200)
     s['/heli/imu'] = [k * STEP for k in range(200) if k != 7]
