@@ -382,3 +382,34 @@ def test_sim_time_rate_lets_the_first_state_of_each_period_through():
     third = graph.SimTimeRate(200.0 / 3)            # not a whole divisor: 3 or 4 steps apart
     sent = [k for k in range(200) if third.due(k * 5_000_000)]
     assert len(sent) == 67 and set(b - a for a, b in zip(sent, sent[1:])) <= {3, 4}
+
+
+def test_state_bytes_are_the_serialized_state_message():
+    """The simulator's HeliState writer (heli_graph.state_bytes): the bytes rclpy serializes
+    convert.state_msg(out) to, but for the padding after the frame_id (zeros; Fast CDR leaves
+    its buffer's old bytes there), for any frame_id length; they read back as the message."""
+    import random
+
+    from interfaces_pkg.msg import HeliState
+    from rclpy.serialization import deserialize_message, serialize_message
+    r = random.Random(17)
+    for _ in range(500):
+        m = _random_state_msg(r)
+        out = {'step': m.step, 'stamp_ns': graph.stamp_ns(m.header.stamp),
+               'position_ned_m': (m.position.x, m.position.y, m.position.z),
+               'velocity_body_m_s': (m.velocity_body.x, m.velocity_body.y, m.velocity_body.z),
+               'velocity_ned_m_s': (m.velocity_ground.x, m.velocity_ground.y, m.velocity_ground.z),
+               'euler_rad': (m.roll, m.pitch, m.yaw),
+               'body_rates_rad_s': (m.angular_velocity.x, m.angular_velocity.y,
+                                    m.angular_velocity.z),
+               'flapping_rad': (m.flap_lon, m.flap_lat), 'mass_kg': m.mass,
+               'inertia_diag_kg_m2': (m.inertia.x, m.inertia.y, m.inertia.z),
+               'applied_inputs': convert.rotor_inputs_tuple(m.applied_inputs)}
+        msg = convert.state_msg(out)
+        msg.header.frame_id = m.header.frame_id
+        ours, theirs = graph.state_bytes(out, m.header.frame_id), bytearray(serialize_message(msg))
+        n = len(m.header.frame_id.encode()) + 1
+        pad = slice(16 + n, 16 + n + (-(12 + n)) % 8)
+        theirs[pad] = bytes(pad.stop - pad.start)
+        assert ours == bytes(theirs)
+        assert deserialize_message(ours, HeliState) == msg

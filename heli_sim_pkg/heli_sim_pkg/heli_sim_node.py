@@ -416,16 +416,16 @@ class HeliSimNode(Node):
     # ------------------------------------------------------------------ output
     def publish_state(self):
         out = self.sim.outputs()
-        state = messages.state_msg(out)
-        state.header.frame_id = self.frame_id
+        # serialized here (heli_graph.state_bytes: the bytes of messages.state_msg, without
+        # building it), once for both topics on the ideal profile
+        state = graph.state_bytes(out, self.frame_id)
         layer = self.sim.layer
         est_out = None
         if layer is None:
             estimate = state                  # ideal profile: the controllers see the truth
         else:
             est_out = self.sim.estimate()
-            estimate = messages.state_msg(est_out)
-            estimate.header.frame_id = self.frame_id
+            estimate = graph.state_bytes(est_out, self.frame_id)
         if self.mode == 'realtime':
             # what the controllers read first: the inner loop's hop starts at once
             self.pub_estimate.publish(estimate)
@@ -459,9 +459,7 @@ class HeliSimNode(Node):
         if self.sim.layer is None:
             self.pub_estimate.publish(state)
         else:
-            estimate = messages.state_msg(self.sim.estimate())
-            estimate.header.frame_id = self.frame_id
-            self.pub_estimate.publish(estimate)
+            self.pub_estimate.publish(graph.state_bytes(self.sim.estimate(), self.frame_id))
 
     def status(self):
         end = self.wall_end if self.wall_end is not None else time.monotonic()

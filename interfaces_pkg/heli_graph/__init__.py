@@ -33,7 +33,7 @@ from .qos import (GRAPH_DEPTH, INPUT_DEPTH, LATCHED_DEPTH, REALTIME_INPUT_DEPTH,
                   make_subscription, publisher_events, subscription_events)
 from .runs import RUN_TAG, RunFilter, check_run_id, other_publishers, run_of, tag_frame
 from .stamps import SimTimeRate, copy_answer_fields, set_stamp, stamp_ns
-from .state_view import StateView
+from .state_view import StateView, state_bytes
 from .topics import (TOPIC_ATTITUDE_SETPOINT, TOPIC_CLOCK, TOPIC_DISTURBANCE, TOPIC_GNSS,
                      TOPIC_IMU, TOPIC_OBSERVER_ATTITUDE, TOPIC_OBSERVER_POSITION, TOPIC_ODOM,
                      TOPIC_REFERENCE, TOPIC_ROTOR_CMD, TOPIC_RUN_INFO, TOPIC_SIM_STATUS,
@@ -54,7 +54,7 @@ __all__ = [
     # stamps
     'stamp_ns', 'set_stamp', 'copy_answer_fields', 'SimTimeRate',
     # state_view
-    'StateView',
+    'StateView', 'state_bytes',
     # parameters
     'MODES', 'declare_mode', 'descriptor', 'ParameterError', 'declare', 'JSON_PARAMETER_NOTE',
     'declare_json_object', 'parse_json_object', 'settable', 'choice_validator', 'Parameter',
