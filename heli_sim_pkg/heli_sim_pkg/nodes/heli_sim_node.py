@@ -155,6 +155,12 @@ class HeliSimNode(Node):
                                    float_range=(-1.0, 3600.0))
         self.status_period_s = d('status_period_s', 1.0, 'Wall-clock period of /heli/sim_status and '
                                  'of the progress log line, s.', float_range=(0.05, 3600.0))
+        self.viewer_rate_hz = d('viewer_rate_hz', 0.0, f'Rate of {graph.TOPIC_ODOM} and /tf (for '
+                                'the viewers: no node of the graph reads them) in sim time, Hz; 0 '
+                                '= with every state. run_experiment.sh sets 50 in realtime '
+                                '(docs/graph.md, "Realtime rates").', read_only=True,
+                                float_range=(0.0, 2000.0))
+        self.viewer_rate = graph.SimTimeRate(self.viewer_rate_hz)
 
         self._state_rate_hz = state_rate
         self.command_timeout_s = self.command_timeout_s     # negative: the mode's default
@@ -252,6 +258,9 @@ class HeliSimNode(Node):
                        'first_state_after_s': None}   # node creation -> state 0 sent, wall s
         self.got_command = False
         self.got_disturbance = False
+        # realtime, while stepping: (arrival wall time, apply, value, step) of the inputs taken
+        # during the current period, applied by its batch at the sub-steps after their arrival
+        self.arrivals = None
         self.wall_start = None
         self.wall_end = None   # set when the stepping ends: the real-time factor excludes shutdown
         self.last_status_wall = 0.0
@@ -366,7 +375,19 @@ class HeliSimNode(Node):
         """Realtime: an accepted command (``_accept_command``), applied at the next sub-step."""
         if msg.state_step < self.sim.step:  # answers an older state than the one last published
             self.counters['late_commands'] += 1
-        self._apply_command(messages.rotor_inputs_tuple(msg.inputs), msg.state_step)
+        inputs = messages.rotor_inputs_tuple(msg.inputs)
+        if self.arrivals is None:           # not stepping (the start hold): applied at once
+            self._apply_command(inputs, msg.state_step)
+        else:   # stepping: filed with its arrival time, applied by the period's batch (run_realtime)
+            self.arrivals.append((time.monotonic(), self._apply_arrived_command, inputs,
+                                  msg.state_step))
+            self._command_taken(msg.state_step)   # the watchdog times its arrival
+
+    def _apply_arrived_command(self, inputs, step):
+        reason = self.sim.apply_command(inputs)
+        if reason:   # checked on intake: cannot happen; counted by apply_command if it did
+            self.get_logger().warning(f'rejected /heli/rotor_cmd for step {step}: {reason}',
+                                      throttle_duration_sec=1.0)
 
     def _apply_command(self, inputs, step):
         reason = self.sim.apply_command(inputs)
@@ -377,7 +398,12 @@ class HeliSimNode(Node):
             self._command_taken(step)
 
     def _take_disturbance(self, msg):
-        self._apply_disturbance(messages.disturbance_args(msg), msg.state_step)
+        args = messages.disturbance_args(msg)
+        if self.arrivals is None:
+            self._apply_disturbance(args, msg.state_step)
+        else:
+            self.arrivals.append((time.monotonic(), self._apply_disturbance, args, msg.state_step))
+            self.got_disturbance = True
 
     def _apply_disturbance(self, args, step):
         reason = self.sim.apply_disturbance(**args)
@@ -390,16 +416,16 @@ class HeliSimNode(Node):
     # ------------------------------------------------------------------ output
     def publish_state(self):
         out = self.sim.outputs()
-        state = messages.state_msg(out)
-        state.header.frame_id = self.frame_id
+        # serialized here (heli_graph.state_bytes: the bytes of messages.state_msg, without
+        # building it), once for both topics on the ideal profile
+        state = graph.state_bytes(out, self.frame_id)
         layer = self.sim.layer
         est_out = None
         if layer is None:
             estimate = state                  # ideal profile: the controllers see the truth
         else:
             est_out = self.sim.estimate()
-            estimate = messages.state_msg(est_out)
-            estimate.header.frame_id = self.frame_id
+            estimate = graph.state_bytes(est_out, self.frame_id)
         if self.mode == 'realtime':
             # what the controllers read first: the inner loop's hop starts at once
             self.pub_estimate.publish(estimate)
@@ -415,8 +441,9 @@ class HeliSimNode(Node):
                 self.pub_gnss.publish(messages.gnss_msg(layer.last_gnss, self.sim.step,
                                                         self.sim.step_ns))
                 self.ros_out.publish_gnss(layer.last_gnss, layer.gnss.sigmas, self.sim.step_ns)
-        self.pub_odom.publish(messages.odometry_msg(out))
-        self.ros_out.publish_tf(out, est_out)
+        if self.viewer_rate.due(out['stamp_ns']):
+            self.pub_odom.publish(messages.odometry_msg(out))
+            self.ros_out.publish_tf(out, est_out)
         if self.timing['first_state_after_s'] is None:
             self.timing['first_state_after_s'] = time.monotonic() - self.created_wall
         clock = ClockMsg()
@@ -432,9 +459,7 @@ class HeliSimNode(Node):
         if self.sim.layer is None:
             self.pub_estimate.publish(state)
         else:
-            estimate = messages.state_msg(self.sim.estimate())
-            estimate.header.frame_id = self.frame_id
-            self.pub_estimate.publish(estimate)
+            self.pub_estimate.publish(graph.state_bytes(self.sim.estimate(), self.frame_id))
 
     def status(self):
         end = self.wall_end if self.wall_end is not None else time.monotonic()
@@ -712,18 +737,34 @@ class HeliSimNode(Node):
         self.wall_start = time.monotonic()
         tick = self.wall_start
         consecutive = 0
+        arrivals = self.arrivals = []
 
-        def spin_until(i):  # physics sub-step i of the current period starts at tick + i*sub
-            while True:
-                remaining = tick + i * sub - time.monotonic()
-                if remaining <= 0:
-                    return
-                executor.spin_once(timeout_sec=remaining)
+        def apply_arrived(i):
+            """Before physics sub-step i of the period that started at ``tick``: apply every
+            input that arrived before the sub-step's wall time tick + i*sub, in arrival order."""
+            due = tick + i * sub
+            n = 0
+            for arrival in arrivals:
+                if arrival[0] >= due:
+                    break
+                arrival[1](arrival[2], arrival[3])
+                n += 1
+            if n:
+                del arrivals[:n]
 
         while not stop() and rclpy.ok() and not self.done():
-            self.sim.advance(spin_until)  # a command that arrived is applied at the next sub-step
-            tick += period
-            spin_until(0)
+            # one wake-up per message or at the period's end, not one per physics sub-step:
+            # the inputs taken meanwhile carry their arrival time, and the period's sub-steps
+            # are integrated at its end, each with the inputs that had arrived before its own
+            # wall time (the same as stepping each sub-step at its time; docs/graph.md)
+            end = tick + period
+            while True:
+                remaining = end - time.monotonic()
+                if remaining <= 0:
+                    break
+                executor.spin_once(timeout_sec=remaining)
+            self.sim.advance(apply_arrived)   # a command is applied at the next sub-step
+            tick = end
             consecutive = self.watchdog(consecutive)
             t_pub = time.perf_counter()
             self.publish_state()
