@@ -17,8 +17,9 @@ sim time between the two lines is the divisor. Printed beside a host probe: the 
 1e7-step pure-Python loop (``x += i``; issue 29's target, <= 0.2 CPU-s per sim-s for the whole
 graph, is for a host where it takes about 0.7 s: the ``scaled`` figure is total x 0.7 / probe,
 with the probe's CPU time measured while the graph runs (:class:`ConcurrentProbe`); the probe
-before and after the run, with its wall time, is printed too) and the load average. Also printed: late commands (answers to an
-older state than the last published), watchdog-missed steps and the bag's coverage.
+before and after the run, with its wall time, is printed too) and the load average. Also
+printed: late commands (answers to an older state than the last published), watchdog-missed
+steps and the bag's coverage.
 
 ``--py-spy PATH``: also sample every process with py-spy (``PATH``: the py-spy executable, e.g.
 from a scratch venv: it is not one of the project's requirements) over the measured interval and
