@@ -147,10 +147,17 @@ def test_dask_tasks_are_draws_with_two_profiles():
         assert len({(r.family, r.label, r.replicate) for r in c}) == 1
         assert {r.profile for r in c} == {'realistic', 'ideal'}
         assert [r.index for r in c] == sorted(r.index for r in c)
-    # a cap below a draw's size splits it, in order
-    small = draw_chunks(list(two.runs)[:24], 3)
-    assert [len(c) for c in small] == [4] * 6
-    assert [r.index for c in small for r in c] == list(range(24))
+    # a cap below a draw's size splits it, in order (a draw's size follows the spec's
+    # controller list: 2 profiles x its types and gain sets)
+    per_draw = len(two.runs) // 102
+    first_two = list(two.runs)[:2 * per_draw]
+    assert len({(r.family, r.label, r.replicate) for r in first_two}) == 2
+    cap = -(-len(first_two) // 6)              # ceil(n / (2 workers' chunks x 3 workers))
+    assert cap < per_draw
+    small = draw_chunks(first_two, 3)
+    one_draw = [cap] * (per_draw // cap) + ([per_draw % cap] if per_draw % cap else [])
+    assert [len(c) for c in small] == one_draw * 2
+    assert [r.index for c in small for r in c] == list(range(2 * per_draw))
 
 
 def test_distributed_table_equals_the_serial_table(spec, serial_dir, client, tmp_path):
