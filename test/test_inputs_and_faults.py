@@ -33,26 +33,11 @@ from rclpy.serialization import deserialize_message
 from std_msgs.msg import String
 
 from test_graph_run import graph_processes, read_bag, scenario_file, start_graph
-from test_inputs_and_isolation import _script, _sim
+from test_inputs_and_isolation import HANG_GUARD_S, _final_status, _script, _sim, _wait_for
 
 WS = pathlib.Path(__file__).resolve().parents[1]
 NODES = WS / 'test' / 'nodes'
 SCRIPTS = WS / 'scripts'
-HANG_GUARD_S = 180.0
-
-
-def _wait_for(predicate, what, timeout_s=HANG_GUARD_S):
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        if predicate():
-            return
-        time.sleep(0.1)
-    pytest.fail(f'hang guard: {what} not seen within {timeout_s} s')
-
-
-def _final_status(text):
-    lines = [ln for ln in text.splitlines() if 'finished: {' in ln]
-    return json.loads(lines[-1].split('finished: ', 1)[1]) if lines else None
 
 
 def _input_counts(text):
