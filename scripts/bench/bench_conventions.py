@@ -37,13 +37,8 @@ def main():
     ap.add_argument('--keep', help='keep the run directories here')
     opts = ap.parse_args()
     bench = harness.Bench('bench_conventions')
-    from heli_sim_pkg.run.experiment import DomainInUse, choose_domain
-    try:   # a domain of its own, locked: a fixed unlocked one could meet a test's or another run's
-        choose_domain(prog='bench_conventions')
-    except DomainInUse as exc:
-        print(f'bench_conventions: {exc}', file=sys.stderr)
+    if not harness.own_domain('bench_conventions'):
         return 2
-    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     import yaml
     from heli_sim_pkg.run import experiment
     from heli_sim_pkg.recording.bag import GRAPH_TOPICS

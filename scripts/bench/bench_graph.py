@@ -18,7 +18,6 @@ tests and the demo take), or the one set, locked (refused when another run holds
 The figures also go to a JSON file (scripts/bench/harness.py).
 """
 import argparse
-import os
 import pathlib
 import shutil
 import sys
@@ -83,13 +82,8 @@ def main():
                     help='lockstep runs per layout (separate / composed), interleaved')
     opts = ap.parse_args()
     bench = harness.Bench('bench_graph')
-    from heli_sim_pkg.run.experiment import DomainInUse, choose_domain
-    try:   # a domain of its own, locked: a fixed unlocked one could meet a test's or another run's
-        choose_domain(prog='bench_graph')
-    except DomainInUse as exc:
-        print(f'bench_graph: {exc}', file=sys.stderr)
+    if not harness.own_domain('bench_graph'):
         return 2
-    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
     from heli_sim_pkg.world.scenario import load_scenario
     import dataclasses
     scenario = load_scenario(opts.scenario)

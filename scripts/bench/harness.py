@@ -165,6 +165,20 @@ class Bench:
         return path
 
 
+def own_domain(prog):
+    """Give a graph benchmark a ROS domain of its own, locked (``run.experiment.choose_domain``:
+    a fixed unlocked one could meet a test's or another run's), discovery on localhost.
+    Returns False, with the reason on stderr, when the domain set is held by another run."""
+    from heli_sim_pkg.run.experiment import DomainInUse, choose_domain
+    try:
+        choose_domain(prog=prog)
+    except DomainInUse as exc:
+        print(f'{prog}: {exc}', file=sys.stderr)
+        return False
+    os.environ.setdefault('ROS_AUTOMATIC_DISCOVERY_RANGE', 'LOCALHOST')
+    return True
+
+
 def load_result(path):
     """A benchmark's JSON file, checked: a ValueError names the file and what is wrong."""
     path = pathlib.Path(path)
