@@ -92,7 +92,7 @@ def _skfuzzy_system(skfuzzy, ctrl, out_universe, out_mfs):
 
 
 def test_tuner_memberships_against_skfuzzy():
-    skfuzzy = pytest.importorskip('skfuzzy')
+    import skfuzzy  # pinned in scripts/requirements-jazzy.txt: a missing one is a failed set-up, not a skip
     xs = np.linspace(-1.0, 1.0, 401)
     for k, p in enumerate(G):
         ref = skfuzzy.trimf(xs, [p - 0.5, p, p + 0.5])
@@ -101,7 +101,7 @@ def test_tuner_memberships_against_skfuzzy():
 
 
 def test_tuner_centroid_against_skfuzzy_mamdani():
-    skfuzzy = pytest.importorskip('skfuzzy')
+    import skfuzzy  # pinned in scripts/requirements-jazzy.txt: a missing one is a failed set-up, not a skip
     from skfuzzy import control as ctrl
     uni = np.linspace(-1.0, 1.0, 4001)
     mfs = [skfuzzy.trimf(uni, [g - 0.5, g, g + 0.5]) for g in G]

@@ -172,6 +172,22 @@ def test_cli_list_validate_dump_exit_codes(tmp_path):
     assert _cli().returncode != 0  # usage error
 
 
+def test_cli_list_into_a_reader_that_closes_early_ends_quietly():
+    """`scenario_cli --list | head -1`: the reader closes the pipe after one line; the CLI ends with
+    exit 0 and no traceback (it printed a BrokenPipeError before)."""
+    env = dict(os.environ)
+    env['PYTHONPATH'] = os.pathsep.join(str(REPO / p) for p in
+                                        ('heli_sim_pkg', 'trajectory_pkg', 'feso_smc_controller_pkg'))
+    env['PYTHONUNBUFFERED'] = '1'   # every line written at once, so the later ones meet the closed pipe
+    proc = subprocess.Popen([sys.executable, '-m', 'heli_sim_pkg.world.scenario_cli', '--list'],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    first = proc.stdout.readline()
+    proc.stdout.close()          # as `head -1` does once it has its line
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=60) == 0, err
+    assert first.strip() and 'Traceback' not in err and 'BrokenPipe' not in err, err
+
+
 def test_run_ids_and_parameter_files_never_hand_rcl_a_number_for_a_string(tmp_path):
     """rcl's parameter parser types a plain scalar as a bool, integer or double before a string:
     a run id such as 510876e5 (8 random hex digits, about 1 draw in 27) was read as 5.10876e10

@@ -9,6 +9,7 @@ Usage::
 
 import argparse
 import json
+import os
 import sys
 
 from heli_sim_pkg.world.scenario import ScenarioError, list_scenarios, load_scenario
@@ -40,6 +41,11 @@ def main(argv=None) -> int:
     except (ScenarioError, FileNotFoundError) as exc:
         print(f'error: {exc}', file=sys.stderr)
         return 1
+    except BrokenPipeError:
+        # a reader that closed the pipe early (`--list | head`): not an error of ours; stdout is
+        # pointed at /dev/null so that the interpreter's final flush does not raise again
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
 
 
 if __name__ == '__main__':
