@@ -121,6 +121,45 @@ def test_the_example_runs_in_a_campaign_beside_a_builtin(tmp_path, example_site)
     assert r.returncode != 0 and 'lqr' in r.stderr and 'example_pd' in r.stderr, r.stderr
 
 
+def test_a_plugin_only_gain_set_is_a_name_a_scenario_may_give(with_example, tmp_path):
+    """Sets only a plugin type has a file of (pid's ``hand`` in this package's config/, the
+    example's ``default`` in its own package) pass the scenario validator and fly that file; a
+    built-in type on such a set is refused naming the files looked for; a misspelt set is
+    refused listing the plugin sets among the known ones."""
+    from feso_smc_controller_pkg.loops import gain_file, gain_path
+    from heli_sim_pkg.run.inprocess import run_scenario
+    from heli_sim_pkg.world.scenario import ScenarioError, known_gain_sets, load_scenario
+    sets = known_gain_sets()
+    assert {'hand', 'default', 'table6', 'tracklag6r'} <= set(sets), sets
+    path = trajectory_scenario(tmp_path, 0.5)
+    doc = yaml.safe_load(path.read_text())
+    for name, ctype, fname in (('hand', 'pid', 'gains_hand_pid.yaml'),
+                               ('default', 'example_pd', 'gains_default_example_pd.yaml')):
+        doc['gains'] = name
+        path.write_text(yaml.safe_dump(doc))
+        sc = load_scenario(path)
+        assert sc.gains == name
+        assert os.path.basename(gain_path(sc.gains, ctype)) == fname
+        r = run_scenario(sc, ctype)
+        assert r.diverged is None and r.loop == 'python' and len(r.t_s) == 101, r.diverged
+    with pytest.raises(ValueError, match=r"no gain file for 'hand' / 'smc' \(looked for"):
+        gain_file('hand', 'smc')
+    doc['gains'] = 'hnad'
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ScenarioError, match=r"gains: expected a gain-set name from .*\bhand\b.*"
+                                            r"got 'hnad'"):
+        load_scenario(path)
+
+
+def test_a_plugins_own_sets_are_known_only_while_it_is_installed():
+    from feso_smc_controller_pkg.plugins import registry
+    from heli_sim_pkg.world.scenario import known_gain_sets
+    registry.reload()
+    assert 'example_pd' not in registry.plugin_names()
+    sets = known_gain_sets()
+    assert 'default' not in sets and 'hand' in sets, sets
+
+
 def test_the_tuner_takes_the_examples_space_and_ranges_from_its_declaration(with_example):
     from feso_smc_controller_pkg.loops import gain_file, read_gain_doc
     from heli_sim_pkg.campaign.tuning import apply_multipliers, search_ranges, search_space

@@ -251,3 +251,26 @@ def test_paper_report_drift_definition():
     assert drift_deg(run, (20.0, 30.0)) is None
     with pytest.raises(ValueError, match='average_s'):
         drift_deg(run, (5.0, 10.0), average_s=0.0)
+
+
+def test_the_report_names_every_shipped_type_as_the_readme_does():
+    """Each shipped type (the built-ins and pid) has its own display name, the one the README's
+    controller_type list gives it; a type from another package keeps its registered name; a
+    claim cell that needs a diverged run says whose run, by that name."""
+    from feso_smc_controller_pkg.plugins.registry import BUILTIN_TYPES
+    from heli_sim_pkg.analysis.paper_report import _need, _Skip, controller_name
+    readme = (DOCS.parent / 'README.md').read_text(encoding='utf-8')
+    listing = readme[readme.index('`controller_type` (with the name the report gives'):]
+    listing = ' '.join(listing[:listing.index('name is refused listing')].split())
+    shipped = BUILTIN_TYPES + ('pid',)
+    names = {t: controller_name(t) for t in shipped}
+    assert names['feso_smc_ro'] == 'FESO-SMC-ro' and names['pid'] == 'PID', names
+    assert len(set(names.values())) == len(shipped) and all(n != t for t, n in names.items())
+    for t in ('smc_bl', 'feso_smc_gyro', 'feso_smc_ro', 'pid'):
+        assert f'`{t}` ({names[t]}:' in listing, t
+    assert "the paper's SMC, ESO-SMC and FESO-SMC" in listing and \
+        (names['smc'], names['eso_smc'], names['feso_smc']) == ('SMC', 'ESO-SMC', 'FESO-SMC')
+    assert controller_name('example_pd') == 'example_pd'
+    group = {'gust': {'pid': {'outcome': 'diverged', 'diverged_at_s': 1.5}}}
+    with pytest.raises(_Skip, match=r'^PID diverged at t = 1\.50 s$'):
+        _need(group, 'gust', 'pid')

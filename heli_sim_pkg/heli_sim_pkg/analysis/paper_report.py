@@ -32,7 +32,7 @@ import numpy as np
 
 __all__ = ['PaperResult', 'PAPER_RESULTS', 'SCENARIO_ROLES', 'GAIN_GROUPS', 'VERDICTS',
            'drift_deg', 'run_result_from_bag', 'failed_run_result', 'evaluate',
-           'combine_verdicts', 'write_paper_report', 'effort_text', 'tv_text']
+           'combine_verdicts', 'write_paper_report', 'effort_text', 'tv_text', 'controller_name']
 
 REPRODUCED, PARTLY, NOT_REPRODUCED, NOT_RUN = 'reproduced', 'partly', 'not reproduced', 'not run'
 VERDICTS = (REPRODUCED, PARTLY, NOT_REPRODUCED, NOT_RUN)
@@ -177,12 +177,20 @@ class _Skip(Exception):
 
 
 _CTRL_NAME = {'smc': 'SMC', 'feso_smc': 'FESO-SMC', 'eso_smc': 'ESO-SMC', 'smc_bl': 'SMC-BL',
-              'feso_smc_gyro': 'FESO-SMC-gyro'}
+              'feso_smc_gyro': 'FESO-SMC-gyro', 'feso_smc_ro': 'FESO-SMC-ro', 'pid': 'PID'}
+"""The report's name of each shipped controller type (the README's prose names: SMC, FESO-SMC,
+ESO-SMC; the variants as FESO-SMC-<suffix>, the autopilot-style cascade as PID). A type from
+another package (docs/plugins.md) is named by its registered name (:func:`controller_name`)."""
+
+
+def controller_name(controller):
+    """The report's display name of ``controller`` (its registered name if not shipped)."""
+    return _CTRL_NAME.get(controller, controller)
 
 
 def _need(group, test, controller, diverged_verdict=NOT_REPRODUCED):
     res = (group.get(test) or {}).get(controller)
-    name = _CTRL_NAME.get(controller, controller)
+    name = controller_name(controller)
     if res is None:
         raise _Skip('not run', NOT_RUN)
     if res['outcome'] in ('diverged', 'crashed'):
@@ -502,7 +510,7 @@ def effort_text(group: Mapping, spec: tuple) -> str:
     for ctrl in controllers:
         span = _activity_span((group.get(test) or {}).get(ctrl), window)
         if span:
-            parts.append(f'{_CTRL_NAME.get(ctrl, ctrl)} {tv_text(span)}')
+            parts.append(f'{controller_name(ctrl)} {tv_text(span)}')
     return ('TV coll/lon/lat/tail (rad/s): ' + '; '.join(parts)) if parts else ''
 
 

@@ -50,15 +50,20 @@ __all__ = ['Scenario', 'InitialState', 'PlantOverrides', 'Ground', 'Rates', 'Sce
 
 
 def known_gain_sets():
-    """Gain-set names shipped with feso_smc_controller_pkg: those with an ``smc`` file and a
-    ``feso_smc`` file, ``config/gains_<name>_{smc,feso_smc}.yaml`` (e.g. table5, table6, tuned6),
-    or an ``smc`` file and a file of another observer type (issue 22 C: ``tracklag6r`` has
-    smc, smc_bl, feso_smc_gyro and feso_smc_ro; a type without a file is refused by
-    ``loops.gain_file``, naming the files it looked for)."""
+    """Gain-set names a scenario may name: the shipped built-in sets, those with an ``smc``
+    file and a ``feso_smc`` file, ``config/gains_<name>_{smc,feso_smc}.yaml`` (e.g. table5,
+    table6, tuned6), or an ``smc`` file and a file of another observer type (issue 22 C:
+    ``tracklag6r`` has smc, smc_bl, feso_smc_gyro and feso_smc_ro); and every set a
+    registered plugin type has a file of, ``gains_<name>_<type>.yaml`` in the type's
+    ``gain_dirs`` or in feso_smc_controller_pkg's config/ (issue 25: ``hand`` of ``pid``,
+    ``default`` of the example plugin; docs/plugins.md). A type without a file of the set is
+    refused by ``loops.gain_file`` when the run starts, naming the files it looked for (a
+    plugin type falls back to its ``default_gains``)."""
     import glob
     import os
 
-    from feso_smc_controller_pkg.loops import gain_file
+    from feso_smc_controller_pkg.loops import _config_dirs, gain_file
+    from feso_smc_controller_pkg.plugins.registry import get, plugin_names
 
     names = set()
     try:
@@ -72,6 +77,14 @@ def known_gain_sets():
         if any(os.path.exists(os.path.join(here, f'gains_{name}_{t}.yaml'))
                for t in ('feso_smc', 'feso_smc_ro', 'feso_smc_gyro', 'eso_smc')):
             names.add(name)
+    for ctype in plugin_names():
+        dirs = tuple(get(ctype).gain_dirs or ()) + tuple(_config_dirs())
+        tail = f'_{ctype}.yaml'
+        for d in dirs:
+            for path in glob.glob(os.path.join(glob.escape(str(d)), f'gains_*{tail}')):
+                name = os.path.basename(path)[len('gains_'):-len(tail)]
+                if name:
+                    names.add(name)
     return tuple(sorted(names))
 """Gain-set names a scenario may ask for (paper Table 5: attitude tests; Table 6: cascade)."""
 
