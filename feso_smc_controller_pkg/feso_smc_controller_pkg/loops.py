@@ -21,8 +21,8 @@ from .core.cascade import (AttitudeController, AttitudeSetpoint, PositionVelocit
 from .core.gains import (BOUND_TYPES, BUILTIN_TYPES, AttitudeConfig, PositionConfig,
                          gains_from_doc, read_gain_doc)
 
-__all__ = ['ChannelTelemetry', 'PositionLoop', 'AttitudeLoop', 'load_loops', 'loop_configs',
-           'loops_from_configs', 'gain_path', 'gain_file',
+__all__ = ['ChannelTelemetry', 'StepAnswerer', 'PositionLoop', 'AttitudeLoop', 'load_loops',
+           'loop_configs', 'loops_from_configs', 'gain_path', 'gain_file',
            'STATE_KEYS', 'REFERENCE_KEYS']
 
 NAN = float('nan')
@@ -147,7 +147,46 @@ def _tel(names, refs, meas, core_tel, observer):
     return [make((n, r, m) + _NAN6 + t[6:]) for n, r, m, t in zip(names, refs, meas, core_tel)]
 
 
-class PositionLoop:
+class StepAnswerer:
+    """The per-step rules every loop answerer shares: :class:`PositionLoop`,
+    :class:`AttitudeLoop` and the plugin types' ``plugins.loops.PluginPositionLoop`` /
+    ``PluginAttitudeLoop`` (docs/graph.md, "Lockstep"; docs/plugins.md).
+
+    - the same state step asked again (a lockstep retry, a duplicate) is answered from the
+      cache, byte for byte, and nothing is integrated;
+    - a new step computes (``_compute(state, other, dt)``) only when a loop period starts
+      (:func:`_loop_period`: every ``decimation``-th state; the skipped periods in realtime),
+      else it answers the output held since the last period;
+    - a fault (:meth:`_fault`) holds the last output and counts, its telemetry saying why.
+
+    A subclass sets ``decimation``, ``dt_s``, ``fault_count = 0``, ``_step = _tick = _cached =
+    None`` and ``_held = (output, telemetry)``, and defines ``_compute``, which sets ``_held``
+    or calls ``_fault``.
+    """
+
+    _period = _loop_period
+
+    def answer(self, step, state, other):
+        """Answer state ``step`` (>= 0): ``(output, telemetry, fault_count)``; ``other`` is the
+        reference (position side) or the attitude setpoint (attitude side). Each subclass's
+        docstring says what its ``state``, ``other`` and output hold."""
+        if self._step is not None and step == self._step:
+            return self._cached
+        self._step = step
+        dt = self._period(step)
+        if dt is not None:
+            self._compute(state, other, dt)
+        out, tel = self._held
+        self._cached = (out, tel, self.fault_count)
+        return self._cached
+
+    def _fault(self, why):
+        self.fault_count += 1
+        out, tel = self._held
+        self._held = (out, [ChannelTelemetry(*t[:11], why) for t in tel])
+
+
+class PositionLoop(StepAnswerer):
     """Position + velocity loops (Fig. 4) answering one state step at a time.
 
     Parameters
@@ -163,6 +202,16 @@ class PositionLoop:
         Collective held in attitude mode. Default: ``config.collective_trim_rad``; required
         when ``config`` is None.
 
+    Answering (:meth:`StepAnswerer.answer`, the shared per-step rules)
+    ``answer(step, state, reference)`` answers state step k (>= 0) with ``(setpoint:
+    AttitudeSetpoint, telemetry: list of ChannelTelemetry, fault_count: int)``, the telemetry's
+    rows x, y, z, vx, vy, vz (z up; empty in attitude mode). ``state`` is a dict of
+    ``position_ned_m, velocity_ned_m_s, velocity_body_m_s, euler_rad, body_rates_rad_s``
+    (3-tuples of float; NED/FRD, SI); ``reference`` a dict of ``position_ned, velocity_ned,
+    accel_ned`` (NED), ``yaw_rad, yaw_rate_rad_s, yaw_acc_rad_s2``, ``attitude_mode`` (bool),
+    ``attitude_rad, attitude_rate_rad_s, attitude_acc_rad_s2`` (Euler angles and their
+    derivatives; used in attitude mode).
+
     Notes
     -----
     Attitude mode (paper sec. 3.1): the setpoint is the reference's attitude (with its Euler
@@ -172,8 +221,6 @@ class PositionLoop:
     therefore not held: after the payload drop the vehicle climbs (docs/results.md gives how
     much).
     """
-
-    _period = _loop_period
 
     def __init__(self, config, controller_type, state_rate_hz=200.0, position_rate_hz=100.0,
                  collective_trim_rad=None):
@@ -203,45 +250,6 @@ class PositionLoop:
         self._tick = None     # the last loop period computed (step // decimation)
         self._held = (AttitudeSetpoint(collective_rad=trim), [])
         self._cached = None
-
-    def answer(self, step, state, reference):
-        """Answer state ``step``.
-
-        Parameters
-        ----------
-        step : int
-            State step k (>= 0).
-        state : dict
-            ``position_ned_m, velocity_ned_m_s, velocity_body_m_s, euler_rad,
-            body_rates_rad_s`` (3-tuples of float; NED/FRD, SI).
-        reference : dict
-            ``position_ned, velocity_ned, accel_ned`` (NED), ``yaw_rad, yaw_rate_rad_s,
-            yaw_acc_rad_s2``, ``attitude_mode`` (bool), ``attitude_rad, attitude_rate_rad_s,
-            attitude_acc_rad_s2`` (Euler angles and their derivatives; used in attitude mode).
-
-        Returns
-        -------
-        setpoint : AttitudeSetpoint
-        telemetry : list of ChannelTelemetry
-            x, y, z, vx, vy, vz (z up); empty in attitude mode.
-        fault_count : int
-        """
-        if self._step is not None and step == self._step:
-            return self._cached
-        self._step = step
-        dt = self._period(step)
-        if dt is not None:
-            self._compute(state, reference, dt)
-        sp, tel = self._held
-        self._cached = (sp, tel, self.fault_count)
-        return self._cached
-
-    def _fault(self, why):
-        self.fault_count += 1
-        sp, tel = self._held
-        self._held = (sp, [ChannelTelemetry(t.name, t.reference, t.measurement, t.x1_hat, t.x2_hat,
-                                            t.x3_hat, t.beta1, t.beta2, t.beta3, t.s, t.u, why)
-                           for t in tel])
 
     def _compute(self, state, reference, dt):
         if bool(reference['attitude_mode']):
@@ -286,7 +294,7 @@ class PositionLoop:
         self._held = (sp, tel)
 
 
-class AttitudeLoop:
+class AttitudeLoop(StepAnswerer):
     """Attitude loop (roll, pitch, yaw -> lat, lon, tail) answering one state step at a time.
 
     Parameters
@@ -296,9 +304,15 @@ class AttitudeLoop:
         Must match ``config`` (ValueError otherwise).
     state_rate_hz, attitude_rate_hz : float
         The ratio must be a whole number.
-    """
 
-    _period = _loop_period
+    Answering (:meth:`StepAnswerer.answer`, the shared per-step rules)
+    ``answer(step, state, setpoint)`` answers state step k with ``(command: RotorCommand,
+    telemetry: list of ChannelTelemetry, fault_count: int)``: the command is (collective, lon,
+    lat, tail) blade pitch, rad, the collective the setpoint's; the telemetry's rows roll,
+    pitch, yaw. ``state`` as :class:`PositionLoop`'s (uses ``euler_rad`` and
+    ``body_rates_rad_s``); ``setpoint`` an AttitudeSetpoint (from the position side's answer or
+    the AttitudeSetpoint message's fields).
+    """
 
     def __init__(self, config, controller_type, state_rate_hz=200.0, attitude_rate_hz=200.0):
         _check_builtin(controller_type)
@@ -317,47 +331,13 @@ class AttitudeLoop:
         self._held = (self.core._last.command, [])
         self._cached = None
 
-    def answer(self, step, state, setpoint):
-        """Answer state ``step``.
-
-        Parameters
-        ----------
-        step : int
-        state : dict
-            As :meth:`PositionLoop.answer` (uses ``euler_rad`` and ``body_rates_rad_s``).
-        setpoint : AttitudeSetpoint
-            From :meth:`PositionLoop.answer` (or the AttitudeSetpoint message's fields).
-
-        Returns
-        -------
-        command : RotorCommand
-            (collective, lon, lat, tail) blade pitch, rad; the collective is the setpoint's.
-        telemetry : list of ChannelTelemetry
-            roll, pitch, yaw.
-        fault_count : int
-        """
-        if self._step is not None and step == self._step:
-            return self._cached
-        self._step = step
-        dt = self._period(step)
-        if dt is not None:
-            self._compute(state, setpoint, dt)
-        cmd, tel = self._held
-        self._cached = (cmd, tel, self.fault_count)
-        return self._cached
-
     def _compute(self, state, sp, dt):
         eul = _vec(state, 'euler_rad', 'state')
         rates = _vec(state, 'body_rates_rad_s', 'state')
         vals = (sp.roll, sp.pitch, sp.yaw, sp.roll_rate, sp.pitch_rate, sp.yaw_rate, sp.roll_acc,
                 sp.pitch_acc, sp.yaw_acc, sp.collective_rad)
         if not _finite_all(eul + rates + vals):
-            self.fault_count += 1
-            cmd, tel = self._held
-            self._held = (cmd, [ChannelTelemetry(t.name, t.reference, t.measurement, t.x1_hat,
-                                                 t.x2_hat, t.x3_hat, t.beta1, t.beta2, t.beta3,
-                                                 t.s, t.u, 'attitude: non-finite state or setpoint')
-                                for t in tel])
+            self._fault('attitude: non-finite state or setpoint')
             return
         res = self.core.step(VehicleState((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), eul, rates), sp, dt)
         c = res.command

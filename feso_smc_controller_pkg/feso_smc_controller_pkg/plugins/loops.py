@@ -1,21 +1,18 @@
-"""Loop answerers for plugin types: the same per-step rules as ``loops.PositionLoop`` /
-``loops.AttitudeLoop`` (decimation, idempotent repeats, faults held and counted), around a
-plugin's law objects. The controller nodes and the in-process runner's Python loop use these.
+"""Loop answerers for plugin types: the per-step rules of ``loops.PositionLoop`` /
+``loops.AttitudeLoop``, inherited from their base ``loops.StepAnswerer`` (decimation, idempotent
+repeats, faults held and counted), around a plugin's law objects. The controller nodes and
+the in-process runner's Python loop use these.
 """
 
 import math
 
 from ..core.cascade import AttitudeSetpoint, RotorCommand
-from ..loops import (ChannelTelemetry, _decimation, _finite_all, _loop_period, _vec)
+from ..loops import StepAnswerer, _decimation, _finite_all, _vec
 from .contract import AttitudeOutput, Estimate, PositionReference
 from .gainfile import PluginConfig
 from .registry import get
 
 __all__ = ['PluginPositionLoop', 'PluginAttitudeLoop']
-
-
-def _held_fault(tel, why):
-    return [ChannelTelemetry(*t[:11], why) for t in tel]
 
 
 def _check_config(config, controller_type, node):
@@ -27,8 +24,9 @@ def _check_config(config, controller_type, node):
     return get(controller_type)
 
 
-class _PluginLoop:
-    _period = _loop_period
+class _PluginLoop(StepAnswerer):
+    """A plugin law inside the loops' shared per-step rules (``loops.StepAnswerer``: a
+    repeated step from the cache, decimation, faults held and counted)."""
 
     def _start(self, state_rate_hz, rate_hz, what):
         self.decimation = _decimation(state_rate_hz, rate_hz, what)
@@ -38,29 +36,12 @@ class _PluginLoop:
         self._tick = None
         self._cached = None
 
-    def answer(self, step, state, other):
-        """Answer state ``step`` (as ``loops.PositionLoop.answer`` / ``AttitudeLoop.answer``)."""
-        if self._step is not None and step == self._step:
-            return self._cached
-        self._step = step
-        dt = self._period(step)
-        if dt is not None:
-            self._compute(state, other, dt)
-        out, tel = self._held
-        self._cached = (out, tel, self.fault_count)
-        return self._cached
-
     def reset(self):
         """Back to a fresh loop (the law's reset(), the held output, the counters)."""
         self.core.reset()
         self._step = self._tick = self._cached = None
         self.fault_count = 0
         self._held = self._initial
-
-    def _fault(self, why):
-        self.fault_count += 1
-        out, tel = self._held
-        self._held = (out, _held_fault(tel, why))
 
 
 class PluginPositionLoop(_PluginLoop):
