@@ -15,6 +15,7 @@ import os
 import numpy as np
 import pytest
 
+from heli_sim_pkg.common.layout import TEL_BETA1
 from heli_sim_pkg.run import closed_loop as CL
 from heli_sim_pkg.run.inprocess import run_scenario
 from heli_sim_pkg.world.scenario import load_scenario
@@ -22,7 +23,6 @@ from heli_sim_pkg.world.scenario import load_scenario
 from heli_sim_pkg.campaign.spec import spec_dir
 
 CAMPAIGN_SCENARIOS = os.path.join(spec_dir(), 'scenarios')
-TEL_BETA1 = 5           # inprocess.TEL_FIELDS.index('beta1')
 # fields that depend on the machine or name the implementation, not on the run
 NOT_COMPARED = ('wall_time_s', 'real_time_factor', 'loop')
 
@@ -294,30 +294,39 @@ def test_a_bad_reference_makes_the_run_fall_back_to_python_with_the_same_result(
         run_scenario(sc, 'feso_smc', duration_s=2.0, loop='compiled')
 
 
+def _inputs(run, N, R, attitude_mode, fill=-1.0):
+    """LoopInputs of a run's own plant and loops over N steps of the reference table R, the
+    plant alone, records filled with ``fill`` (to see what the loop wrote)."""
+    pc, ac, sim = run.pos_loop.core, run.att_loop.core, run.sim
+    pl, al = run.pos_loop, run.att_loop
+    plant = CL.PlantIn(np.array(sim.plant.state), np.zeros((sim.substeps, 13)),
+                       np.array([sim.plant._k]), np.zeros(N, dtype=np.int64), np.zeros((N, 9)),
+                       sim.dt_s / sim.substeps, sim.substeps, np.zeros(3),
+                       np.array(sim._limits + (sim.reject_limit_rad,)))
+    if pc is None or attitude_mode:
+        position = CL.unused_position(pl.decimation, pl.dt_s, pl.collective_trim_rad)
+    else:
+        position = CL.PositionIn(pc._P, pc._S, pc._C, pc._Q, pc._QS, pl.decimation, pl.dt_s,
+                                 True, pl.collective_trim_rad)
+    attitude = CL.AttitudeIn(ac._P, ac._S, ac._C, ac._A, ac._AS, al.decimation, al.dt_s, True)
+    return CL.LoopInputs(N, attitude_mode, R, plant, CL.plant_alone(N), position, attitude,
+                         CL.new_records(N, fill=fill))
+
+
 def test_the_kernel_returns_fallback_at_the_step_of_a_non_finite_reference():
     """closed_loop itself: the step it stops at, and that it records nothing beyond it."""
     from heli_sim_pkg.run.inprocess import _setup
     sc = load_scenario('tuned_figure8')
     run = _setup(sc, 'feso_smc', None, 1.0, None, None, None, None, None)
-    pc, ac, sim = run.pos_loop.core, run.att_loop.core, run.sim
     N = 50
-    E = np.zeros((N, 12))
     R = np.zeros((N, CL.N_REF))
     R[:, 2] = -10.0
     R[7, 0] = math.inf                  # odd step: the position loop (every 2nd) does not read it
     R[12, 4] = math.nan                 # read at step 12
-    S, C = np.full((N, 12), -1.0), np.full((N, 8), -1.0)
-    Ta, Tp = np.full((N, 3, 10), -1.0), np.full((N, 6, 10), -1.0)
-    counters = np.zeros(2, dtype=np.int64)
-    k, status = CL.closed_loop(
-        0, N, N, np.array(sim.plant.state), np.zeros((sim.substeps, 13)),
-        np.array([sim.plant._k]), np.zeros(N, dtype=np.int64), np.zeros((N, 9)),
-        sim.dt_s / sim.substeps, sim.substeps, np.zeros(3), R, False, E, False, np.zeros(14), 0,
-        np.zeros((1, 4)), np.zeros(2, dtype=np.int64), np.zeros((4, 7)), np.zeros((3, 4)),
-        pc._P, pc._S, pc._C, pc._Q, pc._QS, 2, 0.01, True,
-        run.pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS, 1, 0.005, True,
-        np.array(sim._limits + (sim.reject_limit_rad,)), S, C, Ta, Tp, np.zeros(14),
-        np.zeros((3, 10)), np.zeros((6, 10)), counters)
+    X = _inputs(run, N, R, False)
+    assert run.pos_loop.decimation == 2
+    k, status = CL.closed_loop(0, N, X)
+    S, C, counters = X.records.S, X.records.C, X.records.counters
     assert (k, status) == (12, CL.FALLBACK)
     assert counters[0] == 12 and np.all(C[12:] == -1.0) and np.all(C[:12] != -1.0)
     assert np.all(np.isfinite(S[:13]))
@@ -329,25 +338,12 @@ def test_a_non_finite_attitude_reference_falls_back_at_its_step(column):
     from heli_sim_pkg.run.inprocess import _setup
     run = _setup(load_scenario('tuned_attitude_gust'), 'feso_smc', None, 1.0, None, None, None,
                  None, None)
-    ac, sim = run.att_loop.core, run.sim
     N = 12
     R = np.zeros((N, CL.N_REF))
     R[6, column] = math.nan
-    counters = np.zeros(2, dtype=np.int64)
-    dummy6 = (np.zeros((6, 37)), np.zeros((6, 25)), np.zeros((6, 4, 4, 3, 4), dtype=np.int64),
-              np.zeros(12), np.zeros(20))
-    k, status = CL.closed_loop(
-        0, N, N, np.array(sim.plant.state), np.zeros((sim.substeps, 13)),
-        np.array([sim.plant._k]), np.zeros(N, dtype=np.int64), np.zeros((N, 9)),
-        sim.dt_s / sim.substeps, sim.substeps, np.zeros(3), R, True, np.zeros((N, 12)), False,
-        np.zeros(14), 0, np.zeros((1, 4)), np.zeros(2, dtype=np.int64), np.zeros((4, 7)),
-        np.zeros((3, 4)), *dummy6, run.pos_loop.decimation, run.pos_loop.dt_s, True,
-        run.pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS,
-        run.att_loop.decimation, run.att_loop.dt_s, True,
-        np.array(sim._limits + (sim.reject_limit_rad,)), np.zeros((N, 12)), np.zeros((N, 8)),
-        np.zeros((N, 3, 10)), np.zeros((N, 6, 10)), np.zeros(14), np.zeros((3, 10)),
-        np.zeros((6, 10)), counters)
-    assert (k, status) == (6, CL.FALLBACK) and counters[0] == 6
+    X = _inputs(run, N, R, True, fill=0.0)
+    k, status = CL.closed_loop(0, N, X)
+    assert (k, status) == (6, CL.FALLBACK) and X.records.counters[0] == 6
 
 
 def test_stale_compiled_code_is_dropped_when_a_kernel_source_changes(tmp_path):

@@ -23,12 +23,13 @@ from heli_sim_pkg.analysis.metrics import (ERROR_KEYS, ESTIMATION_GROUPS,  # noq
                                            position_errors_m,
                                            run_command_activity)
 from heli_sim_pkg.analysis.run import Run, align  # noqa: E402
+from heli_sim_pkg.common.layout import ATT_CHANNELS  # noqa: E402
 
 __all__ = ['event_marks', 'plot_runs', 'write_report', 'run_labels', 'euler_rates']
 _CH_LABEL = {'collective': 'collective', 'lon': 'lon cyclic', 'lat': 'lat cyclic',
              'tail': 'tail collective'}
 
-_ATT = ('roll', 'pitch', 'yaw')
+_ATT = ATT_CHANNELS
 
 
 def run_labels(runs: Sequence[Run]) -> List[str]:

@@ -22,6 +22,7 @@ import numpy as np
 from heli_sim_pkg.analysis.activity import (ActivityLimitsError, activity_limits,
                                             command_activity, travel_limits)
 from heli_sim_pkg.analysis.run import BagError, Run, align
+from heli_sim_pkg.common.layout import ATT_CHANNELS, POS_AXES, VEL_AXES
 from heli_sim_pkg.analysis.tracking import tracking_errors, window_stats, wrap_pi  # noqa: F401
 
 __all__ = ['compute_metrics', 'bag_tracking_stats',
@@ -34,13 +35,13 @@ ERROR_KEYS = ('attitude_max_abs_error_deg', 'attitude_rms_error_deg',
               'position_max_abs_error_m', 'position_rms_error_m')
 STATUS_COUNTERS = ('missed_commands', 'late_commands', 'rejected_commands', 'finished', 'error',
                    'crashed')
-_ATT = ('roll', 'pitch', 'yaw')
-_POS = ('x', 'y', 'z')
+_ATT = ATT_CHANNELS
+_POS = POS_AXES
 ESTIMATION_GROUPS = (
     # (key in metrics.json, state columns, axis names, unit scale)
-    ('position_m', ('x', 'y', 'z'), _POS, 1.0),
-    ('velocity_m_s', ('vx', 'vy', 'vz'), _POS, 1.0),
-    ('attitude_deg', ('roll', 'pitch', 'yaw'), _ATT, math.degrees(1.0)),
+    ('position_m', POS_AXES, _POS, 1.0),
+    ('velocity_m_s', VEL_AXES, _POS, 1.0),
+    ('attitude_deg', ATT_CHANNELS, _ATT, math.degrees(1.0)),
     ('rates_deg_s', ('p', 'q', 'r'), ('p', 'q', 'r'), math.degrees(1.0)),
 )
 """Estimate-minus-truth groups: NED position (m) and velocity (m/s), Euler angles (deg, yaw

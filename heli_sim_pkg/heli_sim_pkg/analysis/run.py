@@ -25,6 +25,7 @@ import numpy as np
 import yaml
 from rosbags.highlevel import AnyReader
 
+from heli_sim_pkg.common.layout import TEL_FIELDS
 from heli_sim_pkg.recording.bag import (GRAPH_TOPICS, build_metadata, file_entry_and_topics,
                                         make_typestore, recover_storage_file, unfinished_splits,
                                         write_metadata)
@@ -193,8 +194,7 @@ def _row_rotor(m):
             'lat_cyclic': i.lat_cyclic, 'tail_collective': i.tail_collective}
 
 
-_CHANNEL_FIELDS = ('reference', 'measurement', 'x1_hat', 'x2_hat', 'x3_hat', 'beta1', 'beta2',
-                   'beta3', 's', 'u')
+_CHANNEL_FIELDS = TEL_FIELDS       # ObserverChannel's numeric fields, the runs' telemetry rows
 
 _ROWS = {'/heli/state': _row_state, '/heli/state_estimate': _row_state,
          '/heli/attitude_setpoint': _row_setpoint,

@@ -10,10 +10,12 @@ from the bag reader so that a run imports no rosbags.
 """
 import numpy as np
 
+from ..common.layout import ATT_CHANNELS, POS_AXES
+
 __all__ = ['AXES_ATT', 'AXES_POS', 'wrap_pi', 'tracking_errors', 'window_stats']
 
-AXES_ATT = ('roll', 'pitch', 'yaw')
-AXES_POS = ('x', 'y', 'z')
+AXES_ATT = ATT_CHANNELS
+AXES_POS = POS_AXES
 
 
 def wrap_pi(angle_rad):

@@ -36,8 +36,11 @@ from trajectory_pkg.reference import reference_at, reference_rows
 from ..analysis.activity import activity_limits, command_activity
 from ..analysis.tracking import tracking_errors, window_stats
 from ..aircraft.profile import Profile
+from ..common import layout as LY
+from ..common.layout import TEL_FIELDS
 from ..common.memo import ValueMemo
 from ..plant import check_envelope
+from ..plant.kernel import N_INPUTS as PK_N_INPUTS
 from ..plant.ground import skid_clearance_m
 from ..world.scenario import Scenario, load_scenario
 from ..sim.assembly import assemble
@@ -49,10 +52,6 @@ __all__ = ['RunResult', 'run_scenario', 'DEFAULT_RATES', 'TEL_FIELDS']
 LOOPS = ('auto', 'compiled', 'python')
 DEFAULT_RATES = {'state_rate_hz': 200.0, 'physics_rate_hz': 1000.0, 'attitude_rate_hz': 200.0,
                  'position_rate_hz': 100.0}
-TEL_FIELDS = ('reference', 'measurement', 'x1_hat', 'x2_hat', 'x3_hat', 'beta1', 'beta2', 'beta3',
-              's', 'u')
-AXES_ATT = ('roll', 'pitch', 'yaw')
-AXES_POS = ('x', 'y', 'z')
 _STATE_KEYS = ('position_ned_m', 'velocity_ned_m_s', 'velocity_body_m_s', 'euler_rad',
                'body_rates_rad_s')
 
@@ -451,14 +450,14 @@ def _python_loop(run, scenario, recorder):
             break
     wall = time.perf_counter() - wall0
     cpu = time.process_time() - cpu0
-    S = _rows_array(rec_s, 12)
-    E = _rows_array(rec_e, 12) if sensing else None
-    R = _rows_array(rec_r, 6)
-    C = _rows_array(rec_c, 8)
-    nan_row = (math.nan,) * len(TEL_FIELDS)
+    S = _rows_array(rec_s, LY.N_STATE)
+    E = _rows_array(rec_e, LY.N_STATE) if sensing else None
+    R = _rows_array(rec_r, LY.N_REFERENCE)
+    C = _rows_array(rec_c, LY.N_SETPOINT_COMMAND)
+    nan_row = (math.nan,) * LY.N_TEL
     # loops.ChannelTelemetry = (name, *TEL_FIELDS, fault): fields 1..10 in TEL_FIELDS order
-    tel = {n: _rows_array([nan_row if ch is None else ch[1:11] for ch in v[:k_done]],
-                          len(TEL_FIELDS))
+    tel = {n: _rows_array([nan_row if ch is None else ch[1:1 + LY.N_TEL] for ch in v[:k_done]],
+                          LY.N_TEL)
            for n, v in tel_rows.items()}
     return _Records(np.array(rec_t, dtype=float), S, E, R, C, tel, k_done, diverged, wall, cpu,
                     'python', crashed)
@@ -516,35 +515,29 @@ def _compiled_loop(run):
                                                        tuple(plant.inertia_diag_kg_m2)):
         plant.set_mass_properties(*final)          # where the overrides leave the plant
     pc, ac = pos_loop.core, att_loop.core
-    if pc is None:      # attitude-only gain set (attitude mode): position rows are not used
-        from feso_smc_controller_pkg.core import kernel as CK
-        pP, pS = np.zeros((6, CK.N_PARAMS)), np.zeros((6, CK.N_STATE))
-        pC, pQ, pQS = (np.zeros((6, 4, 4, 3, 4), dtype=np.int64), np.zeros(CK.N_POS_PARAMS),
-                       np.zeros(CK.N_POS_STATE))
-    else:
-        pP, pS, pC, pQ, pQS = pc._P, pc._S, pc._C, pc._Q, pc._QS
-    lim = np.array(sim._limits + (sim.reject_limit_rad,))
-    s = np.array(plant.state, dtype=float)
-    n_sub = sim.substeps
-    dt_sub = sim.dt_s / n_sub
-    U = np.zeros((n_sub, 13))
-    vel0 = np.array(sim.outputs()['velocity_ned_m_s'], dtype=float)
-    Srec, Crec, E = np.empty((N, 12)), np.empty((N, 8)), np.empty((N, 12))
-    Tatt, Tpos = np.empty((N, 3, 10)), np.empty((N, 6, 10))
-    hold, hA, hP = np.zeros(14), np.zeros((3, 10)), np.zeros((6, 10))
-    counters = np.zeros(2, dtype=np.int64)
-    kt_table = np.array(kt)
     observer = pos_loop.controller_type not in BOUND_TYPES
-    att_observer = att_loop.controller_type not in BOUND_TYPES
+    if pc is None:      # attitude-only gain set (attitude mode): position rows are not used
+        position = CL.unused_position(pos_loop.decimation, pos_loop.dt_s,
+                                      pos_loop.collective_trim_rad)
+    else:
+        position = CL.PositionIn(pc._P, pc._S, pc._C, pc._Q, pc._QS, pos_loop.decimation,
+                                 pos_loop.dt_s, observer, pos_loop.collective_trim_rad)
+    attitude = CL.AttitudeIn(ac._P, ac._S, ac._C, ac._A, ac._AS, att_loop.decimation,
+                             att_loop.dt_s, att_loop.controller_type not in BOUND_TYPES)
+    n_sub = sim.substeps
+    vel0 = np.array(sim.outputs()['velocity_ned_m_s'], dtype=float)
+    plant_in = CL.PlantIn(np.array(plant.state, dtype=float), np.zeros((n_sub, PK_N_INPUTS)),
+                          np.array(kt), kidx, D, sim.dt_s / n_sub, n_sub, vel0,
+                          np.array(sim._limits + (sim.reject_limit_rad,)))
+    s = plant_in.s
+    records = CL.new_records(N, fill=0.0)
     # the aircraft layer (docs/aircraft.md): its delay line and servos run compiled, from the
     # Python objects' own state; its sensors and estimator stay Python (AircraftLayer.sense
     # after every step, the graph's code), so a run with sensors is stepped one state at a time
     layer = sim.layer
-    layer_mode, DB, dstate = 0, np.zeros((1, 4)), np.zeros(2, dtype=np.int64)
-    SV, SS = np.zeros((4, 7)), np.zeros((3, 4))
-    sensing = layer is not None and layer.imu is not None
+    ly = CL.plant_alone(N)
     if layer is not None:
-        layer_mode = 1 if layer.servos is None else 2
+        DB, dstate, SV, SS = ly.DB, ly.dstate, ly.SV, ly.SS
         if layer._delay is not None:
             DB = np.array(layer._delay._buf, dtype=float).reshape(-1, 4)
             dstate[:] = (layer._delay.d_steps, layer._delay._i)
@@ -553,19 +546,16 @@ def _compiled_loop(run):
             for i, lo, hi, ideal, db, res, alpha, m in bank._chan:
                 SV[i] = (lo, hi, 1.0 if ideal else 0.0, db, res, alpha, m)
             SS[0], SS[1], SS[2] = bank._pos, bank._target, [float(x) for x in bank._limited]
+        ly = ly._replace(mode=1 if layer.servos is None else 2, DB=DB,
+                         sensing=layer.imu is not None)
+    sensing, E = ly.sensing, ly.E
+    X = CL.LoopInputs(N, attitude_mode, Rt, plant_in, ly, position, attitude, records)
     if sensing:
         _state_row(E[0], sim.estimate())
     k_end = 1 if sensing else N
-    ds = np.zeros(14)
     k, diverged = 0, None
     while True:
-        k, status = CL.closed_loop(
-            k, k_end, N, s, U, kt_table, kidx, D, dt_sub, n_sub, vel0, Rt, attitude_mode,
-            E, sensing, ds, layer_mode, DB, dstate, SV, SS,
-            pP, pS, pC, pQ, pQS, pos_loop.decimation, pos_loop.dt_s, observer,
-            pos_loop.collective_trim_rad, ac._P, ac._S, ac._C, ac._A, ac._AS,
-            att_loop.decimation, att_loop.dt_s, att_observer, lim, Srec, Crec, Tatt,
-            Tpos, hold, hA, hP, counters)
+        k, status = CL.closed_loop(k, k_end, X)
         if status == CL.FALLBACK:
             return None
         if status == CL.FINISHED:
@@ -578,13 +568,13 @@ def _compiled_loop(run):
                 break
         if sensing:
             # Simulator._sense at the new state k: the truth's outputs and the plant derivative
-            # (ds, computed in the compiled step); then the estimate
+            # (ly.ds, computed in the compiled step); then the estimate
             state = s.tolist()
             out = {'position_ned_m': (state[0], state[1], state[2]),
                    'velocity_ned_m_s': tuple(vel0.tolist()),
                    'euler_rad': (state[6], state[7], state[8]),
                    'body_rates_rad_s': (state[9], state[10], state[11])}
-            _state_row(E[k], layer.sense(k, state, tuple(ds.tolist()), out))
+            _state_row(E[k], layer.sense(k, state, tuple(ly.ds.tolist()), out))
             k_end = k + 1
         elif status == CL.ENVELOPE:
             k_end = N
@@ -592,20 +582,20 @@ def _compiled_loop(run):
     wall = time.perf_counter() - wall0
     cpu = time.process_time() - cpu0
     c = sim.counters
+    counters = records.counters
     c['commands'], c['saturated_commands'] = int(counters[0]), int(counters[1])
     c['disturbances'] = k_done
     nan3 = np.full((k_done, 3), np.nan)
     if attitude_mode:
-        R = np.hstack([nan3, Rt[:k_done, 12:15]])
+        R = np.hstack([nan3, Rt[:k_done, CL.RT_ATT:CL.RT_ATT + 3]])
     else:
-        R = np.hstack([Rt[:k_done, 0:3], nan3[:, :2], Rt[:k_done, 9:10]])
-    names = ('roll', 'pitch', 'yaw')
-    tel = {n: Tatt[:k_done, i].copy() for i, n in enumerate(names)}
+        R = np.hstack([Rt[:k_done, CL.RT_POS:CL.RT_POS + 3], nan3[:, :2],
+                       Rt[:k_done, CL.RT_YAW:CL.RT_YAW + 1]])
+    tel = {n: records.Tatt[:k_done, i].copy() for i, n in enumerate(LY.ATT_CHANNELS)}
     if not attitude_mode:
-        tel.update({n: Tpos[:k_done, i].copy()
-                    for i, n in enumerate(('x', 'y', 'z', 'vx', 'vy', 'vz'))})
-    return _Records(t[:k_done], Srec[:k_done], E[:k_done] if sensing else None, R,
-                    Crec[:k_done], tel, k_done, diverged, wall, cpu, 'compiled')
+        tel.update({n: records.Tpos[:k_done, i].copy() for i, n in enumerate(LY.POS_CHANNELS)})
+    return _Records(t[:k_done], records.S[:k_done], E[:k_done] if sensing else None, R,
+                    records.C[:k_done], tel, k_done, diverged, wall, cpu, 'compiled')
 
 
 def _touches_ground(run, rec):
@@ -666,8 +656,8 @@ def _mass_table(sim, wind, force, moment, mass, inertia):
 def _state_row(row, est):
     """The 12 values the controllers read, from an estimate/outputs dict, into a float64 row
     (the values _message_floats gives the Python loop)."""
-    row[0:3], row[3:6] = est['position_ned_m'], est['velocity_ned_m_s']
-    row[6:9], row[9:12] = est['euler_rad'], est['body_rates_rad_s']
+    for name in LY.STATE_FIELDS:
+        row[LY.state_block(name)] = est[name]
 
 
 def _result(run, rec, scenario, controller_type, duration_s):
@@ -677,15 +667,18 @@ def _result(run, rec, scenario, controller_type, duration_s):
     E = S if rec.E is None else rec.E
     R, C = rec.R, rec.C
     pos_loop, att_loop = run.pos_loop, run.att_loop
+    blk = LY.state_block
+    sp, cm = slice(LY.C_SETPOINT, LY.C_SETPOINT + 4), slice(LY.C_COMMAND, LY.C_COMMAND + 4)
     res = RunResult(scenario.name, controller_type, str(run.gains), rec.t,
-                    S[:, 0:3], S[:, 3:6], S[:, 6:9], S[:, 9:12], R[:, 0:3], R[:, 3:6],
-                    C[:, 0:4], C[:, 4:8], rec.tel, wall_time_s=wall,
+                    S[:, blk('position_ned_m')], S[:, blk('velocity_ned_m_s')],
+                    S[:, blk('euler_rad')], S[:, blk('body_rates_rad_s')],
+                    R[:, LY.R_POS:LY.R_POS + 3], R[:, LY.R_ATT:LY.R_ATT + 3],
+                    C[:, sp], C[:, cm], rec.tel, wall_time_s=wall,
                     real_time_factor=(k_done - 1) / r['state_rate_hz'] / wall if wall > 0 else 0.0,
                     diverged=rec.diverged,
                     fault_counts={'position': pos_loop.fault_count, 'attitude': att_loop.fault_count},
                     sim_counters=dict(sim.counters), profile=profile.name,
-                    estimate={'position_ned_m': E[:, 0:3], 'velocity_ned_m_s': E[:, 3:6],
-                              'euler_rad': E[:, 6:9], 'body_rates_rad_s': E[:, 9:12]},
+                    estimate={name: E[:, blk(name)] for name in LY.STATE_FIELDS},
                     loop=rec.loop, crashed=rec.crashed)
     errors = tracking_errors(res.euler_rad, res.setpoint[:, :3],
                              None if attitude_mode else res.position_ned_m,
