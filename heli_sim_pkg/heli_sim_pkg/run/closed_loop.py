@@ -73,7 +73,7 @@ from ..plant.model import STATE_NAMES, STATE_SIZE
 
 __all__ = ['closed_loop', 'FINISHED', 'ENVELOPE', 'FALLBACK', 'STEPPED', 'N_REF', 'LoopInputs',
            'PlantIn', 'LayerIn', 'PositionIn', 'AttitudeIn', 'Records', 'new_records',
-           'plant_alone', 'unused_position']
+           'plant_alone', 'unused_position', 'specialised']
 
 FINISHED, ENVELOPE, FALLBACK, STEPPED = 0, 1, 2, 3
 
@@ -517,3 +517,15 @@ tel_row = _compile(_tel_row)
 clip4 = _compile(_clip4)
 servo_update = _compile(_servo_update)
 closed_loop = _compile(_closed_loop)
+
+
+def specialised(X):
+    """:func:`closed_loop` compiled for the types of ``X`` (a LoopInputs), called without numba's
+    per-call type dispatch: working out the type of a named tuple of ~45 fields costs more than
+    a state step, and a run with sensors calls the loop once per state step. The same machine
+    code as ``closed_loop(k0, k_end, X)``; the plain function when numba is off."""
+    # pragma: no mutate block
+    if not hasattr(closed_loop, 'compile'):          # NUMBA_DISABLE_JIT=1: the Python function
+        return closed_loop
+    from numba import typeof, types
+    return closed_loop.compile((types.int64, types.int64, typeof(X)))

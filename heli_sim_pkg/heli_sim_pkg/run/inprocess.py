@@ -554,8 +554,9 @@ def _compiled_loop(run):
         _state_row(E[0], sim.estimate())
     k_end = 1 if sensing else N
     k, diverged = 0, None
+    loop = CL.specialised(X)
     while True:
-        k, status = CL.closed_loop(k, k_end, X)
+        k, status = loop(k, k_end, X)
         if status == CL.FALLBACK:
             return None
         if status == CL.FINISHED:
