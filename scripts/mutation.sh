@@ -6,11 +6,24 @@
 #                                        #   feso_smc_controller_pkg/test/test_core_*.py
 #   scripts/mutation.sh loop             # heli_sim_pkg/heli_sim_pkg/run/closed_loop.py (the runner's compiled
 #                                        #   loop), with test/test_closed_loop_compiled.py
+#   scripts/mutation.sh analysis         # the verdict path's metrics: heli_sim_pkg/analysis/tracking.py
+#                                        #   (tracking errors, window statistics) and activity.py (command
+#                                        #   activity), with heli_sim_pkg/test/test_analysis_{tracking,activity}.py
+#   scripts/mutation.sh stats            # the campaign statistics: bootstrap_median_ci, paired_comparison
+#                                        #   (pairing, win rate) and headline_error of campaign/report.py (the
+#                                        #   rest of report.py writes tables and figures), with
+#                                        #   heli_sim_pkg/test/test_campaign_stats.py
+#   scripts/mutation.sh aircraft         # heli_sim_pkg/aircraft/{sensors,servos,estimator}.py, with
+#                                        #   heli_sim_pkg/test/test_aircraft_{sensors,servos,estimator}.py
 #   scripts/mutation.sh all              # plant, core and loop, one after the other
+#   scripts/mutation.sh verdict          # analysis, stats and aircraft
 #   MUTATION_JOBS=2 scripts/mutation.sh plant     # parallel mutant workers (default 1)
 #   MUTATION_KEEP=1 scripts/mutation.sh plant     # keep the work dir (then `cd DIR && mutmut show NAME`)
 #   MUTATION_TIMEOUT_S=1800 scripts/mutation.sh core   # stop after 30 min: the score then says how
 #                                                      # many mutants were not checked
+#   MUTATION_SAMPLE=150 scripts/mutation.sh aircraft   # check a seeded random sample of 150 mutants
+#                                                      # (MUTATION_SEED, default 0); the score is then
+#                                                      # that of the sample, and says so
 #
 # Prints, per target, the score (killed / total, %) and every surviving mutant with its diff.
 # Exit status: 0 when the run completed (whatever the score), non-zero when mutmut failed.
@@ -36,6 +49,7 @@ export MPLBACKEND=Agg
 JOBS="${MUTATION_JOBS:-1}"
 targets=("${@:-plant}")
 [ "${targets[0]}" = all ] && targets=(plant core loop)
+[ "${targets[0]}" = verdict ] && targets=(analysis stats aircraft)
 
 WORKDIRS=()
 cleanup() {
@@ -49,7 +63,7 @@ trap cleanup EXIT
 trap 'exit 130' INT TERM
 
 run_target() {
-  local target="$1" pkg_root pkg module tests only deselect=""
+  local target="$1" pkg_root pkg module tests only deselect="" names=()
   case "$target" in
     plant) pkg_root=heli_sim_pkg; pkg=heli_sim_pkg; module=heli_sim_pkg.plant
            only="heli_sim_pkg/plant/*"; tests=("$ROOT"/heli_sim_pkg/test/test_plant_*.py) ;;
@@ -61,7 +75,24 @@ run_target() {
            deselect="--deselect=tests/test_core_feso.py::test_tuner_centroid_against_skfuzzy_mamdani" ;;
     loop)  pkg_root=heli_sim_pkg; pkg=heli_sim_pkg; module=heli_sim_pkg.run.closed_loop
            only="heli_sim_pkg/run/closed_loop.py"; tests=("$ROOT"/test/test_closed_loop_compiled.py) ;;
-    *) echo "mutation.sh: unknown target '$target' (plant, core, loop, all)" >&2; return 2 ;;
+    analysis) pkg_root=heli_sim_pkg; pkg=heli_sim_pkg; module=heli_sim_pkg.analysis.tracking
+           only="heli_sim_pkg/analysis/tracking.py heli_sim_pkg/analysis/activity.py"
+           tests=("$ROOT"/heli_sim_pkg/test/test_analysis_tracking.py
+                  "$ROOT"/heli_sim_pkg/test/test_analysis_activity.py) ;;
+    stats) pkg_root=heli_sim_pkg; pkg=heli_sim_pkg; module=heli_sim_pkg.campaign.report
+           only="heli_sim_pkg/campaign/report.py"
+           # mutant names: module.x_function__mutmut_N (mutmut 3)
+           names=('heli_sim_pkg.campaign.report.x_bootstrap_median_ci__mutmut_*'
+                  'heli_sim_pkg.campaign.report.x_paired_comparison__mutmut_*'
+                  'heli_sim_pkg.campaign.report.x_headline_error__mutmut_*')
+           tests=("$ROOT"/heli_sim_pkg/test/test_campaign_stats.py) ;;
+    aircraft) pkg_root=heli_sim_pkg; pkg=heli_sim_pkg; module=heli_sim_pkg.aircraft.sensors
+           only="heli_sim_pkg/aircraft/sensors.py heli_sim_pkg/aircraft/servos.py heli_sim_pkg/aircraft/estimator.py"
+           tests=("$ROOT"/heli_sim_pkg/test/test_aircraft_sensors.py
+                  "$ROOT"/heli_sim_pkg/test/test_aircraft_servos.py
+                  "$ROOT"/heli_sim_pkg/test/test_aircraft_estimator.py) ;;
+    *) echo "mutation.sh: unknown target '$target' (plant, core, loop, analysis, stats, aircraft, all, verdict)" >&2
+       return 2 ;;
   esac
   # The plant's hot path is a numba kernel (heli_sim_pkg/plant/kernel.py): mutants run as Python
   # (the same source; compiling every mutant would take longer than the tests). mutmut does not
@@ -79,7 +110,8 @@ run_target() {
   cat > "$work/setup.cfg" <<EOF
 [mutmut]
 source_paths = $pkg
-only_mutate = $only
+only_mutate =
+$(printf '    %s\n' $only)
 also_copy = config
 pytest_add_cli_args =
 $(printf '    %s\n' -p no:cacheprovider -q -x -p no:warnings $deselect)
@@ -89,13 +121,30 @@ EOF
   echo "== mutation testing of $module ($(ls "$work/tests" | wc -l) test files, $JOBS worker(s), in $work)"
   cd "$work"
   local t0=$SECONDS rc=0
+  if [ -n "${MUTATION_SAMPLE:-}" ]; then
+    # generate the mutants (mutmut run on a name that matches none fails after generating them),
+    # then draw the sample from their names
+    mutmut run 'no-such-mutant-*' > "$work/generate.log" 2>&1 || true
+    mapfile -t names < <(python - "$work" "${MUTATION_SAMPLE}" "${MUTATION_SEED:-0}" "${names[@]}" <<'EOF'
+import fnmatch, json, pathlib, random, sys
+work, n, seed, globs = pathlib.Path(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3]), sys.argv[4:]
+keys = sorted(k for meta in (work / 'mutants').rglob('*.meta')
+              for k in json.loads(meta.read_text()).get('exit_code_by_key', {})
+              if not globs or any(fnmatch.fnmatch(k, g) for g in globs))
+print('\n'.join(sorted(random.Random(seed).sample(keys, min(n, len(keys))))))
+EOF
+)
+    echo "   sample: ${#names[@]} mutants (seed ${MUTATION_SEED:-0})"
+    [ "${#names[@]}" -gt 0 ] || { echo "mutation.sh: no mutants to sample" >&2; return 1; }
+  fi
+  printf '%s\n' "${names[@]}" > "$work/selected.txt"
   # mutmut prints a progress spinner per mutant: keep only its summary lines
   if [ -n "${MUTATION_TIMEOUT_S:-}" ]; then
     nice -n 10 timeout --signal=INT --kill-after=60 "$MUTATION_TIMEOUT_S" \
-      mutmut run --max-children "$JOBS" > "$work/mutmut.log" 2>&1 || rc=$?
+      mutmut run --max-children "$JOBS" "${names[@]}" > "$work/mutmut.log" 2>&1 || rc=$?
     if [ "$rc" = 124 ]; then echo "mutation.sh: stopped after $MUTATION_TIMEOUT_S s (partial)" >&2; rc=0; fi
   else
-    nice -n 10 mutmut run --max-children "$JOBS" > "$work/mutmut.log" 2>&1 || rc=$?
+    nice -n 10 mutmut run --max-children "$JOBS" "${names[@]}" > "$work/mutmut.log" 2>&1 || rc=$?
   fi
   if [ ! -d "$work/mutants" ] || ! (cd "$work/mutants" && python - "$work" "$module" <<'EOF'
 import importlib, os, sys
@@ -114,9 +163,11 @@ EOF
     return $rc
   fi
   python - "$work" "$target" "$((SECONDS - t0))" <<'EOF'
-import json, os, pathlib, sys
+import fnmatch, json, os, pathlib, sys
 from collections import Counter
 work, target, secs = pathlib.Path(sys.argv[1]), sys.argv[2], int(sys.argv[3])
+# the mutants this run is about (names or globs; none: every mutant of the target)
+selected = [l for l in (work / 'selected.txt').read_text().splitlines() if l]
 os.chdir(work)                      # mutmut reads its configuration from the current directory
 from mutmut.stats import status_by_exit_code
 from mutmut.mutation.diff_apply import get_diff_for_mutant
@@ -125,6 +176,8 @@ for meta in sorted((work / 'mutants').rglob('*.meta')):
     data = json.loads(meta.read_text())
     src = meta.relative_to(work / 'mutants').with_suffix('')   # heli_sim_pkg/plant/model.py
     for name, code in data.get('exit_code_by_key', {}).items():
+        if selected and not any(fnmatch.fnmatch(name, g) for g in selected):
+            continue
         status[name] = status_by_exit_code[code]
         path_of[name] = src
 counts = Counter(status.values())
@@ -134,6 +187,9 @@ killed = sum(counts.get(k, 0) for k in detected)
 pct = 100.0 * killed / total if total else 0.0
 unchecked = counts.get('not checked', 0)
 survivors = sorted(n for n, s in status.items() if s not in detected + ('not checked',))
+if os.environ.get('MUTATION_SAMPLE'):
+    print(f'{target}: a seeded sample of {total} mutants (MUTATION_SAMPLE, seed '
+          f'{os.environ.get("MUTATION_SEED", "0")})')
 print(f'{target}: score {killed} / {total} killed = {pct:.1f} % '
       f'({", ".join(f"{k} {v}" for k, v in sorted(counts.items()))}) in {secs} s')
 if unchecked:

@@ -18,7 +18,6 @@ import yaml
 
 from heli_sim_pkg.campaign import (SpecError, list_specs, load_spec, read_table, run_campaign,
                                    spec_from_dict, write_report)
-from heli_sim_pkg.campaign.report import bootstrap_median_ci, paired_comparison
 from heli_sim_pkg.campaign.runner import VOLATILE_COLUMNS
 from heli_sim_pkg.run.inprocess import run_scenario
 from heli_sim_pkg.world.scenario import load_scenario
@@ -292,17 +291,6 @@ def test_report_and_worst_run_scenario_reproduces_the_run(serial_dir):
     assert res.command_activity['windows']['disturbance']['lat']['tv_per_s'] == row['tv_per_s_lat']
     full = json.loads(row['metrics_json'])
     assert set(full['metrics']) == {'disturbance', 'evaluation'}
-
-
-def test_paired_statistics():
-    e = paired_comparison([1.0, 2.0, math.inf, 3.0], [2.0, 2.0, 1.0, math.inf])
-    assert e['pairs'] == 4 and e['win_rate'] == pytest.approx((1 + 0.5 + 0 + 1) / 4)
-    assert e['median_ratio'] == pytest.approx(0.75)          # ratios 0.5, 1, inf, 0
-    both = paired_comparison([math.inf], [math.inf])
-    assert both['pairs'] == 1 and both['win_rate'] == 0.5 and math.isnan(both['median_ratio'])
-    med, lo, hi = bootstrap_median_ci([1.0, 2.0, 3.0, 4.0, 5.0])
-    assert med == 3.0 and 1.0 <= lo <= 3.0 <= hi <= 5.0
-    assert bootstrap_median_ci([1.0, 2.0, 3.0]) == bootstrap_median_ci([1.0, 2.0, 3.0])
 
 
 BAD = [
