@@ -260,3 +260,112 @@ def test_the_shipped_realistic_profile_builds_an_estimator_with_the_defaults():
     est = FlightEstimator(prof.estimator, prof.imu, prof.gnss, prof.altimeter,
                           1.0 / prof.imu.rate_hz, out, G)
     assert est.horizon_steps == 10 and est.gnss_decimation == 20
+
+
+# --- pinned pieces (issue 24, mutation testing of the verdict path): each on a case whose
+# answer is written out here, not read off the filter
+
+LEVEL = {'position_ned_m': (0.0, 0.0, -10.0), 'velocity_ned_m_s': (0.0, 0.0, 0.0),
+         'euler_rad': (0.0, 0.0, 0.0), 'body_rates_rad_s': (0.0, 0.0, 0.0)}
+
+
+def _estimator(initial=LEVEL, spec=None):
+    return FlightEstimator(spec or EstimatorSpec(), IMU_PERFECT, GNSS_PERFECT, ALT_PERFECT,
+                           1.0 / RATE_HZ, initial, G)
+
+
+def test_the_horizon_prediction_is_f_p_ft_plus_q_and_f_x_plus_g_a():
+    est = _estimator()
+    dt = est.dt_s
+    F = np.array([[1.0, dt, -0.5 * dt * dt], [0.0, 1.0, -dt], [0.0, 0.0, 1.0]])
+    Q = np.array([[est._q_pp, est._q_pv, 0.0], [est._q_pv, est._q_vv, 0.0],
+                  [0.0, 0.0, est._q_bb]])
+    rng = np.random.default_rng(3)
+    mats = []
+    for name in ('_p_h', '_p_v'):
+        A = rng.normal(size=(3, 3))
+        P = A @ A.T + np.eye(3)
+        getattr(est, name)[:] = [P[0, 0], P[0, 1], P[0, 2], P[1, 1], P[1, 2], P[2, 2]]
+        mats.append(P)
+    xs = [[1.0, -2.0, 0.3], [0.5, 0.25, -0.1], [-10.0, 1.5, 0.05]]
+    est._xh = [list(x) for x in xs]
+    abar = (0.7, -1.1, 2.3)
+    est._predict_horizon(abar)
+    for name, P in zip(('_p_h', '_p_v'), mats):
+        want = F @ P @ F.T + Q
+        got = getattr(est, name)
+        np.testing.assert_allclose(got, [want[0, 0], want[0, 1], want[0, 2], want[1, 1],
+                                         want[1, 2], want[2, 2]], rtol=1e-12, atol=1e-15)
+    for x, x0, a in zip(est._xh, xs, abar):
+        want = F @ np.array(x0) + np.array([0.5 * dt * dt, dt, 0.0]) * a
+        np.testing.assert_allclose(x, want, rtol=1e-13, atol=1e-15)
+
+
+def _reading(m, height):
+    return NS(measured_step=m, height_m=height)
+
+
+def test_late_measurements_are_counted_one_each():
+    """A reading measured before the filter's horizon is fused late and counted, once."""
+    est = _estimator()
+    assert est.horizon_steps == 10
+    for k in range(40):
+        r = None
+        if k == 30:
+            r = _reading(5, 10.0)        # horizon at k = 30 is step 20: late
+        elif k == 32:
+            r = _reading(28, 10.0)       # on time
+        elif k == 35:
+            r = _reading(3, 10.0)        # late again
+        est.update(k, (0.0, 0.0, 0.0), (0.0, 0.0, -G), None, r)
+        assert est.late_measurements == (0 if k < 30 else 1 if k < 35 else 2), k
+
+
+def _fix(m, yaw=0.0, pos=(0.0, 0.0, -10.0)):
+    return NS(measured_step=m, position_ned_m=pos, velocity_ned_m_s=(0.0, 0.0, 0.0),
+              heading_rad=yaw)
+
+
+def _fly_at_rest(est, n, yaw=0.0, pos=(0.0, 0.0, -10.0)):
+    """n steps at rest, level, with the GNSS fixes a perfect receiver delivers."""
+    dec, lat = est.gnss_decimation, est.gnss_delay_steps
+    for k in range(n):
+        m = k - lat
+        fix = _fix(m, yaw, pos) if m >= 0 and m % dec == 0 else None
+        yield k, fix
+
+
+@pytest.mark.parametrize('compensation', [True, False])
+def test_at_rest_and_level_the_fixes_leave_the_attitude_level(compensation):
+    """The reference of the tilt correction at rest is gravity alone ((0, 0, -g) without the
+    linear-acceleration compensation; dv/dt - g = the same with it): nothing to correct."""
+    est = _estimator(spec=EstimatorSpec(linear_accel_compensation=compensation))
+    for k, fix in _fly_at_rest(est, 120):
+        e = est.update(k, (0.0, 0.0, 0.0), (0.0, 0.0, -G), fix, None)
+    assert est.fixes_used >= 4
+    assert max(abs(e['euler_rad'][0]), abs(e['euler_rad'][1])) < 1e-12
+    assert max(abs(b) for b in est.gyro_bias_estimate) < 1e-12
+
+
+def test_a_tilt_correction_is_a_left_multiplied_horizontal_rotation():
+    """A wrong pitch estimate (0.05 rad) at rest: the fix's correction rotates the attitude about
+    a horizontal NED axis only (q <- r q, r about (cx, cy, heading error ~ 0)), towards level."""
+    from scipy.spatial.transform import Rotation
+    init = dict(LEVEL, euler_rad=(0.0, 0.0, 0.7))
+    est = _estimator(initial=dict(init, euler_rad=(0.0, 0.05, 0.7)))
+    accel = (0.0, 0.0, -G)                      # the truth is level: yaw 0.7 only
+    seen = 0
+    for k, fix in _fly_at_rest(est, 80, yaw=0.7):
+        q_before = est._q
+        est.update(k, (0.0, 0.0, 0.0), accel, fix, None)
+        if fix is None or seen == 0:
+            seen += fix is not None
+            continue
+        seen += 1
+
+        def rot(q):
+            return Rotation.from_quat([q[1], q[2], q[3], q[0]])
+        rv = (rot(est._q) * rot(q_before).inv()).as_rotvec()
+        assert abs(rv[2]) < 1e-12 and math.hypot(rv[0], rv[1]) > 1e-6, rv
+    assert seen >= 3
+    assert 0.0 < quaternion_to_euler(*est._q)[1] < 0.05        # pitched back towards level
