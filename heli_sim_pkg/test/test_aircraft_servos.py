@@ -161,3 +161,19 @@ def test_nan_demand_and_bad_specs_are_refused():
         ServoBank([None] * 4, LOWER, UPPER, (0.0,) * 4, 0.0)
     with pytest.raises(ValueError, match='expected 4'):
         ServoBank([None] * 3, LOWER, UPPER, (0.0,) * 4, DT)
+
+
+@pytest.mark.parametrize('which', ['specs', 'lower', 'upper', 'initial'])
+def test_a_bank_of_three_values_names_the_argument(which):
+    args = {'specs': [None] * 4, 'lower': list(LOWER), 'upper': list(UPPER),
+            'initial': [0.11, 0.0, 0.0, 0.15]}
+    args[which] = args[which][:3]
+    with pytest.raises(ValueError, match=rf'^ServoBank: {which}: expected 4 values .*got 3$'):
+        ServoBank(args['specs'], args['lower'], args['upper'], args['initial'], DT)
+
+
+def test_a_travel_of_zero_width_is_refused():
+    upper = list(UPPER)
+    upper[2] = LOWER[2]
+    with pytest.raises(ValueError, match=r'lower < upper'):
+        ServoBank([None] * 4, LOWER, upper, (0.11, 0.0, LOWER[2], 0.15), DT)
