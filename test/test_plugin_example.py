@@ -199,3 +199,39 @@ def test_pid_flies_the_graph_as_in_process_and_repeats_bit_for_bit(ros_env, tmp_
     for f in ('position_ned_m', 'euler_rad', 'command', 'setpoint'):
         assert np.array_equal(getattr(a, f), getattr(b, f)), f
     assert np.array_equal(a.telemetry['roll'], b.telemetry['roll'], equal_nan=True)
+
+
+@pytest.mark.parametrize('gain_set, base_set, training', [
+    ('track6r', 'hand', 'train/track_realistic.yaml'),
+    ('tracklag6r', 'track6r', 'train/track_lag_realistic.yaml')])
+def test_pids_shipped_studies_are_their_best_trials_on_their_base(gain_set, base_set, training):
+    """gains_<set>_pid.yaml is what its header says: the header's multipliers applied to the
+    base the training set names (pid's track6r file for tracklag6r: the recipe's own base,
+    docs/results.md "pid") give its gains exactly; the header states the training set, the stop
+    rule, that it was not converged, and why it was cut."""
+    import json
+
+    from feso_smc_controller_pkg.loops import gain_file, load_loops, read_gain_doc
+    from heli_sim_pkg.campaign.tuning import apply_multipliers, search_space
+    shipped = gain_file(gain_set, 'pid')
+    assert os.path.basename(shipped) == f'gains_{gain_set}_pid.yaml'
+    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(shipped)
+                  if line.startswith('# ') and ': ' in line)
+    assert header['controller'] == 'pid' and header['search_space_rule'] == 'per_axis'
+    assert training in header['training_set']
+    assert header['stop_rule'].startswith('best cost improved by < 1 % over the last third')
+    assert header['converged'].startswith('False')
+    assert os.path.basename(header['base_gains']) == f'gains_{base_set}_pid.yaml'
+    base = read_gain_doc(gain_file(base_set, 'pid'))
+    mult = json.loads(header['multipliers'])
+    space = search_space(base, 'pid', ('attitude', 'velocity', 'position'), per_axis=True)
+    assert sorted(space) == sorted(mult) and all(0.25 <= m <= 4.0 for m in mult.values())
+    want = apply_multipliers(base, {n: mult[n] for n in space}, 'pid', gain_set)
+    got = read_gain_doc(shipped)
+    for doc in (want, got):      # the label only (track6r's file kept the study's own)
+        for node in doc.values():
+            node['ros__parameters'].pop('gain_table')
+    assert got == want
+    load_loops(shipped, 'pid')
+    if gain_set == 'tracklag6r':
+        assert header['cut'].startswith('stopped by hand') and 'x16 of the hand set' in header['cut']
