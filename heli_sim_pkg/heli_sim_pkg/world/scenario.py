@@ -53,7 +53,7 @@ def known_gain_sets():
     """Gain-set names a scenario may name: the shipped built-in sets, those with an ``smc``
     file and a ``feso_smc`` file, ``config/gains_<name>_{smc,feso_smc}.yaml`` (e.g. table5,
     table6, tuned6), or an ``smc`` file and a file of another observer type (issue 22 C:
-    ``tracklag6r`` has smc, smc_bl, feso_smc_gyro and feso_smc_ro); and every set a
+    ``tracklag6r`` has smc, smc_bl, feso_smc_gyro, feso_smc_ro and pid); and every set a
     registered plugin type has a file of, ``gains_<name>_<type>.yaml`` in the type's
     ``gain_dirs`` or in feso_smc_controller_pkg's config/ (issue 25: ``hand`` of ``pid``,
     ``default`` of the example plugin; docs/plugins.md). A type without a file of the set is
