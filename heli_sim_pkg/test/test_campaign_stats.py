@@ -29,14 +29,22 @@ def _boot_by_hand(x, n_boot, seed, level):
 
 
 @pytest.mark.parametrize('n_boot, seed, level', [(2000, 20261215, 0.95), (101, 7, 0.9),
-                                                 (40, 3, 0.5)])
+                                                 (40, 3, 0.5), (5, 11, 0.5), (7, 1, 0.5),
+                                                 (13, 2, 0.5)])
 def test_bootstrap_interval_is_the_percentile_interval_of_the_resampled_medians(n_boot, seed,
                                                                                level):
     x = [0.3, 1.7, 0.9, 2.4, 1.1, 0.2, 5.0, 1.3]
     med, lo, hi = bootstrap_median_ci(x, n_boot=n_boot, seed=seed, level=level)
     assert med == pytest.approx((1.1 + 1.3) / 2, rel=1e-15)
     assert (lo, hi) == _boot_by_hand(x, n_boot, seed, level)
-    assert lo < med < hi and all(type(v) is float for v in (med, lo, hi))
+    assert all(type(v) is float for v in (med, lo, hi))
+    if n_boot >= 40:
+        assert lo < med < hi
+    # 31 distinct values: the few resampled medians differ, so the rank the interval's ends
+    # are read at shows (floor / ceil of the level's share of n_boot - 1)
+    y = [0.11 + 0.41 * i for i in range(31)]
+    assert bootstrap_median_ci(y, n_boot=n_boot, seed=seed, level=level)[1:] == _boot_by_hand(
+        y, n_boot, seed, level)
 
 
 def test_bootstrap_defaults_are_the_documented_ones():
