@@ -369,3 +369,37 @@ def test_a_tilt_correction_is_a_left_multiplied_horizontal_rotation():
         assert abs(rv[2]) < 1e-12 and math.hypot(rv[0], rv[1]) > 1e-6, rv
     assert seen >= 3
     assert 0.0 < quaternion_to_euler(*est._q)[1] < 0.05        # pitched back towards level
+
+
+@pytest.mark.parametrize('fc, fs', [(40.0, 200.0), (10.0, 1000.0), (90.0, 200.0)])
+def test_the_gyro_filter_is_scipys_second_order_butterworth(fc, fs):
+    from scipy import signal
+    from heli_sim_pkg.aircraft.estimator import _biquad_coefficients
+    b0, b1, b2, a1, a2 = _biquad_coefficients(fc, fs)
+    b, a = signal.butter(2, fc, fs=fs)
+    np.testing.assert_allclose([b0, b1, b2], b, rtol=1e-12)
+    np.testing.assert_allclose([1.0, a1, a2], a, rtol=1e-12, atol=1e-15)
+
+
+def test_a_heading_correction_turns_about_the_vertical_and_moves_the_yaw_rate_bias():
+    """A yaw estimate 0.05 rad short of the heading fixes, at rest and level: each correction is
+    a rotation about NED down only (towards the heading), and the z gyro bias estimate moves
+    against the error (b_dot = -k_I w_mes); roll and pitch stay level."""
+    from scipy.spatial.transform import Rotation
+    est = _estimator(initial=dict(LEVEL, euler_rad=(0.0, 0.0, 0.65)))
+
+    def rot(q):
+        return Rotation.from_quat([q[1], q[2], q[3], q[0]])
+    seen = 0
+    for k, fix in _fly_at_rest(est, 80, yaw=0.7):
+        q_before = est._q
+        e = est.update(k, (0.0, 0.0, 0.0), (0.0, 0.0, -G), fix, None)
+        if fix is None:
+            continue
+        seen += 1
+        rv = (rot(est._q) * rot(q_before).inv()).as_rotvec()
+        assert abs(rv[0]) < 1e-12 and abs(rv[1]) < 1e-12 and rv[2] > 1e-6, rv
+    assert seen >= 3
+    assert 0.65 < e['euler_rad'][2] < 0.7 and max(map(abs, e['euler_rad'][:2])) < 1e-12
+    bx, by, bz = est.gyro_bias_estimate
+    assert bz < 0.0 and abs(bx) < 1e-15 and abs(by) < 1e-15
