@@ -470,3 +470,43 @@ _ORIGINAL_SIGNALS = _bag_signals
 def _no_offsets():
     t, cmd, off = _ORIGINAL_SIGNALS()
     return t, cmd, {k: 0.0 * v for k, v in off.items()}
+
+
+# --- pinned (issue 24: survivors of the sampled mutation run of the analysis target)
+
+def test_the_default_limit_tolerance_is_a_share_of_the_travel_width_not_of_its_sum():
+    """Travel [0.1, 0.3]: the default tolerance is 1e-3 x 0.2 = 2e-4 rad (x (0.1 + 0.3) would be
+    4e-4): a sample 3e-4 inside the upper limit is not at the limit, one 1e-4 inside is."""
+    t = np.arange(4) * 0.01
+    u = np.array([0.2, 0.3 - 3e-4, 0.2, 0.2])
+    assert activity.channel_activity(t, u, 0.1, 0.3, None)['at_limit_fraction'] == 0.0
+    u[1] = 0.3 - 1e-4
+    assert activity.channel_activity(t, u, 0.1, 0.3, None)['at_limit_fraction'] == 0.25
+
+
+def test_without_a_rate_limit_the_rate_fraction_is_none():
+    t = np.arange(5) * 0.01
+    out = activity.channel_activity(t, np.array([0.0, 0.1, 0.0, 0.1, 0.0]), -1.0, 1.0, None)
+    assert out['at_rate_limit_fraction'] is None and out['tv_per_s'] == pytest.approx(10.0)
+
+
+def test_a_gap_in_a_run_that_does_not_start_at_zero_is_regridded_on_its_own_span():
+    """Non-uniform stamps from t = 5 s (a command missing from a bag): the grid covers 5 .. 5.09 s
+    at the median step, 10 samples, whatever the start time."""
+    t = 5.0 + np.array([0, 1, 2, 3, 5, 6, 7, 8, 9]) * 0.01
+    u = np.arange(len(t), dtype=float)
+    grid_u, fs = activity._uniform(t, u)
+    assert len(grid_u) == 10 and fs == pytest.approx(100.0)
+    np.testing.assert_allclose(grid_u, np.interp(5.0 + np.arange(10) * 0.01, t, u))
+
+
+def test_command_activity_errors_name_the_argument():
+    t = np.arange(5) * 0.01
+    cmd = np.zeros((5, 4))
+    lo, up = (-1.0,) * 4, (1.0,) * 4
+    with pytest.raises(ValueError, match=r'^t_s: expected a 1-D array, got shape \(5, 1\)$'):
+        activity.command_activity(t[:, None], cmd, lo, up, None)
+    with pytest.raises(ValueError, match=r'^rate_limit_rad_s: lat: must be > 0'):
+        activity.command_activity(t, cmd, lo, up, (1.0, 1.0, -1.0, 1.0))
+    with pytest.raises(ValueError, match=r'^rate_limit_rad_s: expected 4 values .* got 3$'):
+        activity.command_activity(t, cmd, lo, up, (1.0, 1.0, 1.0))
