@@ -21,6 +21,7 @@
 #   MUTATION_KEEP=1 scripts/mutation.sh plant     # keep the work dir (then `cd DIR && mutmut show NAME`)
 #   MUTATION_TIMEOUT_S=1800 scripts/mutation.sh core   # stop after 30 min: the score then says how
 #                                                      # many mutants were not checked
+#   MUTATION_TESTS="a/test_x.py b/test_y.py" scripts/mutation.sh stats   # other test files
 #   MUTATION_SAMPLE=150 scripts/mutation.sh aircraft   # check a seeded random sample of 150 mutants
 #                                                      # (MUTATION_SEED, default 0); the score is then
 #                                                      # that of the sample, and says so
@@ -94,6 +95,11 @@ run_target() {
     *) echo "mutation.sh: unknown target '$target' (plant, core, loop, analysis, stats, aircraft, all, verdict)" >&2
        return 2 ;;
   esac
+  # MUTATION_TESTS: other test files for the target (space-separated paths; e.g. an older
+  # version of a test file, for a before/after score on the same mutants)
+  if [ -n "${MUTATION_TESTS:-}" ]; then
+    read -r -a tests <<< "$MUTATION_TESTS"
+  fi
   # The plant's hot path is a numba kernel (heli_sim_pkg/plant/kernel.py): mutants run as Python
   # (the same source; compiling every mutant would take longer than the tests). mutmut does not
   # mutate decorated functions, hence the kernel is compiled by a call, not a decorator.
