@@ -5,6 +5,7 @@
     python scripts/ablate.py --draws 2 --quick     # a short check (the suite runs a smaller one)
     python scripts/ablate.py --out results/ablate --variants feso_smc/full feso_smc_ro
     python scripts/ablate.py --rotor-lag --gains track6r --draws 8   # issue 22 C: the slow rotor
+    python scripts/ablate.py --lag-model --gains tracklag6r --draws 8  # issue 22 D: input-lag model
 
 Every variant flies, in process, on the shipped code:
 
@@ -69,6 +70,8 @@ class Variant:
     axis_gains: tuple = ()        # ((loop, key, axes, factor), ...)
     note: str = ''
     flapping_lag_s: float = None  # the scenario's rotor lag overridden (None: the case's own)
+    input_lag_s: tuple = None     # velocity.input_lag_s (x, y, z), the reduced ESO's input-lag model
+    jerk_ff: bool = False         # velocity.jerk_feed_forward: the reference's jerk as ẍ_g
 
 
 def _v(name, ctype, **kw):
@@ -135,6 +138,43 @@ ROTOR_VARIANTS = [
 ]
 ROTOR_FAMILIES = (('fair_comparison_realistic_unseen', 'figure8_slow_rotor_all_axes'),
                   ('fair_comparison_realistic', 'figure8_variants'))
+# --lag-model (issue 22 D): structural fixes of the engineered outer loops against the rotor's
+# lag, on the gain set given (tracklag6r): the velocity loop's reduced ESO told the lag of its
+# command (velocity.input_lag_s, docs/control.md "Input-lag model": a design value, the same for
+# every draw), and for comparison the levers of --rotor-lag
+_LAG = 0.02 + 1.0 / 24.15871 + 0.05     # the design rule's value for tracklag6r (docs/control.md)
+LAG_VARIANTS = [
+    _v('smc', 'smc', note='reference'),
+    _v('feso_smc_ro', 'feso_smc_ro', note='as shipped'),
+    _v('feso_smc_ro/ulag-0.025', 'feso_smc_ro', input_lag_s=(0.025, 0.025, 0.0),
+       note='input-lag model 0.025 s (x, y)'),
+    _v('feso_smc_ro/ulag-0.05', 'feso_smc_ro', input_lag_s=(0.05, 0.05, 0.0),
+       note='input-lag model 0.05 s (x, y)'),
+    _v('feso_smc_ro/ulag-0.1', 'feso_smc_ro', input_lag_s=(0.1, 0.1, 0.0),
+       note='input-lag model 0.1 s (x, y)'),
+    _v('feso_smc_ro/ulag-rule', 'feso_smc_ro', input_lag_s=(_LAG, _LAG, 0.0),
+       note=f'input-lag model by the rule, {_LAG:.3f} s (x, y)'),
+    _v('feso_smc_ro/ulag-rule-z', 'feso_smc_ro', input_lag_s=(_LAG, _LAG, 0.05),
+       note='the rule (x, y) and 0.05 s (z)'),
+    _v('feso_smc_ro/ulag-rule/vel-L-x2', 'feso_smc_ro', input_lag_s=(_LAG, _LAG, 0.0),
+       axis_gains=(('velocity', ('beta3',), _ATT, 8.0),),
+       note='the rule and a twice faster velocity observer'),
+    _v('feso_smc_ro/vel-L-x2', 'feso_smc_ro', axis_gains=(('velocity', ('beta3',), _ATT, 8.0),),
+       note='velocity observer twice as fast'),
+    _v('feso_smc_ro/acc-raw', 'feso_smc_ro', acceleration_filter_s=0.0,
+       note='velocity loop: acceleration unfiltered'),
+    _v('smc/jerk-ff', 'smc', jerk_ff=True, note="velocity loop: the reference's jerk as feed-forward"),
+    _v('feso_smc_ro/jerk-ff', 'feso_smc_ro', jerk_ff=True,
+       note="velocity loop: the reference's jerk as feed-forward"),
+    _v('feso_smc_ro/jerk-ff/vel-L-x2', 'feso_smc_ro', jerk_ff=True,
+       axis_gains=(('velocity', ('beta3',), _ATT, 8.0),),
+       note='jerk feed-forward and a twice faster velocity observer'),
+    _v('feso_smc_ro/jerk-ff/ulag-rule', 'feso_smc_ro', jerk_ff=True, input_lag_s=(_LAG, _LAG, 0.0),
+       note='jerk feed-forward and the input-lag model'),
+]
+LAG_FAMILIES = (('fair_comparison_realistic', 'figure8_variants'),
+                ('fair_comparison_realistic', 'spraying_turbulence'),
+                ('fair_comparison_realistic_unseen', 'figure8_slow_rotor_all_axes'))
 FAMILY_LABEL['figure8_slow_rotor_all_axes'] = 'slow-rotor figure-8 draws (unseen)'
 QUICK = ('smc', 'feso_smc/full', 'feso_smc/reduced', 'feso_smc_gyro/full', 'feso_smc_ro',
          'feso_smc_ro/truth', 'feso_smc_ro/no-ff', 'feso_smc/full/fal-linear')
@@ -173,6 +213,10 @@ def edited_gains(variant, gains, out_dir, innovations=None):
         loops['velocity']['acceleration_filter_s'] = variant.acceleration_filter_s
     if not variant.feed_forward:
         loops['position']['feed_forward'] = False
+    if variant.input_lag_s is not None:
+        loops['velocity']['input_lag_s'] = [float(x) for x in variant.input_lag_s]
+    if variant.jerk_ff:
+        loops['velocity']['jerk_feed_forward'] = True
     for loop, keys, axes, factor in variant.axis_gains:
         for key in keys:
             loops[loop][key] = [v * factor if i in axes else v for i, v in enumerate(loops[loop][key])]
@@ -407,6 +451,10 @@ def main(argv=None):
                     help='instead of the structure table: why the reduced-order loops lose with a '
                          'slow rotor (the unseen slow-rotor figure-8 draws and the fair '
                          "comparison's figure-8 draws; variants ROTOR_VARIANTS; docs/results.md)")
+    ap.add_argument('--lag-model', action='store_true',
+                    help='instead: the velocity loop\'s input-lag model and the levers of '
+                         '--rotor-lag on the fair comparison\'s figure-8 and spraying draws and '
+                         'the unseen slow-rotor figure-8 (variants LAG_VARIANTS; issue 22 D)')
     ap.add_argument('--acceleration', action='store_true',
                     help='instead: the velocity loop\'s acceleration sources against the truth '
                          '(docs/control.md, "Observer order")')
@@ -418,9 +466,13 @@ def main(argv=None):
         ap.error(f'--draws: must be >= 0, got {args.draws}')
     if args.duration is not None and not args.duration > 0:
         ap.error(f'--duration: must be > 0, got {args.duration}')
-    table_variants = ROTOR_VARIANTS if args.rotor_lag else VARIANTS
+    if args.rotor_lag and args.lag_model:
+        ap.error('--rotor-lag and --lag-model: choose one table')
+    table_variants = (ROTOR_VARIANTS if args.rotor_lag else LAG_VARIANTS if args.lag_model
+                      else VARIANTS)
+    families = ROTOR_FAMILIES if args.rotor_lag else LAG_FAMILIES if args.lag_model else None
     names = {v.name for v in table_variants}
-    wanted = args.variants or (QUICK if args.quick and not args.rotor_lag
+    wanted = args.variants or (QUICK if args.quick and table_variants is VARIANTS
                                else [v.name for v in table_variants])
     unknown = [w for w in wanted if w not in names]
     if unknown:
@@ -429,7 +481,7 @@ def main(argv=None):
     variants = [v for v in table_variants if v.name in wanted or v.name == 'smc']
     os.makedirs(args.out, exist_ok=True)
     t0 = time.time()
-    case_list = cases(args.draws, args.duration, ROTOR_FAMILIES if args.rotor_lag else None)
+    case_list = cases(args.draws, args.duration, families)
     fams = [f for f in (FIG8,) + FAMILIES + tuple(f for _s, f in ROTOR_FAMILIES)
             if any(c[1] == f for c in case_list)]
     fams = list(dict.fromkeys(fams))
@@ -449,7 +501,8 @@ def main(argv=None):
     table = summarise(results, case_list)
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')
     n = {f: sum(c[1] == f for c in case_list) for f in fams}
-    header = (('Rotor-lag ablation' if args.rotor_lag else 'Outer-loop structure ablation')
+    header = (('Rotor-lag ablation' if args.rotor_lag else 'Input-lag model ablation'
+               if args.lag_model else 'Outer-loop structure ablation')
               + f', {stamp}, commit {_git_commit()}, gains '
               f'{args.gains}; cases: ' + ', '.join(f'{FAMILY_LABEL[f]} ({n[f]})' for f in fams)
               + (f'; runs cut to {args.duration:g} s' if args.duration else '')

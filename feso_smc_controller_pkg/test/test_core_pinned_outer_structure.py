@@ -285,3 +285,144 @@ def test_the_acceleration_filter_rule_gives_the_shipped_tau():
         1.0 / (10.0 * (32.8 * 0.01 ** -0.75) ** (1.0 / 3.0)), rel=1e-12)
     with pytest.raises(ValueError, match='^acceleration_filter_rule: needs velocity channels'):
         acceleration_filter_rule(loop_configs('optuna6r', 'smc')[1].velocity.channels)
+
+
+# The input-lag model of the velocity loop's reduced ESO (issue 22 D, docs/control.md "Input-lag
+# model"): the observer's b0·u passes through u_f' = (u − u_f)/τ_u before it predicts the rate.
+
+def _lagged_plant(b0, tau, d, us, T, n_sub=2000):
+    """The continuous channel ẋ2 = d + b0·u_f, u_f' = (u − u_f)/τ, u held over each period,
+    integrated here with RK4 sub-steps (not the kernel's closed form): x2 at each period's end."""
+    x2, uf, out = 0.0, 0.0, [0.0]
+    h = T / n_sub
+    for u in us:
+        for _ in range(n_sub):
+            def f(x, q):
+                return d + b0 * q, (u - q) / tau
+            k1 = f(x2, uf)
+            k2 = f(x2 + 0.5 * h * k1[0], uf + 0.5 * h * k1[1])
+            k3 = f(x2 + 0.5 * h * k2[0], uf + 0.5 * h * k2[1])
+            k4 = f(x2 + h * k3[0], uf + h * k3[1])
+            x2 += h / 6.0 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+            uf += h / 6.0 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+        out.append(x2)
+    return out
+
+
+def test_input_lag_model_first_step_hand_derived():
+    """u_f0 = 0, u = 1 held over T: the prediction uses ū = 1 − (τ/T)(1 − e^(−T/τ)) and the
+    state u_f = 1 − e^(−T/τ) (the closed forms of a first-order lag under a held input)."""
+    from feso_smc_controller_pkg.core.observer import ReducedESO
+    b0, beta3, T, tau = 2.0, 8.0, 0.01, 0.05          # L = 2 (zeta 1)
+    obs = ReducedESO(b0, beta3, 1.0, enabled=False)
+    obs.input_lag_s = tau
+    obs.update(0.0, 0.0, 0.0, T)                       # first update: records ẏ = 0
+    x3 = obs.update(0.0, 0.0, 1.0, T)                  # measured ẏ stays 0
+    ubar = 1.0 - (tau / T) * (1.0 - math.exp(-T / tau))
+    nu = T * b0 * ubar                                 # 0 + T·(0 + b0·ū) − 0
+    assert x3 == pytest.approx(-(1.0 - math.exp(-2.0 * T)) / T * nu, rel=1e-12)
+    assert obs.lagged_input == pytest.approx(1.0 - math.exp(-T / tau), rel=1e-12)
+    obs.reset()
+    assert obs.lagged_input == 0.0 and obs.input_lag_s == tau
+
+
+def test_input_lag_model_matches_a_lagged_plant_and_without_it_the_lag_is_disturbance():
+    """On a channel whose input really lags by τ (integrated here by RK4), the observer with the
+    model estimates the constant disturbance as it does on a lag-free channel,
+    x̂3_n = d·(1 − e^(−(n−1)LT)), whatever u does; without the model its x̂3 carries the lag."""
+    from feso_smc_controller_pkg.core.observer import ReducedESO
+    b0, beta3, T, tau, d = 7.2, 27.0, 0.01, 0.08, 0.4    # L = 3
+    us = [0.3 * math.sin(0.7 * k) + (0.2 if k > 20 else 0.0) for k in range(60)]
+    x2 = _lagged_plant(b0, tau, d, us, T)
+    with_model, without = (ReducedESO(b0, beta3, 1.0, enabled=False) for _ in range(2))
+    with_model.input_lag_s = tau
+    with_model.update(0.0, x2[0], 0.0, T)
+    without.update(0.0, x2[0], 0.0, T)
+    worst_with = worst_without = 0.0
+    for n, u in enumerate(us, start=1):
+        a = with_model.update(0.0, x2[n], u, T)
+        b = without.update(0.0, x2[n], u, T)
+        expect = d * (1.0 - math.exp(-n * 3.0 * T))
+        worst_with = max(worst_with, abs(a - expect))
+        worst_without = max(worst_without, abs(b - expect))
+    assert worst_with < 1e-9
+    assert worst_without > 0.1
+
+
+def test_input_lag_reaches_the_velocity_channels_only_and_zero_is_the_law_as_before():
+    seq = _states(30)
+    cfg0 = _config(tau=0.02)
+    lagged = PositionConfig(cfg0.position, cfg0.velocity, cfg0.collective_trim_rad,
+                            cfg0.collective_per_u, acceleration_filter_s=0.02,
+                            input_lag_s=(0.1, 0.0, 0.05))
+    explicit0 = PositionConfig(cfg0.position, cfg0.velocity, cfg0.collective_trim_rad,
+                               cfg0.collective_per_u, acceleration_filter_s=0.02,
+                               input_lag_s=(0.0, 0.0, 0.0))
+    a, b, c = (PositionVelocityController(x) for x in (cfg0, lagged, explicit0))
+    assert [ch.observer.input_lag_s for ch in b.velocity] == [0.1, 0.0, 0.05]
+    assert [ch.observer.input_lag_s for ch in b.position] == [0.0, 0.0, 0.0]
+    differ = False
+    for st, r in seq:
+        ra, rb, rc = a.step(st, r, DT), b.step(st, r, DT), c.step(st, r, DT)
+        assert ra == rc                                      # 0 = no model, bit for bit
+        assert ra.velocity_telemetry[1] == rb.velocity_telemetry[1]   # y: τ 0 in both
+        differ |= ra.velocity_telemetry[0] != rb.velocity_telemetry[0]
+    assert differ
+
+
+@pytest.mark.parametrize('value, reason', [
+    ([0.1, -0.1, 0.0], r'velocity\.input_lag_s\[1\]: must be >= 0, got -0\.1'),
+    ([0.1, 0.1], r'velocity\.input_lag_s: expected 3 values, got \[0\.1, 0\.1\]'),
+    ([0.1, 'slow', 0.0], r"velocity\.input_lag_s\[1\]: expected a number, got 'slow'"),
+])
+def test_a_bad_input_lag_names_the_file_and_the_field(tmp_path, value, reason):
+    path = _edited(tmp_path, 'optuna6r', 'feso_smc_ro', 'position_controller', 'velocity',
+                   'input_lag_s', value)
+    with pytest.raises(ValueError, match=rf'^{path} \(position_controller\): {reason}$'):
+        load_loops(path, 'feso_smc_ro')
+
+
+def test_an_input_lag_on_a_full_order_velocity_loop_is_refused(tmp_path):
+    path = _edited(tmp_path, 'optuna6r', 'feso_smc', 'position_controller', 'velocity',
+                   'input_lag_s', [0.1, 0.1, 0.0])
+    with pytest.raises(ValueError, match=rf'^{path} \(position_controller\): velocity\.input_lag_s: '
+                                         r'models the input of the reduced-order ESO; needs '
+                                         r"velocity\.observer_order reduced, got 'full'"):
+        load_loops(path, 'feso_smc')
+
+
+def test_jerk_feed_forward_adds_the_reference_jerk_over_b0_to_the_velocity_channels():
+    """velocity.jerk_feed_forward (docs/control.md "Jerk feed-forward"): the velocity channels'
+    ẍ_g is the backward difference of the reference acceleration (z up), so with the SMC law
+    (no observer: the state does not depend on u) and literal output modes the velocity
+    outputs differ by exactly j/b0, j = (a_ref,k − a_ref,k−1)/T; the position loop is untouched."""
+    wide = dict(u_min=[-1e3] * 3, u_max=[1e3] * 3, d_lower=[-0.1, -0.2, -0.3],
+                d_upper=[0.2, 0.3, 0.5])
+    pos, vel = dict(POS, **wide), dict(VEL, **wide)
+    for d in (pos, vel):
+        for k in ('beta1', 'beta2', 'beta3', 'zeta'):
+            d.pop(k)
+    cfgs = [PositionConfig(_loop('position', 'smc', None, pos), _loop('velocity', 'smc', None, vel),
+                           collective_trim_rad=0.12, collective_per_u=0.4, jerk_feed_forward=on)
+            for on in (False, True)]
+    off, on = (PositionVelocityController(c) for c in cfgs)
+    a_prev = None
+    for j, (st, _r) in enumerate(_states(12)):
+        t = j * DT
+        a = (0.5 * math.sin(2.0 * t), -0.3 * t * t, 0.2 * math.cos(3.0 * t))     # NED
+        r = Reference((1.2, -1.8, -10.5), (0.1, 0.0, -0.05), a, 0.4, 0.0)
+        ro, rn = off.step(st, r, DT), on.step(st, r, DT)
+        assert ro.position_telemetry == rn.position_telemetry
+        for i in range(3):
+            jerk = 0.0 if a_prev is None else (a[i] - a_prev[i]) / DT * (-1.0 if i == 2 else 1.0)
+            du = rn.velocity_telemetry[i].u - ro.velocity_telemetry[i].u
+            assert du == pytest.approx(jerk / VEL['b0'][i], rel=1e-9, abs=1e-12)
+        a_prev = a
+
+
+def test_a_bad_jerk_feed_forward_names_the_file_and_the_field(tmp_path):
+    path = _edited(tmp_path, 'optuna6r', 'feso_smc_ro', 'position_controller', 'velocity',
+                   'jerk_feed_forward', 'yes')
+    with pytest.raises(ValueError, match=rf'^{path} \(position_controller\): velocity\.'
+                                         r"jerk_feed_forward: must be true or false, got 'yes'$"):
+        load_loops(path, 'feso_smc_ro')

@@ -287,6 +287,11 @@ class PositionVelocityController:
         Q[K.Q_COL_TRIM] = config.collective_trim_rad
         Q[K.Q_ACC_TAU] = config.acceleration_filter_s
         Q[K.Q_NO_FF] = 0.0 if config.feed_forward else 1.0
+        Q[K.Q_JERK_FF] = 1.0 if config.jerk_feed_forward else 0.0
+        # the velocity loop's reduced ESO models the lag of its command (velocity.input_lag_s)
+        for i, ch in enumerate(self.velocity):
+            if ch.gyro:
+                ch.observer.input_lag_s = config.input_lag_s[i]
         self._QS = np.zeros(K.N_POS_STATE)
         sp = AttitudeSetpoint(collective_rad=config.collective_trim_rad)
         self._last = PositionResult(sp, (0.0, 0.0, 0.0), (0.0, 0.0),

@@ -401,6 +401,17 @@ class PositionConfig:
     feed_forward : bool
         Key ``position.feed_forward``: True (default) gives the position channels the
         reference's velocity and acceleration (ẋ_g, ẍ_g); False gives them 0 (an ablation).
+    input_lag_s : tuple of 3 float
+        Key ``velocity.input_lag_s`` (x, y, z; s, >= 0): the design time constant of the
+        response to the velocity loop's command (the tilt through the attitude loop and the
+        rotor; the collective), modelled in the velocity loop's reduced ESO: its b0·u passes
+        through a first-order lag of this time constant (the lagged-input ESO, docs/control.md
+        "Input-lag model"). 0 (default) = no model, the law as before. A value > 0 needs
+        ``velocity.observer_order: reduced``.
+    jerk_feed_forward : bool
+        Key ``velocity.jerk_feed_forward``: True gives the velocity channels the reference's
+        jerk as ẍ_g (the backward difference of the reference acceleration over the outer
+        period; docs/control.md "Jerk feed-forward"); False (default) gives them 0, as before.
     """
 
     position: LoopGains
@@ -413,8 +424,23 @@ class PositionConfig:
     velocity_command_limit: tuple = (0.35, 0.35, 0.2)
     acceleration_filter_s: float = 0.0
     feed_forward: bool = True
+    input_lag_s: tuple = (0.0, 0.0, 0.0)
+    jerk_feed_forward: bool = False
 
     def __post_init__(self):
+        if not isinstance(self.jerk_feed_forward, bool):
+            raise ValueError(f'velocity.jerk_feed_forward: must be true or false, got '
+                             f'{self.jerk_feed_forward!r}')
+        v = self.input_lag_s
+        if not isinstance(v, (list, tuple)) or len(v) != 3:
+            raise ValueError(f'velocity.input_lag_s: expected 3 values, got {v!r}')
+        lag = tuple(_num(f'velocity.input_lag_s[{i}]', x, nonneg=True) for i, x in enumerate(v))
+        if any(x > 0.0 for x in lag) and not self.velocity.reduced:
+            raise ValueError(f'velocity.input_lag_s: models the input of the reduced-order ESO; '
+                             f'needs velocity.observer_order reduced, got '
+                             f'{self.velocity.observer_order!r} (controller_type '
+                             f'{self.velocity.controller_type}), values {list(lag)!r}')
+        object.__setattr__(self, 'input_lag_s', lag)
         if not isinstance(self.feed_forward, bool):
             raise ValueError(f'position.feed_forward: must be true or false, got '
                              f'{self.feed_forward!r}')
@@ -606,6 +632,10 @@ def config_from_params(params, node_name, controller_type=None, where='params'):
             opts['acceleration_filter_s'] = params['velocity.acceleration_filter_s']
         if 'position.feed_forward' in params:
             opts['feed_forward'] = params['position.feed_forward']
+        if 'velocity.input_lag_s' in params:
+            opts['input_lag_s'] = params['velocity.input_lag_s']
+        if 'velocity.jerk_feed_forward' in params:
+            opts['jerk_feed_forward'] = params['velocity.jerk_feed_forward']
         try:
             return PositionConfig(
                 loop_from_params(params, 'position', ctype, where),

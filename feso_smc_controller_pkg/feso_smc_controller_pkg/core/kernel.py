@@ -55,15 +55,20 @@ METHOD_WEIGHTED, METHOD_CENTROID = range(2)
  P_ZETA, P_LIN1, P_LIN2, P_A1, P_A2, P_HMAX,
  P_BN1, P_BN2, P_BN3, P_LO1, P_HI1, P_LO2, P_HI2, P_LO3, P_HI3,
  P_ESC, P_DESC, P_DS1, P_DS2, P_DS3, P_ERROR, P_ENABLED, P_METHOD,
- P_L3B, P_RESC, P_RDESC) = range(37)
-N_PARAMS = 37
+ P_L3B, P_RESC, P_RDESC, P_ULAG) = range(38)
+N_PARAMS = 38
+# P_ULAG: the reduced ESO's input-lag model (s, >= 0; 0 = none, the law as before): the observer's
+# b0·u passes through a first-order lag of this design time constant (the "lagged-input ESO",
+# docs/control.md "Input-lag model"); set for the velocity loop by velocity.input_lag_s
 
 # Layout of a channel's state row S (float64; flags are 0.0 / 1.0) ------------------------------
 (S_U, S_LAST, S_HAS_LAST,
  S_X1, S_X2, S_X3, S_B1, S_B2, S_B3, S_INIT, S_EPREV, S_HAS_EPREV,
  S_X2PREV, S_HAS_X2PREV, S_INNOV,
- S_T_X1, S_T_X2, S_T_X3, S_T_B1, S_T_B2, S_T_B3, S_T_S, S_T_U, S_T_BAD, S_FAULTS) = range(25)
-N_STATE = 25
+ S_T_X1, S_T_X2, S_T_X3, S_T_B1, S_T_B2, S_T_B3, S_T_S, S_T_U, S_T_BAD, S_FAULTS,
+ S_UF) = range(26)
+N_STATE = 26
+# S_UF: the lagged input u_f of the reduced ESO's input-lag model (P_ULAG > 0)
 # S_T_X1 .. S_T_U: the telemetry row (x̂1, x̂2, x̂3, β1, β2, β3, s, u); S_T_BAD the bad-input
 # mask of the last step (0: healthy)
 
@@ -75,8 +80,10 @@ N_ATT_STATE = 6
 
 # Position/velocity loops: parameters Q and state QS -------------------------------------------
 (Q_POS_RATE_MODE, Q_VEL_RATE_MODE, Q_PLIM0, Q_PLIM1, Q_PLIM2, Q_VLIM0, Q_VLIM1, Q_VLIM2,
- Q_KK0, Q_KK1, Q_COL_PER_U, Q_COL_TRIM, Q_ACC_TAU, Q_NO_FF) = range(14)
-N_POS_PARAMS = 14
+ Q_KK0, Q_KK1, Q_COL_PER_U, Q_COL_TRIM, Q_ACC_TAU, Q_NO_FF, Q_JERK_FF) = range(15)
+N_POS_PARAMS = 15
+# Q_JERK_FF: 1 = the velocity channels get the reference's jerk as ẍ_g (the backward difference of
+# the reference acceleration over the outer period; velocity.jerk_feed_forward); 0 (default) = 0
 # Q_ACC_TAU: time constant (s) of the first-order filter on the velocity loop's measured
 # acceleration (the backward difference of the velocity); 0 = the raw difference (the paper's ẏ).
 # Q_NO_FF: 1 = the position channels get no feed-forward (ẋ_g = ẍ_g = 0: the ablation's
@@ -85,8 +92,8 @@ N_POS_PARAMS = 14
  QS_COL_OFFSET,
  QS_ROLL, QS_PITCH, QS_ROLL_RATE, QS_PITCH_RATE, QS_COLLECTIVE,
  QS_OUT_VCMD0, QS_OUT_VCMD1, QS_OUT_VCMD2, QS_OUT_TILT0, QS_OUT_TILT1,
- QS_ACC0, QS_ACC1, QS_ACC2) = range(23)
-N_POS_STATE = 23
+ QS_ACC0, QS_ACC1, QS_ACC2, QS_AREF0, QS_AREF1, QS_AREF2, QS_HAS_AREF) = range(27)
+N_POS_STATE = 27
 
 # Bits of channel_step's bad-input mask, in the order the fault message names them
 BAD_NAMES = ('x_g', 'xd_g', 'xdd_g', 'y', 'dt', 'ydot')
@@ -310,6 +317,7 @@ def _reduced_reset(P, S, ydot, have_ydot):
     S[S_EPREV] = 0.0
     S[S_HAS_EPREV] = 0.0
     S[S_INIT] = 1.0 if have_ydot else 0.0
+    S[S_UF] = 0.0
 
 
 def _reduced_bandwidth(P, beta3):
@@ -323,7 +331,16 @@ def _reduced_update(P, S, cells, y, ydot, u, dt, x_g):
         reduced_reset(P, S, ydot, True)
         nu = 0.0
     else:
-        nu = S[S_X2PREV] + dt * (S[S_X3] + P[P_B0] * u) - ydot
+        u_in = u
+        tau = P[P_ULAG]
+        if tau > 0.0:
+            # input-lag model: u_f' = (u − u_f)/τ, u held over dt; the prediction takes the mean
+            # of u_f over the period, ū = u + (u_f0 − u)·(τ/dt)·(1 − e^(−dt/τ)) (exact)
+            decay = math.exp(-dt / tau)
+            uf0 = S[S_UF]
+            u_in = u + (uf0 - u) * (tau / dt) * (1.0 - decay)
+            S[S_UF] = u + (uf0 - u) * decay
+        nu = S[S_X2PREV] + dt * (S[S_X3] + P[P_B0] * u_in) - ydot
     S[S_INNOV] = nu
     if P[P_ENABLED] != 0.0:
         err = P[P_ERROR]
@@ -537,6 +554,15 @@ def _position_step(P, S, C, Q, QS, pn, pe, pd, vn, ve, vd, phi, theta, psi, rpn,
     QS[QS_VPREV1] = v[1]
     QS[QS_VPREV2] = v[2]
     QS[QS_HAS_VPREV] = 1.0
+    jerk = (0.0, 0.0, 0.0)
+    if Q[Q_JERK_FF] != 0.0:
+        if QS[QS_HAS_AREF] != 0.0:
+            jerk = ((ar[0] - QS[QS_AREF0]) / dt, (ar[1] - QS[QS_AREF1]) / dt,
+                    (ar[2] - QS[QS_AREF2]) / dt)
+        QS[QS_AREF0] = ar[0]
+        QS[QS_AREF1] = ar[1]
+        QS[QS_AREF2] = ar[2]
+        QS[QS_HAS_AREF] = 1.0
     v_cmd = np.empty(3)
     vd_cmd = np.empty(3)
     for i in range(3):
@@ -556,7 +582,7 @@ def _position_step(P, S, C, Q, QS, pn, pe, pd, vn, ve, vd, phi, theta, psi, rpn,
             v_cmd[i] = u
             vd_cmd[i] = ar[i]      # paper reading: a_ref as ẋ_g (true dv_cmd/dt unknown)
     for i in range(3):
-        channel_step(P[3 + i], S[3 + i], C[3 + i], v_cmd[i], vd_cmd[i], 0.0, v[i], acc[i], dt)
+        channel_step(P[3 + i], S[3 + i], C[3 + i], v_cmd[i], vd_cmd[i], jerk[i], v[i], acc[i], dt)
     uv0 = S[3, S_U]
     uv1 = S[4, S_U]
     uv2 = S[5, S_U]

@@ -471,6 +471,22 @@ class ReducedESO:
                      doc='The current (tuned) β3.')
     initialised = property(lambda self: bool(self._s[K.S_INIT]),
                            doc='False until the first update (or a reset with ẏ).')
+
+    @property
+    def input_lag_s(self):
+        """τ_u (s) of the input-lag model (0 = none): the prediction's b0·u is b0·ū_f, with
+        u_f' = (u − u_f)/τ_u and ū_f its mean over the period (docs/control.md, "Input-lag model")."""
+        return float(self._p[K.P_ULAG])
+
+    @input_lag_s.setter
+    def input_lag_s(self, v):
+        v = float(v)
+        if not (math.isfinite(v) and v >= 0.0):
+            raise ValueError(f'ReducedESO: input_lag_s must be finite and >= 0, got {v!r}')
+        self._p[K.P_ULAG] = v
+
+    lagged_input = property(lambda self: float(self._s[K.S_UF]),
+                            doc='u_f, the modelled (lagged) input of the input-lag model.')
     _x2_prev = _optional_slot(K.S_X2PREV, K.S_HAS_X2PREV,
                               'ẏ of the previous update (None before the first).')
     _e_prev = _optional_slot(K.S_EPREV, K.S_HAS_EPREV,
