@@ -199,9 +199,11 @@ def test_the_engineered_outer_loops_fly_the_realistic_figure8_over_dds_as_in_pro
 
 
 def test_the_structure_fields_reach_the_controller_nodes(ros_env, tmp_path):
-    """observer_order (string), acceleration_filter_s (float) and feed_forward (bool) of a gain
-    file become the nodes' parameters and act there as in process: feso_smc with a reduced
-    velocity loop on the filtered acceleration, a full position loop without feed-forward,
+    """observer_order (string), acceleration_filter_s (float), feed_forward (bool),
+    input_lag_s (float list) and jerk_feed_forward (bool, issue 22 D) of a gain file become the
+    nodes' parameters and act there as in process: feso_smc with a reduced velocity loop on the
+    filtered acceleration, its input-lag model and the jerk feed-forward, a full position loop
+    without feed-forward,
     through the graph, equals the in-process run command for command and in the position loop's
     telemetry (vx: reduced, β1 = 0, x̂2 = the filtered acceleration; x: full, β1 > 0)."""
     from interfaces_pkg.msg import ObserverState
@@ -214,6 +216,9 @@ def test_the_structure_fields_reach_the_controller_nodes(ros_env, tmp_path):
     pc = doc['position_controller']['ros__parameters']
     pc['position'].update(observer_order='full', feed_forward=False)
     pc['velocity'].update(observer_order='reduced', acceleration_filter_s=0.05)
+    plain = tmp_path / 'gains_plain_feso_smc.yaml'
+    plain.write_text(yaml.safe_dump(doc))
+    pc['velocity'].update(input_lag_s=[0.1, 0.08, 0.0], jerk_feed_forward=True)
     gains = tmp_path / 'gains_mixed_feso_smc.yaml'
     gains.write_text(yaml.safe_dump(doc))
     scenario = realistic_scenario(tmp_path, 'realistic_mixed', duration_s=1.0)
@@ -229,6 +234,9 @@ def test_the_structure_fields_reach_the_controller_nodes(ros_env, tmp_path):
             for m in graph['/heli/rotor_cmd']]
     assert len(cmds) == len(result.t_s) == 201
     assert cmds == [tuple(c) for c in result.command], 'the graph commanded otherwise'
+    sdoc['gains'] = str(plain)          # the two issue-22-D fields act (in process, same draw)
+    scenario.write_text(yaml.safe_dump(sdoc))
+    assert run_scenario(str(scenario), 'feso_smc').command.tolist() != result.command.tolist()
     with AnyReader([tmp_path / 'g' / 'bag'], default_typestore=make_typestore()) as reader:
         obs = [deserialize_message(bytes(raw), ObserverState)
                for conn, _t, raw in reader.messages() if conn.topic == '/heli/observer/position']
