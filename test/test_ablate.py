@@ -80,3 +80,34 @@ def test_ablate_rotor_lag_table_flies_the_slow_rotor_draws_with_its_edits(ros_en
     assert [b / a for a, b in zip(vel('feso_smc_ro')['beta3'], vel('feso_smc_ro/vel-L-x2')['beta3'])] \
         == [8.0] * 3
     assert vel('feso_smc_ro/vel-L-x2')['c'] == vel('feso_smc_ro')['c']
+
+
+def test_ablate_lag_model_table_flies_its_edits(ros_env, tmp_path):
+    """--lag-model (issue 22 D): the fair comparison's figure-8 and spraying draws and the unseen
+    slow-rotor draws; the input-lag and jerk-feed-forward variants fly files that carry exactly
+    their field (and differ in flight from the shipped file), the rest of the file unchanged."""
+    out = tmp_path / 'lm'
+    proc = subprocess.run([sys.executable, str(SCRIPT), '--lag-model', '--gains', 'tracklag6r',
+                           '--draws', '1', '--duration', '3', '--variants', 'feso_smc_ro',
+                           'feso_smc_ro/ulag-0.05', 'feso_smc_ro/jerk-ff', '--out', str(out)],
+                          env=ros_env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    doc = json.loads((out / 'ablation.json').read_text())
+    assert doc['header'].startswith('Input-lag model ablation')
+    assert doc['cases'] == ['figure8_variants/r000', 'spraying_turbulence/r000',
+                            'figure8_slow_rotor_all_axes/r000']
+    files = {k: yaml.safe_load(v) for k, v in doc['gain_files'].items()}
+    vel = lambda n: files[n]['position_controller']['ros__parameters']['velocity']  # noqa: E731
+    assert 'input_lag_s' not in vel('feso_smc_ro') and 'jerk_feed_forward' not in vel('feso_smc_ro')
+    assert vel('feso_smc_ro/ulag-0.05').pop('input_lag_s') == [0.05, 0.05, 0.0]
+    assert vel('feso_smc_ro/jerk-ff').pop('jerk_feed_forward') is True
+    assert vel('feso_smc_ro/ulag-0.05') == vel('feso_smc_ro/jerk-ff') == vel('feso_smc_ro')
+    res = doc['results']
+    assert res['feso_smc_ro/jerk-ff']['figure8_variants/r000'] != res['feso_smc_ro']['figure8_variants/r000']
+    assert res['feso_smc_ro/ulag-0.05'] != res['feso_smc_ro']
+
+
+def test_ablate_refuses_two_tables(ros_env, tmp_path):
+    proc = subprocess.run([sys.executable, str(SCRIPT), '--lag-model', '--rotor-lag', '--out',
+                           str(tmp_path)], env=ros_env, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and '--rotor-lag and --lag-model: choose one table' in proc.stderr
