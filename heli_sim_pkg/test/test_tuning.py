@@ -467,3 +467,36 @@ def test_tracklag6r_is_a_known_set_and_a_type_without_its_file_is_refused():
     for ctype in ('eso_smc', 'feso_smc'):
         with pytest.raises(ValueError, match=f'no gain file for .tracklag6r. / .{ctype}.'):
             gain_file('tracklag6r', ctype)
+
+
+@pytest.mark.parametrize('ctype', ['smc', 'feso_smc_ro'])
+def test_shipped_tracklag7r_is_its_study_best_trial_on_tracklag6rj(ctype):
+    """gains_tracklag7r_<type>.yaml (issue 22 D) is what its header says: the header's
+    multipliers applied to the type's tracklag6rj file (the tracklag6r file, feso_smc_ro's with
+    velocity.jerk_feed_forward on) give its gains exactly; the header names the training set and
+    a stop rule met at its 400-trial minimum."""
+    import json
+    base = read_gain_doc(gain_file('tracklag6rj', ctype))
+    old = read_gain_doc(gain_file('tracklag6r', ctype))
+    vel = lambda d: d['position_controller']['ros__parameters']['velocity']  # noqa: E731
+    assert vel(base).pop('jerk_feed_forward', False) is (ctype == 'feso_smc_ro')
+    for node in ('attitude_controller', 'position_controller'):
+        base[node]['ros__parameters']['gain_table'] = 'tracklag6r'
+    assert base == old
+    shipped = gain_file('tracklag7r', ctype)
+    assert os.path.basename(shipped) == f'gains_tracklag7r_{ctype}.yaml'
+    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(shipped)
+                  if line.startswith('# ') and ': ' in line)
+    assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis'
+    assert 'train/track_lag_jerk_realistic.yaml' in header['training_set']
+    assert header['trials_done'] == '400' and header['converged'].startswith('True')
+    mult = json.loads(header['multipliers'])
+    groups = [g for g, _ in GROUPS]
+    loops = ['attitude', 'velocity', 'position']
+    order = sorted(mult, key=lambda n: (loops.index(n.split('.')[0]),
+                                        groups.index(n.split('.')[1]), n))
+    want = apply_multipliers(read_gain_doc(gain_file('tracklag6rj', ctype)),
+                             {n: mult[n] for n in order}, ctype, 'tracklag7r')
+    assert read_gain_doc(shipped) == want
+    assert (vel(read_gain_doc(shipped)).get('jerk_feed_forward') is True) == (ctype == 'feso_smc_ro')
+    load_loops(shipped, ctype)
