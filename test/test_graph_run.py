@@ -294,10 +294,6 @@ def test_bad_scenario_is_refused_before_any_node_starts(ros_env, tmp_path):
                                   run_id='a;b'))
     assert code == 2 and "--run-id 'a;b': must be 1-64 characters" in text, text
     assert not (tmp_path / 'never').exists(), 'something was started or written'
-    code, text = finish(start_run(ros_env, scenario_file(tmp_path, 1.0, 'graph_ok'), tmp_path / 'never',
-                                  extra=('--compose', '--mode', 'realtime')))
-    assert code == 2 and '--compose is for lockstep runs' in text, text
-    assert not (tmp_path / 'never').exists(), 'something was started or written'
     # start_graph.sh refuses it too, in its own name
     start = start_graph(ros_env, '--scenario', str(bad), '--out', str(tmp_path / 'never'))
     assert start.returncode == 2, start.stdout + start.stderr
@@ -353,13 +349,15 @@ def _may_use_fifo():
     return subprocess.run([sys.executable, '-c', code], capture_output=True).returncode == 0
 
 
+@pytest.mark.parametrize('layout', ['composed', 'separate'])
 def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env, tmp_path,
-                                                                         short_scenario):
-    """run_experiment.sh --mode realtime: every node gets its realtime priority (SCHED_FIFO
+                                                                         short_scenario, layout):
+    """run_experiment.sh --mode realtime: every process gets its realtime priority (SCHED_FIFO
     where the system allows it: the simulator, then the attitude loop, the position loop, the
     reference and disturbance streams; else the same order as nice values), the processes really
     run at it, and the run flies to its end; a bad HELI_REALTIME_PRIORITY is refused before any
-    node starts.
+    node starts. Composed (the default): the flight computer at the attitude loop's level, the
+    environment at the streams'; ``--separate``: every node at its own level.
 
     The clock starts only once the loop is closed: the simulator holds state 0 (sent again)
     until its first command came, so the first recorded command answers state 0 and the 0.3-s
@@ -369,19 +367,29 @@ def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env
     from rclpy.serialization import deserialize_message
     from interfaces_pkg.msg import RotorCommand
     from std_msgs.msg import String
-    from heli_sim_pkg.run.experiment import REALTIME_FIFO, process_priority
+    from heli_sim_pkg.run.experiment import COMPOSED, REALTIME_FIFO, process_priority
     out = tmp_path / 'rt'
-    proc = start_run(ros_env, short_scenario, out, extra=('--mode', 'realtime'))
+    if layout == 'composed':
+        want = {'heli_sim': 70, 'flight_computer': 60, 'environment': 40}
+        label = {g: f'{g} ({", ".join(COMPOSED[g])})' for g in COMPOSED}
+        names = {g: ','.join(COMPOSED[g]) for g in COMPOSED}    # composed's argument
+        assert COMPOSED['flight_computer'][0] == 'attitude_controller'   # served first
+    else:
+        want, label, names = dict(REALTIME_FIFO), {}, {}
+    extra = ('--mode', 'realtime') + (('--separate',) if layout == 'separate' else ())
+    proc = start_run(ros_env, short_scenario, out, extra=extra)
     seen = {}
     deadline = time.monotonic() + RUN_TIMEOUT_S
-    while proc.poll() is None and time.monotonic() < deadline and len(seen) < 5:
-        for line in graph_processes(out):             # read each node's policy while it runs
+    while proc.poll() is None and time.monotonic() < deadline and len(seen) < len(want):
+        for line in graph_processes(out):             # read each process's policy while it runs
             pid, cmd = line.split(': ', 1)
-            for node in REALTIME_FIFO:
-                if f'node.sh {node} ' in cmd or any(w.endswith(f'/{node}') for w in cmd.split(' ')):
+            words = cmd.split(' ')
+            for name in want:
+                if (names[name] in words if name in names else
+                        f'node.sh {name} ' in cmd or any(w.endswith(f'/{name}') for w in words)):
                     got = process_priority(int(pid))
                     if got is not None:
-                        seen[node] = got
+                        seen[name] = got
         time.sleep(0.1)
     code, text = finish(proc)
     assert code == 0 and 'finished 1.00 s of sim time' in text, text + run_logs(proc)
@@ -395,9 +403,9 @@ def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env
     assert final['startup_hold_s'] > 0 and final['startup_resends'] >= 1, final
     line = next(ln for ln in text.splitlines() if 'realtime priorities:' in ln)
     if _may_use_fifo():
-        for node, level in REALTIME_FIFO.items():
-            assert f'{node} SCHED_FIFO {level}' in line, line
-            assert seen.get(node) == f'SCHED_FIFO {level}', (node, seen)
+        for name, level in want.items():
+            assert f'{label.get(name, name)} SCHED_FIFO {level}' in line, line
+            assert seen.get(name) == f'SCHED_FIFO {level}', (name, seen)
         assert 'less than the asked' not in text
     else:
         assert 'less than the asked realtime priority' in text, text

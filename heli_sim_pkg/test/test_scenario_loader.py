@@ -192,18 +192,24 @@ def test_run_ids_and_parameter_files_never_hand_rcl_a_number_for_a_string(tmp_pa
     assert yaml.safe_load(text)['trajectory']['ros__parameters']['run_id'] == '510876e5'
 
 
-def test_graph_layout_composed_in_lockstep_by_default_a_process_per_node_in_realtime(tmp_path):
-    """Lockstep runs composed unless --separate; realtime always a process per node (its FIFO
-    tiers), so --compose with realtime is refused before anything is written."""
-    from heli_sim_pkg.run.experiment import COMPOSED, NODES, prepare_graph
+def test_graph_layout_composed_by_default_in_both_modes_separate_on_request(tmp_path):
+    """Both modes run composed unless --separate (realtime too since issue 29: each composed
+    process at the highest realtime level of its nodes, the attitude loop served first)."""
+    from heli_sim_pkg.run.experiment import (COMPOSED, NODES, REALTIME_FIFO, REALTIME_NICE,
+                                             group_priority, prepare_graph)
     sc = load_scenario('paper_attitude_gust')
     assert prepare_graph(sc, 'smc', 'lockstep', tmp_path / 'a').compose is True
     assert prepare_graph(sc, 'smc', 'lockstep', tmp_path / 'b', compose=False).compose is False
-    assert prepare_graph(sc, 'smc', 'realtime', tmp_path / 'c').compose is False
+    assert prepare_graph(sc, 'smc', 'realtime', tmp_path / 'c').compose is True
     assert prepare_graph(sc, 'smc', 'realtime', tmp_path / 'd', compose=False).compose is False
-    with pytest.raises(ValueError, match='--compose is for lockstep runs'):
-        prepare_graph(sc, 'smc', 'realtime', tmp_path / 'e', compose=True)
-    assert not (tmp_path / 'e').exists()
+    assert prepare_graph(sc, 'smc', 'realtime', tmp_path / 'e', compose=True).compose is True
+    # a composed process's level is its highest node's; a node's own is unchanged
+    assert [group_priority(g, REALTIME_FIFO) for g in ('heli_sim', 'flight_computer', 'environment')] \
+        == [70, 60, 40]
+    assert group_priority('flight_computer', REALTIME_NICE) == -15
+    assert group_priority('environment', REALTIME_NICE) == -5
+    assert group_priority('position_controller', REALTIME_FIFO) == 50
+    assert COMPOSED['flight_computer'][0] == 'attitude_controller'
     # the composed processes hold every answering node once
     assert sorted(n for group in COMPOSED.values() for n in group) == sorted(
         n for n in NODES if n not in ('heli_sim', 'recorder'))

@@ -3,12 +3,16 @@
 
     scripts/bench/bench_realtime_cpu.py [--scenario tuned_figure8] [--controller feso_smc]
                                   [--duration 20] [--cases idle busy] [--no-record]
+                                  [--layouts composed separate] [--pairs 1]
                                   [--py-spy PATH] [--out DIR]
 
 Runs the real node graph in realtime (``experiment.prepare_graph`` / ``start_all``: the layout,
 priorities and environment of ``run_experiment.sh --mode realtime``, recorded unless
 ``--no-record``) for ``--duration`` s of sim time per case: ``idle`` as the machine is, ``busy``
-beside a ``while True: pass`` process at the default priority (one core kept busy).
+beside a ``while True: pass`` process at the default priority (one core kept busy). Each case
+runs once per ``--layouts`` entry, interleaved (``composed``: the default, the answering nodes in
+two processes; ``separate``: a process per node, ``--separate``), ``--pairs`` times over, so a
+before/after of the layouts shares the machine's load of the same minutes.
 
 The CPU of every process (``/proc/<pid>/stat``: user + system, every thread) is read when the
 simulator's first progress line appears after ``--skip`` s of sim time and again at its last
@@ -172,7 +176,8 @@ def summarise_profile(path, top=12):
     return lines
 
 
-def run_case(scenario, controller, duration_s, out_dir, busy, record, skip_s, py_spy=None):
+def run_case(scenario, controller, duration_s, out_dir, busy, record, skip_s, py_spy=None,
+             compose=None):
     from heli_sim_pkg.run.experiment import check_coverage, final_status, prepare_graph
 
     out_dir = pathlib.Path(out_dir)
@@ -186,7 +191,7 @@ def run_case(scenario, controller, duration_s, out_dir, busy, record, skip_s, py
     coverage = None
     try:
         graph = prepare_graph(scenario, controller, 'realtime', out_dir, record=record,
-                              duration_s=duration_s)
+                              duration_s=duration_s, compose=compose)
         graph.start_all(record=record)
         sim = graph.procs['heli_sim']
         deadline = time.monotonic() + duration_s * 5 + 180.0   # hang guard
@@ -262,6 +267,9 @@ def main(argv=None):
     ap.add_argument('--skip', type=float, default=2.0,
                     help='sim seconds at the start not counted (the loop settling)')
     ap.add_argument('--no-record', action='store_true', help='run without the recorder')
+    ap.add_argument('--layouts', nargs='+', choices=('composed', 'separate'), default=['composed'],
+                    help='the graph layouts, each case run once per layout, interleaved')
+    ap.add_argument('--pairs', type=int, default=1, help='how many times the cases x layouts repeat')
     ap.add_argument('--py-spy', default=None, metavar='PATH',
                     help='py-spy executable: also profile every process (collapsed stacks)')
     ap.add_argument('--out', default=None)
@@ -286,18 +294,25 @@ def main(argv=None):
           f'{opts.duration:g} s per run ({opts.skip:g} s skipped), '
           f'{"no recorder" if opts.no_record else "recorded"}, out {base}', flush=True)
     rows = []
-    for k, case in enumerate(opts.cases):
+    runs = [(pair, case, layout) for pair in range(max(1, opts.pairs)) for case in opts.cases
+            for layout in opts.layouts]
+    seen_layouts = set()
+    for k, (pair, case, layout) in enumerate(runs):
         probe0, before = host_line()
         during = ConcurrentProbe()
+        run_dir = base / f'{k:02d}_{case}_{layout}'
         status, per, coverage, prio = run_case(
-            scenario, opts.controller, opts.duration, base / f'{k:02d}_{case}', case == 'busy',
-            not opts.no_record, opts.skip, opts.py_spy)
+            scenario, opts.controller, opts.duration, run_dir, case == 'busy',
+            not opts.no_record, opts.skip, opts.py_spy, compose=layout == 'composed')
         probe_during = during.stop()
         probe1, after = host_line()
         probe = probe_during or 0.5 * (probe0 + probe1)
-        if k == 0:
-            print('  realtime priorities: ' + ', '.join(f'{n} {p}' for n, p in prio.items()))
-        label = 'one core busy' if case == 'busy' else 'idle'
+        if layout not in seen_layouts:
+            seen_layouts.add(layout)
+            print(f'  realtime priorities ({layout}): '
+                  + ', '.join(f'{n} {p}' for n, p in prio.items()))
+        label = ('one core busy' if case == 'busy' else 'idle') + f', {layout}'
+        key = f'{case}.{layout}' + (f'.{pair + 1}' if opts.pairs > 1 else '')
         main = None
         print(f'  {label}: host before: {before}; after: {after}; during the run: 1e7-step '
               f'loop {probe:.2f} s CPU (median of {len(during.samples)} samples)', flush=True)
@@ -313,30 +328,41 @@ def main(argv=None):
                   'part in brackets, the rest is DDS threads): ' + ', '.join(
                       f'{n} {c:.3f} ({main[n]:.3f})' for n, c in per.items())
                   + f'; total {total:.3f}', flush=True)
-            bench.figure(f'cpu_per_sim_s.{case}.total', total, 'CPU-s/sim-s', f'{label}: the whole graph')
-            bench.figure(f'cpu_per_sim_s.{case}.total_scaled', scaled, 'CPU-s/sim-s',
+            bench.figure(f'cpu_per_sim_s.{key}.total', total, 'CPU-s/sim-s', f'{label}: the whole graph')
+            bench.figure(f'cpu_per_sim_s.{key}.total_scaled', scaled, 'CPU-s/sim-s',
                          f'{label}: the whole graph scaled to a {PROBE_REFERENCE_S:g}-s probe')
             for n, c in per.items():
-                bench.figure(f'cpu_per_sim_s.{case}.{n}', c, 'CPU-s/sim-s', f'{label}: {n}')
+                bench.figure(f'cpu_per_sim_s.{key}.{n}', c, 'CPU-s/sim-s', f'{label}: {n}')
             print(f'    total scaled to a {PROBE_REFERENCE_S:g}-s probe: {scaled:.3f} '
                   f'(target <= {TARGET_CPU_PER_SIM_S:g}: '
                   f'{"met" if scaled <= TARGET_CPU_PER_SIM_S else "not met"})', flush=True)
         cmds = status.get('commands', 0) or 0
         late = status.get('late_commands', 0) or 0
-        bench.figure(f'late_commands.{case}', late, '', f'{label}: late commands of {cmds}')
-        bench.figure(f'probe_s.{case}', probe, 's', f'{label}: 1e7-step loop CPU s during the run')
+        bench.figure(f'late_commands.{key}', late, '', f'{label}: late commands of {cmds}')
+        bench.figure(f'probe_s.{key}', probe, 's', f'{label}: 1e7-step loop CPU s during the run')
         print(f'    commands {cmds}, late {late} ({100.0 * late / max(cmds, 1):.2f} %), missed '
               f'{status.get("missed_commands")}, failsafe {status.get("failsafe")}, sim '
               f'{status.get("sim_time_s", 0):.2f} s, real-time factor '
               f'{status.get("realtime_factor", 0):.3f}, error {status.get("error")}, '
               f'{coverage or "not recorded"}', flush=True)
         if opts.py_spy:
-            for f in sorted((base / f'{k:02d}_{case}' / 'profile').glob('*.txt')):
+            for f in sorted((run_dir / 'profile').glob('*.txt')):
                 print(f'    profile {f.stem}:')
                 print('\n'.join(summarise_profile(f)), flush=True)
-        rows.append({'case': case, 'probe_s': probe, 'cpu_per_sim_s': per, 'main_thread_cpu_per_sim_s': main,
-                     'status': status,
-                     'coverage': coverage, 'priorities': prio})
+        rows.append({'case': case, 'layout': layout, 'probe_s': probe,
+                     'total': None if per is None else sum(per.values()), 'cpu_per_sim_s': per,
+                     'main_thread_cpu_per_sim_s': main, 'status': status, 'coverage': coverage,
+                     'priorities': prio})
+    print('  summary (total CPU-s per sim-s, scaled to a '
+          f'{PROBE_REFERENCE_S:g}-s probe in brackets; late commands of commands):')
+    for case in opts.cases:
+        for layout in opts.layouts:
+            got = [r for r in rows if r['case'] == case and r['layout'] == layout]
+            print(f'    {case}, {layout}: ' + '; '.join(
+                (f'{r["total"]:.3f} ({r["total"] * PROBE_REFERENCE_S / r["probe_s"]:.2f})'
+                 if r.get('total') is not None else 'no figures')
+                + f', late {r["status"].get("late_commands")} of {r["status"].get("commands")}'
+                for r in got))
     (base / 'bench_realtime_cpu.json').write_text(json.dumps(rows, indent=1, default=str))
     bench.finish()
     return 0

@@ -1,5 +1,5 @@
-"""Run one scenario through the real node graph, recorded to a bag (lockstep: the answering nodes
-composed into two processes, :data:`COMPOSED`, unless ``--separate``; realtime: a process per node).
+"""Run one scenario through the real node graph, recorded to a bag (the answering nodes composed
+into two processes, :data:`COMPOSED`, in both modes unless ``--separate``: a process per node).
 
 ``scripts/run_experiment.sh`` is this module's command line. It validates the scenario before
 any node starts, writes the parameters of every node into ``OUT/params.yaml`` (a ROS 2
@@ -59,9 +59,11 @@ STARTUP_TIMEOUT_S = 60.0  # heli_sim's default startup_timeout_s (its gate gives
 _DOMAIN_LOCK = []
 NODES = ('recorder', 'trajectory', 'disturbance', 'attitude_controller', 'position_controller',
          'heli_sim')
-# Lockstep's default layout (--separate: a process per node): the answering nodes in two
+# The default layout in both modes (--separate: a process per node): the answering nodes in two
 # processes, each node still its own node with its topics and parameters
-# (heli_sim_pkg.nodes.composed_node; docs/graph.md, "Composition")
+# (heli_sim_pkg.nodes.composed_node; docs/graph.md, "Composition"). The order of a group's nodes
+# is the order its one wait loop serves them in: the attitude loop before the position loop
+# (in realtime the process runs at the highest SCHED_FIFO tier of its nodes: group_priority)
 COMPOSED = {'environment': ('trajectory', 'disturbance'),
             'flight_computer': ('attitude_controller', 'position_controller')}
 
@@ -212,6 +214,18 @@ REALTIME_FIFO = {'heli_sim': 70, 'attitude_controller': 60, 'position_controller
                  'trajectory': 40, 'disturbance': 40}
 REALTIME_NICE = {'heli_sim': -15, 'attitude_controller': -15, 'position_controller': -10,
                  'trajectory': -5, 'disturbance': -5}
+
+
+def group_priority(name, table):
+    """A process's realtime level in ``table`` (:data:`REALTIME_FIFO`, :data:`REALTIME_NICE`):
+    a node's own, or for a :data:`COMPOSED` group its highest node's (the flight computer at the
+    attitude loop's SCHED_FIFO 60, the environment at the streams' 40). One process is one
+    thread of Python work (the GIL), so its nodes cannot preempt each other whatever their
+    threads' levels; its wait loop serves them in the group's order instead, the attitude loop
+    first (docs/graph.md, "Composition in realtime")."""
+    levels = [table[n] for n in COMPOSED.get(name, (name,))]
+    return max(levels) if table is REALTIME_FIFO else min(levels)
+
 #: ``HELI_REALTIME_PRIORITY``: ``fifo`` (the default: SCHED_FIFO, else nice, else none), ``nice``
 #: (the nice levels only), ``none`` (every node at the default priority).
 PRIORITY_POLICIES = ('fifo', 'nice', 'none')
@@ -315,19 +329,14 @@ class Graph:
         self.shm_removed = remove_abandoned_shm_ports()
         if record:
             self._start_recorder()
-        if self.compose:
-            for group in COMPOSED:
-                self.start(group)
-            self.start('heli_sim')
-            return
         policy = realtime_priority_policy(self.env) if self.mode == 'realtime' else 'none'
-        for node in NODES[1:]:
-            self.start(node, nice=REALTIME_NICE[node] if policy != 'none' else 0,
-                       fifo=REALTIME_FIFO[node] if policy == 'fifo' else None)
+        for name in (list(COMPOSED) + ['heli_sim']) if self.compose else NODES[1:]:
+            self.start(name, nice=group_priority(name, REALTIME_NICE) if policy != 'none' else 0,
+                       fifo=group_priority(name, REALTIME_FIFO) if policy == 'fifo' else None)
 
     def describe(self):
         """The mode and the layout: 'lockstep, composed: ...' (the processes with their nodes) or
-        'realtime, a process per node'."""
+        'realtime, a process per node' (--separate)."""
         return self.mode + (', composed: ' + '; '.join(self.label(g) for g in COMPOSED)
                             if self.compose else ', a process per node')
 
@@ -342,7 +351,7 @@ class Graph:
             notes.append(f'{prog}: removed {len(self.shm_removed)} abandoned Fast DDS shared-memory '
                          f'file(s) left by a killed process ({", ".join(self.shm_removed)})')
         if self.mode == 'realtime':
-            got = ', '.join(f'{n} {self.priorities.get(n)}' for n in NODES if n in self.procs)
+            got = ', '.join(f'{self.label(n)} {self.priorities.get(n)}' for n in self.procs)
             notes.append(f'{prog}: realtime priorities: {got}')
         if self.priority_refused:
             notes.append(f'{prog}: {", ".join(self.priority_refused)}: less than the asked '
@@ -593,9 +602,9 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
 
 
 def default_compose(mode, compose=None):
-    """The layout a run gets: ``compose`` if given, else composed in lockstep and a process per
-    node in realtime (docs/graph.md, "Composition")."""
-    return mode == 'lockstep' if compose is None else bool(compose)
+    """The layout a run gets: ``compose`` if given, else composed, in both modes (docs/graph.md,
+    "Composition"; realtime since issue 29: "Composition in realtime")."""
+    return True if compose is None else bool(compose)
 
 
 def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', record=True,
@@ -604,12 +613,9 @@ def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', reco
 
     ``duration_s`` overrides the scenario's duration for the simulator (0: until stopped);
     ``run_id`` (default none) tags every message of the run (:func:`node_parameters`);
-    ``compose`` (lockstep only) runs the answering nodes as the two processes of ``COMPOSED``;
-    ``False`` gives every node a process of its own; ``None`` (the default): :func:`default_compose`.
+    ``compose`` runs the answering nodes as the two processes of ``COMPOSED``; ``False`` gives
+    every node a process of its own; ``None`` (the default): :func:`default_compose`.
     """
-    if compose and mode != 'lockstep':
-        raise ValueError('--compose is for lockstep runs: in realtime every node keeps its own '
-                         'process and its own realtime priority (docs/graph.md, "Composition")')
     out_dir = pathlib.Path(out_dir)
     bag_dir = out_dir / 'bag'
     if bag_dir.exists() and any(bag_dir.iterdir()):
@@ -942,10 +948,12 @@ def main(argv=None):
     layout = ap.add_mutually_exclusive_group()
     layout.add_argument('--compose', dest='compose', action='store_const', const=True, default=None,
                         help='run trajectory+disturbance and position+attitude controller as two '
-                             'processes, each still its own node (lockstep only; lockstep\'s default: '
-                             'faster on few cores, docs/graph.md, "Composition")')
+                             'processes, each still its own node (the default in both modes: fewer '
+                             'wake-ups and CPU on few cores; in realtime each process at its '
+                             'nodes\' highest priority; docs/graph.md, "Composition")')
     layout.add_argument('--separate', dest='compose', action='store_const', const=False,
-                        help='every node a process of its own (realtime\'s only layout)')
+                        help='every node a process of its own (in realtime each at its own '
+                             'SCHED_FIFO tier)')
     opts = ap.parse_args(args)
     if opts.stop:
         try:
