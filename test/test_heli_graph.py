@@ -413,3 +413,29 @@ def test_state_bytes_are_the_serialized_state_message():
         theirs[pad] = bytes(pad.stop - pad.start)
         assert ours == bytes(theirs)
         assert deserialize_message(ours, HeliState) == msg
+
+
+_FREEZE_PROBE = r'''
+import gc
+import heli_graph as graph
+from rclpy.node import Node
+graph.run_node(lambda: Node('freeze_probe'), 'freeze_probe',
+               lambda node, stop: print('frozen', gc.get_freeze_count(), flush=True))
+'''
+
+
+def test_run_node_freezes_the_start_up_objects_out_of_the_collector(ros_env, procs):
+    """A node's main() (heli_graph.run_node) moves what exists once the node is built (the
+    imports, the node) into the collector's permanent generation, so a full collection no
+    longer scans it (a 70-140 ms stall of a controller process in realtime, issue 29);
+    HELI_GC_FREEZE=0 leaves it to the collector, as before."""
+    got = {}
+    for value in ('1', '0'):
+        proc = procs.python(f'freeze{value}', ['-c', _FREEZE_PROBE],
+                            dict(ros_env, HELI_GC_FREEZE=value))
+        assert proc.wait(60) == 0, procs.output(proc)
+        line = next(ln for ln in procs.output(proc).splitlines() if ln.startswith('frozen '))
+        got[value] = int(line.split()[1])
+    # rclpy and the package alone are tens of thousands of objects
+    assert got['1'] > 10_000 and got['0'] == 0, got
+    assert graph.freeze_start_up({'HELI_GC_FREEZE': '0'}) is False

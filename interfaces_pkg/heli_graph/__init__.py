@@ -21,8 +21,8 @@ not on the package. This package imports rclpy, so the pure cores never import i
 """
 from rclpy.parameter import Parameter
 
-from .executor import (FLUSH_TOTAL_S, LeanExecutor, NodeGroup, flush_publishers, run_node,
-                       spin_node, spin_nodes)
+from .executor import (FLUSH_TOTAL_S, GC_FREEZE_ENV, LeanExecutor, NodeGroup, flush_publishers,
+                       freeze_start_up, run_node, spin_node, spin_nodes)
 from .host import DOMAIN_LOCK_DIR, SHM_DIR, claim_domain_id, remove_abandoned_shm_ports
 from .joins import LatestJoin, StepJoin
 from .parameters import (JSON_PARAMETER_NOTE, MODES, ParameterError, choice_validator, declare,
@@ -61,8 +61,8 @@ __all__ = [
     # joins
     'StepJoin', 'LatestJoin',
     # executor
-    'LeanExecutor', 'flush_publishers', 'run_node', 'FLUSH_TOTAL_S', 'NodeGroup', 'spin_node',
-    'spin_nodes',
+    'LeanExecutor', 'flush_publishers', 'freeze_start_up', 'GC_FREEZE_ENV', 'run_node',
+    'FLUSH_TOTAL_S', 'NodeGroup', 'spin_node', 'spin_nodes',
     # host
     'DOMAIN_LOCK_DIR', 'claim_domain_id', 'SHM_DIR', 'remove_abandoned_shm_ports',
 ]

@@ -3,11 +3,38 @@
 and the flush of publishers at exit.
 """
 import json
+import os
 import time
 
 EVENTS_PERIOD_S = 0.5
 """How often :class:`LeanExecutor` looks at the QoS event handlers (incompatible QoS: a log line
 and a count), s: not on every pass (issue 29)."""
+
+
+GC_FREEZE_ENV = 'HELI_GC_FREEZE'
+"""Set to ``0`` to leave the start-up objects to the garbage collector (:func:`freeze_start_up`;
+the benchmarks' A/B switch, docs/graph.md "Garbage collection")."""
+
+
+def freeze_start_up(env=None):
+    """Move every object alive now (after a node's construction: the imports of numba, scipy and
+    rclpy, the compiled kernels, the node) into the collector's permanent generation
+    (``gc.freeze()``); returns whether it did (``HELI_GC_FREEZE=0``: not).
+
+    A full collection of a controller process scans its ~130,000 start-up objects: 70-80 ms on a
+    quiet core, more than 130 ms on a loaded one, during which the process answers nothing. In
+    realtime that stalled the rotor commands past the watchdog's 25 ms, and once 25 steps in a row
+    (the failsafe ended the run, issue 29: in both layouts). Frozen, they are never scanned again;
+    what a node allocates later is collected as before. The results do not change (the collector
+    frees memory, it computes nothing): lockstep stays bit for bit.
+    """
+    import gc
+
+    if (os.environ if env is None else env).get(GC_FREEZE_ENV, '1') == '0':
+        return False
+    gc.collect()
+    gc.freeze()
+    return True
 
 
 class LeanExecutor:
@@ -264,6 +291,7 @@ def run_node(factory, name, body, args=None):
     code = 0
     try:
         node = factory()
+        freeze_start_up()
         code = body(node, lambda: bool(flag)) or 0
     except (ValueError, OSError) as exc:   # a bad parameter or file: one line, no traceback
         print(f'{name}: {exc}', file=sys.stderr)
