@@ -363,9 +363,10 @@ def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env
     until its first command came, so the first recorded command answers state 0 and the 0.3-s
     moment pulse is flown under control (without the hold, a clean-clone run saw the first
     setpoint at 0.68 s and diverged; and no command can answer state 0, because each controller
-    sees state 0 before its other input)."""
+    sees state 0 before its other input). The observers' telemetry comes at the realtime
+    telemetry rate, 50 Hz of sim time."""
     from rclpy.serialization import deserialize_message
-    from interfaces_pkg.msg import RotorCommand
+    from interfaces_pkg.msg import ObserverState, RotorCommand
     from std_msgs.msg import String
     from heli_sim_pkg.run.experiment import COMPOSED, REALTIME_FIFO, process_priority
     out = tmp_path / 'rt'
@@ -396,6 +397,13 @@ def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env
     bag = read_bag(out / 'bag')
     commands = [deserialize_message(raw, RotorCommand) for raw in bag['/heli/rotor_cmd']]
     assert commands and commands[0].state_step == 0, [c.state_step for c in commands[:5]]
+    # the observers' telemetry at 50 Hz of sim time in realtime (telemetry_rate_hz): at most one
+    # message per 20-ms period (4 states), and one for most of them; the commands every state
+    for topic in ('/heli/observer/attitude', '/heli/observer/position'):
+        steps = [deserialize_message(raw, ObserverState).state_step for raw in bag[topic]]
+        periods = [k // 4 for k in steps]
+        assert len(set(periods)) == len(periods) and len(steps) >= 0.6 * len(commands) / 4, \
+            (topic, len(steps), len(commands), steps[:12])
     final = json.loads(deserialize_message(bag['/heli/sim_status'][-1], String).data)
     # a step whose newest command is older than the realtime watchdog's 25 ms is counted missed
     # (the last command holds): a loaded machine may have a few; the run must fly to its end

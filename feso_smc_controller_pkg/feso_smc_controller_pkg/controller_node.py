@@ -66,6 +66,12 @@ class ControllerNode(Node):
             'empty: untagged inputs); others, and untagged ones when set, are ignored and '
             'counted (docs/graph.md, "Isolation").', read_only=True))
         self.runs = graph.RunFilter(self, self.run_id)
+        self.telemetry_rate_hz = graph.declare(
+            self, 'telemetry_rate_hz', 0.0, f'Rate of {self.observer_topic} (the observers\' '
+            'telemetry: the bag and its figures read it, no node of the loop) in sim time, Hz; 0 = '
+            'with every answer. run_experiment.sh sets 50 in realtime (docs/graph.md, "Realtime '
+            'rates").', read_only=True, float_range=(0.0, 2000.0))
+        self.telemetry_rate = graph.SimTimeRate(self.telemetry_rate_hz)
         path = gain_file(gains, self.controller_type) if not str(gains).endswith('.yaml') else gains
         self.gain_path = path
         self.gain_values = self._declare_gains(path)
@@ -179,8 +185,9 @@ class ControllerNode(Node):
             # the answer first; the telemetry message is built after it has gone
             self.pub_answer.publish(answer[0])
             state, telemetry, faults = answer[1]
-            obs = convert.observer_state_msg(self.controller_type, telemetry, faults)
-            self.pub_observer.publish(graph.copy_answer_fields(obs, state))
+            if self.telemetry_rate.due(graph.stamp_ns(state.header.stamp)):
+                obs = convert.observer_state_msg(self.controller_type, telemetry, faults)
+                self.pub_observer.publish(graph.copy_answer_fields(obs, state))
             self.diagnostics.maybe_publish(state, faults)
 
 

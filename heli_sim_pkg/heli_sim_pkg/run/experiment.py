@@ -77,6 +77,11 @@ REALTIME_VIEWER_RATE_HZ = 50.0
 at 200 Hz): only viewers read them, and every message costs its publisher, the recorder and DDS
 CPU (issue 29; docs/graph.md, "Realtime rates"). The bag keeps every state; lockstep publishes
 them with every state."""
+REALTIME_TELEMETRY_RATE_HZ = 50.0
+"""Realtime: the observers' telemetry (/heli/observer/position, /heli/observer/attitude) at this
+rate of sim time: the bag's figures and the analysis read it, no node of the loop; 200 + 100
+messages per sim-s cost the flight computer's publishes and the recorder's takes (issue 29;
+docs/graph.md, "Realtime rates"). Lockstep publishes it with every answer."""
 
 
 def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', storage='mcap',
@@ -129,6 +134,8 @@ def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', s
     if mode == 'realtime':   # the viewers' topics at a lower rate (docs/graph.md, "Realtime rates")
         params['heli_sim']['viewer_rate_hz'] = REALTIME_VIEWER_RATE_HZ
         params['trajectory']['viewer_rate_hz'] = REALTIME_VIEWER_RATE_HZ
+        for node in ('position_controller', 'attitude_controller'):
+            params[node]['telemetry_rate_hz'] = REALTIME_TELEMETRY_RATE_HZ
     if run_id:
         graph_check_run_id(run_id)
         for node in ('heli_sim', 'trajectory', 'disturbance', 'position_controller',
