@@ -3,7 +3,8 @@
 
     scripts/bench/bench_realtime_cpu.py [--scenario tuned_figure8] [--controller feso_smc]
                                   [--duration 20] [--cases idle busy] [--no-record]
-                                  [--layouts composed separate] [--pairs 1]
+                                  [--layouts composed separate] [--gc freeze nofreeze]
+                                  [--telemetry-rate 50 0] [--pairs 1]
                                   [--py-spy PATH] [--out DIR]
 
 Runs the real node graph in realtime (``experiment.prepare_graph`` / ``start_all``: the layout,
@@ -11,8 +12,12 @@ priorities and environment of ``run_experiment.sh --mode realtime``, recorded un
 ``--no-record``) for ``--duration`` s of sim time per case: ``idle`` as the machine is, ``busy``
 beside a ``while True: pass`` process at the default priority (one core kept busy). Each case
 runs once per ``--layouts`` entry, interleaved (``composed``: the default, the answering nodes in
-two processes; ``separate``: a process per node, ``--separate``), ``--pairs`` times over, so a
-before/after of the layouts shares the machine's load of the same minutes.
+two processes; ``separate``: a process per node, ``--separate``) and once per ``--gc`` entry
+(``freeze``: the default, every node freezes its start-up objects out of the garbage collector;
+``nofreeze``: ``HELI_GC_FREEZE=0``, as before) and once per ``--telemetry-rate`` (Hz of sim time
+of the observers' telemetry in realtime, ``experiment.REALTIME_TELEMETRY_RATE_HZ``; 0: with every
+answer, as before), ``--pairs`` times over, so a before/after shares the machine's load of the
+same minutes.
 
 The CPU of every process (``/proc/<pid>/stat``: user + system, every thread) is read when the
 simulator's first progress line appears after ``--skip`` s of sim time and again at its last
@@ -258,6 +263,17 @@ def priorities_of(graph):
     return dict(graph.priorities)
 
 
+def _summary(row):
+    """One run in the summary: its total (scaled), late of commands, missed; or how it stopped."""
+    st = row['status']
+    if st.get('error'):
+        return f'STOPPED ({str(st["error"])[:60]}...)'
+    if row.get('total') is None:
+        return 'no figures'
+    return (f'{row["total"]:.3f} ({row["total"] * PROBE_REFERENCE_S / row["probe_s"]:.2f}), late '
+            f'{st.get("late_commands")} of {st.get("commands")}, missed {st.get("missed_commands")}')
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--scenario', default='tuned_figure8')
@@ -269,6 +285,10 @@ def main(argv=None):
     ap.add_argument('--no-record', action='store_true', help='run without the recorder')
     ap.add_argument('--layouts', nargs='+', choices=('composed', 'separate'), default=['composed'],
                     help='the graph layouts, each case run once per layout, interleaved')
+    ap.add_argument('--gc', nargs='+', choices=('freeze', 'nofreeze'), default=['freeze'],
+                    help='the garbage-collector variants (HELI_GC_FREEZE), interleaved')
+    ap.add_argument('--telemetry-rate', nargs='+', type=float, default=None, metavar='HZ',
+                    help='realtime observer telemetry rates to run (default: the shipped one)')
     ap.add_argument('--pairs', type=int, default=1, help='how many times the cases x layouts repeat')
     ap.add_argument('--py-spy', default=None, metavar='PATH',
                     help='py-spy executable: also profile every process (collapsed stacks)')
@@ -294,16 +314,26 @@ def main(argv=None):
           f'{opts.duration:g} s per run ({opts.skip:g} s skipped), '
           f'{"no recorder" if opts.no_record else "recorded"}, out {base}', flush=True)
     rows = []
-    runs = [(pair, case, layout) for pair in range(max(1, opts.pairs)) for case in opts.cases
-            for layout in opts.layouts]
+    from heli_sim_pkg.run import experiment
+    rates = opts.telemetry_rate or [experiment.REALTIME_TELEMETRY_RATE_HZ]
+    variants = [(layout, gc, hz) for layout in opts.layouts for gc in opts.gc for hz in rates]
+    runs = [(pair, case) + v for pair in range(max(1, opts.pairs)) for case in opts.cases
+            for v in variants]
     seen_layouts = set()
-    for k, (pair, case, layout) in enumerate(runs):
+    for k, (pair, case, layout, gc, hz) in enumerate(runs):
+        os.environ['HELI_GC_FREEZE'] = '0' if gc == 'nofreeze' else '1'
+        experiment.REALTIME_TELEMETRY_RATE_HZ = hz       # read by node_parameters at each run
+        layout_name = layout
+        if len(opts.gc) > 1:
+            layout = f'{layout}+{gc}'
+        if len(rates) > 1:
+            layout = f'{layout}+telemetry{hz:g}'
         probe0, before = host_line()
         during = ConcurrentProbe()
         run_dir = base / f'{k:02d}_{case}_{layout}'
         status, per, coverage, prio = run_case(
             scenario, opts.controller, opts.duration, run_dir, case == 'busy',
-            not opts.no_record, opts.skip, opts.py_spy, compose=layout == 'composed')
+            not opts.no_record, opts.skip, opts.py_spy, compose=layout_name == 'composed')
         probe_during = during.stop()
         probe1, after = host_line()
         probe = probe_during or 0.5 * (probe0 + probe1)
@@ -356,13 +386,9 @@ def main(argv=None):
     print('  summary (total CPU-s per sim-s, scaled to a '
           f'{PROBE_REFERENCE_S:g}-s probe in brackets; late commands of commands):')
     for case in opts.cases:
-        for layout in opts.layouts:
+        for layout in dict.fromkeys(r['layout'] for r in rows):
             got = [r for r in rows if r['case'] == case and r['layout'] == layout]
-            print(f'    {case}, {layout}: ' + '; '.join(
-                (f'{r["total"]:.3f} ({r["total"] * PROBE_REFERENCE_S / r["probe_s"]:.2f})'
-                 if r.get('total') is not None else 'no figures')
-                + f', late {r["status"].get("late_commands")} of {r["status"].get("commands")}'
-                for r in got))
+            print(f'    {case}, {layout}: ' + '; '.join(_summary(r) for r in got))
     (base / 'bench_realtime_cpu.json').write_text(json.dumps(rows, indent=1, default=str))
     bench.finish()
     return 0
