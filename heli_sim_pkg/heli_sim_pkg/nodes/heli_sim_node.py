@@ -173,15 +173,24 @@ class HeliSimNode(Node):
         except yaml.YAMLError as exc:
             raise ValueError(f"parameter 'aircraft_file': {aircraft_path}: not valid YAML "
                              f"({str(exc).splitlines()[0]})") from None
-        try:
-            self.sim, params, _ = assemble(   # the one assembly, shared with the in-process runner
+        def build():   # the one assembly, shared with the in-process runner
+            return assemble(
                 aircraft_params, profile, state_rate, physics_rate, position, math.radians(yaw_deg),
                 flapping_time_constant_s=tau if tau >= 0.0 else None, seed=seed,
                 ground_height_m=ground_height if ground_enabled else None, reject_limit_rad=reject)
+        try:
+            self.sim, params, _ = build()
         except ValueError as exc:
             if 'below the ground' not in str(exc):
                 raise
             raise ValueError(f'parameters initial_position_ned / ground_height_m: {exc}') from None
+        if self.mode == 'realtime':
+            # realtime steps each physics sub-step on its own (Simulator.advance(before_substep)):
+            # the first such call loads that path of the compiled plant (5-9 ms measured in a
+            # fresh process, 0.04 ms after), which published state 1 late and counted the
+            # answer to state 1 late in nearly every run (issue 29). A throwaway simulator makes
+            # that call here, before the clock starts; the run's own simulator is not touched
+            build()[0].advance(lambda _i: None)
         self.min_estimate_subscribers = d('min_estimate_subscribers', 0, 'Startup gate: wait until '
                                           f'{graph.TOPIC_STATE_ESTIMATE} has this many subscribers '
                                           '(the controllers).', read_only=True, int_range=(0, 100))
