@@ -4,7 +4,7 @@
     scripts/bench/bench_realtime_cpu.py [--scenario tuned_figure8] [--controller feso_smc]
                                   [--duration 20] [--cases idle busy] [--no-record]
                                   [--layouts composed separate] [--gc freeze nofreeze]
-                                  [--telemetry-rate 50 0] [--pairs 1]
+                                  [--telemetry-rate 50 0] [--before-after] [--pairs 1]
                                   [--py-spy PATH] [--out DIR]
 
 Runs the real node graph in realtime (``experiment.prepare_graph`` / ``start_all``: the layout,
@@ -16,7 +16,9 @@ two processes; ``separate``: a process per node, ``--separate``) and once per ``
 (``freeze``: the default, every node freezes its start-up objects out of the garbage collector;
 ``nofreeze``: ``HELI_GC_FREEZE=0``, as before) and once per ``--telemetry-rate`` (Hz of sim time
 of the observers' telemetry in realtime, ``experiment.REALTIME_TELEMETRY_RATE_HZ``; 0: with every
-answer, as before), ``--pairs`` times over, so a before/after shares the machine's load of the
+answer, as before); ``--before-after`` instead runs two variants, ``before`` (``separate``,
+``nofreeze``, telemetry with every answer: issue 29 A's graph) and ``after`` (the defaults),
+``--pairs`` times over, so a before/after shares the machine's load of the
 same minutes.
 
 The CPU of every process (``/proc/<pid>/stat``: user + system, every thread) is read when the
@@ -289,6 +291,9 @@ def main(argv=None):
                     help='the garbage-collector variants (HELI_GC_FREEZE), interleaved')
     ap.add_argument('--telemetry-rate', nargs='+', type=float, default=None, metavar='HZ',
                     help='realtime observer telemetry rates to run (default: the shipped one)')
+    ap.add_argument('--before-after', action='store_true',
+                    help="two variants: issue 29 A's graph (separate, nofreeze, telemetry 0) and "
+                         'the defaults (composed, freeze, the shipped telemetry rate)')
     ap.add_argument('--pairs', type=int, default=1, help='how many times the cases x layouts repeat')
     ap.add_argument('--py-spy', default=None, metavar='PATH',
                     help='py-spy executable: also profile every process (collapsed stacks)')
@@ -317,6 +322,8 @@ def main(argv=None):
     from heli_sim_pkg.run import experiment
     rates = opts.telemetry_rate or [experiment.REALTIME_TELEMETRY_RATE_HZ]
     variants = [(layout, gc, hz) for layout in opts.layouts for gc in opts.gc for hz in rates]
+    if opts.before_after:
+        variants = [('separate', 'nofreeze', 0.0), ('composed', 'freeze', rates[0])]
     runs = [(pair, case) + v for pair in range(max(1, opts.pairs)) for case in opts.cases
             for v in variants]
     seen_layouts = set()
@@ -324,9 +331,11 @@ def main(argv=None):
         os.environ['HELI_GC_FREEZE'] = '0' if gc == 'nofreeze' else '1'
         experiment.REALTIME_TELEMETRY_RATE_HZ = hz       # read by node_parameters at each run
         layout_name = layout
-        if len(opts.gc) > 1:
+        if opts.before_after:
+            layout = 'before' if gc == 'nofreeze' else 'after'
+        elif len(opts.gc) > 1:
             layout = f'{layout}+{gc}'
-        if len(rates) > 1:
+        if len(rates) > 1 and not opts.before_after:
             layout = f'{layout}+telemetry{hz:g}'
         probe0, before = host_line()
         during = ConcurrentProbe()
