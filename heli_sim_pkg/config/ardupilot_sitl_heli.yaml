@@ -60,3 +60,12 @@ tail_collective_max_rad: 0.35    # rad, [ours]
 
 # --- landing gear ---
 skid_height_m: 0.10             # m, [AP] frame_height = 0.1
+
+# --- payload events (heli_sim_pkg.aircraft.payload; docs/plant.md "The second airframe") ---
+# Scenario and campaign payload events are written for the 30 kg ALIGN (30 -> 15 kg, Table 4):
+# on this aircraft each mass and flow rate is the same fraction of its nominal (maximum
+# take-off) mass 4.54 kg as of the ALIGN's 30 kg (x 0.15133), each principal inertia the same
+# fraction of its own (x 0.196 / 0.842 / 0.159). [ours]: the rule keeps the relative change of
+# every plant gain that the payload scenarios test.
+payload:
+  reference_aircraft: align_e1_plus

@@ -124,3 +124,88 @@ def test_a_short_campaign_on_the_second_airframe(tmp_path):
     assert [r['status'] for r in rows] == ['ok', 'ok']
     assert all(r['gains_file'].endswith(f"gains_tuned5ap_{r['controller']}.yaml") for r in rows)
     assert all(math.isfinite(r['attitude_max_abs_error_deg_roll']) for r in rows)
+
+
+# --- payload events and the realistic profile on the second airframe (issue 26, what is left) ---
+
+def test_payload_events_are_the_same_fraction_of_the_second_airframe():
+    """The aircraft file's payload rule: each payload mass (and flow rate) the same fraction of
+    the airframe's nominal mass as of the ALIGN's 30 kg, each inertia the same fraction of its
+    own; to_dict keeps the events as written, so a round trip scales them once."""
+    from heli_sim_pkg.aircraft.payload import payload_scale
+    ap, al = load_params(aircraft_file('ardupilot_sitl_heli')), load_params()
+    scale = payload_scale(aircraft_file('ardupilot_sitl_heli'))
+    assert scale.mass == pytest.approx(4.54 / 30.0, rel=1e-15)
+    assert payload_scale(aircraft_file('align_e1_plus')) is None and payload_scale(None) is None
+    sc = _on_ap('paper_attitude_payload', 'table5ap')
+    ev = sc.disturbances[0]
+    assert ev['mass_kg'] == pytest.approx(2.27, rel=1e-12)            # 4.54 -> half, as 30 -> 15
+    want = [ap.inertia_diag_kg_m2[i] * m / al.inertia_diag_kg_m2[i]
+            for i, m in enumerate((0.42, 0.57, 0.91))]
+    assert list(ev['inertia_kg_m2']) == pytest.approx(want, rel=1e-12)
+    written = sc.to_dict()
+    assert written['disturbances'][0]['mass_kg'] == 15.0               # as written in the file
+    again = scenario_from_dict(written, 'again')
+    assert again.disturbances == sc.disturbances                       # scaled once, not twice
+    m = sc.make_disturbance_schedule().sample(6.0).mass_override_kg
+    assert m == pytest.approx(2.27, rel=1e-12)
+    ramp = _on_ap('spray_dryden_hover', 'tuned6ap').disturbances[2]
+    assert ramp['type'] == 'payload_ramp'
+    assert ramp['flow_rate_kg_s'] == pytest.approx(0.25 * 4.54 / 30.0, rel=1e-12)
+    assert (ramp['initial_mass_kg'], ramp['floor_mass_kg']) == pytest.approx((4.54, 2.27), rel=1e-12)
+    assert list(ramp['full_inertia_kg_m2']) == pytest.approx(ap.inertia_diag_kg_m2, rel=1e-12)
+    align = load_scenario('paper_attitude_payload')                    # the ALIGN: as written
+    assert align.disturbances[0]['mass_kg'] == 15.0 and align.disturbances_as_written is None
+    # the graph gets the events as flown (run_experiment.sh's node parameters)
+    import json
+    from heli_sim_pkg.run.experiment import node_parameters
+    evs = json.loads(node_parameters(sc, 'smc')['disturbance']['disturbances'])
+    assert evs[0]['mass_kg'] == pytest.approx(2.27, rel=1e-12)
+
+
+def test_a_bad_payload_section_is_named(tmp_path):
+    from heli_sim_pkg.world.scenario import ScenarioError
+    with open(aircraft_file('ardupilot_sitl_heli'), encoding='utf-8') as fh:
+        data = yaml.safe_load(fh)
+    for payload, match in (({'reference_aircraft': 'nope'}, "payload.reference_aircraft': .*nope"),
+                           ({'reference_aircraft': 'ardupilot_sitl_heli.yaml'}, 'names this aircraft itself'),
+                           ({'reference_aircraft': 'ardupilot_sitl_heli'}, 'a chain of references'),
+                           ({'reference_aircraft': 3}, "payload.reference_aircraft' = 3"),
+                           ({'reference_aircraft': 'align_e1_plus', 'scale': 2},
+                            r"unknown field\(s\) \['payload.scale'\]"),
+                           ('align_e1_plus', "field 'payload' = 'align_e1_plus' must be a mapping")):
+        path = tmp_path / 'ardupilot_sitl_heli.yaml'
+        path.write_text(yaml.safe_dump(dict(data, payload=payload)))
+        d = load_scenario('paper_attitude_payload').to_dict()
+        d['plant']['aircraft'] = str(path)
+        d['gains'] = 'table5ap'
+        with pytest.raises(ScenarioError) as ei:
+            scenario_from_dict(d, 'bad')
+        msg = str(ei.value)
+        assert 'plant.aircraft' in msg and str(path) in msg, msg
+        assert __import__('re').search(match, msg), msg
+
+
+def test_a_payload_scenario_flies_on_the_second_airframe():
+    """Before the payload rule the ALIGN's 15 kg made the 4.54 kg airframe 3x heavier and it
+    crashed at 7.2-7.4 s; now the mass halves, as on the ALIGN, and it flies."""
+    masses = []
+    res = run_scenario(_on_ap('paper_attitude_payload', 'table5ap'), 'feso_smc', duration_s=6.0,
+                       recorder=lambda step, out, *rest: masses.append(out['mass_kg']))
+    assert res.crashed is None and res.diverged is None and res.t_s[-1] == pytest.approx(6.0)
+    assert masses[0] == 4.54 and masses[-1] == pytest.approx(2.27, rel=1e-12)
+
+
+def test_the_second_airframes_realistic_profile():
+    from heli_sim_pkg.aircraft.profile import load_profile
+    p = load_profile('realistic_ap')
+    r = load_profile('realistic')
+    assert p.name == 'realistic_ap'
+    assert p.flapping_time_constant_s == load_params(aircraft_file('ardupilot_sitl_heli')).flapping_time_constant_s
+    for key in ('servos', 'imu', 'gnss', 'altimeter', 'estimator', 'command_delay_s'):
+        assert getattr(p, key) == getattr(r, key), key
+    sc = _on_ap('realistic_attitude_gust', 'tuned5rap')
+    d = sc.to_dict()
+    d['plant']['profile'] = 'realistic_ap'
+    res = run_scenario(scenario_from_dict(d, 'rap'), 'smc', duration_s=1.0)
+    assert res.profile == 'realistic_ap' and res.diverged is None and res.crashed is None

@@ -117,7 +117,7 @@ def node_parameters(scenario, controller_type, mode='lockstep', bag_dir='bag', s
         'heli_sim': sim,
         'trajectory': {'trajectory': json.dumps(sc.to_dict()['trajectory']),
                        'initial_position_ned': start, 'initial_yaw_deg': yaw, 'mode': mode},
-        'disturbance': {'disturbances': json.dumps(sc.to_dict()['disturbances']), 'seed': int(sc.seed),
+        'disturbance': {'disturbances': json.dumps(sc.flown_disturbances()), 'seed': int(sc.seed),
                         'duration_s': float(sc.duration_s), 'mode': mode},
         'position_controller': dict(controller, position_rate_hz=r['position_rate_hz']),
         'attitude_controller': dict(controller, attitude_rate_hz=r['attitude_rate_hz']),

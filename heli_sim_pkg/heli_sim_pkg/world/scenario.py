@@ -38,6 +38,7 @@ import yaml
 from trajectory_pkg.trajectories import (TrajectorySpecError, make_trajectory,
                                          normalize_trajectory_spec)
 
+from heli_sim_pkg.aircraft.payload import payload_scale, scale_payload_events
 from heli_sim_pkg.aircraft.profile import ProfileError, load_profile
 from heli_sim_pkg.common.errors import ValidationError
 from heli_sim_pkg.world.disturbances import (DisturbanceSchedule, DisturbanceSpecError, make_event,
@@ -160,7 +161,10 @@ class Scenario:
     trajectory : Mapping
         The normalised trajectory spec (all defaults filled; angles in ``_deg`` fields).
     disturbances : tuple of Mapping
-        Normalised event specs (all defaults filled).
+        Normalised event specs (all defaults filled), as flown: payload events scaled to the
+        aircraft when its file has a ``payload`` rule (heli_sim_pkg.aircraft.payload).
+    disturbances_as_written : tuple of Mapping or None
+        The same before that scaling (what ``to_dict`` writes); None: equal to ``disturbances``.
     initial_state : InitialState
     gains : str
         Gain-set name (``table5``, ``tuned6``, ...; the controller type is chosen at run time)
@@ -191,6 +195,7 @@ class Scenario:
     windows: Mapping[str, Tuple[float, float]]
     source_path: str
     ground: Ground = Ground()
+    disturbances_as_written: Optional[Tuple[Mapping[str, Any], ...]] = None
 
     def make_trajectory(self):
         """Build the reference object (``sample`` or, in attitude mode, ``sample_attitude``)."""
@@ -202,12 +207,21 @@ class Scenario:
         events = [make_event(_thaw(ev), i) for i, ev in enumerate(self.disturbances)]
         return DisturbanceSchedule(events, seed=self.seed, horizon_s=self.duration_s)
 
+    def flown_disturbances(self) -> list:
+        """The event specs as flown (plain dicts): ``disturbances``, i.e. with the payload events
+        scaled to the aircraft (``plant.aircraft``'s payload rule, aircraft/payload.py)."""
+        return [_thaw(d) for d in self.disturbances]
+
     def to_dict(self) -> dict:
-        """Plain, JSON-serialisable dict of the resolved scenario."""
+        """Plain, JSON-serialisable dict of the resolved scenario. Its ``disturbances`` are the
+        events as written (``disturbances_as_written``: payload masses for the reference
+        airframe), so that ``scenario_from_dict(to_dict())`` scales them once, as the file was;
+        :meth:`flown_disturbances` gives what flies."""
         return {
             'name': self.name, 'description': self.description, 'duration_s': self.duration_s,
             'mode': self.mode, 'trajectory': _thaw(self.trajectory),
-            'disturbances': [_thaw(d) for d in self.disturbances],
+            'disturbances': [_thaw(d) for d in (self.disturbances if self.disturbances_as_written
+                                                is None else self.disturbances_as_written)],
             'initial_state': {'position_ned': list(self.initial_state.position_ned),
                               'yaw_deg': self.initial_state.yaw_deg},
             'gains': self.gains,
@@ -558,6 +572,12 @@ def _parse(raw: Any, file: str, path: Optional[Path], base_dir: Path) -> Scenari
     except ProfileError as exc:
         raise c.err('plant.profile', str(exc)) from None
     plant = PlantOverrides(tau, aircraft, profile)
+    # payload events written for a reference airframe, scaled to this one (aircraft/payload.py)
+    try:
+        pscale = payload_scale(aircraft)
+    except ValueError as exc:
+        raise c.err('plant.aircraft', str(exc)) from None
+    flown_events = scale_payload_events(events_spec, pscale)
 
     # ground
     gr = c.mapping(raw.get('ground') or {}, 'ground', _GROUND_FIELDS)
@@ -612,6 +632,8 @@ def _parse(raw: Any, file: str, path: Optional[Path], base_dir: Path) -> Scenari
     windows.setdefault('evaluation', (0.0, duration))
 
     return Scenario(name=name, description=desc.strip(), duration_s=duration, mode=mode,
-                    trajectory=_freeze(traj), disturbances=tuple(_freeze(e) for e in events_spec),
+                    trajectory=_freeze(traj), disturbances=tuple(_freeze(e) for e in flown_events),
+                    disturbances_as_written=(None if pscale is None or pscale.is_identity else
+                                             tuple(_freeze(e) for e in events_spec)),
                     initial_state=initial, gains=gains, plant=plant, rates=rates, seed=seed,
                     windows=types.MappingProxyType(windows), source_path=file, ground=ground)
