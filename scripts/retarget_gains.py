@@ -6,7 +6,7 @@ with the same gains and the plant-dependent values (output_to_blade_pitch, trims
 limits, collective map) recomputed for the aircraft: docs/plant.md, "The second airframe".
 
     scripts/retarget_gains.py --aircraft ardupilot_sitl_heli --suffix ap \
-        --sets table5 table6 tuned5 tuned6 tuned5r tuned6r [--config-dir DIR]
+        --sets table5 table6 tuned5 tuned6 tuned5r tuned6r track6r [--config-dir DIR]
 """
 
 import argparse
@@ -38,7 +38,7 @@ def main(argv=None):
     for base in a.sets:
         files = sorted(glob.glob(os.path.join(a.config_dir, f'gains_{base}_*.yaml')))
         files = [f for f in files if os.path.basename(f)[len(f'gains_{base}_'):-5]
-                 in ('smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro')]
+                 in ('smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'feso_smc_ro')]
         if not files:
             print(f'retarget_gains: no gains_{base}_*.yaml in {a.config_dir}', file=sys.stderr)
             return 2

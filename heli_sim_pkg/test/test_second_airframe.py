@@ -18,7 +18,7 @@ from heli_sim_pkg.world.scenario import known_gain_sets, load_scenario, scenario
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CFG = os.path.join(ROOT, 'feso_smc_controller_pkg', 'config')
 TYPES = ('smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro')
-AP_SETS = ('table5ap', 'table6ap', 'tuned5ap', 'tuned6ap', 'tuned5rap', 'tuned6rap')
+AP_SETS = ('table5ap', 'table6ap', 'tuned5ap', 'tuned6ap', 'tuned5rap', 'tuned6rap', 'track6rap')
 
 
 def _doc(name):
@@ -209,3 +209,21 @@ def test_the_second_airframes_realistic_profile():
     d['plant']['profile'] = 'realistic_ap'
     res = run_scenario(scenario_from_dict(d, 'rap'), 'smc', duration_s=1.0)
     assert res.profile == 'realistic_ap' and res.diverged is None and res.crashed is None
+
+
+def test_the_fly_everything_table_on_a_subset(capsys):
+    """scripts/fly_airframe.py (the table of docs/plant.md) on two payload scenarios, one ideal and
+    one on the realistic_ap profile, cut after the payload change: every cell ``ok``."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location('fly_airframe',
+                                                  os.path.join(ROOT, 'scripts', 'fly_airframe.py'))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    rc = mod.main(['--scenarios', 'paper_attitude_payload', 'realistic_attitude_payload',
+                   '--types', 'smc', 'feso_smc_ro', '--duration', '6'])
+    out = capsys.readouterr().out
+    rows = [ln for ln in out.splitlines() if ln.startswith('| paper_') or ln.startswith('| realistic_')]
+    assert rc == 0 and len(rows) == 2, out
+    assert '| table5ap | ideal |' in rows[0] and '| tuned5rap | realistic_ap |' in rows[1]
+    assert all(r.count('| ok, att ') == 2 for r in rows), out
+    assert '4 runs on ardupilot_sitl_heli, 0 failed' in out
