@@ -227,3 +227,22 @@ def test_the_fly_everything_table_on_a_subset(capsys):
     assert '| table5ap | ideal |' in rows[0] and '| tuned5rap | realistic_ap |' in rows[1]
     assert all(r.count('| ok, att ') == 2 for r in rows), out
     assert '4 runs on ardupilot_sitl_heli, 0 failed' in out
+
+
+def test_the_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs():
+    """fair_comparison_realistic_ap: the ALIGN spec's draws (every parameter its own stream), the
+    aircraft set on every run, payload draws in the ALIGN's kg and flown scaled."""
+    from heli_sim_pkg.campaign import load_spec
+    ap, al = load_spec('fair_comparison_realistic_ap'), load_spec('fair_comparison_realistic')
+    assert len(ap.runs) == 216 and {r.profile for r in ap.runs} == {'realistic_ap'}
+    align = {(r.label, r.replicate): r.params for r in al.runs}
+    for r in ap.runs:
+        params = dict(r.params)
+        assert params.pop('param_aircraft') == 'ardupilot_sitl_heli'
+        assert params == align[(r.label, r.replicate)]
+        assert r.scenario['plant']['aircraft'].endswith('ardupilot_sitl_heli.yaml')
+    fig = next(r for r in ap.runs if r.family == 'figure8_variants')
+    drawn = fig.params['param_payload_mass_kg']
+    assert 12.0 <= drawn <= 28.0 and fig.scenario['disturbances'][1]['mass_kg'] == drawn
+    flown = scenario_from_dict(fig.scenario, 'fig').disturbances[1]['mass_kg']
+    assert flown == pytest.approx(drawn * 4.54 / 30.0, rel=1e-12)
