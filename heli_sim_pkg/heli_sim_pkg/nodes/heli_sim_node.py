@@ -381,16 +381,26 @@ class HeliSimNode(Node):
             self.watchdog_note = None
 
     def _take_command(self, msg):
-        """Realtime: an accepted command (``_accept_command``), applied at the next sub-step."""
-        if msg.state_step < self.sim.step:  # answers an older state than the one last published
-            self.counters['late_commands'] += 1
+        """Realtime: an accepted command (``_accept_command``), applied at the next sub-step.
+
+        Late (it answers an older state than the one last published) is judged on arrival and
+        counted when the command is applied, as ``commands`` is: a command that arrives in the
+        run's last period and is never applied counts in neither (it made late_commands exceed
+        commands by one, now and then, in test_sim_fault_paths)."""
+        late = msg.state_step < self.sim.step
         inputs = messages.rotor_inputs_tuple(msg.inputs)
         if self.arrivals is None:           # not stepping (the start hold): applied at once
+            if late:
+                self.counters['late_commands'] += 1
             self._apply_command(inputs, msg.state_step)
         else:   # stepping: filed with its arrival time, applied by the period's batch (run_realtime)
-            self.arrivals.append((time.monotonic(), self._apply_arrived_command, inputs,
-                                  msg.state_step))
+            self.arrivals.append((time.monotonic(), self._apply_arrived_late_command if late
+                                  else self._apply_arrived_command, inputs, msg.state_step))
             self._command_taken(msg.state_step)   # the watchdog times its arrival
+
+    def _apply_arrived_late_command(self, inputs, step):
+        self.counters['late_commands'] += 1
+        self._apply_arrived_command(inputs, step)
 
     def _apply_arrived_command(self, inputs, step):
         reason = self.sim.apply_command(inputs)
