@@ -45,6 +45,13 @@ REALTIME_ENV = {'RMW_FASTRTPS_PUBLICATION_MODE': 'ASYNCHRONOUS'}
 sending thread instead of sending it in ``publish()``, so a reader whose queue is full (SIGSTOP,
 SIGKILL: the writer keeps it until its lease ends) costs that thread, not the control loop
 (docs/recording.md, "Faults stay where they happen"). Not set where the environment sets it."""
+REALTIME_DDS_PROFILE = ('heli_sim_pkg', 'config', 'fastdds_realtime_udp.xml')
+"""Realtime: every process of the run (the recorder too) talks UDP on the loopback interface, no
+Fast DDS shared memory (:func:`realtime_transport_env`; docs/graph.md, "Realtime transport")."""
+REALTIME_TRANSPORTS = ('udp', 'default')
+"""``HELI_REALTIME_TRANSPORT``: ``udp`` (unset: the default) or ``default`` (rmw_fastrtps's own
+transports, shared memory included: the behaviour before issue 29's fix, for measurements)."""
+_PROFILE_VARS = ('FASTRTPS_DEFAULT_PROFILES_FILE', 'FASTDDS_DEFAULT_PROFILES_FILE')
 RECORDER_IDLE_S = 0.3
 """Before the recorder's SIGINT at the end of a run: it is left to take what is queued until its
 CPU time grows by less than 2 % over this long (at most RECORDER_CATCH_UP_S)."""
@@ -70,6 +77,37 @@ COMPOSED = {'environment': ('trajectory', 'disturbance'),
 
 def workspace():
     return pathlib.Path(os.environ.get('HELI_WS') or pathlib.Path(__file__).resolve().parents[3])
+
+
+def realtime_transport_env(env):
+    """The DDS transport settings of a realtime run's processes, added to ``env`` (a new dict).
+
+    Fast DDS's shared-memory transport puts a participant's incoming messages in a port that every
+    sender shares under one interprocess mutex. A normal-priority process that joins the domain
+    (``ros2 node list``, ``ros2 topic echo``, any rclpy node) sends its discovery messages into
+    the graph's ports; preempted by the graph's SCHED_FIFO threads while it holds a port's mutex,
+    it kept the simulator's state from the flight computer for 0.15-0.34 s and the watchdog ended
+    the run (issue 29; docs/graph.md, "Realtime transport"). So a realtime run talks UDP on the
+    loopback interface only (``REALTIME_DDS_PROFILE``), with discovery on this machine as
+    ``ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST`` keeps it (rmw_fastrtps adds shared memory
+    whenever the range is LOCALHOST, so the range given to the nodes is SUBNET: the profile's
+    interface list keeps every message on ``lo``). Left alone where the environment names its
+    own Fast DDS profile file or any discovery range but LOCALHOST (unset is SUBNET in Jazzy;
+    scripts/env.sh sets LOCALHOST): the user's choice."""
+    env = dict(env)
+    choice = env.get('HELI_REALTIME_TRANSPORT', '').strip() or 'udp'
+    if choice not in REALTIME_TRANSPORTS:
+        raise ValueError(f'HELI_REALTIME_TRANSPORT={env["HELI_REALTIME_TRANSPORT"]!r} is not one of '
+                         f'{", ".join(REALTIME_TRANSPORTS)} (udp: the realtime default, loopback '
+                         'UDP only; default: rmw_fastrtps\'s own transports, shared memory too)')
+    if choice == 'default' or any(env.get(var) for var in _PROFILE_VARS):
+        return env
+    if env.get('ROS_AUTOMATIC_DISCOVERY_RANGE', '').strip().upper() != 'LOCALHOST':
+        return env
+    profile = str(workspace().joinpath(*REALTIME_DDS_PROFILE))
+    env.update({var: profile for var in _PROFILE_VARS})
+    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'SUBNET'
+    return env
 
 
 REALTIME_VIEWER_RATE_HZ = 50.0
@@ -306,8 +344,10 @@ class Graph:
         cmd = ['bash', str(workspace() / 'scripts' / 'node.sh'), *what, '--ros-args',
                '--params-file', str(self.params_file)]
         env = self.env
+        if self.mode == 'realtime':
+            env = realtime_transport_env(env)
         if self.mode == 'realtime' and node != 'recorder':
-            env = dict(REALTIME_ENV, **self.env)
+            env = dict(REALTIME_ENV, **env)
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
                                 env=env, start_new_session=True,
                                 pass_fds=tuple(fh.fileno() for fh in _DOMAIN_LOCK),
@@ -629,6 +669,7 @@ def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', reco
         raise ValueError(f'{bag_dir} already exists and is not empty: choose another --out')
     if mode == 'realtime':
         realtime_priority_policy()          # a bad HELI_REALTIME_PRIORITY: refused before any node
+        realtime_transport_env(os.environ)  # a bad HELI_REALTIME_TRANSPORT: the same
     out_dir.mkdir(parents=True, exist_ok=True)
     params = node_parameters(scenario, controller_type, mode, bag_dir, storage, record, run_id)
     if duration_s is not None:
