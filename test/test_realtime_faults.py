@@ -10,6 +10,8 @@ where they happen"), over real processes and real DDS:
   recorded;
 - SIGINT to every node of a realtime graph at once (what ``ros2 launch`` does on Ctrl-C): every
   node exits 0 within 5 s and the simulator's final status is in its log.
+- plain rclpy participants joining and leaving a realtime graph run with the users' environment
+  (issue 29): the run flies to its end on loopback UDP, the bag complete.
 
 Each run is short (a few seconds of sim time). Timing bounds are loose guards against the
 failures the issue saw (a publish delayed by a reader: tens of ms or a stopped loop; a 22-s
@@ -262,3 +264,61 @@ def test_sigint_to_every_node_at_once_exits_0_within_5_s_with_the_final_status(r
     m = re.search(r'stopped ([0-9.]+) s after the stop signal arrived', log(out, 'recorder'))
     assert m and float(m.group(1)) <= exits['recorder'] + 0.05, (m, exits)
     print('exit after SIGINT to all (s): ' + ', '.join(f'{n} {t:.2f}' for n, t in exits.items()))
+
+
+_JOINER = r'''
+import sys, time, rclpy
+rclpy.init()
+node = rclpy.create_node(f'joiner_{sys.argv[1]}')
+end = time.monotonic() + 1.0
+while time.monotonic() < end:
+    rclpy.spin_once(node, timeout_sec=0.05)
+print('joined', sys.argv[1], 'saw', len(node.get_node_names()), 'nodes', flush=True)
+node.destroy_node()
+rclpy.shutdown()
+'''
+
+
+def test_participants_joining_a_realtime_graph_do_not_stop_the_flight(ros_env, procs, tmp_path):
+    """Issue 29: a process joining the domain (``ros2 node list``, ``topic echo``, here a plain
+    rclpy node) stalled the one-hop loop for 0.15-0.34 s in some runs on Fast DDS's shared
+    memory, and the watchdog ended the run (docs/graph.md, "Realtime transport"). The graph runs
+    with the users' environment (scripts/env.sh: discovery range LOCALHOST, no profile file: not
+    the tests' UDP profile); eight joiners start 0.6 s apart with rmw's default transports
+    (shared memory too): every graph process talks loopback UDP only, the run flies its 10 s
+    with no failsafe, and the bag is complete."""
+    env = {k: v for k, v in ros_env.items()
+           if k not in ('FASTRTPS_DEFAULT_PROFILES_FILE', 'FASTDDS_DEFAULT_PROFILES_FILE')}
+    env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+    out = tmp_path / 'g'
+    pids = start_graph(env, out, '--scenario', 'tuned_figure8', '--controller', 'smc',
+                       '--mode', 'realtime', '--duration', '10')
+    profile = str(WS / 'heli_sim_pkg' / 'config' / 'fastdds_realtime_udp.xml')
+    for name, pid in pids.items():
+        environ = dict(item.split('=', 1) for item in
+                       pathlib.Path(f'/proc/{pid}/environ').read_text().split('\0') if '=' in item)
+        assert environ.get('FASTRTPS_DEFAULT_PROFILES_FILE') == profile, (name, environ)
+        assert environ.get('ROS_AUTOMATIC_DISCOVERY_RANGE') == 'SUBNET', (name, environ)
+    wait_for(lambda: sim_time_s(out) >= 1.0, 'the run to start', out=out)
+    joiners = []
+    for k in range(8):
+        joiners.append(procs.python(f'joiner{k}', ['-c', _JOINER, str(k)], env))
+        time.sleep(0.6)
+    wait_for(lambda: 'finished:' in log(out, 'heli_sim') or 'stopped:' in log(out, 'heli_sim'),
+             'the simulator to finish', out=out)
+    saw = [procs.output(p) for p in joiners]
+    res = stop_graph(env, out)
+    text = res.stdout + res.stderr
+    assert 'stopped:' not in log(out, 'heli_sim'), log(out, 'heli_sim')[-3000:]
+    status = final(out)
+    assert status['finished'] and status['error'] is None and status['failsafe'] is None, status
+    assert res.returncode == 0, text            # the coverage check: the bag has every step
+    seen = [int(n) for s in saw for n in re.findall(r'saw (\d+) nodes', s)]
+    assert len(seen) == 8 and max(seen) >= 3, saw    # they joined, and discovered the graph
+    with AnyReader([out / 'bag'], default_typestore=make_typestore()) as reader:
+        conns = [c for c in reader.connections if c.topic == '/heli/state']
+        steps = {reader.deserialize(r, c.msgtype).step
+                 for c, _t, r in reader.messages(connections=conns)}
+    assert steps == set(range(2001)), (len(steps), min(steps), max(steps))
+    print(f'realtime with 8 joiners: missed {status["missed_commands"]}, late '
+          f'{status["late_commands"]} of {status["commands"]}; joiners: {saw}')
