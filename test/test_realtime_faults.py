@@ -12,6 +12,8 @@ where they happen"), over real processes and real DDS:
   node exits 0 within 5 s and the simulator's final status is in its log.
 - plain rclpy participants joining and leaving a realtime graph run with the users' environment
   (issue 29): the run flies to its end on loopback UDP, the bag complete.
+- the realtime transport choice keeps a user's own profile file or discovery range, and a bad
+  HELI_REALTIME_TRANSPORT is refused before anything starts.
 
 Each run is short (a few seconds of sim time). Timing bounds are loose guards against the
 failures the issue saw (a publish delayed by a reader: tens of ms or a stopped loop; a 22-s
@@ -322,3 +324,29 @@ def test_participants_joining_a_realtime_graph_do_not_stop_the_flight(ros_env, p
     assert steps == set(range(2001)), (len(steps), min(steps), max(steps))
     print(f'realtime with 8 joiners: missed {status["missed_commands"]}, late '
           f'{status["late_commands"]} of {status["commands"]}; joiners: {saw}')
+
+
+def test_realtime_transport_choice_keeps_the_users_settings_and_refuses_a_bad_value(ros_env,
+                                                                                    tmp_path):
+    """realtime_transport_env: the loopback-UDP profile only for the users' LOCALHOST range with
+    no profile file of their own; HELI_REALTIME_TRANSPORT=default keeps rmw's transports; a bad
+    value is refused by start_graph.sh before anything starts (exit 2, the variable named)."""
+    from heli_sim_pkg.run.experiment import realtime_transport_env
+    profile = str(WS / 'heli_sim_pkg' / 'config' / 'fastdds_realtime_udp.xml')
+    got = realtime_transport_env({'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST'})
+    assert got == {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET', 'FASTRTPS_DEFAULT_PROFILES_FILE':
+                   profile, 'FASTDDS_DEFAULT_PROFILES_FILE': profile}
+    assert pathlib.Path(profile).is_file()
+    for env in ({'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET'}, {},
+                {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST', 'FASTRTPS_DEFAULT_PROFILES_FILE': '/x.xml'},
+                {'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST', 'HELI_REALTIME_TRANSPORT': 'default'}):
+        assert realtime_transport_env(env) == env
+    env = dict(ros_env, HELI_REALTIME_TRANSPORT='shm')
+    res = subprocess.run(['bash', str(WS / 'scripts' / 'start_graph.sh'), '--out',
+                          str(tmp_path / 'never'), '--scenario', 'tuned_figure8', '--controller',
+                          'smc', '--mode', 'realtime', '--duration', '1'], env=env,
+                         capture_output=True, text=True, timeout=HANG_S)
+    assert res.returncode == 2 and "HELI_REALTIME_TRANSPORT='shm' is not one of udp, default" in \
+        res.stderr, res.stdout + res.stderr
+    assert 'Traceback' not in res.stdout + res.stderr
+    assert not (tmp_path / 'never').exists(), 'something was started or written'
