@@ -257,22 +257,14 @@ def test_shipped_trackap6r_is_its_study_best_trial_on_track6rap(ctype):
     the header's multipliers applied to the type's track6rap file in the study's order give its
     gains exactly; the header names the training set on that airframe, its profile and the stop
     rule's verdict."""
-    import json
 
     from feso_smc_controller_pkg.loops import gain_file, load_loops, read_gain_doc
-    from heli_sim_pkg.campaign.tuning import GROUPS, apply_multipliers
+    from test_tuning import study_gains, study_header
     shipped = gain_file('trackap6r', ctype)
-    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(shipped)
-                  if line.startswith('# ') and ': ' in line)
+    header = study_header(shipped)
     assert header['controller'] == ctype and header['profile'] == 'realistic_ap'
     assert 'train/track_realistic_ap.yaml' in header['training_set']
     assert header['converged'].split(':')[0] in ('True', 'False')
-    mult = json.loads(header['multipliers'])
-    groups = [g for g, _ in GROUPS]
-    loops = ['attitude', 'velocity', 'position']
-    order = sorted(mult, key=lambda n: (loops.index(n.split('.')[0]),
-                                        groups.index(n.split('.')[1]), n))
-    want = apply_multipliers(read_gain_doc(gain_file('track6rap', ctype)),
-                             {n: mult[n] for n in order}, ctype, 'trackap6r')
+    want = study_gains(header, read_gain_doc(gain_file('track6rap', ctype)), ctype, 'trackap6r')
     assert read_gain_doc(shipped) == want
     load_loops(shipped, ctype)

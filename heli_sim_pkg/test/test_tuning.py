@@ -31,6 +31,27 @@ TRIALS = 3
 BATCH = 2
 
 
+def study_header(path):
+    """The ``# key: value`` lines of a gain file written by a study (its header), as a dict."""
+    with open(path) as f:
+        return dict(line[2:].rstrip('\n').split(': ', 1) for line in f
+                    if line.startswith('# ') and ': ' in line)
+
+
+def study_gains(header, base_doc, controller, tag):
+    """The gain document a study's header describes: its multipliers applied to ``base_doc`` in
+    the study's order (loop, then group as GROUPS lists them, then name), as tune_study's
+    ship-cascade wrote it (two groups touch the same fuzzy scales and each rounds to 7 digits,
+    so the order matters in the last digit)."""
+    import json
+    mult = json.loads(header['multipliers'])
+    groups = [g for g, _ in GROUPS]
+    loops = ['attitude', 'velocity', 'position']
+    order = sorted(mult, key=lambda n: (loops.index(n.split('.')[0]),
+                                        groups.index(n.split('.')[1]), n))
+    return apply_multipliers(base_doc, {n: mult[n] for n in order}, controller, tag)
+
+
 @pytest.fixture(scope='module')
 def train_file(tmp_path_factory):
     p = tmp_path_factory.mktemp('train') / 'tiny.yaml'
@@ -358,8 +379,7 @@ def test_the_shipped_realistic_cascade_recipe_reproduces_optuna6r(tmp_path):
     import json
     from heli_sim_pkg.campaign.spec import spec_dir
     shipped = gain_file('optuna6r', 'feso_smc')
-    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(shipped)
-                  if line.startswith('# ') and ': ' in line)
+    header = study_header(shipped)
     res = tune('feso_smc', 'realistic', 30, spec_dir() / 'train' / 'cascade_realistic.yaml',
                tmp_path / 'gains.yaml', workers=0, seed=7, batch=4, progress=False)
     assert res.study_name == header['study']
@@ -413,20 +433,14 @@ def test_shipped_track6r_is_its_study_best_trial_on_optuna6r(ctype):
     header states the track_realistic training set, the stop rule and whether it was met."""
     import json
     shipped = gain_file('track6r', ctype)
-    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(shipped)
-                  if line.startswith('# ') and ': ' in line)
+    header = study_header(shipped)
     assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis'
     assert 'train/track_realistic.yaml' in header['training_set']
     assert header['stop_rule'].startswith('best cost improved by < 1 % over the last third')
     assert header['converged'].split(':')[0] in ('True', 'False')
     mult = json.loads(header['multipliers'])
     assert any(n.endswith('.h') for n in mult) and any(n.endswith('.v') for n in mult)
-    groups = [g for g, _ in GROUPS]
-    loops = ['attitude', 'velocity', 'position']
-    order = sorted(mult, key=lambda n: (loops.index(n.split('.')[0]),
-                                        groups.index(n.split('.')[1]), n))
-    want = apply_multipliers(read_gain_doc(gain_file('optuna6r', ctype)),
-                             {n: mult[n] for n in order}, ctype, 'track6r')
+    want = study_gains(header, read_gain_doc(gain_file('optuna6r', ctype)), ctype, 'track6r')
     assert read_gain_doc(shipped) == want
     load_loops(shipped, ctype)
 
@@ -439,22 +453,14 @@ def test_shipped_tracklag6r_is_its_study_best_trial_on_track6r(ctype):
     """gains_tracklag6r_<type>.yaml (issue 22 C) is what its header says: the header's
     multipliers applied to the type's track6r file in the study's order give its gains exactly
     (as for track6r above); the header names the rotor-lag training set and the stop rule."""
-    import json
     shipped = gain_file('tracklag6r', ctype)
     assert os.path.basename(shipped) == f'gains_tracklag6r_{ctype}.yaml'
-    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(shipped)
-                  if line.startswith('# ') and ': ' in line)
+    header = study_header(shipped)
     assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis'
     assert 'train/track_lag_realistic.yaml' in header['training_set']
     assert 'flapping_time_constant_s=0.1' in header['training_runs']
     assert header['stop_rule'].startswith('best cost improved by < 1 % over the last third')
-    mult = json.loads(header['multipliers'])
-    groups = [g for g, _ in GROUPS]
-    loops = ['attitude', 'velocity', 'position']
-    order = sorted(mult, key=lambda n: (loops.index(n.split('.')[0]),
-                                        groups.index(n.split('.')[1]), n))
-    want = apply_multipliers(read_gain_doc(gain_file('track6r', ctype)),
-                             {n: mult[n] for n in order}, ctype, 'tracklag6r')
+    want = study_gains(header, read_gain_doc(gain_file('track6r', ctype)), ctype, 'tracklag6r')
     assert read_gain_doc(shipped) == want
     load_loops(shipped, ctype)
 
@@ -475,7 +481,6 @@ def test_shipped_tracklag7r_is_its_study_best_trial_on_tracklag6rj(ctype):
     multipliers applied to the type's tracklag6rj file (the tracklag6r file, feso_smc_ro's with
     velocity.jerk_feed_forward on) give its gains exactly; the header names the training set and
     a stop rule met at its 400-trial minimum."""
-    import json
     base = read_gain_doc(gain_file('tracklag6rj', ctype))
     old = read_gain_doc(gain_file('tracklag6r', ctype))
     vel = lambda d: d['position_controller']['ros__parameters']['velocity']  # noqa: E731
@@ -485,18 +490,11 @@ def test_shipped_tracklag7r_is_its_study_best_trial_on_tracklag6rj(ctype):
     assert base == old
     shipped = gain_file('tracklag7r', ctype)
     assert os.path.basename(shipped) == f'gains_tracklag7r_{ctype}.yaml'
-    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(shipped)
-                  if line.startswith('# ') and ': ' in line)
+    header = study_header(shipped)
     assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis'
     assert 'train/track_lag_jerk_realistic.yaml' in header['training_set']
     assert header['trials_done'] == '400' and header['converged'].startswith('True')
-    mult = json.loads(header['multipliers'])
-    groups = [g for g, _ in GROUPS]
-    loops = ['attitude', 'velocity', 'position']
-    order = sorted(mult, key=lambda n: (loops.index(n.split('.')[0]),
-                                        groups.index(n.split('.')[1]), n))
-    want = apply_multipliers(read_gain_doc(gain_file('tracklag6rj', ctype)),
-                             {n: mult[n] for n in order}, ctype, 'tracklag7r')
+    want = study_gains(header, read_gain_doc(gain_file('tracklag6rj', ctype)), ctype, 'tracklag7r')
     assert read_gain_doc(shipped) == want
     assert (vel(read_gain_doc(shipped)).get('jerk_feed_forward') is True) == (ctype == 'feso_smc_ro')
     load_loops(shipped, ctype)
