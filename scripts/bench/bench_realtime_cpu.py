@@ -106,12 +106,10 @@ def host_line():
 
 
 def cpu_s(pid):
-    """User + system CPU of process ``pid`` (every thread) so far, s; None if it is gone."""
-    try:
-        fields = pathlib.Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
-    except (OSError, IndexError):
-        return None
-    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+    """User + system CPU of process ``pid`` (every thread) so far, s; None if it is gone
+    (the graph driver's reader, ``experiment.process_cpu_s``)."""
+    from heli_sim_pkg.run.experiment import process_cpu_s
+    return process_cpu_s(pid)
 
 
 def main_thread_cpu_s(pid):

@@ -517,11 +517,7 @@ class Graph:
     def cpu_seconds(self, node):
         """User + system CPU time of a running node so far (Linux /proc), s; None if gone."""
         proc = self.procs.get(node)
-        try:
-            fields = pathlib.Path(f'/proc/{proc.pid}/stat').read_text().rsplit(')', 1)[1].split()
-        except (OSError, AttributeError, IndexError):
-            return None
-        return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+        return None if proc is None else process_cpu_s(proc.pid)
 
     def stop(self, node, timeout_s=10.0):
         proc = self.procs.get(node)
@@ -551,7 +547,10 @@ class Graph:
             self.stop(node)
 
 
-def _cpu_s(pid):
+def process_cpu_s(pid):
+    """User + system CPU of process ``pid`` (every thread) so far, s; None if it is gone.
+
+    ``pid`` may also name one thread as ``'PID/task/TID'`` (its own CPU only)."""
     try:
         fields = pathlib.Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
     except (OSError, IndexError):
@@ -565,10 +564,10 @@ def recorder_catch_up(pid, idle_s=RECORDER_IDLE_S, most_s=RECORDER_CATCH_UP_S):
     still queued for it is final, and its SIGINT drain (0.5 s) would cut a longer backlog.
     Returns the seconds waited."""
     t0 = time.monotonic()
-    last = _cpu_s(pid)
+    last = process_cpu_s(pid)
     while last is not None and time.monotonic() - t0 < most_s:
         time.sleep(idle_s)
-        now = _cpu_s(pid)
+        now = process_cpu_s(pid)
         if now is None or now - last < 0.02 * idle_s:
             break
         last = now
