@@ -350,3 +350,84 @@ def test_realtime_transport_choice_keeps_the_users_settings_and_refuses_a_bad_va
         res.stderr, res.stdout + res.stderr
     assert 'Traceback' not in res.stdout + res.stderr
     assert not (tmp_path / 'never').exists(), 'something was started or written'
+
+
+def _bag_statuses(bag):
+    """The /heli/sim_status dicts and the /diagnostics simulator messages of a bag, in order."""
+    statuses, diags = [], []
+    with AnyReader([bag], default_typestore=make_typestore()) as reader:
+        conns = [c for c in reader.connections if c.topic in ('/heli/sim_status', '/diagnostics')]
+        for c, _t, raw in reader.messages(connections=conns):
+            msg = reader.deserialize(raw, c.msgtype)
+            if c.topic == '/heli/sim_status':
+                statuses.append(json.loads(msg.data))
+            else:
+                diags += [(s.level, s.message) for s in msg.status if s.name.startswith('heli_sim')]
+    return statuses, diags
+
+
+def test_a_simulator_stall_is_reported_as_the_simulators_and_the_run_goes_on(ros_env, tmp_path):
+    """Issue 29 (d): the simulator's own loop stalled on purpose for 0.3 s (the test hook
+    HELI_TEST_SIM_STALL; docs/graph.md, "Simulator stalls"). Before, it caught up the 60 missed
+    steps at once on the last command held, and the watchdog ended the run naming
+    /attitude_controller. Now the clock slips, the stall is the simulator's (its log, the
+    status, /diagnostics and the bag say so), no controller is blamed, and the run flies on."""
+    env = dict(ros_env, HELI_TEST_SIM_STALL='1.5:0.3')
+    out = tmp_path / 'g'
+    start_graph(env, out, '--scenario', 'tuned_attitude_gust', '--controller', 'feso_smc',
+                '--mode', 'realtime', '--duration', '4')
+    wait_for(lambda: 'finished:' in log(out, 'heli_sim') or 'stopped:' in log(out, 'heli_sim'),
+             'the simulator to finish', out=out)
+    text = log(out, 'heli_sim')
+    res = stop_graph(env, out)
+    assert 'stopped:' not in text and 'went silent' not in text, text[-3000:]
+    assert 'stalling the simulator' in text and 'simulator stall:' in text, text[-3000:]
+    status = final(out)
+    assert status['finished'] and status['error'] is None and status['failsafe'] is None, status
+    assert status['sim_stalls'] >= 1 and status['sim_stall_max_ms'] >= 280.0, status
+    assert status['sim_slipped_s'] >= 0.28, status
+    # the missed steps were not flown at once: sim time is behind wall time by the slip
+    assert status['wall_time_s'] - status['sim_time_s'] >= 0.25, status
+    # command age timed from the first state after the stall: no run of missed steps from it
+    assert status['missed_commands'] < 25, status     # max_consecutive_missed's default
+    assert res.returncode == 0, res.stdout + res.stderr     # the bag has every state
+    statuses, diags = _bag_statuses(out / 'bag')
+    assert statuses and statuses[-1]['sim_stalls'] == status['sim_stalls'], statuses[-1:]
+    assert any(level in (1, b'\x01') and 'sim stalls' in message for level, message in diags), diags
+    print(f'simulator stall: {status["sim_stalls"]} stall(s), longest {status["sim_stall_max_ms"]:.1f} '
+          f'ms, {status["sim_slipped_s"]:.3f} s slipped, missed {status["missed_commands"]}, late '
+          f'{status["late_commands"]} of {status["commands"]}')
+
+
+def test_a_background_graph_goes_down_when_its_simulator_stops_with_an_error(ros_env, tmp_path):
+    """Issue 29 (d): a start_graph.sh realtime run (no duration: until stopped) whose simulator
+    stops with an error (here the watchdog, the flight computer SIGSTOPped) used to leave the
+    other nodes running at SCHED_FIFO until stop_graph.sh. Its supervisor now takes them down
+    (the recorder last: the bag is closed and readable); stop_graph.sh then only checks the
+    bag. A clean end is left to stop_graph.sh as before (the other tests of this file)."""
+    out = tmp_path / 'g'
+    pids = start_graph(ros_env, out, '--scenario', 'tuned_attitude_gust', '--controller',
+                       'feso_smc', '--mode', 'realtime', '--duration', '0')
+    sup = int((out / 'supervisor.pid').read_text())
+    assert alive(sup)
+    wait_for(lambda: sim_time_s(out) >= 1.0, 'the run to start', out=out)
+    fc = pids['flight_computer'] if 'flight_computer' in pids else pids['attitude_controller']
+    os.kill(fc, signal.SIGSTOP)
+    try:
+        wait_for(lambda: 'stopped:' in log(out, 'heli_sim'), 'the watchdog to end the run',
+                 timeout=60, out=out)
+    finally:
+        os.kill(fc, signal.SIGCONT)
+    t0 = time.monotonic()
+    wait_for(lambda: not any(alive(p) for p in pids.values()), 'every node to exit', timeout=60,
+             out=out)
+    took = time.monotonic() - t0
+    wait_for(lambda: not alive(sup), 'the supervisor to exit', timeout=10, out=out)
+    sup_log = log(out, 'supervisor')
+    assert 'heli_sim stopped with an error (watchdog: no rotor command' in sup_log, sup_log
+    assert 'the graph is down' in sup_log and 'killed' not in sup_log, sup_log
+    assert (out / 'bag' / 'metadata.yaml').exists(), 'the recorder did not close the bag'
+    res = stop_graph(ros_env, out)
+    assert res.returncode in (0, 3), res.stdout + res.stderr
+    assert not (out / 'graph.json').exists() and not (out / 'supervisor.pid').exists()
+    print(f'background graph down {took:.2f} s after the simulator stopped; {sup_log.strip()}')

@@ -98,7 +98,7 @@ def reference_pose_msg(stamp_ns, position_ned, yaw_rad, attitude_rad=None):
 
 # ---------------------------------------------------------------------- diagnostics
 _SIM_COUNTERS = ('missed_commands', 'late_commands', 'rejected_commands', 'missed_disturbances',
-                 'rejected_disturbances', 'stale_messages', 'foreign_messages')
+                 'rejected_disturbances', 'stale_messages', 'foreign_messages', 'sim_stalls')
 
 
 def sim_level(status, previous=None):
@@ -106,8 +106,8 @@ def sim_level(status, previous=None):
 
     ERROR: the run stopped on an error, or the watchdog holds the trim (a dead controller).
     WARN: the watchdog holds the last command, another simulator publishes on the domain, or a
-    fault counter (missed / late / rejected commands or disturbances, stale or foreign messages)
-    grew since ``previous`` (the status of the last report; None: since the start, for the
+    fault counter (missed / late / rejected commands or disturbances, stale or foreign messages,
+    the simulator's own stalls) grew since ``previous`` (the status of the last report; None: since the start, for the
     report at the end of a run). OK otherwise.
     """
     if status.get('error'):

@@ -62,6 +62,36 @@ SLOW_PUBLISH_MS = 2.0
 """Realtime: a step whose publishes took longer than this (wall) is counted in ``slow_publishes``
 of the status (with ``publish_max_ms``): 40 % of the 5-ms period at 200 Hz."""
 
+STALL_BOUND_FRACTION = 0.5
+"""Realtime: the simulator's own loop more than this fraction of ``command_timeout_s`` (12.5 ms
+at the default 25 ms, at least two state periods) behind its clock is a *simulator stall*
+(docs/graph.md, "Simulator stalls"): the clock slips to now instead of flying the missed steps at
+once on the last command, the stall is counted as the simulator's (``sim_stalls``,
+``sim_stall_max_ms``, ``sim_slipped_s`` in the status), and command age is timed from the first
+state sent after it. A smaller overrun is caught up as before (a few steps within the watchdog's
+timeout)."""
+
+TEST_STALL_ENV = 'HELI_TEST_SIM_STALL'
+"""Test hook: ``AT_S:FOR_S`` (e.g. ``1.5:0.3``) makes a realtime simulator sleep ``FOR_S`` s once,
+right after the first state it publishes at or after ``AT_S`` s of sim time: a stall of its own
+loop on purpose (test_realtime_faults). Unset or empty: nothing."""
+
+
+def test_stall(env=None):
+    """(at_s, for_s) of :data:`TEST_STALL_ENV`, or None; a bad value is a ValueError naming it."""
+    text = (os.environ if env is None else env).get(TEST_STALL_ENV, '').strip()
+    if not text:
+        return None
+    try:
+        at_s, for_s = (float(x) for x in text.split(':'))
+    except ValueError:
+        raise ValueError(f'{TEST_STALL_ENV}={text!r}: expected AT_S:FOR_S (sim seconds, then the '
+                         'stall in wall seconds), e.g. 1.5:0.3') from None
+    if not (math.isfinite(at_s) and math.isfinite(for_s) and at_s >= 0 and 0 < for_s <= 60):
+        raise ValueError(f'{TEST_STALL_ENV}={text!r}: AT_S must be >= 0 and FOR_S in (0, 60] s')
+    return at_s, for_s
+
+
 FLUSH_TOTAL_S = 2.0
 """At exit, the wait for the readers' acknowledgements, all publishers together: a lagging
 recorder gets the last messages; a reader that is gone (SIGKILL, or stopping at the same time,
@@ -251,7 +281,7 @@ class HeliSimNode(Node):
         self.disturbances = {}
         self.counters = {'missed_commands': 0, 'missed_disturbances': 0, 'late_commands': 0,
                          'stale_messages': 0, 'startup_resends': 0, 'other_state_publishers': 0,
-                         'other_state_publishers_now': 0}
+                         'other_state_publishers_now': 0, 'sim_stalls': 0}
         self.other_sims = []      # other publishers of /heli/state present now (names), reported
         self.seen_publishers = {}  # every other /heli/state publisher ever seen: gid -> node name
         self.own_state_gid = None
@@ -264,6 +294,9 @@ class HeliSimNode(Node):
                        # dead reader must not delay them; docs/recording.md, "Faults stay where
                        # they happen")
                        'publish_max_ms': 0.0, 'slow_publishes': 0,
+                       # realtime: the simulator's own stalls (STALL_BOUND_FRACTION): the longest,
+                       # and the wall time the clock slipped over them all (sim time behind wall)
+                       'sim_stall_max_ms': 0.0, 'sim_slipped_s': 0.0,
                        'first_state_after_s': None}   # node creation -> state 0 sent, wall s
         self.got_command = False
         self.got_disturbance = False
@@ -281,6 +314,7 @@ class HeliSimNode(Node):
         self.error = None
         self.crashed = None       # the ground contact record that ended the run, if any
         self.finished = False
+        self.test_stall = test_stall() if self.mode == 'realtime' else None
 
     # ------------------------------------------------------------------ parameters
     def _command_timeout(self, value, state_rate_hz):
@@ -782,17 +816,33 @@ class HeliSimNode(Node):
                 if remaining <= 0:
                     break
                 executor.spin_once(timeout_sec=remaining)
+            behind = -remaining
+            stalled = behind > self.stall_bound_s(period)
+            if stalled:   # its own stall: slip the clock, do not fly the missed steps open loop
+                tick, end = end + behind - period, end + behind
+                self.sim_stall(behind, period)
             self.sim.advance(apply_arrived)   # a command is applied at the next sub-step
             tick = end
-            consecutive = self.watchdog(consecutive)
+            if not stalled:     # a stall is the simulator's: no controller could answer in it
+                consecutive = self.watchdog(consecutive)
             t_pub = time.perf_counter()
             self.publish_state()
+            if stalled:         # command age from the first state sent after the stall
+                consecutive = 0
+                if self.last_command_wall is not None:
+                    self.last_command_wall = max(self.last_command_wall, time.monotonic())
+                self.publish_status(force=True)   # the stall in the status, the bag, /diagnostics
             pub_ms = (time.perf_counter() - t_pub) * 1e3
             if pub_ms > SLOW_PUBLISH_MS:
                 self.timing['slow_publishes'] += 1
             if pub_ms > self.timing['publish_max_ms']:
                 self.timing['publish_max_ms'] = pub_ms
             self.publish_status()
+            if self.test_stall is not None and self.sim.time_ns >= self.test_stall[0] * 1e9:
+                self.get_logger().warning(f'{TEST_STALL_ENV}: stalling the simulator\'s loop for '
+                                          f'{self.test_stall[1]:g} s at step {self.sim.step} (test hook)')
+                time.sleep(self.test_stall[1])
+                self.test_stall = None
             if self.failsafe == 'trim':     # the watchdog ended the run (self.error says why)
                 break
             if self.younger_than is not None:
@@ -846,6 +896,23 @@ class HeliSimNode(Node):
         self.timing['startup_hold_s'] = time.monotonic() - t0
         return not stop()
 
+    def stall_bound_s(self, period):
+        """Realtime: how far behind its clock the loop may fall and still catch up (s)."""
+        return max(2.0 * period, STALL_BOUND_FRACTION * self.command_timeout_s)
+
+    def sim_stall(self, behind_s, period):
+        """Count and log a stall of the simulator's own loop (``behind_s`` behind its clock)."""
+        self.counters['sim_stalls'] += 1
+        self.timing['sim_stall_max_ms'] = max(self.timing['sim_stall_max_ms'], behind_s * 1e3)
+        self.timing['sim_slipped_s'] += behind_s
+        self.get_logger().warning(
+            f'simulator stall: its own loop was {behind_s * 1e3:.1f} ms behind its clock at step '
+            f'{self.sim.step} (sim {self.sim.time_ns * 1e-9:.3f} s; bound '
+            f'{self.stall_bound_s(period) * 1e3:.1f} ms): the clock slips by it, the '
+            f'{int(behind_s / period)} missed steps are not flown open loop, and the watchdog '
+            f'times command age from the next state (stall {self.counters["sim_stalls"]}, '
+            f'{self.timing["sim_slipped_s"]:.3f} s slipped in all)')
+
     def command_publishers(self):
         """The nodes publishing /heli/rotor_cmd (from discovery), for the watchdog's report."""
         names = sorted({(i.node_namespace.rstrip('/') + '/' + i.node_name)
@@ -886,8 +953,10 @@ class HeliSimNode(Node):
             self.get_logger().error(self.error)
         return consecutive
 
-    def run(self, stop):
-        executor = graph.LeanExecutor(self)
+    def run(self, stop, hosted=()):
+        """The run; ``hosted``: other nodes of this process (the world process), served by the
+        simulator's wait loop after its own subscriptions, flushed after it at the end."""
+        executor = graph.LeanExecutor([self, *hosted])
         try:
             if self.mode == 'lockstep':
                 self.run_lockstep(executor, stop)
@@ -916,7 +985,13 @@ class HeliSimNode(Node):
             self.get_logger().error(f'stopped: {self.error}')
         else:
             self.get_logger().info(f'finished: {json.dumps(self.status(), sort_keys=True)}')
-        graph.flush_publishers(self, total_s=FLUSH_TOTAL_S)
+        deadline = time.monotonic() + FLUSH_TOTAL_S
+        for n in hosted:
+            counts = getattr(n, 'input_counts', None)
+            if counts is not None:   # what it refused (run_experiment's summary reads the line)
+                n.get_logger().info(f'input counts: {json.dumps(counts(), sort_keys=True)}')
+        for n in (self, *hosted):
+            graph.flush_publishers(n, total_s=max(0.0, deadline - time.monotonic()))
         return 1 if self.error else 0
 
 

@@ -73,6 +73,11 @@ NODES = ('recorder', 'trajectory', 'disturbance', 'attitude_controller', 'positi
 # (in realtime the process runs at the highest SCHED_FIFO tier of its nodes: group_priority)
 COMPOSED = {'environment': ('trajectory', 'disturbance'),
             'flight_computer': ('attitude_controller', 'position_controller')}
+WORLD = ('heli_sim', 'trajectory', 'disturbance')
+"""The ``world`` layout (``--world``; issue 29): the simulator's process also hosts the environment's
+nodes, served by the simulator's own wait loop (``composed heli_sim,trajectory,disturbance``):
+three processes instead of four. The process keeps the name ``heli_sim`` (its log, its pid in
+``graph.json``) and the simulator's SCHED_FIFO level."""
 
 
 def workspace():
@@ -327,6 +332,7 @@ class Graph:
         self.params_file = params_file
         self.env = env
         self.mode = mode
+        self.world = compose == 'world'
         self.compose = bool(compose)
         self.procs = {}            # process name (a node, or a COMPOSED group) -> Popen, start order
         self.priority_refused = []
@@ -341,6 +347,8 @@ class Graph:
         got, and :attr:`priority_refused` the nodes that got less than asked."""
         log = open(self.out_dir / 'logs' / f'{node}.log', 'wb')
         what = ['composed', ','.join(COMPOSED[node])] if node in COMPOSED else [node]
+        if node == 'heli_sim' and self.world:
+            what = ['composed', ','.join(WORLD)]
         cmd = ['bash', str(workspace() / 'scripts' / 'node.sh'), *what, '--ros-args',
                '--params-file', str(self.params_file)]
         env = self.env
@@ -377,18 +385,26 @@ class Graph:
         if record:
             self._start_recorder()
         policy = realtime_priority_policy(self.env) if self.mode == 'realtime' else 'none'
-        for name in (list(COMPOSED) + ['heli_sim']) if self.compose else NODES[1:]:
+        names = (list(COMPOSED) + ['heli_sim']) if self.compose else list(NODES[1:])
+        if self.world:
+            names.remove('environment')
+        for name in names:
             self.start(name, nice=group_priority(name, REALTIME_NICE) if policy != 'none' else 0,
                        fifo=group_priority(name, REALTIME_FIFO) if policy == 'fifo' else None)
 
     def describe(self):
         """The mode and the layout: 'lockstep, composed: ...' (the processes with their nodes) or
         'realtime, a process per node' (--separate)."""
+        if self.world:
+            return (f'{self.mode}, composed: {self.label("flight_computer")}; '
+                    f'{self.label("heli_sim")}')
         return self.mode + (', composed: ' + '; '.join(self.label(g) for g in COMPOSED)
                             if self.compose else ', a process per node')
 
     def label(self, name):
         """A process's name for messages: the node, or the group with its nodes."""
+        if name == 'heli_sim' and self.world:
+            return f'heli_sim ({", ".join(WORLD)})'
         return f'{name} ({", ".join(COMPOSED[name])})' if name in COMPOSED else name
 
     def start_notes(self, prog):
@@ -650,6 +666,8 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
 def default_compose(mode, compose=None):
     """The layout a run gets: ``compose`` if given, else composed, in both modes (docs/graph.md,
     "Composition"; realtime since issue 29: "Composition in realtime")."""
+    if compose == 'world':
+        return compose
     return True if compose is None else bool(compose)
 
 
@@ -807,6 +825,7 @@ def start_background(scenario, controller_type, mode, out_dir, storage='mcap', r
         raise RefusedRun(problem + graph.set_aside_foreign_bag())
     for proc in graph.procs.values():
         proc.log_file.close()
+    start_supervisor(out_dir, graph.env)
     echo(f'start_graph: {scenario.name} with {controller_type} ({graph.describe()}) running in the background '
          f'(ROS_DOMAIN_ID={os.environ.get("ROS_DOMAIN_ID", "0")}'
          + (f', run id {run_id}' if run_id else '') + f'); logs in {out_dir / "logs"}')
@@ -814,6 +833,98 @@ def start_background(scenario, controller_type, mode, out_dir, storage='mcap', r
         echo(line)
     echo(f'start_graph: stop it with: scripts/stop_graph.sh {out_dir}')
     return out_dir
+
+
+SUPERVISE_POLL_S = 0.2
+"""How often a background graph's supervisor looks whether its simulator still runs, s."""
+
+
+def start_supervisor(out_dir, env):
+    """Start the supervisor of a background graph (:func:`supervise`), in a session of its own;
+    its pid goes to ``OUT/supervisor.pid`` (stop_graph.sh stops it first), its log to
+    ``OUT/logs/supervisor.log``."""
+    out_dir = pathlib.Path(out_dir)
+    log = open(out_dir / 'logs' / 'supervisor.log', 'wb')
+    try:
+        proc = subprocess.Popen([sys.executable, '-m', 'heli_sim_pkg.run.experiment', '--supervise',
+                                 str(out_dir)], stdout=log, stderr=subprocess.STDOUT,
+                                stdin=subprocess.DEVNULL, env=env, start_new_session=True)
+    finally:
+        log.close()
+    (out_dir / 'supervisor.pid').write_text(str(proc.pid))
+    return proc
+
+
+def simulator_exit(out_dir):
+    """How a background graph's simulator ended, from its log: None (a clean end: its
+    ``finished:`` line and no ``stopped:`` error), else the reason (its error line, or that it
+    left no final status: killed)."""
+    log = pathlib.Path(out_dir) / 'logs' / 'heli_sim.log'
+    text = log.read_text(errors='replace') if log.exists() else ''
+    stopped = [ln.split('stopped: ', 1)[1] for ln in text.splitlines() if 'stopped: ' in ln]
+    if stopped:
+        return stopped[-1]
+    if final_status(out_dir) is None:
+        return 'it exited without a final status (killed, or it crashed)'
+    return None
+
+
+def supervise(out_dir, poll_s=SUPERVISE_POLL_S, echo=print):
+    """The supervisor of a graph started by :func:`start_background` (issue 29): wait until its
+    simulator exits; if it stopped with an error or without a final status, stop every other node
+    the way stop_graph.sh does (SIGINT, the recorder last once it has caught up, SIGKILL after
+    10 s), so no node is left at SCHED_FIFO waiting for states that never come. A clean end (the
+    run's duration flown, or the simulator stopped by a signal) leaves the graph to stop_graph.sh,
+    as before. Ends on its own when ``OUT/graph.json`` is gone (stop_graph.sh ran). Returns 0."""
+    out_dir = pathlib.Path(out_dir)
+    path = out_dir / 'graph.json'
+    try:
+        pids = json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        echo(f'supervisor: no graph to watch ({exc})')
+        return 0
+    sim = pids.get('heli_sim')
+    while path.exists() and sim is not None and _alive(sim):
+        time.sleep(poll_s)
+    if not path.exists():
+        return 0
+    reason = simulator_exit(out_dir)
+    if reason is None:
+        echo('supervisor: heli_sim ended cleanly; the other nodes wait for scripts/stop_graph.sh')
+        return 0
+    rest = {n: p for n, p in pids.items() if n != 'heli_sim'}
+    echo(f'supervisor: heli_sim stopped with an error ({reason}): stopping '
+         f'{", ".join(n for n in rest if _alive(rest[n])) or "nothing (every node gone)"}')
+    killed = _stop_pids(rest)
+    echo('supervisor: the graph is down' + (f' (killed: {", ".join(killed)})' if killed else '')
+         + f'; scripts/stop_graph.sh {out_dir} checks the bag')
+    return 0
+
+
+def _stop_pids(pids, timeout_s=10.0):
+    """SIGINT to each node of ``{name: pid}`` in reverse start order (the recorder last, once it
+    has caught up), SIGKILL to its process group after ``timeout_s``; the names killed."""
+    killed = []
+    for node in reversed(list(pids)):    # graph.json keeps the start order: the simulator first
+        pid = pids.get(node)
+        if pid is None or not _alive(pid):
+            continue
+        if node == 'recorder':
+            recorder_catch_up(pid)
+        try:
+            os.killpg(pid, signal.SIGINT)
+        except ProcessLookupError:
+            continue
+        deadline = time.monotonic() + timeout_s
+        while _alive(pid) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        if _alive(pid):
+            killed.append(node)
+        try:
+            os.killpg(pid, signal.SIGKILL)
+        except (ProcessLookupError, PermissionError):
+            pass
+    return killed
 
 
 class RefusedRun(RuntimeError):
@@ -844,29 +955,29 @@ def stop_background(out_dir, timeout_s=10.0, echo=print):
     if not path.exists():
         raise ValueError(f'{path} not found: no graph was started with --out {out_dir}')
     pids = json.loads(path.read_text())
-    killed = []
-    for node in reversed(list(pids)):    # graph.json keeps the start order: the simulator first
-        pid = pids.get(node)
-        if pid is None or not _alive(pid):
-            continue
-        if node == 'recorder':
-            recorder_catch_up(pid)
-        try:
-            os.killpg(pid, signal.SIGINT)
-        except ProcessLookupError:
-            continue
-        deadline = time.monotonic() + timeout_s
-        while _alive(pid) and time.monotonic() < deadline:
-            time.sleep(0.05)
-        if _alive(pid):
-            killed.append(node)
-        try:
-            os.killpg(pid, signal.SIGKILL)
-        except (ProcessLookupError, PermissionError):
-            pass
+    _stop_supervisor(out_dir)
+    killed = _stop_pids(pids, timeout_s)
     path.unlink()
     echo(f'stop_graph: stopped the graph of {out_dir}' + (f' (killed: {", ".join(killed)})' if killed else ''))
     return killed
+
+
+def _stop_supervisor(out_dir):
+    """Stop the supervisor of a background graph (it would otherwise see the simulator go)."""
+    path = pathlib.Path(out_dir) / 'supervisor.pid'
+    try:
+        pid = int(path.read_text())
+    except (OSError, ValueError):
+        return
+    if _alive(pid):
+        try:
+            os.kill(pid, signal.SIGTERM)
+        except ProcessLookupError:
+            pass
+        deadline = time.monotonic() + 5.0
+        while _alive(pid) and time.monotonic() < deadline:
+            time.sleep(0.02)
+    path.unlink(missing_ok=True)
 
 
 class DomainInUse(RuntimeError):
@@ -998,10 +1109,17 @@ def main(argv=None):
                              'processes, each still its own node (the default in both modes: fewer '
                              'wake-ups and CPU on few cores; in realtime each process at its '
                              'nodes\' highest priority; docs/graph.md, "Composition")')
+    layout.add_argument('--world', dest='compose', action='store_const', const='world',
+                        help='composed, and the simulator\'s process hosts trajectory and '
+                             'disturbance too (three processes; docs/graph.md, "The world '
+                             'process")')
     layout.add_argument('--separate', dest='compose', action='store_const', const=False,
                         help='every node a process of its own (in realtime each at its own '
                              'SCHED_FIFO tier)')
+    ap.add_argument('--supervise', metavar='DIR', help=argparse.SUPPRESS)  # start_background's
     opts = ap.parse_args(args)
+    if opts.supervise:
+        return supervise(opts.supervise)
     if opts.stop:
         try:
             stop_background(opts.stop)
