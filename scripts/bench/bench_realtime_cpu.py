@@ -118,6 +118,28 @@ def main_thread_cpu_s(pid):
     return cpu_s(f'{pid}/task/{pid}')
 
 
+def threads_cpu_s(pid):
+    """``{thread kind: CPU s}`` of process ``pid``, its threads (``/proc/PID/task/*/stat``) grouped
+    by their name with the digits dropped (``main`` for the Python interpreter's own thread;
+    Fast DDS names its threads ``dds.udp.7412``, ``dds.ev.3``, ``dds.asyn.3`` ...); {} if gone."""
+    out = collections.Counter()
+    try:
+        tids = os.listdir(f'/proc/{pid}/task')
+    except OSError:
+        return {}
+    tck = os.sysconf('SC_CLK_TCK')
+    for tid in tids:
+        try:
+            text = pathlib.Path(f'/proc/{pid}/task/{tid}/stat').read_text()
+        except OSError:
+            continue
+        name = 'main' if tid == str(pid) else re.sub(r'\d+', '', text[text.index('(') + 1:
+                                                                        text.rindex(')')])
+        fields = text.rsplit(')', 1)[1].split()
+        out[name] += (int(fields[11]) + int(fields[12])) / tck
+    return dict(out)
+
+
 PROGRESS = re.compile(r'progress: sim ([\d.]+) s')
 
 
@@ -207,10 +229,11 @@ def run_case(scenario, controller, duration_s, out_dir, busy, record, skip_s, py
                 seen = len(lines)
                 snap = {n: cpu_s(p.pid) for n, p in graph.procs.items()}
                 snap.update({f'{n}:main': main_thread_cpu_s(p.pid) for n, p in graph.procs.items()})
+                threads = {n: threads_cpu_s(p.pid) for n, p in graph.procs.items()}
                 t_sim = float(lines[-1])
                 if None not in snap.values():
                     if first is None and t_sim >= skip_s:
-                        first = (t_sim, snap)
+                        first = (t_sim, snap, threads)
                         if py_spy:
                             prof = out_dir / 'profile'
                             prof.mkdir(exist_ok=True)
@@ -224,7 +247,7 @@ def run_case(scenario, controller, duration_s, out_dir, busy, record, skip_s, py
                                      str(max(1, int(duration_s - t_sim - 2)))],
                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
                     elif first is not None:
-                        last = (t_sim, snap)
+                        last = (t_sim, snap, threads)
             time.sleep(0.02)
         for p in spies.values():
             try:
@@ -256,6 +279,8 @@ def run_case(scenario, controller, duration_s, out_dir, busy, record, skip_s, py
         span = last[0] - first[0]
         per = {n: (last[1][n] - first[1][n]) / span for n in first[1]}
         per['_span_s'] = span
+        per['_threads'] = {n: {k: (c - first[2][n].get(k, 0.0)) / span
+                               for k, c in sorted(last[2][n].items())} for n in last[2]}
     return status, per, coverage, priorities_of(graph)
 
 
@@ -283,7 +308,8 @@ def main(argv=None):
     ap.add_argument('--skip', type=float, default=2.0,
                     help='sim seconds at the start not counted (the loop settling)')
     ap.add_argument('--no-record', action='store_true', help='run without the recorder')
-    ap.add_argument('--layouts', nargs='+', choices=('composed', 'separate'), default=['composed'],
+    ap.add_argument('--layouts', nargs='+', choices=('composed', 'separate', 'world'),
+                    default=['composed'],
                     help='the graph layouts, each case run once per layout, interleaved')
     ap.add_argument('--gc', nargs='+', choices=('freeze', 'nofreeze'), default=['freeze'],
                     help='the garbage-collector variants (HELI_GC_FREEZE), interleaved')
@@ -292,6 +318,10 @@ def main(argv=None):
     ap.add_argument('--before-after', action='store_true',
                     help="two variants: issue 29 A's graph (separate, nofreeze, telemetry 0) and "
                          'the defaults (composed, freeze, the shipped telemetry rate)')
+    ap.add_argument('--env-variant', action='append', default=[], metavar='LABEL:NAME=VALUE[,...]',
+                    help='also run every variant with these environment variables set (for the '
+                         'graph\'s processes), labelled LABEL; repeatable, interleaved with the '
+                         'runs without (e.g. sync:RMW_FASTRTPS_PUBLICATION_MODE=SYNCHRONOUS)')
     ap.add_argument('--pairs', type=int, default=1, help='how many times the cases x layouts repeat')
     ap.add_argument('--py-spy', default=None, metavar='PATH',
                     help='py-spy executable: also profile every process (collapsed stacks)')
@@ -322,10 +352,26 @@ def main(argv=None):
     variants = [(layout, gc, hz) for layout in opts.layouts for gc in opts.gc for hz in rates]
     if opts.before_after:
         variants = [('separate', 'nofreeze', 0.0), ('composed', 'freeze', rates[0])]
-    runs = [(pair, case) + v for pair in range(max(1, opts.pairs)) for case in opts.cases
-            for v in variants]
+    envs = [('', {})]
+    for text in opts.env_variant:
+        label, _, assigns = text.partition(':')
+        try:
+            envs.append((label, dict(a.split('=', 1) for a in assigns.split(','))))
+        except ValueError:
+            ap.error(f'--env-variant {text!r}: expected LABEL:NAME=VALUE[,NAME=VALUE...]')
+        if not label or not envs[-1][1]:
+            ap.error(f'--env-variant {text!r}: expected LABEL:NAME=VALUE[,NAME=VALUE...]')
+    runs = [(pair, case) + v + (e,) for pair in range(max(1, opts.pairs)) for case in opts.cases
+            for v in variants for e in envs]
     seen_layouts = set()
-    for k, (pair, case, layout, gc, hz) in enumerate(runs):
+    saved_env = {name: os.environ.get(name) for _l, e in envs for name in e}
+    for k, (pair, case, layout, gc, hz, (env_label, env_set)) in enumerate(runs):
+        for name, value in saved_env.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
+        os.environ.update(env_set)
         os.environ['HELI_GC_FREEZE'] = '0' if gc == 'nofreeze' else '1'
         experiment.REALTIME_TELEMETRY_RATE_HZ = hz       # read by node_parameters at each run
         layout_name = layout
@@ -335,12 +381,15 @@ def main(argv=None):
             layout = f'{layout}+{gc}'
         if len(rates) > 1 and not opts.before_after:
             layout = f'{layout}+telemetry{hz:g}'
+        if env_label:
+            layout = f'{layout}+{env_label}'
         probe0, before = host_line()
         during = ConcurrentProbe()
         run_dir = base / f'{k:02d}_{case}_{layout}'
         status, per, coverage, prio = run_case(
             scenario, opts.controller, opts.duration, run_dir, case == 'busy',
-            not opts.no_record, opts.skip, opts.py_spy, compose=layout_name == 'composed')
+            not opts.no_record, opts.skip, opts.py_spy,
+            compose={'composed': True, 'separate': False, 'world': 'world'}[layout_name])
         probe_during = during.stop()
         probe1, after = host_line()
         probe = probe_during or 0.5 * (probe0 + probe1)
@@ -358,6 +407,7 @@ def main(argv=None):
                   f'{status.get("error")}', flush=True)
         else:
             span = per.pop('_span_s')
+            threads = per.pop('_threads')
             main = {n.split(':')[0]: per.pop(n) for n in list(per) if n.endswith(':main')}
             total = sum(per.values())
             scaled = total * PROBE_REFERENCE_S / probe
@@ -365,6 +415,10 @@ def main(argv=None):
                   'part in brackets, the rest is DDS threads): ' + ', '.join(
                       f'{n} {c:.3f} ({main[n]:.3f})' for n, c in per.items())
                   + f'; total {total:.3f}', flush=True)
+            for n, th in threads.items():
+                print(f'      {n} per thread kind: ' + ', '.join(
+                    f'{k} {c:.3f}' for k, c in sorted(th.items(), key=lambda kv: -kv[1])
+                    if c >= 0.0005), flush=True)
             bench.figure(f'cpu_per_sim_s.{key}.total', total, 'CPU-s/sim-s', f'{label}: the whole graph')
             bench.figure(f'cpu_per_sim_s.{key}.total_scaled', scaled, 'CPU-s/sim-s',
                          f'{label}: the whole graph scaled to a {PROBE_REFERENCE_S:g}-s probe')
@@ -388,7 +442,9 @@ def main(argv=None):
                 print('\n'.join(summarise_profile(f)), flush=True)
         rows.append({'case': case, 'layout': layout, 'probe_s': probe,
                      'total': None if per is None else sum(per.values()), 'cpu_per_sim_s': per,
-                     'main_thread_cpu_per_sim_s': main, 'status': status, 'coverage': coverage,
+                     'main_thread_cpu_per_sim_s': main,
+                     'threads_cpu_per_sim_s': None if per is None else threads,
+                     'status': status, 'coverage': coverage,
                      'priorities': prio})
     print('  summary (total CPU-s per sim-s, scaled to a '
           f'{PROBE_REFERENCE_S:g}-s probe in brackets; late commands of commands):')

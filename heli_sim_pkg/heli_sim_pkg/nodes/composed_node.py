@@ -28,12 +28,13 @@ COMPOSABLE = ('trajectory', 'disturbance', 'position_controller', 'attitude_cont
 
 
 def parse_names(text):
-    """'a,b' -> ['a', 'b']; ValueError naming the bad entry (unknown, repeated or none)."""
+    """'a,b' -> ['a', 'b']; ValueError naming the bad entry (unknown, repeated or none).
+    ``heli_sim`` may come first (the world process: its loop serves the other nodes)."""
     names = [n.strip() for n in str(text).split(',') if n.strip()]
     if not names:
         raise ValueError(f'composed: no node given (one or more of {", ".join(COMPOSABLE)}, '
                          'separated by commas)')
-    for n in names:
+    for n in names[1:] if names[0] == 'heli_sim' else names:
         if n not in COMPOSABLE:
             raise ValueError(f'composed: {n!r} is not a composable node (one of '
                              f'{", ".join(COMPOSABLE)}; heli_sim and recorder run their own loops)')
@@ -54,6 +55,13 @@ def main(args=None):
         print(exc, file=sys.stderr)
         sys.exit(2)
     classes = _factories()
+    if names[0] == 'heli_sim':    # the world process: the simulator's loop serves the others
+        from .heli_sim_node import HeliSimNode
+        graph.run_node(lambda: graph.NodeGroup([('heli_sim', HeliSimNode)] +
+                                               [(n, classes[n]) for n in names[1:]]),
+                       'composed', lambda group, stop: group.nodes[0].run(stop, group.nodes[1:]),
+                       [argv[0]] + argv[2:])
+        return
     graph.spin_nodes([(n, classes[n]) for n in names], 'composed', [argv[0]] + argv[2:])
 
 
