@@ -11,8 +11,9 @@
    Both in lockstep's default layout, composed (trajectory+disturbance and the two controllers
    as two processes), interleaved with runs of a process per node (``--separate``): the ratio of
    each pair is the figure to trust on a shared machine.
-3. Realtime mode at the scenario's rate: the late-command rate (commands that answered a state
-   after the next state was already out).
+3. Realtime mode at the scenario's rate, in its default layout (composed, as run_experiment.sh
+   flies it; before issue 29's composition in realtime this was a process per node): the
+   late-command rate (commands that answered a state after the next state was already out).
 Runs in a ROS_DOMAIN_ID of its own with localhost discovery: a free one claimed (the lock the
 tests and the demo take), or the one set, locked (refused when another run holds it).
 The figures also go to a JSON file (scripts/bench/harness.py).
@@ -40,8 +41,7 @@ def one(label, scenario, controller, mode, record, root, compose):
         return None
     steps = st['step']
     print(f'\n== {label}: {scenario.name}, {controller}, {mode}, {"with" if record else "without"} recorder'
-          + (', composed (the default)' if compose else ', separate processes (--separate)'
-             if mode == 'lockstep' else ', a process per node'))
+          + (', composed (the default)' if compose in (True, None) else ', separate processes (--separate)'))
     print(f'   {st["sim_time_s"]:.1f} s of sim time ({steps} steps) in {st["wall_time_s"]:.2f} s wall: '
           f'real-time factor {st["realtime_factor"]:.2f}')
     if mode == 'lockstep':
@@ -121,10 +121,11 @@ def main():
                   f'{sum(f >= TARGET_X for f in default)} of {len(default)} runs')
             bench.figure('target_met_runs', [int(sum(f >= TARGET_X for f in default)), len(default)], 'of',
                          f'recorded composed runs at >= {TARGET_X:g}x real time (issue 12)')
-        st = one('realtime', scenario, opts.controller, 'realtime', False, root, compose=False)
+        # realtime in its default layout (composed since issue 29, as run_experiment.sh flies it)
+        st = one('realtime', scenario, opts.controller, 'realtime', False, root, compose=None)
         if st is not None:
             bench.figure('realtime_late_commands_pct', 100.0 * st['late_commands'] / max(1, st['commands']), '%',
-                         f'realtime, unrecorded, a process per node: late of {st["commands"]} commands')
+                         f'realtime, unrecorded, the default (composed) layout: late of {st["commands"]} commands')
             bench.figure('realtime_missed_commands', st['missed_commands'], '', 'realtime: missed commands')
         bench.finish()
     finally:

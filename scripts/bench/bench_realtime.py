@@ -6,12 +6,12 @@ busy, and with processes joining and leaving the domain.
                               [--gains NAME] [--duration 20] [--cases idle busy join]
                               [--no-record] [--command-timeout 0.05] [--out DIR]
 
-Runs the real node graph (every node its own process, recorded unless ``--no-record``) in
-realtime for ``--duration`` s of sim time per case: ``idle`` as the machine is; ``busy`` beside
-a ``python -c 'while True: pass'`` process (bounded: it ends by itself after the run's time plus
-a margin, and is killed after the run); ``join``: every 2 s a new process joins the domain with
-the readers ``ros2 topic echo`` makes (reliable, transient-local, matching the publishers, on
-/heli/state and /heli/odom) and leaves 1.5 s later (SIGINT). Prints first a host probe (CPU,
+Runs the real node graph (the default layout of ``run_experiment.sh --mode realtime``: composed,
+recorded unless ``--no-record``) in realtime for ``--duration`` s of sim time per case: ``idle``
+as the machine is; ``busy`` beside a ``python -c 'while True: pass'`` process (bounded: it ends by
+itself after the run's time plus a margin, and is killed after the run); ``join``: every 2 s a new
+process joins the domain with the readers ``ros2 topic echo`` makes (reliable, transient-local,
+matching the publishers, on /heli/state and /heli/odom) and leaves 1.5 s later (SIGINT). Prints first a host probe (CPU,
 cores, load average, how much of a core a busy loop gets, the 99th percentile of a 1-ms sleep's
 overshoot), then per run: commands applied, late commands (answers to an older state than the
 last published) and their rate, watchdog-missed steps, the simulator's longest step of
