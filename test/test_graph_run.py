@@ -349,15 +349,17 @@ def _may_use_fifo():
     return subprocess.run([sys.executable, '-c', code], capture_output=True).returncode == 0
 
 
-@pytest.mark.parametrize('layout', ['composed', 'separate'])
+@pytest.mark.parametrize('layout', ['world', 'composed', 'separate'])
 def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env, tmp_path,
                                                                          short_scenario, layout):
     """run_experiment.sh --mode realtime: every process gets its realtime priority (SCHED_FIFO
     where the system allows it: the simulator, then the attitude loop, the position loop, the
     reference and disturbance streams; else the same order as nice values), the processes really
     run at it, and the run flies to its end; a bad HELI_REALTIME_PRIORITY is refused before any
-    node starts. Composed (the default): the flight computer at the attitude loop's level, the
-    environment at the streams'; ``--separate``: every node at its own level.
+    node starts. The world layout (the realtime default): the simulator's process, hosting
+    trajectory and disturbance, at the simulator's level, the flight computer at the attitude
+    loop's; ``--compose``: the flight computer so, the environment at the streams' level;
+    ``--separate``: every node at its own level.
 
     The clock starts only once the loop is closed: the simulator holds state 0 (sent again)
     until its first command came, so the first recorded command answers state 0 and the 0.3-s
@@ -368,16 +370,24 @@ def test_a_realtime_run_gives_its_nodes_the_realtime_priorities_in_order(ros_env
     from rclpy.serialization import deserialize_message
     from interfaces_pkg.msg import ObserverState, RotorCommand
     from std_msgs.msg import String
-    from heli_sim_pkg.run.experiment import COMPOSED, REALTIME_FIFO, process_priority
+    from heli_sim_pkg.run.experiment import COMPOSED, REALTIME_FIFO, WORLD, process_priority
     out = tmp_path / 'rt'
     if layout == 'composed':
         want = {'heli_sim': 70, 'flight_computer': 60, 'environment': 40}
         label = {g: f'{g} ({", ".join(COMPOSED[g])})' for g in COMPOSED}
         names = {g: ','.join(COMPOSED[g]) for g in COMPOSED}    # composed's argument
         assert COMPOSED['flight_computer'][0] == 'attitude_controller'   # served first
+    elif layout == 'world':
+        want = {'heli_sim': 70, 'flight_computer': 60}
+        label = {'flight_computer': f'flight_computer ({", ".join(COMPOSED["flight_computer"])})',
+                 'heli_sim': f'heli_sim ({", ".join(WORLD)})'}
+        names = {'flight_computer': ','.join(COMPOSED['flight_computer']),
+                 'heli_sim': ','.join(WORLD)}
+        assert WORLD[0] == 'heli_sim'     # its loop serves its own inputs first
     else:
         want, label, names = dict(REALTIME_FIFO), {}, {}
-    extra = ('--mode', 'realtime') + (('--separate',) if layout == 'separate' else ())
+    extra = ('--mode', 'realtime') + {'world': (), 'composed': ('--compose',),
+                                      'separate': ('--separate',)}[layout]
     proc = start_run(ros_env, short_scenario, out, extra=extra)
     seen = {}
     deadline = time.monotonic() + RUN_TIMEOUT_S

@@ -11,15 +11,21 @@ Runs the real node graph in realtime (``experiment.prepare_graph`` / ``start_all
 priorities and environment of ``run_experiment.sh --mode realtime``, recorded unless
 ``--no-record``) for ``--duration`` s of sim time per case: ``idle`` as the machine is, ``busy``
 beside a ``while True: pass`` process at the default priority (one core kept busy). Each case
-runs once per ``--layouts`` entry, interleaved (``composed``: the default, the answering nodes in
-two processes; ``separate``: a process per node, ``--separate``) and once per ``--gc`` entry
+runs once per ``--layouts`` entry, interleaved (``world``: the realtime default, the simulator's
+process hosting trajectory and disturbance, the controllers in a second; ``composed``: the
+answering nodes in two processes beside the simulator's, ``--compose``; ``separate``: a process
+per node, ``--separate``) and once per ``--gc`` entry
 (``freeze``: the default, every node freezes its start-up objects out of the garbage collector;
 ``nofreeze``: ``HELI_GC_FREEZE=0``, as before) and once per ``--telemetry-rate`` (Hz of sim time
 of the observers' telemetry in realtime, ``experiment.REALTIME_TELEMETRY_RATE_HZ``; 0: with every
 answer, as before); ``--before-after`` instead runs two variants, ``before`` (``separate``,
 ``nofreeze``, telemetry with every answer: issue 29 A's graph) and ``after`` (the defaults),
 ``--pairs`` times over, so a before/after shares the machine's load of the
-same minutes.
+same minutes. ``--env-variant LABEL:NAME=VALUE`` adds every variant again with those environment
+variables set for the graph (e.g. ``sync:RMW_FASTRTPS_PUBLICATION_MODE=SYNCHRONOUS``).
+Per process, the CPU of each kind of thread too (``/proc/PID/task/*/stat`` by thread name:
+``main`` the Python interpreter's, ``dds.udp`` Fast DDS's UDP receive threads, ``dds.asyn`` its
+asynchronous sending thread, ``dds.ev`` its event thread).
 
 The CPU of every process (``/proc/<pid>/stat``: user + system, every thread) is read when the
 simulator's first progress line appears after ``--skip`` s of sim time and again at its last
@@ -214,7 +220,7 @@ def run_case(scenario, controller, duration_s, out_dir, busy, record, skip_s, py
                 'while time.monotonic() < end: pass')
         burner = subprocess.Popen([sys.executable, '-c', code])
     spies = {}
-    first = last = None       # (sim s, {process: cpu s})
+    first = last = last_threads = None       # (sim s, {process: cpu s}, {process: threads})
     coverage = None
     try:
         graph = prepare_graph(scenario, controller, 'realtime', out_dir, record=record,
@@ -248,6 +254,11 @@ def run_case(scenario, controller, duration_s, out_dir, busy, record, skip_s, py
                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
                     elif first is not None:
                         last = (t_sim, snap, threads)
+                        # the threads' figures from the last snapshot that still had every thread
+                        # kind of the first (at the simulator's last line its DDS threads may be
+                        # gone already: their CPU is then in the process's figure only)
+                        if all(k in threads.get(n, {}) for n in first[2] for k in first[2][n]):
+                            last_threads = (t_sim, threads)
             time.sleep(0.02)
         for p in spies.values():
             try:
@@ -279,8 +290,10 @@ def run_case(scenario, controller, duration_s, out_dir, busy, record, skip_s, py
         span = last[0] - first[0]
         per = {n: (last[1][n] - first[1][n]) / span for n in first[1]}
         per['_span_s'] = span
-        per['_threads'] = {n: {k: (c - first[2][n].get(k, 0.0)) / span
-                               for k, c in sorted(last[2][n].items())} for n in last[2]}
+        t_span = last_threads[0] - first[0] if last_threads else 0.0
+        per['_threads'] = {n: {k: (c - first[2][n].get(k, 0.0)) / t_span
+                               for k, c in sorted(last_threads[1][n].items())}
+                           for n in last_threads[1]} if t_span > 0 else {}
     return status, per, coverage, priorities_of(graph)
 
 
@@ -309,7 +322,7 @@ def main(argv=None):
                     help='sim seconds at the start not counted (the loop settling)')
     ap.add_argument('--no-record', action='store_true', help='run without the recorder')
     ap.add_argument('--layouts', nargs='+', choices=('composed', 'separate', 'world'),
-                    default=['composed'],
+                    default=['world'],
                     help='the graph layouts, each case run once per layout, interleaved')
     ap.add_argument('--gc', nargs='+', choices=('freeze', 'nofreeze'), default=['freeze'],
                     help='the garbage-collector variants (HELI_GC_FREEZE), interleaved')
@@ -351,7 +364,7 @@ def main(argv=None):
     rates = opts.telemetry_rate or [experiment.REALTIME_TELEMETRY_RATE_HZ]
     variants = [(layout, gc, hz) for layout in opts.layouts for gc in opts.gc for hz in rates]
     if opts.before_after:
-        variants = [('separate', 'nofreeze', 0.0), ('composed', 'freeze', rates[0])]
+        variants = [('separate', 'nofreeze', 0.0), ('world', 'freeze', rates[0])]
     envs = [('', {})]
     for text in opts.env_variant:
         label, _, assigns = text.partition(':')

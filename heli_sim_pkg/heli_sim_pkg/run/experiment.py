@@ -664,11 +664,14 @@ def check_coverage(out_dir, echo=print, prog='run_experiment'):
 
 
 def default_compose(mode, compose=None):
-    """The layout a run gets: ``compose`` if given, else composed, in both modes (docs/graph.md,
-    "Composition"; realtime since issue 29: "Composition in realtime")."""
+    """The layout a run gets: ``compose`` if given (``'world'``, True: composed, False: a process
+    per node), else in lockstep composed (docs/graph.md, "Composition") and in realtime the world
+    layout (:data:`WORLD`: issue 29, three processes; "The world process")."""
     if compose == 'world':
         return compose
-    return True if compose is None else bool(compose)
+    if compose is None:
+        return 'world' if mode == 'realtime' else True
+    return bool(compose)
 
 
 def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', record=True,
@@ -677,8 +680,9 @@ def prepare_graph(scenario, controller_type, mode, out_dir, storage='mcap', reco
 
     ``duration_s`` overrides the scenario's duration for the simulator (0: until stopped);
     ``run_id`` (default none) tags every message of the run (:func:`node_parameters`);
-    ``compose`` runs the answering nodes as the two processes of ``COMPOSED``; ``False`` gives
-    every node a process of its own; ``None`` (the default): :func:`default_compose`.
+    ``compose`` runs the answering nodes as the two processes of ``COMPOSED``; ``'world'`` the
+    flight computer and the simulator's process with the environment's nodes (:data:`WORLD`);
+    ``False`` gives every node a process of its own; ``None`` (the default): :func:`default_compose`.
     """
     out_dir = pathlib.Path(out_dir)
     bag_dir = out_dir / 'bag'
@@ -1106,13 +1110,13 @@ def main(argv=None):
     layout = ap.add_mutually_exclusive_group()
     layout.add_argument('--compose', dest='compose', action='store_const', const=True, default=None,
                         help='run trajectory+disturbance and position+attitude controller as two '
-                             'processes, each still its own node (the default in both modes: fewer '
+                             'processes, each still its own node (the default in lockstep: fewer '
                              'wake-ups and CPU on few cores; in realtime each process at its '
                              'nodes\' highest priority; docs/graph.md, "Composition")')
     layout.add_argument('--world', dest='compose', action='store_const', const='world',
                         help='composed, and the simulator\'s process hosts trajectory and '
-                             'disturbance too (three processes; docs/graph.md, "The world '
-                             'process")')
+                             'disturbance too: three processes (the default in realtime; '
+                             'docs/graph.md, "The world process")')
     layout.add_argument('--separate', dest='compose', action='store_const', const=False,
                         help='every node a process of its own (in realtime each at its own '
                              'SCHED_FIFO tier)')
