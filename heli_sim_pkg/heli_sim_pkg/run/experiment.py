@@ -512,8 +512,8 @@ class Graph:
         import re
         out = {}
         for name in self.procs:
-            if name in ('heli_sim', 'recorder'):
-                continue
+            if name == 'recorder' or (name == 'heli_sim' and not self.world):
+                continue    # the world process's log also holds its hosted nodes' lines
             try:
                 text = self.log_text(name)
             except OSError:
