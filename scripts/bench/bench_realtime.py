@@ -15,7 +15,8 @@ matching the publishers, on /heli/state and /heli/odom) and leaves 1.5 s later (
 cores, load average, how much of a core a busy loop gets, the 99th percentile of a 1-ms sleep's
 overshoot), then per run: commands applied, late commands (answers to an older state than the
 last published) and their rate, watchdog-missed steps, the simulator's longest step of
-publishes (``publish_max_ms``) and its steps over 2 ms, the failsafe state, the real-time factor,
+publishes (``publish_max_ms``) and its steps over 2 ms, the simulator's own stalls (``sim_stalls``,
+the longest), the failsafe state, the real-time factor,
 whether the flight diverged, and the bag's coverage (experiment.check_coverage: the states
 recorded of the steps flown), and once the priority every node got (docs/graph.md, "Realtime
 protocol"; ``HELI_REALTIME_PRIORITY=nice|none`` asks for less). Not a test: the figures depend
@@ -206,7 +207,8 @@ def main(argv=None):
         print(f'  {controller:14s} {label:13s}: commands '
               f'{cmds}, late {late} ({100.0 * late / max(cmds, 1):.2f} %), missed '
               f'{st.get("missed_commands")}, publish max {st.get("publish_max_ms", 0):.2f} ms '
-              f'({st.get("slow_publishes")} > 2 ms), failsafe {st.get("failsafe")}, real-time '
+              f'({st.get("slow_publishes")} > 2 ms), simulator stalls {st.get("sim_stalls")} '
+              f'(longest {st.get("sim_stall_max_ms", 0):.1f} ms), failsafe {st.get("failsafe")}, real-time '
               f'factor {st.get("realtime_factor", 0):.3f}, sim {st.get("sim_time_s", 0):.2f} s, '
               f'error {st.get("error")}, {cov_text}, load {os.getloadavg()[0]:.1f}', flush=True)
         key = f'{k:02d}.{controller}.{case}'
@@ -215,6 +217,8 @@ def main(argv=None):
         bench.figure(f'missed.{key}', st.get('missed_commands'), '', what + ': watchdog-missed steps')
         bench.figure(f'publish_max_ms.{key}', st.get('publish_max_ms'), 'ms', what + ': longest step of publishes')
         bench.figure(f'rtf.{key}', st.get('realtime_factor'), 'x', what + ': real-time factor')
+        bench.figure(f'sim_stalls.{key}', st.get('sim_stalls'), '', what + ': the simulator\'s own '
+                     'stalls (its clock slipped; docs/graph.md, "Simulator stalls")')
         bench.figure(f'bag_complete.{key}', None if cov is None else cov.get('complete'), '', what + ': bag coverage')
         if cov is not None and cov['complete'] is not None and not cov.get('every_topic'):
             print('\n'.join('      ' + ln for ln in cov['lines'][1:6]), flush=True)
