@@ -4,8 +4,10 @@
 
 NODE: trajectory, disturbance, position_controller, attitude_controller. Every node keeps its
 name, its parameters (a ``--params-file`` section per node, as in separate processes), its topics
-and their QoS; one lean wait loop (``heli_graph.LeanExecutor``) serves them all. The simulator and
-the recorder run loops of their own and are not composable. ``run_experiment.sh --compose`` starts
+and their QoS; one lean wait loop (``heli_graph.LeanExecutor``) serves them all. The simulator
+runs a loop of its own: it may only come first (``heli_sim,trajectory,disturbance``: the world
+process of a realtime run, its loop serving the others; docs/graph.md, "The world process"); the
+recorder is not composable. ``run_experiment.sh --compose`` starts
 the lockstep graph as ``trajectory,disturbance`` and ``position_controller,attitude_controller``
 (docs/graph.md, "Composition": why, and what it gains).
 """
