@@ -267,8 +267,11 @@ def test_start_graph_and_stop_graph(ros_env, tmp_path, short_scenario):
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline and 'progress: sim 1.' not in (out / 'logs' / 'heli_sim.log').read_text():
             time.sleep(0.2)
-        # lockstep's default layout: heli_sim, recorder, environment, flight_computer
-        assert len(graph_processes(out)) == 4, graph_processes(out)
+        # lockstep's default layout: heli_sim, recorder, environment, flight_computer; and the
+        # graph's supervisor (it takes the nodes down if the simulator stops with an error)
+        running = graph_processes(out)
+        assert len([p for p in running if '--supervise' not in p]) == 4, running
+        assert len(running) == 5, running
     finally:
         stop = subprocess.run(['bash', str(WS / 'scripts' / 'stop_graph.sh'), str(out)], env=ros_env,
                               capture_output=True, text=True, timeout=120)
