@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# Scenarios x controllers on all cores, one metrics table (markdown + CSV).
-#   scripts/run_batch.sh [--out DIR] [--gains SET] [--controllers smc,eso_smc,feso_smc] SCENARIO...
-# Default scenarios: the three paper scenarios. Calls scripts/tune_study.py batch.
-# Not on the campaign's Dask runner (issue 24, left): a batch is scenarios x controllers with each
-# scenario's own gains and a per-scenario metrics table; the runner takes a spec (families, gain
-# sets, windows) and writes results.parquet + report.md. Moving it means a spec built here and
-# tune_study.py's batch table read from the parquet table: after issue 22 (tune_study.py's owner).
+# Scenarios x controllers on the campaign's Dask runner, one metrics table (markdown + CSV).
+#   scripts/run_batch.sh [--out DIR] [--gains SET] [--controllers smc,eso_smc,feso_smc]
+#                        [--scheduler tcp://HOST:PORT] [--workers N] SCENARIO...
+# Default scenarios: the three paper scenarios, each flown as its file says (its seed, gains,
+# profile). Writes DIR/results.parquet (a campaign table, resumable: the same command again skips
+# the runs already in it), DIR/metrics.csv and DIR/metrics.md. docs/campaigns.md, "Batches".
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+[ -f "$ROOT/install/.heli_build_stamp" ] || "$ROOT/scripts/setup.sh" >&2
 # shellcheck disable=SC1091
 . "$ROOT/scripts/env.sh"
-exec python "$ROOT/scripts/tune_study.py" batch "$@"
+exec python -m heli_sim_pkg.campaign.cli batch "$@"

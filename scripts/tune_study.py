@@ -1,7 +1,6 @@
 #!/usr/bin/env python3
 """Batch runs, the tuned gain sets and the SMC vs FESO-SMC study (docs/results.md).
 
-    python scripts/tune_study.py batch [--out DIR] [--gains SET] [--controllers a,b] [SCENARIO ...]
     python scripts/tune_study.py tau     # flapping-lag sweep on paper_attitude_gust
     python scripts/tune_study.py make-gains [--config-dir DIR]   # writes gains_tuned{5,6}{,r}_*.yaml
     python scripts/tune_study.py ship-study --set optuna5r --cascade-base tuned6r \
@@ -14,15 +13,13 @@
     python scripts/tune_study.py verdict DIR [DIR ...]   # issue 22's targets from campaign tables
     python scripts/tune_study.py tuner [--out DIR]   # why FESO does not beat SMC: option sweep
 
-``batch`` runs every scenario x controller in a multiprocessing pool (all cores) and writes
-``DIR/metrics.md`` and ``DIR/metrics.csv`` (one row per run and window/error/axis) plus a
-headline table on stdout.
+Batches (scenarios x controllers) are ``scripts/run_batch.sh``; ``tau`` and ``tuner`` are
+batches too (heli_sim_pkg.campaign.batch, on the campaign's Dask runner): ``tau`` writes
+``DIR/metrics.md`` and ``DIR/metrics.csv`` as run_batch.sh does, both ``DIR/results.parquet``.
 """
 import argparse
-import csv
 import json
 import math
-import multiprocessing as mp
 import os
 import sys
 
@@ -391,31 +388,31 @@ TUNER_VARIANTS = [
 ]
 
 
-def _tuner_job(job):
-    import tempfile
-    label, ctype, params, fuzzy, scenario = job
-    kind = 'smc' if ctype == 'smc' else 'feso_smc'
-    doc = make_tuned(kind, params, attitude_only=True)
-    if fuzzy and kind == 'feso_smc':
-        _set_fuzzy(doc, **fuzzy)
-    d = tempfile.mkdtemp(prefix='tuner_')
-    path = os.path.join(d, f'g_{kind}.yaml')
-    write_tuned(path, doc)
-    from heli_sim_pkg.run.inprocess import run_scenario
-    try:
-        r = run_scenario(scenario, ctype, gains=path)
-    except Exception as exc:  # noqa: BLE001 - reported in the table
-        return {'label': label, 'controller': ctype, 'error': repr(exc)}
-    m = r.metrics['disturbance']['attitude_deg']
-    return {'label': label, 'controller': ctype, 'diverged': r.diverged,
-            'max': [m[a]['max_abs'] for a in ('roll', 'pitch', 'yaw')]}
+def tuner_study(out_dir, scenario='paper_attitude_gust', workers=None):
+    """Max attitude error in the ``disturbance`` window per variant; markdown lines. The runs
+    go on the campaign runner (heli_sim_pkg.campaign.batch), rows in ``out_dir/results.parquet``."""
+    import yaml
 
-
-def tuner_study(out_dir, scenario='paper_attitude_gust'):
-    """Max attitude error in the ``disturbance`` window per variant; markdown lines."""
-    jobs = [(lab, c, prm, fz, scenario) for lab, cs, prm, fz in TUNER_VARIANTS for c in cs]
-    with mp.get_context('fork').Pool(os.cpu_count()) as pool:
-        res = pool.map(_tuner_job, jobs, chunksize=1)
+    from heli_sim_pkg.campaign.batch import BatchJob, run_batch
+    jobs = []
+    for i, (label, ctypes, params, fuzzy) in enumerate(TUNER_VARIANTS):
+        for ctype in ctypes:
+            kind = 'smc' if ctype == 'smc' else 'feso_smc'
+            doc = make_tuned(kind, params, attitude_only=True)
+            if fuzzy and kind == 'feso_smc':
+                _set_fuzzy(doc, **fuzzy)
+            text = yaml.safe_dump(doc, sort_keys=False, default_flow_style=None, width=100)
+            jobs.append((label, BatchJob(scenario, ctype, gains=f'tuner{i}_{kind}', gains_text=text)))
+    rows = run_batch([j for _, j in jobs], out_dir, workers=workers, progress=False, name='tuner')
+    res = []
+    for (label, job), row in zip(jobs, rows):
+        if row['status'] in ('error', 'lost'):
+            res.append({'label': label, 'controller': job.controller, 'error': row['error']})
+            continue
+        m = json.loads(row['metrics_json'])['metrics']['disturbance']['attitude_deg']
+        res.append({'label': label, 'controller': job.controller, 'diverged': row['diverged_reason'],
+                    'max': [math.nan if m[a]['max_abs'] is None else m[a]['max_abs']
+                            for a in ('roll', 'pitch', 'yaw')]})
     ref = {r['controller']: r['max'] for r in res if r['label'].startswith('tuned5') and 'max' in r}
     md = [f'Scenario {scenario}, window disturbance, max |attitude error| (deg)', '',
           '| variant | controller | roll | pitch | yaw | / SMC (tuned5) r/p/y | diverged |',
@@ -433,88 +430,13 @@ def tuner_study(out_dir, scenario='paper_attitude_gust'):
     return md
 
 
-PAPER = ('paper_attitude_gust', 'paper_attitude_payload', 'paper_figure8')
-def headline(metrics):
-    """The (window, error, statistic) a run is judged by, from its own windows (any scenario):
-    position max error over the run when it tracks positions, else attitude max error in the
-    `disturbance` window, else attitude peak-to-peak in the `payload` window."""
-    pos = metrics.get('evaluation', {}).get('position_m', {})
-    if pos and all(math.isfinite(v['max_abs']) for v in pos.values()):
-        return 'evaluation', 'position_m', 'max_abs'
-    if 'disturbance' in metrics:
-        return 'disturbance', 'attitude_deg', 'max_abs'
-    if 'payload' in metrics:
-        return 'payload', 'attitude_deg', 'ptp'
-    return 'evaluation', 'attitude_deg', 'max_abs'
-
-
-def _one(job):
-    scenario, ctype, gains, overrides = job
-    from heli_sim_pkg.run.inprocess import run_scenario
-    try:
-        r = run_scenario(scenario, ctype, gains=gains, plant_overrides=overrides or None)
-    except Exception as exc:  # noqa: BLE001 - reported in the table
-        return {'scenario': scenario, 'controller': ctype, 'gains': gains, 'error': repr(exc)}
-    return {'scenario': r.scenario, 'controller': ctype, 'gains': r.gains, 'diverged': r.diverged,
-            'rtf': r.real_time_factor, 'end_s': float(r.t_s[-1]), 'metrics': r.metrics,
-            'overrides': overrides}
-
-
-def run_jobs(jobs, processes=None):
-    """Run (scenario, controller, gains, plant_overrides) jobs on all cores; list of dicts."""
-    with mp.get_context('fork').Pool(processes or os.cpu_count()) as pool:
-        return pool.map(_one, jobs, chunksize=1)
-
-
-def _fmt(x):
-    return 'nan' if x is None or (isinstance(x, float) and not math.isfinite(x)) else f'{x:.4g}'
-
-
-def write_tables(results, out_dir):
-    """metrics.csv (long form) and metrics.md (headline per run); returns the md lines."""
-    os.makedirs(out_dir, exist_ok=True)
-    rows = []
-    for r in results:
-        for w, m in (r.get('metrics') or {}).items():
-            for e, axes in m.items():
-                for a, v in axes.items():
-                    rows.append([r['scenario'], r['controller'], r['gains'], r.get('diverged') or '',
-                                 w, e, a, v['max_abs'], v['rms'], v['ptp'], v['drift']])
-    with open(os.path.join(out_dir, 'metrics.csv'), 'w', newline='', encoding='utf-8') as fh:
-        wr = csv.writer(fh)
-        wr.writerow(['scenario', 'controller', 'gains', 'diverged', 'window', 'error', 'axis',
-                     'max_abs', 'rms', 'ptp', 'drift'])
-        wr.writerows(rows)
-    md = ['| scenario | controller | gains | diverged | headline (window, error, stat) | '
-          'axis 1 | axis 2 | axis 3 | RTF |', '| --- | --- | --- | --- | --- | --- | --- | --- | --- |']
-    for r in results:
-        if 'error' in r:
-            md.append(f"| {r['scenario']} | {r['controller']} | {r['gains']} | ERROR {r['error']} |"
-                      ' | | | | |')
-            continue
-        w, e, st = headline(r['metrics'])
-        ax = r['metrics'].get(w, {}).get(e, {})
-        vals = [f"{a} {_fmt(v[st])}" for a, v in ax.items()]
-        vals += [''] * (3 - len(vals))
-        md.append(f"| {r['scenario']} | {r['controller']} | {os.path.basename(r['gains'])} | "
-                  f"{(r.get('diverged') or 'no').replace('|', chr(92) + '|')} | {w}, {e}, {st} | {' | '.join(vals)} | "
-                  f"{r['rtf']:.1f} |")
-    with open(os.path.join(out_dir, 'metrics.md'), 'w', encoding='utf-8') as fh:
-        fh.write('\n'.join(md) + '\n')
-    return md
-
-
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     sub = ap.add_subparsers(dest='cmd', required=True)
-    b = sub.add_parser('batch')
-    b.add_argument('scenarios', nargs='*', default=list(PAPER))
-    b.add_argument('--out', default='results/batch')
-    b.add_argument('--gains', default=None, help='gain set for every run (default: the scenario\'s)')
-    b.add_argument('--controllers', default='smc,eso_smc,feso_smc')
     t = sub.add_parser('tau')
     t.add_argument('--out', default='results/tau')
     t.add_argument('--taus', default='0.005,0.01,0.02,0.035,0.05')
+    t.add_argument('--workers', type=int, default=None, help='local cluster size (0 = serial)')
     g = sub.add_parser('make-gains')
     g.add_argument('--config-dir', default=os.path.join(
         os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'feso_smc_controller_pkg',
@@ -542,6 +464,7 @@ def main(argv=None):
     u = sub.add_parser('tuner')
     u.add_argument('--out', default='results/tuner')
     u.add_argument('--scenario', default='paper_attitude_gust')
+    u.add_argument('--workers', type=int, default=None, help='local cluster size (0 = serial)')
     a = ap.parse_args(argv)
     if a.cmd == 'make-gains':
         for pth in make_gains(a.config_dir):
@@ -560,19 +483,14 @@ def main(argv=None):
         print('\n'.join(verdict(a.dirs, a.ref, a.ref_gains, a.pool)))
         return 0
     if a.cmd == 'tuner':
-        print('\n'.join(tuner_study(a.out, a.scenario)))
+        print('\n'.join(tuner_study(a.out, a.scenario, a.workers)))
         return 0
-    if a.cmd == 'batch':
-        ctypes = a.controllers.split(',')
-        jobs = [(s, c, a.gains, None) for s in a.scenarios for c in ctypes]
-    else:
-        jobs = [('paper_attitude_gust', c, None, {'flapping_time_constant_s': float(x)})
-                for x in a.taus.split(',') for c in ('smc', 'eso_smc', 'feso_smc')]
-    res = run_jobs(jobs)
-    for j, r in zip(jobs, res):
-        if j[3]:
-            r['scenario'] = f"{r['scenario']} tau={j[3]['flapping_time_constant_s']}"
-    md = write_tables(res, a.out)
+    # tau: the flapping-lag sweep, a batch of paper_attitude_gust with the scenario's lag set
+    from heli_sim_pkg.campaign.batch import BatchJob, batch_tables
+    jobs = [BatchJob('paper_attitude_gust', c, plant={'flapping_time_constant_s': float(x)},
+                     name=f'paper_attitude_gust tau={float(x)}')
+            for x in a.taus.split(',') for c in ('smc', 'eso_smc', 'feso_smc')]
+    md = batch_tables(jobs, a.out, workers=a.workers)
     print('\n'.join(md))
     return 0
 

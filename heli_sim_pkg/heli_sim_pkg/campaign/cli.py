@@ -1,7 +1,10 @@
-"""Command lines of scripts/run_campaign.sh and scripts/tune.sh (docs/campaigns.md).
+"""Command lines of scripts/run_campaign.sh, scripts/run_batch.sh and scripts/tune.sh
+(docs/campaigns.md).
 
     python -m heli_sim_pkg.campaign.cli campaign --spec FILE [--scheduler ADDRESS] [--out DIR]
                                                  [--workers N] [--list] [--no-report]
+    python -m heli_sim_pkg.campaign.cli batch [--out DIR] [--gains SET] [--controllers a,b]
+                                              [--scheduler ADDRESS] [--workers N] [SCENARIO ...]
     python -m heli_sim_pkg.campaign.cli tune --controller TYPE --profile ideal|realistic
                                              --trials N --train FILE [--storage URL]
                                              [--workers N] [--seed S] [--batch B] --out GAINS.yaml
@@ -95,6 +98,45 @@ def campaign_main(argv=None):
     return 0
 
 
+def batch_main(argv=None):
+    """``scripts/run_batch.sh``: scenarios x controllers on the campaign runner, metrics tables."""
+    from .batch import DEFAULT_CONTROLLERS, PAPER_SCENARIOS, BatchJob, batch_tables
+    ap = argparse.ArgumentParser(prog='run_batch.sh',
+                                 description='Scenarios x controllers (each scenario as its file '
+                                             'says) on the campaign runner: DIR/results.parquet, '
+                                             'DIR/metrics.csv and DIR/metrics.md.')
+    ap.add_argument('scenarios', nargs='*', default=list(PAPER_SCENARIOS),
+                    help='shipped scenario names or YAML paths (default: the paper\'s three)')
+    ap.add_argument('--out', default='results/batch', help='output directory')
+    ap.add_argument('--gains', default=None,
+                    help="gain set (or file) for every run (default: each scenario's own)")
+    ap.add_argument('--controllers', default=','.join(DEFAULT_CONTROLLERS))
+    ap.add_argument('--scheduler', default=None,
+                    help='address of an existing Dask scheduler (default: a LocalCluster)')
+    ap.add_argument('--workers', type=int, default=None,
+                    help='local cluster size (default: all cores; 0 = serial, no Dask)')
+    ap.add_argument('--no-progress', action='store_true', help='no progress bar')
+    a = ap.parse_args(argv)
+    if a.workers is not None and a.workers < 0:
+        print('run_batch: --workers: must be >= 0', file=sys.stderr)
+        return 2
+    ctypes = [c.strip() for c in a.controllers.split(',') if c.strip()]
+    jobs = [BatchJob(s, c, a.gains) for s in a.scenarios for c in ctypes]
+    _graceful_sigterm()
+    try:
+        md = batch_tables(jobs, a.out, scheduler=a.scheduler, workers=a.workers,
+                          progress=not a.no_progress)
+    except KeyboardInterrupt:
+        print(f'run_batch: interrupted; the finished runs are in {a.out}/results.parquet: run '
+              f'the same command again to resume', file=sys.stderr)
+        return 130
+    except ValueError as exc:   # ValidationError (scenario, gain set, controller), a foreign --out
+        print(f'run_batch: {exc}', file=sys.stderr)
+        return 2
+    print('\n'.join(md))
+    return 0
+
+
 def tune_main(argv=None):
     """``scripts/tune.sh``."""
     from .spec import SpecError
@@ -158,10 +200,11 @@ def tune_main(argv=None):
 
 def main(argv=None):
     argv = list(sys.argv[1:] if argv is None else argv)
-    if not argv or argv[0] not in ('campaign', 'tune'):
-        print('usage: python -m heli_sim_pkg.campaign.cli {campaign|tune} ...', file=sys.stderr)
+    mains = {'campaign': campaign_main, 'batch': batch_main, 'tune': tune_main}
+    if not argv or argv[0] not in mains:
+        print('usage: python -m heli_sim_pkg.campaign.cli {campaign|batch|tune} ...', file=sys.stderr)
         return 2
-    return (campaign_main if argv[0] == 'campaign' else tune_main)(argv[1:])
+    return mains[argv[0]](argv[1:])
 
 
 if __name__ == '__main__':
