@@ -25,12 +25,7 @@ from typing import Optional, Sequence
 from .spec import CampaignSpec, Run, SpecError, apply_target, profile_label
 
 __all__ = ['BatchJob', 'batch_spec', 'run_batch', 'batch_results', 'batch_tables', 'headline',
-           'write_tables',
-           'PAPER_SCENARIOS', 'DEFAULT_CONTROLLERS']
-
-PAPER_SCENARIOS = ('paper_attitude_gust', 'paper_attitude_payload', 'paper_figure8')
-"""The default scenarios of a batch (the paper's three tests)."""
-DEFAULT_CONTROLLERS = ('smc', 'eso_smc', 'feso_smc')
+           'write_tables']
 
 
 @dataclass(frozen=True)

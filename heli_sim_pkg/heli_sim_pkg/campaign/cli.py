@@ -100,17 +100,20 @@ def campaign_main(argv=None):
 
 def batch_main(argv=None):
     """``scripts/run_batch.sh``: scenarios x controllers on the campaign runner, metrics tables."""
-    from .batch import DEFAULT_CONTROLLERS, PAPER_SCENARIOS, BatchJob, batch_tables
+    from .batch import BatchJob, batch_tables
+    from .recipes import load_recipes
     ap = argparse.ArgumentParser(prog='run_batch.sh',
                                  description='Scenarios x controllers (each scenario as its file '
                                              'says) on the campaign runner: DIR/results.parquet, '
                                              'DIR/metrics.csv and DIR/metrics.md.')
-    ap.add_argument('scenarios', nargs='*', default=list(PAPER_SCENARIOS),
-                    help='shipped scenario names or YAML paths (default: the paper\'s three)')
+    ap.add_argument('scenarios', nargs='*', default=None,
+                    help='shipped scenario names or YAML paths (default: batch.scenarios of '
+                         'heli_sim_pkg/config/gain_recipes.yaml, the paper\'s three)')
     ap.add_argument('--out', default='results/batch', help='output directory')
     ap.add_argument('--gains', default=None,
                     help="gain set (or file) for every run (default: each scenario's own)")
-    ap.add_argument('--controllers', default=','.join(DEFAULT_CONTROLLERS))
+    ap.add_argument('--controllers', default=None,
+                    help='comma-separated types (default: batch.controllers of the recipes)')
     ap.add_argument('--scheduler', default=None,
                     help='address of an existing Dask scheduler (default: a LocalCluster)')
     ap.add_argument('--workers', type=int, default=None,
@@ -120,17 +123,20 @@ def batch_main(argv=None):
     if a.workers is not None and a.workers < 0:
         print('run_batch: --workers: must be >= 0', file=sys.stderr)
         return 2
-    ctypes = [c.strip() for c in a.controllers.split(',') if c.strip()]
-    jobs = [BatchJob(s, c, a.gains) for s in a.scenarios for c in ctypes]
     _graceful_sigterm()
     try:
+        rc = load_recipes() if not a.scenarios or a.controllers is None else None
+        scenarios = a.scenarios or list(rc.batch_scenarios)
+        ctypes = ([c.strip() for c in a.controllers.split(',') if c.strip()]
+                  if a.controllers is not None else list(rc.batch_controllers))
+        jobs = [BatchJob(s, c, a.gains) for s in scenarios for c in ctypes]
         md = batch_tables(jobs, a.out, scheduler=a.scheduler, workers=a.workers,
                           progress=not a.no_progress)
     except KeyboardInterrupt:
         print(f'run_batch: interrupted; the finished runs are in {a.out}/results.parquet: run '
               f'the same command again to resume', file=sys.stderr)
         return 130
-    except ValueError as exc:   # ValidationError (scenario, gain set, controller), a foreign --out
+    except ValueError as exc:   # ValidationError (scenario, gain set, recipes), a foreign --out
         print(f'run_batch: {exc}', file=sys.stderr)
         return 2
     print('\n'.join(md))
