@@ -15,8 +15,11 @@
 #                                        #   heli_sim_pkg/test/test_campaign_stats.py
 #   scripts/mutation.sh aircraft         # heli_sim_pkg/aircraft/{sensors,servos,estimator}.py, with
 #                                        #   heli_sim_pkg/test/test_aircraft_{sensors,servos,estimator}.py
+#   scripts/mutation.sh spec             # the campaign spec: heli_sim_pkg/campaign/spec.py (load_spec,
+#                                        #   its validation and expansion), with
+#                                        #   heli_sim_pkg/test/test_campaign_spec.py
 #   scripts/mutation.sh all              # plant, core and loop, one after the other
-#   scripts/mutation.sh verdict          # analysis, stats and aircraft
+#   scripts/mutation.sh verdict          # analysis, stats, aircraft and spec
 #   MUTATION_JOBS=2 scripts/mutation.sh plant     # parallel mutant workers (default 1)
 #   MUTATION_KEEP=1 scripts/mutation.sh plant     # keep the work dir (then `cd DIR && mutmut show NAME`)
 #   MUTATION_TIMEOUT_S=1800 scripts/mutation.sh core   # stop after 30 min: the score then says how
@@ -50,7 +53,7 @@ export MPLBACKEND=Agg
 JOBS="${MUTATION_JOBS:-1}"
 targets=("${@:-plant}")
 [ "${targets[0]}" = all ] && targets=(plant core loop)
-[ "${targets[0]}" = verdict ] && targets=(analysis stats aircraft)
+[ "${targets[0]}" = verdict ] && targets=(analysis stats aircraft spec)
 
 WORKDIRS=()
 cleanup() {
@@ -64,7 +67,7 @@ trap cleanup EXIT
 trap 'exit 130' INT TERM
 
 run_target() {
-  local target="$1" pkg_root pkg module tests only deselect="" names=()
+  local target="$1" pkg_root pkg module tests only deselect="" names=() extra_data=()
   case "$target" in
     plant) pkg_root=heli_sim_pkg; pkg=heli_sim_pkg; module=heli_sim_pkg.plant
            only="heli_sim_pkg/plant/*"; tests=("$ROOT"/heli_sim_pkg/test/test_plant_*.py) ;;
@@ -92,7 +95,12 @@ run_target() {
            tests=("$ROOT"/heli_sim_pkg/test/test_aircraft_sensors.py
                   "$ROOT"/heli_sim_pkg/test/test_aircraft_servos.py
                   "$ROOT"/heli_sim_pkg/test/test_aircraft_estimator.py) ;;
-    *) echo "mutation.sh: unknown target '$target' (plant, core, loop, analysis, stats, aircraft, all, verdict)" >&2
+    spec) pkg_root=heli_sim_pkg; pkg=heli_sim_pkg; module=heli_sim_pkg.campaign.spec
+           only="heli_sim_pkg/campaign/spec.py"
+           # the shipped specs and scenarios the tests load (data the code finds at ../campaigns)
+           extra_data=(campaigns scenarios)
+           tests=("$ROOT"/heli_sim_pkg/test/test_campaign_spec.py) ;;
+    *) echo "mutation.sh: unknown target '$target' (plant, core, loop, analysis, stats, aircraft, spec, all, verdict)" >&2
        return 2 ;;
   esac
   # MUTATION_TESTS: other test files for the target (space-separated paths; e.g. an older
@@ -111,6 +119,8 @@ run_target() {
   cp -a "$ROOT/$pkg_root/$pkg" "$work/$pkg"
   find "$work/$pkg" -name __pycache__ -prune -exec rm -rf {} +
   [ -d "$ROOT/$pkg_root/config" ] && cp -a "$ROOT/$pkg_root/config" "$work/config"
+  local d
+  for d in "${extra_data[@]}"; do cp -a "$ROOT/$pkg_root/$d" "$work/$d"; done
   mkdir -p "$work/tests"
   cp "${tests[@]}" "$work/tests/"
   cat > "$work/setup.cfg" <<EOF
@@ -118,7 +128,8 @@ run_target() {
 source_paths = $pkg
 only_mutate =
 $(printf '    %s\n' $only)
-also_copy = config
+also_copy =
+$(printf '    %s\n' config "${extra_data[@]}")
 pytest_add_cli_args =
 $(printf '    %s\n' -p no:cacheprovider -q -x -p no:warnings $deselect)
 pytest_add_cli_args_test_selection = tests/

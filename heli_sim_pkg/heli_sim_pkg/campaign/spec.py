@@ -458,6 +458,8 @@ def apply_target(doc: dict, target: str, value, op: str = 'set') -> None:
             raise ValueError(f'cannot {op} a field holding {base!r}')
         f = (lambda a, b: a * b) if op == 'scale' else (lambda a, b: a + b)
         if isinstance(base, list):
+            if not all(isinstance(a, (int, float)) and not isinstance(a, bool) for a in base):
+                raise ValueError(f'cannot {op} a field holding {base!r}')
             vals = value if isinstance(value, list) else [value] * len(base)
             if len(vals) != len(base):
                 raise ValueError(f'{len(vals)} values for a field of {len(base)}')
