@@ -884,3 +884,38 @@ def test_hash_helpers():
         'param_q_0': 0.5}
     assert S._hint('colr', ('color', 'size')) == "unknown field (allowed: color, size); did you mean 'color'?"
     assert S._hint('zzz', ('color', 'size')) == 'unknown field (allowed: color, size)'
+
+
+def test_edges_the_mutation_run_found(tmp_path, monkeypatch):
+    """Each case a surviving mutant of the first `scripts/mutation.sh spec` run showed untested."""
+    from heli_sim_pkg.world.scenario import ScenarioError, load_scenario
+    # a fraction of a second is a valid cap; weights below 1 are valid
+    sp = _spec({'duration_s': 0.5, 'randomize': [
+        {'name': 'c', 'target': 'disturbances[0].axes', 'distribution': 'choice',
+         'values': [['x'], ['y']], 'weights': [0.25, 0.75]}]})
+    assert sp.runs[0].scenario['duration_s'] == 0.5
+    # an unknown distribution with no close name: no "did you mean"
+    with pytest.raises(SpecError) as ei:
+        _spec({'randomize': [dict(RZ[0], distribution='zzz')]})
+    assert str(ei.value) == ("bad.yaml: randomize[0].distribution: expected one of uniform, "
+                             "loguniform, normal, integer, choice, got 'zzz'")
+    # a scenario the loader refuses: its message whole, under the entry's field
+    with pytest.raises(ScenarioError) as se:
+        load_scenario('no_such_scenario')
+    with pytest.raises(SpecError) as ei:
+        _spec({'scenarios': ['no_such_scenario']})
+    assert str(ei.value) == f'bad.yaml: scenarios[0].scenario: {se.value}'
+    # a relative scenario file without a directory is the spec directory's, not the cwd's
+    (tmp_path / 'mine.yaml').write_text(Path(load_scenario('short_gust_test').source_path).read_text()
+                                        .replace('name: short_gust_test', 'name: mine', 1))
+    monkeypatch.chdir('/')
+    assert _spec({'scenarios': ['mine.yaml']}, base_dir=tmp_path).runs[0].label == 'mine'
+    # a relative spec file name without a directory is a path, not a shipped name
+    with pytest.raises(SpecError) as ei:
+        load_spec('no_such_spec.yaml')
+    assert str(ei.value).startswith('no_such_spec.yaml: no such spec file (shipped specs: ')
+    # truncating at the scenario's length keeps an event starting at its end
+    doc = _scenario()
+    doc['disturbances'].append({'type': 'pulse', 'start_s': 4.0, 'width_s': 1.0, 'moment_nm': 1.0,
+                                'axes': ['x']})
+    assert truncate_scenario(doc, 4.0) == doc
