@@ -3,7 +3,10 @@
 - :mod:`.spec`: campaign specs (validated, expanded into runs before any run);
 - :mod:`.runner`: one row per run on Dask or a plain loop, resumable, into Parquet;
 - :mod:`.report`: report.md + figures from the table;
-- :mod:`.tuning`: Optuna studies with one budget and one search-space rule for every controller.
+- :mod:`.tuning`: Optuna studies with one budget and one search-space rule for every controller;
+- :mod:`.batch`: batches (scenarios x controllers as their files say) on the runner, metrics tables;
+- :mod:`.recipes`: the tuned gain sets' procedure over config/gain_recipes.yaml (make-gains);
+- :mod:`.verdict`: issue 22's verdict tables from campaign tables.
 
 Entry points for scripts (the demo)::
 
