@@ -180,6 +180,99 @@ def test_the_tuner_takes_the_examples_space_and_ranges_from_its_declaration(with
         (0.58, 0.78, 1.38)
 
 
+WS = EXAMPLE.parents[1]
+TINY_TRAIN = """name: tiny_plugin
+description: "test: 1 s of the CI gust scenario for a plugin type"
+base_gains: tuned5
+seeds: [0]
+scenarios:
+  - {scenario: short_gust_test, duration_s: 1.0}
+"""
+
+
+def test_tune_sh_tunes_the_example_and_writes_a_file_of_its_type_that_flies(tmp_path,
+                                                                             example_site):
+    """scripts/tune.sh itself (not only its search space) on the example: 2 trials from the
+    type's default file (the set tuned5 has no file of it), the space and ranges its declaration
+    gives, a gain file of the type that its declaration validates and that flies in process."""
+    train = tmp_path / 'tiny.yaml'
+    train.write_text(TINY_TRAIN)
+    out = tmp_path / 'g.yaml'
+    env = site_env(os.environ, example_site)
+    r = subprocess.run(['bash', str(WS / 'scripts' / 'tune.sh'), '--controller', 'example_pd',
+                        '--profile', 'ideal', '--trials', '2', '--batch', '2', '--workers', '0',
+                        '--train', str(train), '--out', str(out)], env=env, cwd=WS,
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert 'space attitude.kp, attitude.kd' in r.stderr + r.stdout
+    header = dict(line[2:].rstrip('\n').split(': ', 1) for line in open(out)
+                  if line.startswith('# ') and ': ' in line)
+    assert header['controller'] == 'example_pd' and header['trials'] == '2'
+    assert header['base_gains'].endswith('gains_default_example_pd.yaml')
+    assert header['search_space'] == '{"attitude.kd": [0.25, 4.0], "attitude.kp": [0.25, 4.0]}'
+    doc = yaml.safe_load(out.read_text())
+    assert doc['attitude_controller']['ros__parameters']['controller_type'] == 'example_pd'
+    # the file flies the type in a fresh process (its declaration validates it on load)
+    fly = ('import sys; from heli_sim_pkg.run.inprocess import run_scenario; '
+           'r = run_scenario("short_gust_test", "example_pd", gains=sys.argv[1], duration_s=0.5); '
+           'print(r.loop, r.diverged, r.gains)')
+    r = subprocess.run([sys.executable, '-c', fly, str(out)], env=env, capture_output=True,
+                       text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ['python', 'None', str(out)], r.stdout
+
+
+DEMO_SCENARIO = """name: plugin_demo
+description: "test: 1 s attitude hold at 5 deg with a 10 N*m moment pulse at 0.4 s"
+duration_s: 1.0
+mode: attitude
+trajectory: {type: attitude_step, target_deg: [5.0, 5.0, 5.0]}
+disturbances:
+  - {type: pulse, start_s: 0.4, width_s: 0.2, moment_nm: 10.0}
+gains: table5
+seed: 0
+windows: {disturbance: [0.4, 1.0]}
+"""
+
+
+def test_the_demo_flies_the_example_through_the_graph_and_in_its_fair_comparison(
+        ros_env, tmp_path, example_site):
+    """The demo driver (run_demo.sh's) with the example: its graph run (controller nodes over
+    DDS) and a fair-comparison spec that lists it beside smc; both reports name it."""
+    import re
+    scenario = tmp_path / 'plugin_demo.yaml'
+    scenario.write_text(DEMO_SCENARIO)
+    spec = tmp_path / 'plugin_fair.yaml'
+    spec.write_text(yaml.safe_dump({
+        'name': 'plugin_fair', 'description': 'smc and the example plugin, 2 short runs',
+        'seed': 3, 'replicates': 1, 'duration_s': 1.0, 'controllers': ['smc', 'example_pd'],
+        'reference_controller': 'smc', 'gains': ['scenario'], 'profiles': ['ideal'],
+        'worst_runs': 1, 'window': 'disturbance',
+        'scenarios': [{'scenario': str(scenario), 'family': 'gust'}],
+        'randomize': [{'name': 'pulse_nm', 'target': 'disturbances[0].moment_nm',
+                       'distribution': 'uniform', 'low': 5.0, 'high': 15.0}]}))
+    out = tmp_path / 'demo'
+    env = dict(site_env(ros_env, example_site), MPLBACKEND='Agg')
+    r = subprocess.run([sys.executable, '-m', 'heli_sim_pkg.campaign.demo', '--out', str(out),
+                        '--scenarios', str(scenario), '--controllers', 'example_pd',
+                        '--campaigns', str(spec)], env=env, cwd=WS, capture_output=True,
+                       text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert (out / 'runs' / 'plugin_demo_example_pd' / 'bag' / 'metadata.yaml').is_file()
+    text = (out / 'report.md').read_text()
+    rows = [ln for ln in text.splitlines() if ln.startswith('| plugin_demo |')]
+    assert [ln.split('|')[2].strip() for ln in rows] == ['example_pd'], rows
+    assert '| completed |' in rows[0]
+    assert '### `plugin_fair`' in text and '(campaign/plugin_fair/report.md)' in text
+    import pyarrow.parquet as pq
+    t = pq.read_table(out / 'campaign' / 'plugin_fair' / 'results.parquet').to_pylist()
+    assert sorted((row['controller'], row['status']) for row in t) == \
+        [('example_pd', 'ok'), ('smc', 'ok')], t
+    assert 'example_pd' in (out / 'campaign' / 'plugin_fair' / 'report.md').read_text()
+    for link in re.findall(r'\]\(([^)]+)\)', text):
+        assert (out / link).exists(), link
+
+
 def test_pid_flies_the_graph_as_in_process_and_repeats_bit_for_bit(ros_env, tmp_path):
     """The shipped plugin type through the same paths: the controller nodes over DDS, and in
     process twice (a lockstep run repeats bit for bit), on the realistic profile in process."""
