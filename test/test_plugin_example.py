@@ -326,5 +326,6 @@ def test_pids_shipped_studies_are_their_best_trials_on_their_base(gain_set, base
             node['ros__parameters'].pop('gain_table')
     assert got == want
     load_loops(shipped, 'pid')
-    if gain_set == 'tracklag6r':
+    if gain_set == 'tracklag6r':     # issue 25 C: the study run again, 256 trials (cut)
         assert header['cut'].startswith('stopped by hand') and 'x16 of the hand set' in header['cut']
+        assert header['trials_done'] == '256' and header['trial'] == '180'
