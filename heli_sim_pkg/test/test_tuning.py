@@ -285,6 +285,14 @@ def test_the_stop_rule_stops_a_study_where_its_history_says(first_study, train_f
      'expected a number > 0'),
     ('name: t\ndescription: x\nscenarios: [{scenario: short_gust_test, plant: 0.1}]\n',
      'scenarios[0].plant', 'expected a mapping'),
+    # a training entry's own cost weights (issue 22 E): CostWeights' names, numbers >= 0
+    ('name: t\ndescription: x\nscenarios: [short_gust_test, {scenario: short_gust_test, cost: '
+     '{attitude_rms_weigth: 0}}]\n', 'scenarios[1].cost.attitude_rms_weigth', 'did you mean'),
+    ('name: t\ndescription: x\nscenarios: [{scenario: short_gust_test, cost: '
+     '{attitude_max_weight: -1}}]\n', 'scenarios[0].cost.attitude_max_weight',
+     'expected a number >= 0'),
+    ('name: t\ndescription: x\nscenarios: [{scenario: short_gust_test, cost: 0}]\n',
+     'scenarios[0].cost', 'expected a mapping'),
 ])
 def test_bad_training_set_is_refused_naming_field_and_reason(tmp_path, body, field, reason):
     p = tmp_path / 'bad.yaml'
@@ -498,3 +506,66 @@ def test_shipped_tracklag7r_is_its_study_best_trial_on_tracklag6rj(ctype):
     assert read_gain_doc(shipped) == want
     assert (vel(read_gain_doc(shipped)).get('jerk_feed_forward') is True) == (ctype == 'feso_smc_ro')
     load_loops(shipped, ctype)
+
+
+def test_a_training_entrys_cost_weights_price_its_run_only(tmp_path):
+    """An entry's ``cost:`` (issue 22 E: track_lag_judged_realistic prices the trajectory runs
+    by position only and the attitude run by attitude) overrides the set's weights for that run
+    and no other; the trial cost is the weighted mean of each run's own J, computed here by
+    hand from the raw terms."""
+    from heli_sim_pkg.campaign.tuning import CostWeights
+    p = tmp_path / 'w.yaml'
+    p.write_text('name: w\ndescription: x\nscenarios:\n  - {scenario: short_gust_test, weight: 3.0, '
+                 'cost: {attitude_rms_weight: 0, attitude_max_weight: 0}}\n'
+                 '  - {scenario: short_gust_test}\ncost: {activity_weight: 0.5}\n')
+    ts = load_training_set(p)
+    a, b = ts.runs
+    assert a['cost'] == CostWeights(attitude_rms_weight=0.0, attitude_max_weight=0.0,
+                                    activity_weight=0.5)
+    assert b['cost'] == ts.cost == CostWeights(activity_weight=0.5)
+    assert a['label'] == 'short_gust_test+attitude_rms_weight=0+attitude_max_weight=0/s0'
+    assert b['label'] == 'short_gust_test/s0'
+    t1 = {'att_rms': 2.0, 'att_max': 6.0, 'pos_rms': 0.0, 'pos_max': 0.0, 'activity': 4.0,
+          'limit': 0.0, 'diverged': False, 'flown': 1.0, 'error': None}
+    t2 = dict(t1, att_rms=1.0, att_max=3.0, activity=2.0)
+    cost, wterms, _raw = trial_cost([t1, t2], ts)
+    j1 = 0.5 * 4.0                                # attitude unpriced in run 1
+    j2 = 1.0 * 1.0 + 0.5 * 3.0 + 0.5 * 2.0
+    assert cost == pytest.approx((3.0 * j1 + 1.0 * j2) / 4.0, rel=1e-12)
+    assert wterms['att_max'] == pytest.approx(0.25 * 0.5 * 3.0, rel=1e-12)
+
+
+def test_the_filter_rule_searches_the_acceleration_filter_where_it_is_nonzero(tmp_path):
+    """``search_space: per_axis_filter`` (issue 22 E) is ``per_axis`` plus one multiplier on the
+    velocity loop's acceleration_filter_s, only where the base file's τ is nonzero (feso_smc_ro;
+    the SMC's raw difference, τ 0, has none); ``per_axis`` is unchanged by it (the tracklag7r
+    header's space); the multiplier scales the scalar; a 2-trial study writes it to its file."""
+    import json
+    loops = ('attitude', 'velocity', 'position')
+    ro = read_gain_doc(gain_file('tracklag7r', 'feso_smc_ro'))
+    old = search_space(ro, 'feso_smc_ro', loops, per_axis=True)
+    assert sorted(old) == sorted(json.loads(study_header(gain_file('tracklag7r', 'feso_smc_ro'))
+                                            ['search_space']))
+    new = search_space(ro, 'feso_smc_ro', loops, per_axis=True, filters=True)
+    assert [n for n in new if n != 'velocity.acceleration_filter'] == old
+    assert new.count('velocity.acceleration_filter') == 1
+    smc = read_gain_doc(gain_file('tracklag7r', 'smc'))
+    assert search_space(smc, 'smc', loops, per_axis=True, filters=True) == \
+        search_space(smc, 'smc', loops, per_axis=True)
+    vel = lambda d: d['position_controller']['ros__parameters']['velocity']  # noqa: E731
+    out = apply_multipliers(ro, {'velocity.acceleration_filter': 0.5}, 'feso_smc_ro', 't')
+    assert vel(ro)['acceleration_filter_s'] == 0.02 and vel(out)['acceleration_filter_s'] == 0.01
+    assert vel(out)['c'] == vel(ro)['c']
+    p = tmp_path / 'f.yaml'
+    p.write_text('name: f\ndescription: x\nbase_gains: tracklag7r\nsearch_space: per_axis_filter\n'
+                 'scenarios: [{scenario: ../../campaigns/scenarios/train_hover_payload_gust.yaml, '
+                 'duration_s: 1.0}]\n'.replace('../../campaigns', str(
+                     __import__('heli_sim_pkg.campaign.spec', fromlist=['spec_dir']).spec_dir())))
+    res = tune('feso_smc_ro', 'ideal', 2, p, tmp_path / 'g.yaml', workers=0, seed=0, batch=2,
+               progress=False)
+    head = study_header(res.out_path)
+    assert 'velocity.acceleration_filter' in json.loads(head['search_space'])
+    m = json.loads(head['multipliers'])['velocity.acceleration_filter']
+    assert vel(read_gain_doc(res.out_path))['acceleration_filter_s'] == \
+        pytest.approx(0.02 * m, rel=1e-6)
+    assert head['search_space_rule'] == 'per_axis_filter'

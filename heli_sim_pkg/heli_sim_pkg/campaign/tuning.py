@@ -20,6 +20,8 @@ docs/campaigns.md ("Tuning") gives the reasons; in short:
                             observer bandwidth ω_o (poles (s + ω_o)^3: 3ω, 3ω², ω³)
   ``fuzzy``                 ``fuzzy.delta_beta{1,2,3}_scale`` (the tuner's step)        types that run the tuner
   ``boundary_layer``        ``boundary_layer``                                         files with a nonzero one
+  ``acceleration_filter``   ``velocity.acceleration_filter_s`` (a scalar, s; only the  files with a nonzero one
+                            ``per_axis_filter`` rule)
   ========================  =========================================================  ======
 
   A group a type lacks is simply absent. ``b0`` (a unit choice: the output maps are
@@ -68,22 +70,28 @@ GROUPS = (('c', (('c', 1),)), ('k', (('k', 1),)), ('epsilon', (('epsilon', 1),))
                         ('fuzzy.delta_beta3_scale', 3))),
           ('fuzzy', (('fuzzy.delta_beta1_scale', 1), ('fuzzy.delta_beta2_scale', 1),
                      ('fuzzy.delta_beta3_scale', 1))),
-          ('boundary_layer', (('boundary_layer', 1),)))
+          ('boundary_layer', (('boundary_layer', 1),)),
+          ('acceleration_filter', (('acceleration_filter_s', 1),)))
 _LOOP_NODE = {'attitude': 'attitude_controller', 'velocity': 'position_controller',
               'position': 'position_controller'}
 _TRAIN_FIELDS = ('name', 'description', 'base_gains', 'seeds', 'scenarios', 'cost',
                  'search_space')
-SEARCH_SPACES = ('per_loop', 'per_axis')
+SEARCH_SPACES = ('per_loop', 'per_axis', 'per_axis_filter')
 """Search-space rules: ``per_loop`` (one multiplier per loop and group, all three channels:
-the studies before issue 22) and ``per_axis`` (in the position and velocity loops one multiplier
+the studies before issue 22), ``per_axis`` (in the position and velocity loops one multiplier
 per group and axis group, ``h`` = channels x, y and ``v`` = channel z; the attitude loop as
-``per_loop``)."""
+``per_loop``) and ``per_axis_filter`` (issue 22 E: ``per_axis`` plus one multiplier on the
+velocity loop's ``acceleration_filter_s``, a loop-level scalar, for files whose τ is nonzero: a
+zero, the raw difference every bound type flies, scaled stays zero, as ``boundary_layer``).
+Only ``per_axis_filter`` searches the filter, so the studies of the other rules are unchanged."""
+FILTER_GROUPS = ('acceleration_filter',)
+"""Groups searched only by the ``per_axis_filter`` rule (loop-level scalars, never split)."""
 AXIS_GROUPS = {'h': (0, 1), 'v': (2,)}
 """Channels of each axis group (position/velocity loops, ``per_axis``)."""
 PER_AXIS_LOOPS = ('position', 'velocity')
 DEFAULT_MIN_TRIALS = 30
 """Fewest trials before the convergence rule may stop a study (:func:`convergence`)."""
-_TRAIN_SCEN = ('scenario', 'duration_s', 'weight', 'plant')
+_TRAIN_SCEN = ('scenario', 'duration_s', 'weight', 'plant', 'cost')
 _TRAIN_PLANT = ('flapping_time_constant_s',)
 """Plant fields a training entry may override (``plant:``; issue 22: a training set that spans
 rotor lags flies one scenario at several lags)."""
@@ -128,7 +136,7 @@ class TrainingSet:
     name: str
     description: str
     base_gains: str
-    runs: Tuple[dict, ...]          # {'label', 'scenario' (dict), 'duration_s', 'weight', 'seed'}
+    runs: Tuple[dict, ...]          # {'label', 'scenario' (dict), 'duration_s', 'weight', 'seed', 'cost' (CostWeights)}
     cost: CostWeights
     loops: Tuple[str, ...]
     source_path: str
@@ -167,6 +175,8 @@ def load_training_set(path) -> TrainingSet:
         seeds: [0, 1]                # scenario seeds: every scenario runs once per seed
         scenarios:
           - {scenario: tuned_attitude_gust, duration_s: 8.0, weight: 1.0}
+          # an entry's own cost: overrides of the set's weights for this run only (issue 22 E)
+          - {scenario: train_helix_climb_ramp, cost: {attitude_rms_weight: 0}}
         cost: {activity_weight: 0.01}   # overrides of CostWeights
         search_space: per_axis       # per_loop (default) or per_axis (SEARCH_SPACES)
 
@@ -205,6 +215,18 @@ def load_training_set(path) -> TrainingSet:
         if not _isnum(v) or v < 0:
             raise c(f'cost.{k}', f'expected a number >= 0, got {v!r}')
     cost = CostWeights(**{k: float(v) for k, v in cost_raw.items()})
+
+    def entry_cost(it, fld):
+        # a run's own weights: the set's, with the entry's `cost:` overrides (issue 22 E)
+        over = it.get('cost')
+        if over is None:
+            return cost, ''
+        _mapping(c, over, f'{fld}.cost', names)
+        for k, v in over.items():
+            if not _isnum(v) or v < 0:
+                raise c(f'{fld}.cost.{k}', f'expected a number >= 0, got {v!r}')
+        tag = ''.join(f'+{k}={float(v):g}' for k, v in over.items())
+        return CostWeights(**{**asdict(cost), **{k: float(v) for k, v in over.items()}}), tag
     search = raw.get('search_space', 'per_loop')
     if search not in SEARCH_SPACES:
         raise c('search_space', f'expected one of {", ".join(SEARCH_SPACES)}, got {search!r}')
@@ -256,12 +278,13 @@ def load_training_set(path) -> TrainingSet:
                 scenario_from_dict(doc, f'{file} ({fld})')
             except ScenarioError as exc:
                 raise c(f'{fld}.plant', str(exc)) from None
+        run_w, cost_tag = entry_cost(it, fld)
         for s in seeds:
             d = copy.deepcopy(doc)
             d['seed'] = int(s)
-            runs.append({'label': f'{sc.name}{tag}/s{s}', 'scenario': d,
+            runs.append({'label': f'{sc.name}{tag}{cost_tag}/s{s}', 'scenario': d,
                          'duration_s': None if dur is None or dur >= sc.duration_s else float(dur),
-                         'weight': float(w), 'seed': int(s)})
+                         'weight': float(w), 'seed': int(s), 'cost': run_w})
     with open(path, 'rb') as fh:
         sha = hashlib.sha1(fh.read()).hexdigest()
     return TrainingSet(name=name, description=str(raw['description']).strip(), base_gains=base,
@@ -308,11 +331,13 @@ def _tuner_enabled(doc, loop, controller):
     return bool(fz is not None and fz.enabled)
 
 
-def search_space(doc, controller, loops, per_axis=False):
+def search_space(doc, controller, loops, per_axis=False, filters=False):
     """Ordered parameter names of the search space for this base file.
 
     ``<loop>.<group>`` (all three channels), or with ``per_axis`` in the position and velocity
-    loops ``<loop>.<group>.h`` (channels x, y) and ``<loop>.<group>.v`` (channel z).
+    loops ``<loop>.<group>.h`` (channels x, y) and ``<loop>.<group>.v`` (channel z). With
+    ``filters`` (the ``per_axis_filter`` rule) also ``velocity.acceleration_filter`` where the
+    base file's ``velocity.acceleration_filter_s`` is nonzero.
     """
     names = []
     plugin = _plugin_type(controller)
@@ -331,6 +356,10 @@ def search_space(doc, controller, loops, per_axis=False):
             if group == 'observer' and not any(_get(sec, k) is not None for k, _ in keys[:3]):
                 continue
             if group == 'boundary_layer' and not any(float(x) != 0.0 for x in first):
+                continue
+            if group in FILTER_GROUPS:
+                if filters and loop == 'velocity' and float(first) > 0.0:
+                    names.append(f'{loop}.{group}')
                 continue
             if per_axis and loop in PER_AXIS_LOOPS:
                 names.extend(f'{loop}.{group}.{ax}' for ax in AXIS_GROUPS)
@@ -425,6 +454,9 @@ def apply_multipliers(base_doc, multipliers, controller, tag):
                 continue
             f = float(m) ** power
             vals = parent[parts[-1]]
+            if group in FILTER_GROUPS:          # a loop-level scalar (seconds)
+                parent[parts[-1]] = _r(float(vals) * f)
+                continue
             if chans is not None and len(vals) != 3:
                 raise ValueError(f'{loop}.{key}: per-axis multiplier {name} needs 3 channel '
                                  f'values, got {vals!r}')
@@ -528,7 +560,7 @@ def trial_cost(run_terms, train: TrainingSet):
     tot_w = sum(r['weight'] for r in train.runs)
     cost, wterms, raw = 0.0, {}, {}
     for r, t in zip(train.runs, run_terms):
-        c, wt = run_cost(t, train.cost)
+        c, wt = run_cost(t, r.get('cost') or train.cost)
         f = r['weight'] / tot_w
         cost += f * c
         for k, v in wt.items():
@@ -708,7 +740,9 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     min_trials = int(min_trials)
     base_path = base_gain_path(train.base_gains, controller)
     base_doc = read_gain_doc(base_path)
-    space = search_space(base_doc, controller, train.loops, per_axis=train.search == 'per_axis')
+    space = search_space(base_doc, controller, train.loops,
+                         per_axis=train.search in ('per_axis', 'per_axis_filter'),
+                         filters=train.search == 'per_axis_filter')
     if not space:
         raise ValueError(f'{base_path}: no searchable gain group for {controller}')
     prof = profile
