@@ -6,6 +6,7 @@
     python scripts/ablate.py --out results/ablate --variants feso_smc/full feso_smc_ro
     python scripts/ablate.py --rotor-lag --gains track6r --draws 8   # issue 22 C: the slow rotor
     python scripts/ablate.py --lag-model --gains tracklag6r --draws 8  # issue 22 D: input-lag model
+    python scripts/ablate.py --sensors --gains tracklag7r --draws 6    # issue 22 E: the estimate
 
 Every variant flies, in process, on the shipped code:
 
@@ -176,6 +177,28 @@ LAG_FAMILIES = (('fair_comparison_realistic', 'figure8_variants'),
                 ('fair_comparison_realistic', 'spraying_turbulence'),
                 ('fair_comparison_realistic_unseen', 'figure8_slow_rotor_all_axes'))
 FAMILY_LABEL['figure8_slow_rotor_all_axes'] = 'slow-rotor figure-8 draws (unseen)'
+# --sensors (issue 22 E): what the estimate costs each law on the draws of --lag-model. The
+# `truth` rows fly the realistic profile without its sensors and estimator (rotor lag, delay and
+# servos kept); the other rows the levers the estimate's noise limits (the acceleration filter,
+# the velocity observer's speed), each on the estimate and on the truth.
+SENSOR_VARIANTS = [
+    _v('smc', 'smc', note='reference'),
+    _v('smc/truth', 'smc', truth=True, note='the controllers read the truth'),
+    _v('feso_smc_ro', 'feso_smc_ro', note='as shipped'),
+    _v('feso_smc_ro/truth', 'feso_smc_ro', truth=True, note='the controllers read the truth'),
+    _v('feso_smc_ro/acc-0.01', 'feso_smc_ro', acceleration_filter_s=0.01,
+       note='acceleration filter 0.01 s'),
+    _v('feso_smc_ro/vel-L-x2', 'feso_smc_ro', axis_gains=(('velocity', ('beta3',), _ATT, 8.0),),
+       note='velocity observer twice as fast'),
+    _v('feso_smc_ro/vel-L-x2/truth', 'feso_smc_ro', truth=True,
+       axis_gains=(('velocity', ('beta3',), _ATT, 8.0),),
+       note='velocity observer twice as fast, on the truth'),
+    _v('feso_smc_ro/vel-h-ck-x2', 'feso_smc_ro', axis_gains=(('velocity', ('c', 'k'), _H, 2.0),),
+       note='horizontal velocity c, k x2'),
+    _v('feso_smc_ro/vel-h-ck-x2/truth', 'feso_smc_ro', truth=True,
+       axis_gains=(('velocity', ('c', 'k'), _H, 2.0),),
+       note='horizontal velocity c, k x2, on the truth'),
+]
 QUICK = ('smc', 'feso_smc/full', 'feso_smc/reduced', 'feso_smc_gyro/full', 'feso_smc_ro',
          'feso_smc_ro/truth', 'feso_smc_ro/no-ff', 'feso_smc/full/fal-linear')
 
@@ -455,6 +478,10 @@ def main(argv=None):
                     help='instead: the velocity loop\'s input-lag model and the levers of '
                          '--rotor-lag on the fair comparison\'s figure-8 and spraying draws and '
                          'the unseen slow-rotor figure-8 (variants LAG_VARIANTS; issue 22 D)')
+    ap.add_argument('--sensors', action='store_true',
+                    help='instead: what the estimate costs each law (truth rows) and the levers '
+                         'its noise limits, on the draws of --lag-model (variants '
+                         'SENSOR_VARIANTS; issue 22 E)')
     ap.add_argument('--acceleration', action='store_true',
                     help='instead: the velocity loop\'s acceleration sources against the truth '
                          '(docs/control.md, "Observer order")')
@@ -466,11 +493,12 @@ def main(argv=None):
         ap.error(f'--draws: must be >= 0, got {args.draws}')
     if args.duration is not None and not args.duration > 0:
         ap.error(f'--duration: must be > 0, got {args.duration}')
-    if args.rotor_lag and args.lag_model:
-        ap.error('--rotor-lag and --lag-model: choose one table')
+    if sum((args.rotor_lag, args.lag_model, args.sensors)) > 1:
+        ap.error('--rotor-lag, --lag-model and --sensors: choose one table')
     table_variants = (ROTOR_VARIANTS if args.rotor_lag else LAG_VARIANTS if args.lag_model
-                      else VARIANTS)
-    families = ROTOR_FAMILIES if args.rotor_lag else LAG_FAMILIES if args.lag_model else None
+                      else SENSOR_VARIANTS if args.sensors else VARIANTS)
+    families = (ROTOR_FAMILIES if args.rotor_lag else LAG_FAMILIES
+                if args.lag_model or args.sensors else None)
     names = {v.name for v in table_variants}
     wanted = args.variants or (QUICK if args.quick and table_variants is VARIANTS
                                else [v.name for v in table_variants])
@@ -502,7 +530,8 @@ def main(argv=None):
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')
     n = {f: sum(c[1] == f for c in case_list) for f in fams}
     header = (('Rotor-lag ablation' if args.rotor_lag else 'Input-lag model ablation'
-               if args.lag_model else 'Outer-loop structure ablation')
+               if args.lag_model else 'Sensor ablation' if args.sensors
+               else 'Outer-loop structure ablation')
               + f', {stamp}, commit {_git_commit()}, gains '
               f'{args.gains}; cases: ' + ', '.join(f'{FAMILY_LABEL[f]} ({n[f]})' for f in fams)
               + (f'; runs cut to {args.duration:g} s' if args.duration else '')

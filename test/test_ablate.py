@@ -110,4 +110,28 @@ def test_ablate_lag_model_table_flies_its_edits(ros_env, tmp_path):
 def test_ablate_refuses_two_tables(ros_env, tmp_path):
     proc = subprocess.run([sys.executable, str(SCRIPT), '--lag-model', '--rotor-lag', '--out',
                            str(tmp_path)], env=ros_env, capture_output=True, text=True, timeout=120)
-    assert proc.returncode == 2 and '--rotor-lag and --lag-model: choose one table' in proc.stderr
+    assert proc.returncode == 2 and '--rotor-lag, --lag-model and --sensors: choose one table' \
+        in proc.stderr
+
+
+def test_ablate_sensors_table_flies_truth_rows_on_the_truth(ros_env, tmp_path):
+    """--sensors (issue 22 E): the --lag-model draws; a truth row flies the same file without
+    the sensors (other results than the estimate's row), an edit row carries exactly its edit."""
+    out = tmp_path / 'se'
+    proc = subprocess.run([sys.executable, str(SCRIPT), '--sensors', '--gains', 'tracklag7r',
+                           '--draws', '1', '--duration', '3', '--variants', 'feso_smc_ro',
+                           'feso_smc_ro/truth', 'feso_smc_ro/acc-0.01', '--out', str(out)],
+                          env=ros_env, capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    doc = json.loads((out / 'ablation.json').read_text())
+    assert doc['header'].startswith('Sensor ablation')
+    assert doc['cases'] == ['figure8_variants/r000', 'spraying_turbulence/r000',
+                            'figure8_slow_rotor_all_axes/r000']
+    files = {k: yaml.safe_load(v) for k, v in doc['gain_files'].items()}
+    vel = lambda n: files[n]['position_controller']['ros__parameters']['velocity']  # noqa: E731
+    assert files['feso_smc_ro/truth'] == files['feso_smc_ro']
+    assert vel('feso_smc_ro/acc-0.01').pop('acceleration_filter_s') == 0.01
+    assert vel('feso_smc_ro').pop('acceleration_filter_s') == 0.02
+    assert vel('feso_smc_ro/acc-0.01') == vel('feso_smc_ro')
+    res = doc['results']
+    assert res['feso_smc_ro/truth'] != res['feso_smc_ro']
