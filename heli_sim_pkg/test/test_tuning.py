@@ -569,3 +569,25 @@ def test_the_filter_rule_searches_the_acceleration_filter_where_it_is_nonzero(tm
     assert vel(read_gain_doc(res.out_path))['acceleration_filter_s'] == \
         pytest.approx(0.02 * m, rel=1e-6)
     assert head['search_space_rule'] == 'per_axis_filter'
+
+
+@pytest.mark.parametrize('ctype', ['smc', 'feso_smc_ro'])
+def test_shipped_tracklag8r_is_its_study_best_trial_on_tracklag7r(ctype):
+    """gains_tracklag8r_<type>.yaml (issue 22 E) is what its header says: the header's
+    multipliers applied to the type's tracklag7r file give its gains exactly; the header names
+    the judged training set, its per-run cost weights (the trajectory runs' attitude weights 0)
+    and the filter rule (feso_smc_ro's acceleration filter searched, the SMC's τ 0 not)."""
+    import json
+    shipped = gain_file('tracklag8r', ctype)
+    assert os.path.basename(shipped) == f'gains_tracklag8r_{ctype}.yaml'
+    header = study_header(shipped)
+    assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis_filter'
+    assert 'train/track_lag_judged_realistic.yaml' in header['training_set']
+    runs = json.loads(header['training_runs'])
+    assert len(runs) == 7 and runs[-1] == 'tuned_attitude_gust/s0'
+    assert all('+attitude_rms_weight=0+attitude_max_weight=0' in r for r in runs[:6])
+    space = json.loads(header['search_space'])
+    assert ('velocity.acceleration_filter' in space) == (ctype == 'feso_smc_ro')
+    want = study_gains(header, read_gain_doc(gain_file('tracklag7r', ctype)), ctype, 'tracklag8r')
+    assert read_gain_doc(shipped) == want
+    load_loops(shipped, ctype)
