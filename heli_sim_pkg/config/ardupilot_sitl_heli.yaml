@@ -69,3 +69,12 @@ skid_height_m: 0.10             # m, [AP] frame_height = 0.1
 # every plant gain that the payload scenarios test.
 payload:
   reference_aircraft: align_e1_plus
+
+# --- disturbance loads (heli_sim_pkg.aircraft.payload; docs/plant.md "The second airframe") ---
+# Scenario and campaign pulses (force_n, moment_nm) are written for the ALIGN too: on this
+# aircraft each force is scaled by the mass ratio 4.54/30 (x 0.15133) and each moment, axis by
+# axis, by the inertia ratio (x 0.196 / 0.842 / 0.159), so a pulse gives it the ALIGN's linear and
+# angular accelerations (10 N m about x, y, z: 1.96 / 8.42 / 1.59 N m). Winds are not scaled
+# (air velocities). [ours]
+disturbance_loads:
+  reference_aircraft: align_e1_plus

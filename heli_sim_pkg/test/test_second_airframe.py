@@ -163,19 +163,20 @@ def test_payload_events_are_the_same_fraction_of_the_second_airframe():
     assert evs[0]['mass_kg'] == pytest.approx(2.27, rel=1e-12)
 
 
-def test_a_bad_payload_section_is_named(tmp_path):
+@pytest.mark.parametrize('section', ['payload', 'disturbance_loads'])
+def test_a_bad_payload_or_load_section_is_named(tmp_path, section):
     from heli_sim_pkg.world.scenario import ScenarioError
     with open(aircraft_file('ardupilot_sitl_heli'), encoding='utf-8') as fh:
         data = yaml.safe_load(fh)
-    for payload, match in (({'reference_aircraft': 'nope'}, "payload.reference_aircraft': .*nope"),
+    for payload, match in (({'reference_aircraft': 'nope'}, f"{section}.reference_aircraft': .*nope"),
                            ({'reference_aircraft': 'ardupilot_sitl_heli.yaml'}, 'names this aircraft itself'),
                            ({'reference_aircraft': 'ardupilot_sitl_heli'}, 'a chain of references'),
-                           ({'reference_aircraft': 3}, "payload.reference_aircraft' = 3"),
+                           ({'reference_aircraft': 3}, f"{section}.reference_aircraft' = 3"),
                            ({'reference_aircraft': 'align_e1_plus', 'scale': 2},
-                            r"unknown field\(s\) \['payload.scale'\]"),
-                           ('align_e1_plus', "field 'payload' = 'align_e1_plus' must be a mapping")):
+                            rf"unknown field\(s\) \['{section}.scale'\]"),
+                           ('align_e1_plus', f"field '{section}' = 'align_e1_plus' must be a mapping")):
         path = tmp_path / 'ardupilot_sitl_heli.yaml'
-        path.write_text(yaml.safe_dump(dict(data, payload=payload)))
+        path.write_text(yaml.safe_dump(dict(data, **{section: payload})))
         d = load_scenario('paper_attitude_payload').to_dict()
         d['plant']['aircraft'] = str(path)
         d['gains'] = 'table5ap'
@@ -184,6 +185,74 @@ def test_a_bad_payload_section_is_named(tmp_path):
         msg = str(ei.value)
         assert 'plant.aircraft' in msg and str(path) in msg, msg
         assert __import__('re').search(match, msg), msg
+
+
+def test_pulse_loads_give_the_second_airframe_the_references_accelerations():
+    """The aircraft file's disturbance_loads rule: a pulse's force scaled by the mass ratio, its
+    moment axis by axis by the inertia ratio, so force/m and moment/I are the ALIGN's; winds
+    (steady, Dryden, 1-cosine gusts) as written; the ALIGN's events untouched; a round trip
+    scales once; the graph's disturbance node gets the flown values."""
+    import json
+
+    from heli_sim_pkg.aircraft.payload import load_scale
+    from heli_sim_pkg.run.experiment import node_parameters
+    ap, al = load_params(aircraft_file('ardupilot_sitl_heli')), load_params()
+    scale = load_scale(aircraft_file('ardupilot_sitl_heli'))
+    assert scale.mass == pytest.approx(4.54 / 30.0, rel=1e-15)
+    assert load_scale(aircraft_file('align_e1_plus')) is None and load_scale(None) is None
+    sc = _on_ap('paper_attitude_gust', 'table5ap')            # 10 N m about x, y, z
+    ev = sc.disturbances[0]
+    acc = [m / i for m, i in zip(ev['moment_nm'], ap.inertia_diag_kg_m2)]
+    assert acc == pytest.approx([10.0 / i for i in al.inertia_diag_kg_m2], rel=1e-12)
+    assert sc.to_dict()['disturbances'][0]['moment_nm'] == 10.0          # as written
+    assert scenario_from_dict(sc.to_dict(), 'again').disturbances == sc.disturbances
+    sample = sc.make_disturbance_schedule().sample(5.5)
+    assert list(sample.moment_body_nm) == list(ev['moment_nm'])
+    evs = json.loads(node_parameters(sc, 'smc')['disturbance']['disturbances'])
+    assert evs[0]['moment_nm'] == list(ev['moment_nm'])                  # the graph: flown values
+    one_axis = _on_ap('paper_attitude_gust', 'table5ap', disturbances=[
+        {'type': 'pulse', 'start_s': 1.0, 'width_s': 1.0, 'moment_nm': 4.0, 'force_n': 30.0,
+         'axes': ['z']}]).disturbances[0]
+    assert list(one_axis['moment_nm']) == [0.0, 0.0, pytest.approx(4.0 * scale.inertia[2], rel=1e-15)]
+    assert list(one_axis['force_n']) == [0.0, 0.0, pytest.approx(30.0 * scale.mass, rel=1e-15)]
+    spray = load_scenario('spray_dryden_hover')
+    winds = [e for e in spray.disturbances if e['type'] in ('steady_wind', 'dryden', 'gust_1cos')]
+    assert winds and [e for e in _on_ap('spray_dryden_hover', 'tuned6ap').disturbances
+                      if e['type'] in ('steady_wind', 'dryden', 'gust_1cos')] == winds
+    align = load_scenario('paper_attitude_gust')                         # the ALIGN: as written
+    assert align.disturbances[0]['moment_nm'] == 10.0 and align.disturbances_as_written is None
+
+
+def test_the_scaled_pulse_is_what_the_in_process_run_applies():
+    """In process: the disturbance the simulator gets during the pulse is the scaled moment, and
+    the body's angular acceleration at the pulse's onset is the ALIGN's 10 N m / I (rate change
+    over the first state step; hover rates ~0 before it)."""
+    ap = load_params(aircraft_file('ardupilot_sitl_heli'))
+    sc = _on_ap('short_gust_test', 'tuned5ap')                          # pulse at 1.0-2.0 s
+    applied = {}
+    run_scenario(sc, 'smc', duration_s=1.2,
+                 recorder=lambda k, out, ref, d, *rest: applied.__setitem__(k, d.moment_body_nm))
+    on = [m for m in applied.values() if any(m)]
+    assert on and all(list(m) == list(sc.disturbances[0]['moment_nm']) for m in on)
+    assert [m / i for m, i in zip(on[0], ap.inertia_diag_kg_m2)] == pytest.approx(
+        [10.0 / i for i in load_params().inertia_diag_kg_m2], rel=1e-12)
+
+
+def test_feso_smc_gyro_and_ro_share_the_attitude_loop_without_files_of_their_own():
+    """Why the attitude-mode rows of feso_smc_gyro and feso_smc_ro were equal with the *ap sets:
+    both laws are reduced-order in the attitude loop (docs/control.md), the sets have no file of
+    either type (both read the feso_smc file), and in attitude mode the outer loops, where the two
+    differ, do not run. So the runs are the same bit for bit; with files of their own
+    (trackap6r) they differ."""
+    import numpy as np
+    from feso_smc_controller_pkg.loops import gain_file
+    assert gain_file('tuned5ap', 'feso_smc_gyro') == gain_file('tuned5ap', 'feso_smc_ro')
+    sc = _on_ap('short_gust_test', 'tuned5ap')
+    g, r = (run_scenario(sc, t, duration_s=1.5) for t in ('feso_smc_gyro', 'feso_smc_ro'))
+    assert np.array_equal(g.euler_rad, r.euler_rad) and np.array_equal(g.command, r.command)
+    sc = _on_ap('short_gust_test', 'trackap6r')
+    g, r = (run_scenario(sc, t, duration_s=1.5) for t in ('feso_smc_gyro', 'feso_smc_ro'))
+    assert not np.array_equal(g.euler_rad, r.euler_rad)
 
 
 def test_a_payload_scenario_flies_on_the_second_airframe():

@@ -22,6 +22,20 @@ airframe, 4.54 -> 2.27 kg with 0.82 / 0.83 / 0.72 of its inertias: the same rela
 of every plant gain (the structural disturbance the paper's observer must absorb), which is
 what a payload scenario tests (docs/plant.md, "The second airframe": the rule and its limits).
 An aircraft file without the section flies the events as written (the ALIGN).
+
+Disturbance loads, the same way (issue 26): scenarios give force/moment pulses (``pulse``:
+``force_n``, ``moment_nm``) in N and N m, written for the ALIGN too. An aircraft file may
+declare::
+
+    disturbance_loads:
+      reference_aircraft: align_e1_plus
+
+meaning: each pulse force is scaled by the mass ratio and each moment, axis by axis, by the
+inertia ratio to that airframe, so the pulse gives this aircraft the same linear and angular
+accelerations as the reference (``load_scale``; the spec is scaled by
+:func:`heli_sim_pkg.world.disturbances.scale_load_events`). Winds (steady, 1-cosine gusts,
+Dryden turbulence) are air velocities and are never scaled: the same air acts on either
+airframe through its own aerodynamics (docs/plant.md, "The second airframe").
 """
 
 from __future__ import annotations
@@ -33,8 +47,11 @@ from typing import Any, List, Mapping, Optional, Sequence, Tuple
 
 import yaml
 
-__all__ = ['PayloadScale', 'payload_scale', 'scale_payload_events', 'MASS_FIELDS',
-           'INERTIA_FIELDS']
+__all__ = ['PayloadScale', 'payload_scale', 'load_scale', 'scale_payload_events', 'MASS_FIELDS',
+           'INERTIA_FIELDS', 'RULE_SECTIONS']
+
+#: The aircraft file's reference-airframe sections: the payload rule and the disturbance-load rule.
+RULE_SECTIONS = ('payload', 'disturbance_loads')
 
 #: Per event type: the fields that are masses (or a mass flow), scaled by the mass ratio.
 MASS_FIELDS = {'payload_step': ('mass_kg',),
@@ -46,7 +63,8 @@ INERTIA_FIELDS = {'payload_step': ('inertia_kg_m2',),
 
 @dataclass(frozen=True)
 class PayloadScale:
-    """The factors an aircraft applies to payload events written for ``reference``."""
+    """The factors an aircraft applies to events written for ``reference`` (its payload
+    events, or its disturbance loads: the same ratios of nominal mass and inertias)."""
 
     reference: str                            # the reference aircraft's file
     mass: float                               # mass_kg / mass_kg_ref
@@ -57,7 +75,7 @@ class PayloadScale:
         return self.mass == 1.0 and self.inertia == (1.0, 1.0, 1.0)
 
 
-def _section(path) -> Optional[Mapping[str, Any]]:
+def _section(path, name='payload') -> Optional[Mapping[str, Any]]:
     try:
         with open(path, 'r', encoding='utf-8') as fh:
             data = yaml.safe_load(fh)
@@ -65,23 +83,18 @@ def _section(path) -> Optional[Mapping[str, Any]]:
         raise ValueError(f'{path}: cannot read the aircraft file ({exc})') from None
     if not isinstance(data, Mapping):
         return None
-    return data.get('payload')
+    return data.get(name)
 
 
-def payload_scale(aircraft_path) -> Optional[PayloadScale]:
-    """The aircraft file's payload rule, or None (no ``payload`` section: events as written).
-
-    ``aircraft_path``: an aircraft YAML (None: the default aircraft, which has no section).
-    Raises ValueError naming the file and the field (``payload.reference_aircraft``) for a bad
-    section (the section's shape is also checked by ``plant.load_params``).
-    """
+def _reference_scale(aircraft_path, name) -> Optional[PayloadScale]:
+    """The ratios of the aircraft file's section ``name`` (``{reference_aircraft: REF}``) or None."""
     from heli_sim_pkg.plant.params import aircraft_file, aircraft_names, load_params
     if aircraft_path is None:
         return None
-    sec = _section(aircraft_path)
+    sec = _section(aircraft_path, name)
     if sec is None:
         return None
-    field = 'payload.reference_aircraft'
+    field = f'{name}.reference_aircraft'
     ref = sec.get('reference_aircraft') if isinstance(sec, Mapping) else None
     if not isinstance(ref, str) or not ref:
         raise ValueError(f"{aircraft_path}: field '{field}' = {ref!r} must be the name of a "
@@ -98,12 +111,33 @@ def payload_scale(aircraft_path) -> Optional[PayloadScale]:
             raise ValueError(f"{aircraft_path}: field '{field}': {exc}") from None
     if os.path.abspath(ref_path) == os.path.abspath(aircraft_path):
         raise ValueError(f"{aircraft_path}: field '{field}' = {ref!r} names this aircraft itself")
-    if _section(ref_path) is not None:
+    if _section(ref_path, name) is not None:
         raise ValueError(f"{aircraft_path}: field '{field}' = {ref!r}: the reference has a "
-                         'payload section of its own (a chain of references is not allowed)')
+                         f'{name} section of its own (a chain of references is not allowed)')
     own, base = load_params(str(aircraft_path)), load_params(str(ref_path))
     inertia = tuple(a / b for a, b in zip(own.inertia_diag_kg_m2, base.inertia_diag_kg_m2))
     return PayloadScale(str(ref_path), own.mass_kg / base.mass_kg, inertia)
+
+
+def payload_scale(aircraft_path) -> Optional[PayloadScale]:
+    """The aircraft file's payload rule, or None (no ``payload`` section: events as written).
+
+    ``aircraft_path``: an aircraft YAML (None: the default aircraft, which has no section).
+    Raises ValueError naming the file and the field (``payload.reference_aircraft``) for a bad
+    section (the section's shape is also checked by ``plant.load_params``).
+    """
+    return _reference_scale(aircraft_path, 'payload')
+
+
+def load_scale(aircraft_path) -> Optional[PayloadScale]:
+    """The aircraft file's disturbance-load rule, or None (no ``disturbance_loads`` section:
+    pulse forces and moments as written).
+
+    The factors are the nominal mass and principal-inertia ratios to the section's
+    ``reference_aircraft`` (the same as the payload rule's for the same reference). Raises
+    ValueError naming the file and the field (``disturbance_loads.reference_aircraft``).
+    """
+    return _reference_scale(aircraft_path, 'disturbance_loads')
 
 
 def scale_payload_events(events: Sequence[Mapping[str, Any]],

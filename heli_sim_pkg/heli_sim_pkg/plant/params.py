@@ -249,22 +249,28 @@ def _load_file(path):
         raise ValueError(f"{path}: cannot read parameter file ({exc})") from exc
     except yaml.YAMLError as exc:
         raise ValueError(f"{path}: not valid YAML ({exc})") from exc
-    if isinstance(data, dict) and 'payload' in data:
-        data = dict(data)
-        _check_payload_section(path, data.pop('payload'))
+    for name in _RULE_SECTIONS:
+        if isinstance(data, dict) and name in data:
+            data = dict(data)
+            _check_rule_section(path, name, data.pop(name))
     return HeliParams.from_dict(data, source=path)
 
 
-def _check_payload_section(path, sec):
-    """The optional ``payload`` section of an aircraft file (its rule: heli_sim_pkg.aircraft.payload;
-    not a plant parameter, so not in :class:`HeliParams`): ``{reference_aircraft: NAME}``."""
+# the optional reference-airframe sections of an aircraft file (heli_sim_pkg.aircraft.payload)
+_RULE_SECTIONS = ('payload', 'disturbance_loads')
+
+
+def _check_rule_section(path, name, sec):
+    """An optional ``payload`` or ``disturbance_loads`` section of an aircraft file (its rule:
+    heli_sim_pkg.aircraft.payload; not a plant parameter, so not in :class:`HeliParams`):
+    ``{reference_aircraft: NAME}``."""
     if not isinstance(sec, dict):
-        raise ValueError(f"{path}: field 'payload' = {sec!r} must be a mapping "
+        raise ValueError(f"{path}: field '{name}' = {sec!r} must be a mapping "
                          "{reference_aircraft: NAME}")
     unknown = sorted(set(sec) - {'reference_aircraft'})
     if unknown:
-        raise ValueError(f"{path}: unknown field(s) {['payload.' + k for k in unknown]}")
+        raise ValueError(f"{path}: unknown field(s) {[name + '.' + k for k in unknown]}")
     ref = sec.get('reference_aircraft')
     if not isinstance(ref, str) or not ref:
-        raise ValueError(f"{path}: field 'payload.reference_aircraft' = {ref!r} must be an "
+        raise ValueError(f"{path}: field '{name}.reference_aircraft' = {ref!r} must be an "
                          "aircraft name")

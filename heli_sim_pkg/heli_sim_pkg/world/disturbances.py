@@ -25,7 +25,7 @@ import scipy.linalg
 __all__ = [
     'DisturbanceSample', 'DisturbanceSpecError', 'Pulse', 'PayloadStep', 'PayloadRamp',
     'SteadyWind', 'Gust1Cos', 'Dryden', 'DisturbanceSchedule', 'make_event',
-    'normalize_event_spec', 'EVENT_TYPES', 'dryden_parameters', 'dryden_psd',
+    'normalize_event_spec', 'scale_load_events', 'LOAD_FIELDS', 'EVENT_TYPES', 'dryden_parameters', 'dryden_psd',
     'TABLE4_INITIAL_MASS_KG', 'TABLE4_INITIAL_INERTIA_KG_M2', 'TABLE4_MODIFY_MASS_KG',
     'TABLE4_MODIFY_INERTIA_KG_M2',
 ]
@@ -746,6 +746,47 @@ def _axes_vector(amplitude, axes) -> list:
     if isinstance(amplitude, list):
         return amplitude
     return [amplitude if a in axes else 0.0 for a in _AXES]
+
+
+#: Per event type: the fields that are loads on the airframe, (force fields, moment fields). Only
+#: the pulse has any: winds (steady, 1-cosine gust, Dryden) are air velocities, payload events
+#: mass properties (their own rule: heli_sim_pkg.aircraft.payload).
+LOAD_FIELDS = {'pulse': (('force_n',), ('moment_nm',))}
+
+
+def scale_load_events(events: Sequence[Mapping[str, Any]], mass_ratio: float,
+                      inertia_ratio: Sequence[float]) -> List[dict]:
+    """Copies of normalised event specs with their loads scaled to another airframe.
+
+    Each force (N) is multiplied by ``mass_ratio`` (m / m_ref) and each moment (N m), axis by axis,
+    by ``inertia_ratio`` (I_i / I_i,ref), so the event gives the airframe the linear and angular
+    accelerations it gives the reference. A scalar amplitude with ``axes`` becomes the 3-vector it
+    stands for (``axes`` then no longer matters, as for any vector amplitude), since the axes
+    scale differently. Events without loads, and ``None`` fields, are copied unchanged.
+
+    Raises
+    ------
+    DisturbanceSpecError
+        A ratio that is not finite and > 0 (``mass_ratio`` / ``inertia_ratio``).
+    """
+    if not _num(mass_ratio) or mass_ratio <= 0:
+        raise DisturbanceSpecError('mass_ratio', f'must be a finite number > 0, got {mass_ratio!r}')
+    ratio_i = [float(x) for x in inertia_ratio] if len(inertia_ratio) == 3 else None
+    if ratio_i is None or not all(_num(x) and x > 0 for x in ratio_i):
+        raise DisturbanceSpecError('inertia_ratio', f'expected 3 finite numbers > 0, got '
+                                   f'{inertia_ratio!r}')
+    out = []
+    for ev in events:
+        ev = dict(ev)
+        force_fields, moment_fields = LOAD_FIELDS.get(ev.get('type'), ((), ()))
+        for fields, ratios in ((force_fields, [float(mass_ratio)] * 3), (moment_fields, ratio_i)):
+            for f in fields:
+                if ev.get(f) is None:
+                    continue
+                vec = _axes_vector(ev[f], ev.get('axes', list(_AXES)))
+                ev[f] = [float(v) * r for v, r in zip(vec, ratios)]
+        out.append(ev)
+    return out
 
 
 def make_event(spec: Mapping[str, Any], index: Optional[int] = None):

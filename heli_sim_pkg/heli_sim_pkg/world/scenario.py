@@ -38,11 +38,11 @@ import yaml
 from trajectory_pkg.trajectories import (TrajectorySpecError, make_trajectory,
                                          normalize_trajectory_spec)
 
-from heli_sim_pkg.aircraft.payload import payload_scale, scale_payload_events
+from heli_sim_pkg.aircraft.payload import load_scale, payload_scale, scale_payload_events
 from heli_sim_pkg.aircraft.profile import ProfileError, load_profile
 from heli_sim_pkg.common.errors import ValidationError
 from heli_sim_pkg.world.disturbances import (DisturbanceSchedule, DisturbanceSpecError, make_event,
-                                             normalize_event_spec)
+                                             normalize_event_spec, scale_load_events)
 
 __all__ = ['Scenario', 'InitialState', 'PlantOverrides', 'Ground', 'Rates', 'ScenarioError',
            'load_scenario', 'scenario_from_dict', 'list_scenarios', 'scenario_dir',
@@ -175,7 +175,8 @@ class Scenario:
         The normalised trajectory spec (all defaults filled; angles in ``_deg`` fields).
     disturbances : tuple of Mapping
         Normalised event specs (all defaults filled), as flown: payload events scaled to the
-        aircraft when its file has a ``payload`` rule (heli_sim_pkg.aircraft.payload).
+        aircraft when its file has a ``payload`` rule, pulse forces and moments when it has a
+        ``disturbance_loads`` rule (heli_sim_pkg.aircraft.payload).
     disturbances_as_written : tuple of Mapping or None
         The same before that scaling (what ``to_dict`` writes); None: equal to ``disturbances``.
     initial_state : InitialState
@@ -222,13 +223,14 @@ class Scenario:
 
     def flown_disturbances(self) -> list:
         """The event specs as flown (plain dicts): ``disturbances``, i.e. with the payload events
-        scaled to the aircraft (``plant.aircraft``'s payload rule, aircraft/payload.py)."""
+        and pulse loads scaled to the aircraft (``plant.aircraft``'s payload and
+        disturbance_loads rules, aircraft/payload.py)."""
         return [_thaw(d) for d in self.disturbances]
 
     def to_dict(self) -> dict:
         """Plain, JSON-serialisable dict of the resolved scenario. Its ``disturbances`` are the
-        events as written (``disturbances_as_written``: payload masses for the reference
-        airframe), so that ``scenario_from_dict(to_dict())`` scales them once, as the file was;
+        events as written (``disturbances_as_written``: payload masses and pulse loads for the
+        reference airframe), so that ``scenario_from_dict(to_dict())`` scales them once, as the file was;
         :meth:`flown_disturbances` gives what flies."""
         return {
             'name': self.name, 'description': self.description, 'duration_s': self.duration_s,
@@ -585,12 +587,17 @@ def _parse(raw: Any, file: str, path: Optional[Path], base_dir: Path) -> Scenari
     except ProfileError as exc:
         raise c.err('plant.profile', str(exc)) from None
     plant = PlantOverrides(tau, aircraft, profile)
-    # payload events written for a reference airframe, scaled to this one (aircraft/payload.py)
+    # payload events and pulse loads written for a reference airframe, scaled to this one (the
+    # aircraft file's payload and disturbance_loads rules, aircraft/payload.py): once, here
     try:
         pscale = payload_scale(aircraft)
+        lscale = load_scale(aircraft)
     except ValueError as exc:
         raise c.err('plant.aircraft', str(exc)) from None
     flown_events = scale_payload_events(events_spec, pscale)
+    if lscale is not None and not lscale.is_identity:
+        flown_events = scale_load_events(flown_events, lscale.mass, lscale.inertia)
+    scaled = any(r is not None and not r.is_identity for r in (pscale, lscale))
 
     # ground
     gr = c.mapping(raw.get('ground') or {}, 'ground', _GROUND_FIELDS)
@@ -646,7 +653,7 @@ def _parse(raw: Any, file: str, path: Optional[Path], base_dir: Path) -> Scenari
 
     return Scenario(name=name, description=desc.strip(), duration_s=duration, mode=mode,
                     trajectory=_freeze(traj), disturbances=tuple(_freeze(e) for e in flown_events),
-                    disturbances_as_written=(None if pscale is None or pscale.is_identity else
-                                             tuple(_freeze(e) for e in events_spec)),
+                    disturbances_as_written=(tuple(_freeze(e) for e in events_spec) if scaled
+                                             else None),
                     initial_state=initial, gains=gains, plant=plant, rates=rates, seed=seed,
                     windows=types.MappingProxyType(windows), source_path=file, ground=ground)
