@@ -8,12 +8,13 @@ profile mapped by --profile-map (default realistic -> realistic_ap: the airframe
 realistic profile). Payload events are scaled by the aircraft file's payload rule
 (heli_sim_pkg.aircraft.payload). A cell: ``ok`` with the max |error| over the evaluation window
 (attitude: the largest axis, deg; position: the largest of x, y, z, m), ``diverged t = ...`` or
-``crashed t = ...``. Exit status 1 if any run failed (diverged or crashed). docs/plant.md,
-"The second airframe".
+``crashed t = ...``; the last line counts the runs by status (ok / crashed / diverged / error).
+Exit status 1 if any run failed (diverged, crashed or refused). docs/plant.md, "The second
+airframe". The table is Markdown (stdout); one line per run goes to stderr as it finishes.
 
     scripts/fly_airframe.py [--aircraft ardupilot_sitl_heli] [--suffix ap] [--gains SET]
         [--profile-map realistic=realistic_ap ...] [--types smc feso_smc ...]
-        [--scenarios NAME ...] [--duration S] [--markdown]
+        [--scenarios NAME ...] [--duration S]
 """
 
 import argparse
@@ -75,7 +76,7 @@ def main(argv=None):
     pmap = dict(kv.split('=', 1) for kv in a.profile_map)
     names = a.scenarios or [n for n, _ in list_scenarios()]
     t0 = time.time()
-    rows, failed = [], 0
+    rows, failed, counts = [], 0, {k: 0 for k in ('ok', 'crashed', 'diverged', 'error')}
     for name in names:
         from heli_sim_pkg.world.scenario import load_scenario
         base = load_scenario(name)
@@ -90,6 +91,7 @@ def main(argv=None):
             except Exception as exc:  # noqa: BLE001
                 status, text = 'error', f'error: {exc}'[:80]
             failed += status != 'ok'
+            counts[status] += 1
             cells.append(text)
             print(f'# {name} {ctype} {g}: {text}', file=sys.stderr, flush=True)
         rows.append([name, gset, prof] + cells)
@@ -98,7 +100,8 @@ def main(argv=None):
     for r in rows:
         print('| ' + ' | '.join(r) + ' |')
     print(f'\n{len(rows) * len(a.types)} runs on {a.aircraft}, {failed} failed '
-          f'(diverged, crashed or refused), {time.time() - t0:.0f} s wall')
+          f'(diverged, crashed or refused), {time.time() - t0:.0f} s wall; '
+          + ', '.join(f'{k} {v}' for k, v in counts.items()))
     return 1 if failed else 0
 
 
