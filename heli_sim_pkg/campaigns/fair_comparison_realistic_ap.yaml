@@ -6,7 +6,10 @@
 # stream, so the other draws equal the
 # ALIGN spec's at the same seed). Payload masses (spray_flow_kg_s, payload_mass_kg, the events)
 # are the ALIGN's, scaled by the aircraft file's payload rule (each the same fraction of the
-# 4.54 kg as of the 30 kg). Fewer replicates than the ALIGN spec (12 against 34): CPU.
+# 4.54 kg as of the 30 kg); the figure-8's pulse_moment_nm (3-12 N m) is the ALIGN's too, scaled
+# axis by axis by the inertia ratio (disturbance_loads rule: the ALIGN's angular accelerations);
+# the winds and turbulence draws are air velocities and fly as drawn. Fewer replicates than the
+# ALIGN spec (12 against 34): CPU.
 # Gains: track6rap = the ALIGN's track6r retargeted (untuned on this airframe), and the sets of
 # the studies on this airframe (--gains with the tune.sh files; docs/plant.md).
 name: fair_comparison_realistic_ap

@@ -313,8 +313,15 @@ def test_the_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs()
     fig = next(r for r in ap.runs if r.family == 'figure8_variants')
     drawn = fig.params['param_payload_mass_kg']
     assert 12.0 <= drawn <= 28.0 and fig.scenario['disturbances'][1]['mass_kg'] == drawn
-    flown = scenario_from_dict(fig.scenario, 'fig').disturbances[1]['mass_kg']
-    assert flown == pytest.approx(drawn * 4.54 / 30.0, rel=1e-12)
+    flown = scenario_from_dict(fig.scenario, 'fig').disturbances
+    assert flown[1]['mass_kg'] == pytest.approx(drawn * 4.54 / 30.0, rel=1e-12)
+    pulse = fig.params['param_pulse_moment_nm']                          # drawn in the ALIGN's N m
+    assert 3.0 <= pulse <= 12.0 and fig.scenario['disturbances'][0]['moment_nm'] == pulse
+    ratio = [a / b for a, b in zip(load_params(aircraft_file('ardupilot_sitl_heli')).inertia_diag_kg_m2,
+                                   load_params().inertia_diag_kg_m2)]
+    axes = fig.scenario['disturbances'][0]['axes']
+    assert list(flown[0]['moment_nm']) == pytest.approx(
+        [pulse * r if a in axes else 0.0 for a, r in zip('xyz', ratio)], rel=1e-12)
 
 
 TRACKAP6R_TYPES = ['smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro']
