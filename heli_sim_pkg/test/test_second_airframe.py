@@ -324,7 +324,7 @@ def test_the_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs()
         [pulse * r if a in axes else 0.0 for a, r in zip('xyz', ratio)], rel=1e-12)
 
 
-TRACKAP6R_TYPES = ['smc', 'smc_bl', 'feso_smc_gyro', 'feso_smc_ro']
+TRACKAP6R_TYPES = ['smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'feso_smc_ro']
 
 
 @pytest.mark.parametrize('ctype', TRACKAP6R_TYPES)
