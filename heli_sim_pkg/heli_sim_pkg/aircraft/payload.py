@@ -48,10 +48,7 @@ from typing import Any, List, Mapping, Optional, Sequence, Tuple
 import yaml
 
 __all__ = ['PayloadScale', 'payload_scale', 'load_scale', 'scale_payload_events', 'MASS_FIELDS',
-           'INERTIA_FIELDS', 'RULE_SECTIONS']
-
-#: The aircraft file's reference-airframe sections: the payload rule and the disturbance-load rule.
-RULE_SECTIONS = ('payload', 'disturbance_loads')
+           'INERTIA_FIELDS']
 
 #: Per event type: the fields that are masses (or a mass flow), scaled by the mass ratio.
 MASS_FIELDS = {'payload_step': ('mass_kg',),
