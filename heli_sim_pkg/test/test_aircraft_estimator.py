@@ -403,3 +403,160 @@ def test_a_heading_correction_turns_about_the_vertical_and_moves_the_yaw_rate_bi
     assert 0.65 < e['euler_rad'][2] < 0.7 and max(map(abs, e['euler_rad'][:2])) < 1e-12
     bx, by, bz = est.gyro_bias_estimate
     assert bz < 0.0 and abs(bx) < 1e-15 and abs(by) < 1e-15
+
+
+# --- the filter's constants from the aircraft file's figures, term by term (issue 24's last
+# round of mutants: a squared variance or a floor of 1 stays inside the flight tests' bounds)
+def test_measurement_noise_is_the_squared_sensor_sigmas_floored_at_1e_4():
+    spec = EstimatorSpec(accel_noise_m_s2_sqrt_hz=0.03, accel_bias_walk_m_s3_sqrt_hz=0.02,
+                         initial_position_sigma_m=0.5, initial_velocity_sigma_m_s=0.25,
+                         initial_accel_bias_sigma_m_s2=0.125)
+    est = FlightEstimator(spec, IMU, GNSS, ALT, 1.0 / RATE_HZ, LEVEL, G)
+    sig = np.array([GNSS.horizontal_sigma_m, GNSS.vertical_sigma_m, GNSS.velocity_sigma_m_s,
+                    GNSS.vertical_velocity_sigma_m_s, ALT.sigma_m])
+    got = [est._r_pos_h, est._r_pos_v, est._r_vel_h, est._r_vel_v, est._alt_r]
+    np.testing.assert_allclose(got, np.square(sig), rtol=1e-12)
+    # perfect sensors: the variances are floored at (1e-4)^2 so that S = P + R stays > 0
+    est0 = _estimator()
+    got0 = [est0._r_pos_h, est0._r_pos_v, est0._r_vel_h, est0._r_vel_v, est0._alt_r]
+    np.testing.assert_allclose(got0, [1e-8] * 5, rtol=1e-12)
+    # process noise: the integral of e^(F t) G qa G^T e^(F^T t) over one step (white acceleration
+    # on [p, v]), and the bias walk's density^2 dt; computed here by quadrature
+    dt = 1.0 / RATE_HZ
+    t = np.linspace(0.0, dt, 2001)
+    phi = np.stack([t, np.ones_like(t)])                # e^(F t) G for the (p, v) block
+    qa = 0.03 ** 2
+    Q = np.trapezoid(phi[:, None, :] * phi[None, :, :], t, axis=2) * qa
+    np.testing.assert_allclose([est._q_pp, est._q_pv, est._q_vv], [Q[0, 0], Q[0, 1], Q[1, 1]],
+                               rtol=1e-6)
+    assert est._q_bb == pytest.approx(0.02 ** 2 * dt, rel=1e-12)
+    # initial covariance: diagonal, the spec's sigmas squared, the same for N/E and D
+    want_p = [0.25, 0.0, 0.0, 0.0625, 0.0, 0.015625]
+    assert est._p_h == pytest.approx(want_p, rel=1e-12, abs=0.0)
+    assert est._p_v == pytest.approx(want_p, rel=1e-12, abs=0.0)
+
+
+def test_one_scalar_fusion_is_the_kalman_update_of_numpy():
+    """_fuse of a position and of a velocity measurement: K = P H^T / (H P H^T + r),
+    x <- x + K (z - H x), P <- (I - K H) P, against numpy on a random covariance."""
+    rng = np.random.default_rng(11)
+    for row in (0, 1):
+        est = _estimator()
+        A = rng.normal(size=(3, 3))
+        P = A @ A.T + 0.5 * np.eye(3)
+        est._p_v[:] = [P[0, 0], P[0, 1], P[0, 2], P[1, 1], P[1, 2], P[2, 2]]
+        x0 = np.array([-10.0, 0.3, 0.05])
+        est._xh[2] = list(x0)
+        est._xc[2] = list(x0)
+        H = np.eye(3)[row]
+        r, z = 0.7, x0[row] + 0.4
+        est._fuse(2, est._p_v, row, z, r, 0, shared=False)
+        K = P @ H / (H @ P @ H + r)
+        np.testing.assert_allclose(est._xh[2], x0 + K * (z - H @ x0), rtol=1e-12, atol=1e-15)
+        np.testing.assert_allclose(est._xc[2], x0 + K * (z - H @ x0), rtol=1e-12, atol=1e-15)
+        Pn = (np.eye(3) - np.outer(K, H)) @ P
+        np.testing.assert_allclose(est._p_v, [Pn[0, 0], Pn[0, 1], Pn[0, 2], Pn[1, 1], Pn[1, 2],
+                                              Pn[2, 2]], rtol=1e-12, atol=1e-14)
+
+
+def test_the_gyro_filter_starts_at_rest_on_the_true_rate_dc_gain_one():
+    """Aligned start at a constant true rate: the filtered rate is that rate from the first step
+    (the biquad's state is its steady state, DC gain b0+b1+b2 / (1+a1+a2) = 1)."""
+    rates = (0.2, -0.3, 0.45)
+    est = _estimator(initial=dict(LEVEL, body_rates_rad_s=rates))
+    for k in range(30):
+        e = est.update(k, rates, (0.0, 0.0, -G), None, None)
+        np.testing.assert_allclose(e['body_rates_rad_s'], rates, rtol=1e-12, atol=1e-15)
+
+
+@pytest.mark.parametrize('fc', [40.0, 0.0])
+def test_the_gyro_filter_response_is_lfilter_of_scipys_butterworth(fc):
+    """A 25 Hz gyro sine from rest through the estimator: the output rate is
+    scipy.signal.lfilter(butter(2, fc)) of the input (fc = 0: no filter, the input itself)."""
+    from scipy import signal
+    est = _estimator(spec=EstimatorSpec(gyro_filter_hz=fc))
+    n = np.arange(80)
+    x = 0.3 * np.sin(2.0 * np.pi * 25.0 * n / RATE_HZ)
+    out = np.array([est.update(int(k), (x[k], -x[k], 0.5 * x[k]), (0.0, 0.0, -G), None, None)
+                    ['body_rates_rad_s'] for k in n])
+    y = signal.lfilter(*signal.butter(2, fc, fs=RATE_HZ), x) if fc else x
+    np.testing.assert_allclose(out, np.stack([y, -y, 0.5 * y], axis=1), rtol=1e-9, atol=1e-13)
+    if fc:       # the steady-state amplitude is |H(25 Hz)| of the design, well below 1 at 40 Hz
+        _, h = signal.freqz(*signal.butter(2, fc, fs=RATE_HZ), worN=[25.0], fs=RATE_HZ)
+        w = 2.0 * np.pi * 25.0 * n[40:] / RATE_HZ
+        ab = np.linalg.lstsq(np.stack([np.sin(w), np.cos(w)], axis=1), out[40:, 0], rcond=None)[0]
+        assert math.hypot(*ab) == pytest.approx(0.3 * abs(h[0]), rel=1e-3)
+
+
+def _tilt_corrections(fix_steps):
+    """Pitch estimate 0.05 rad off at rest (true yaw 0.7 = the heading): the size of the
+    horizontal rotation each delivered fix applies, keyed by the fix's measured step."""
+    from scipy.spatial.transform import Rotation
+
+    def rot(q):
+        return Rotation.from_quat([q[1], q[2], q[3], q[0]])
+    est = _estimator(initial=dict(LEVEL, euler_rad=(0.0, 0.05, 0.7)))
+    lat = est.gnss_delay_steps
+    out = {}
+    for k in range(max(fix_steps) + lat + 1):
+        m = k - lat
+        fix = _fix(m, 0.7) if m in fix_steps else None
+        q_before = est._q
+        est.update(k, (0.0, 0.0, 0.0), (0.0, 0.0, -G), fix, None)
+        if fix is not None:
+            rv = (rot(est._q) * rot(q_before).inv()).as_rotvec()
+            out[m] = math.hypot(rv[0], rv[1])
+    return est, out
+
+
+def test_the_tilt_correction_bridges_one_dropped_fix_but_not_two():
+    """The specific-force history holds the latency plus two fix intervals: after one dropped fix
+    (2 T since the last) the tilt is still corrected over the longer interval; after two
+    (3 T) the previous fix is out of the history and only the heading is compared."""
+    est, one = _tilt_corrections({0, 40})           # T = 20 steps; the fix of step 20 dropped
+    assert (est.gnss_decimation, est.gnss_delay_steps) == (20, 10)
+    assert one[0] == 0.0 and one[40] > 1e-4, one
+    _, two = _tilt_corrections({0, 60})             # fixes of steps 20 and 40 dropped
+    assert two[0] == 0.0 and two[60] < 1e-12, two
+    _, every = _tilt_corrections({0, 20, 40})       # nothing dropped: each fix after the first
+    assert every[20] > 1e-4 and every[40] > 1e-4, every
+
+
+def test_estimator_timing_errors_name_the_sensor_field():
+    bad = [(NS(**dict(vars(GNSS), latency_s=0.0525)), ALT, r'^gnss\.latency_s: '),
+           (NS(**dict(vars(GNSS), rate_hz=30.0)), ALT, r'^gnss\.rate_hz: '),
+           (GNSS, NS(**dict(vars(ALT), latency_s=0.0123)), r'^altimeter\.latency_s: '),
+           (GNSS, NS(**dict(vars(ALT), rate_hz=70.0)), r'^altimeter\.rate_hz: ')]
+    for gnss, alt, match in bad:
+        with pytest.raises(ValueError, match=match):
+            FlightEstimator(None, IMU, gnss, alt, 1.0 / RATE_HZ, LEVEL, G)
+
+
+@pytest.mark.parametrize('euler0', [(0.0, 0.05, 0.7), (0.04, -0.03, 0.7), (0.0, 0.0, 0.65)])
+def test_each_correction_steps_the_gyro_bias_by_minus_ki_over_kp_of_its_rotation(euler0):
+    """Mahony: the attitude turns by k_P T w_mes (NED) and the bias moves by -k_I T R^T w_mes
+    (body): with k_I / k_P equal for tilt and heading (0.0625 / 0.5 by default) every bias step
+    is -(k_I / k_P) R^T of the rotation vector the attitude made, on every axis. The first
+    heading correction has the size k_P T e_psi (T = the fix interval, e_psi = 0.7 - 0.65)."""
+    from scipy.spatial.transform import Rotation
+
+    def rot(q):
+        return Rotation.from_quat([q[1], q[2], q[3], q[0]])
+    est = _estimator(initial=dict(LEVEL, euler_rad=euler0))
+    seen = 0
+    for k, fix in _fly_at_rest(est, 80, yaw=0.7):
+        q_before, b_before = est._q, np.array(est.gyro_bias_estimate)
+        est.update(k, (0.0, 0.0, 0.0), (0.0, 0.0, -G), fix, None)
+        if fix is None:
+            continue
+        # the step's gyro integration first (at rest: the bias estimate alone, body axes)
+        q_mid = rot(q_before) * Rotation.from_rotvec(-b_before * est.dt_s)
+        rv = (rot(est._q) * q_mid.inv()).as_rotvec()
+        if seen == 0 and euler0[:2] == (0.0, 0.0):
+            assert rv[2] == pytest.approx(0.5 * 0.1 * 0.05, rel=1e-9)
+        seen += 1
+        want = -(0.0625 / 0.5) * rot(est._q).inv().apply(rv)
+        np.testing.assert_allclose(np.array(est.gyro_bias_estimate) - b_before, want,
+                                   rtol=1e-6, atol=1e-15)
+    assert seen >= 3
+    assert min(map(abs, est.gyro_bias_estimate[:2])) > 0 or euler0[:2] == (0.0, 0.0)

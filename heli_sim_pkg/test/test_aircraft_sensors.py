@@ -309,3 +309,87 @@ def test_sensors_accept_the_shipped_realistic_profile():
     assert imu.gyro_sigma == pytest.approx(prof.imu.gyro.noise_density * math.sqrt(prof.imu.rate_hz))
     assert (gnss.decimation, gnss.latency_steps) == (20, 10)
     assert (alt.decimation, alt.latency_steps) == (4, 4)
+
+
+# ---------------------------------------------------------------- the noise streams, draw by draw
+# (issue 24, mutation testing: the statistics above cannot see one noise component read from the
+# wrong column or with the wrong sign; these replay the documented stream with numpy directly)
+def _stream(seed, name):
+    """The documented generator of a stream: PCG64(SeedSequence([seed, crc32(name)]))."""
+    import zlib
+    return np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, zlib.crc32(name.encode())])))
+
+
+def test_imu_samples_are_the_documented_draws_column_by_column():
+    """Turn-on biases from 6 normals, then 12 per sample: gyro noise (0-2), gyro bias step (3-5),
+    accel noise (6-8), accel bias step (9-11); every axis its own column, added, not subtracted."""
+    spec = imu_spec(gyro=dict(bias_correlation_time_s=2.0), accel=dict(bias_correlation_time_s=3.0))
+    imu = Imu(spec, DT_S, make_rng(7, 'imu'))
+    rng = _stream(7, 'imu')
+    on = rng.standard_normal(6)
+    rows = rng.standard_normal((1024, 12))
+    sig = np.r_[[GYRO['noise_density'] * math.sqrt(RATE_HZ)] * 3,
+                [ACCEL['noise_density'] * math.sqrt(RATE_HZ)] * 3]
+    tc = np.r_[[2.0] * 3, [3.0] * 3]
+    walk = np.r_[[GYRO['bias_random_walk']] * 3, [ACCEL['bias_random_walk']] * 3]
+    phi = np.exp(-DT_S / tc)
+    sb = walk * np.sqrt(tc / 2.0 * (1.0 - phi ** 2))
+    bias = np.r_[GYRO['turn_on_bias_sigma'] * on[:3], ACCEL['turn_on_bias_sigma'] * on[3:]]
+    gm = np.zeros(6)
+    w, f = np.array([0.1, -0.2, 0.3]), np.array([0.5, -0.7, -9.8])
+    for i in range(6):
+        gyro, accel = imu.sample(tuple(w), tuple(f))
+        n = rows[i]
+        want = np.r_[w, f] + bias + gm + sig * np.r_[n[0:3], n[6:9]]
+        np.testing.assert_allclose(np.r_[gyro, accel], want, rtol=1e-12, atol=1e-15)
+        np.testing.assert_allclose(np.r_[imu.gyro_bias, imu.accel_bias], bias + gm, rtol=1e-12,
+                                   atol=1e-15)
+        gm = phi * gm + sb * np.r_[n[3:6], n[9:12]]
+
+
+def test_gnss_fixes_are_the_documented_draws_column_by_column():
+    """7 normals per fix: N E D position, N E D velocity, heading (each its own column)."""
+    spec = gnss_spec(latency_s=0.0, heading_sigma_rad=0.01)
+    gnss = Gnss(spec, RATE_HZ, make_rng(5, 'gnss'))
+    rows = _stream(5, 'gnss').standard_normal((1024, 7))
+    sig = np.array([0.01, 0.01, 0.02, 0.03, 0.03, 0.05, 0.01])
+    p, v, yaw = np.array([1.0, 2.0, -3.0]), np.array([0.4, -0.5, 0.6]), 0.3
+    fixes = [f for f in (gnss.step(k, tuple(p), tuple(v), yaw) for k in range(100)) if f is not None]
+    assert len(fixes) == 5
+    for fix, n in zip(fixes, rows):
+        want = np.r_[p, v, yaw] + sig * n
+        got = np.r_[fix.position_ned_m, fix.velocity_ned_m_s, fix.heading_rad]
+        np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-15)
+
+
+def test_sampled_sensor_errors_name_the_parameter():
+    with pytest.raises(ValueError, match=r'^gnss state_rate_hz: '):
+        Gnss(gnss_spec(), 0.0, make_rng(0, 'gnss'))
+    with pytest.raises(ValueError, match=r'^altimeter state_rate_hz: '):
+        Altimeter(alt_spec(), -1.0, make_rng(0, 'altimeter'))
+    gnss = Gnss(gnss_spec(), RATE_HZ, make_rng(0, 'gnss'))
+    with pytest.raises(ValueError, match=r'^gnss step: k = 0\.5 must be an integer$'):
+        gnss.step(0.5, (0, 0, 0), (0, 0, 0), 0.0)
+    with pytest.raises(ValueError, match=r'^gnss step: k = True must be an integer$'):
+        gnss.step(True, (0, 0, 0), (0, 0, 0), 0.0)
+    gnss.step(3, (0, 0, 0), (0, 0, 0), 0.0)
+    with pytest.raises(ValueError, match=r'^gnss step: k = 5 after k = 3: step\(\) must be called'):
+        gnss.step(5, (0, 0, 0), (0, 0, 0), 0.0)
+    alt = Altimeter(alt_spec(), RATE_HZ, make_rng(0, 'altimeter'))
+    with pytest.raises(ValueError, match=r'^altimeter step: k = 1\.5 must be an integer$'):
+        alt.step(1.5, -1.0)
+
+
+def test_imu_errors_name_the_parameter():
+    with pytest.raises(ValueError, match=r'^imu dt_s: '):
+        Imu(imu_spec(), 0.0, make_rng(0, 'imu'))
+    with pytest.raises(ValueError, match=r'^imu\.rate_hz: '):
+        Imu(imu_spec(rate_hz=-200.0), DT_S, make_rng(0, 'imu'))
+    with pytest.raises(ValueError, match=r'^imu\.rate_hz: 400\.0 Hz does not match the sample '
+                                         r'interval dt_s = 0\.005 s'):
+        Imu(imu_spec(rate_hz=400.0), DT_S, make_rng(0, 'imu'))
+    for axis, field in [('gyro', 'bias_random_walk'), ('accel', 'noise_density'),
+                        ('gyro', 'bias_correlation_time_s'), ('gyro', 'turn_on_bias_sigma'),
+                        ('accel', 'bias_random_walk')]:
+        with pytest.raises(ValueError, match=rf'^imu\.{axis}\.{field}: '):
+            Imu(imu_spec(**{axis: {field: -1.0}}), DT_S, make_rng(0, 'imu'))
