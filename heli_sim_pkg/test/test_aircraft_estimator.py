@@ -560,3 +560,14 @@ def test_each_correction_steps_the_gyro_bias_by_minus_ki_over_kp_of_its_rotation
                                    rtol=1e-6, atol=1e-15)
     assert seen >= 3
     assert min(map(abs, est.gyro_bias_estimate[:2])) > 0 or euler0[:2] == (0.0, 0.0)
+
+
+def test_a_mapping_spec_is_read_field_by_field_and_checked():
+    """The profile's ``estimator:`` mapping is used as given (not replaced by the defaults)."""
+    m = {'gyro_filter_hz': 20.0, 'tilt_kp_per_s': 1.0, 'linear_accel_compensation': False}
+    est = FlightEstimator(m, IMU, GNSS, ALT, 1.0 / RATE_HZ, LEVEL, G)
+    assert est.spec == EstimatorSpec(gyro_filter_hz=20.0, tilt_kp_per_s=1.0,
+                                     linear_accel_compensation=False)
+    assert FlightEstimator(None, IMU, GNSS, ALT, 1.0 / RATE_HZ, LEVEL, G).spec == EstimatorSpec()
+    with pytest.raises(ValueError, match=r'^estimator\.tilt_kp_per_s: '):
+        FlightEstimator({'tilt_kp_per_s': -1.0}, IMU, GNSS, ALT, 1.0 / RATE_HZ, LEVEL, G)
