@@ -144,7 +144,7 @@ def run_batch(jobs, out_dir, scheduler=None, workers=None, progress=True, name='
     spec = jobs if isinstance(jobs, CampaignSpec) else batch_spec(
         jobs, name=name, gains_dir=str(Path(out_dir) / 'gains'))
     run_campaign(spec, out_dir, scheduler=scheduler, workers=workers, progress=progress,
-                 report=False, check=False)
+                 check=False)
     by_id = {r['run_id']: r for r in read_table(out_dir).to_pylist()}
     return [by_id[r.run_id] for r in spec.runs]
 

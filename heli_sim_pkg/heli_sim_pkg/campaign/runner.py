@@ -343,7 +343,7 @@ def _open_client(scheduler, workers):
 
 
 def run_campaign(spec, out_dir, scheduler=None, workers=None, progress=True,
-                 on_row: Optional[Callable[[dict], None]] = None, report=False, check=True):
+                 on_row: Optional[Callable[[dict], None]] = None, check=True):
     """Run a campaign (or the runs of it not yet in ``out_dir``); the path of results.parquet.
 
     Parameters
@@ -362,8 +362,6 @@ def run_campaign(spec, out_dir, scheduler=None, workers=None, progress=True,
         A tqdm progress bar on stderr.
     on_row : callable, optional
         Called with each row as it is written (monitoring, tests).
-    report : bool
-        Also write ``report.md`` and the figures (:func:`heli_sim_pkg.campaign.report.write_report`).
     check : bool
         :func:`preflight` first (every distinct set-up built once, zero seconds flown, in this
         process): a run that cannot start refuses the campaign before any run.
@@ -442,9 +440,6 @@ def run_campaign(spec, out_dir, scheduler=None, workers=None, progress=True,
         if bar is not None:
             bar.close()
         _merge(out_dir, schema)
-    if report:
-        from .report import write_report
-        write_report(out_dir)
     return out_dir / 'results.parquet'
 
 
