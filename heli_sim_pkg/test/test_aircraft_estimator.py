@@ -212,6 +212,18 @@ def test_update_at_the_first_step_returns_the_initial_truth():
         est.update(2, out['body_rates_rad_s'], (0.0, 0.0, -G), None, None)
 
 
+def test_an_altimeter_reading_without_an_altimeter_is_refused_naming_the_field():
+    out = plant_outputs(TRIM.state, PARAMS.mass_kg, PARAMS.inertia_diag_kg_m2)
+    est = FlightEstimator(EstimatorSpec(), IMU, GNSS, None, 1.0 / RATE_HZ, out, G)
+    est.update(0, out['body_rates_rad_s'], (0.0, 0.0, -G), None, None)
+    with pytest.raises(ValueError, match=r'step 1, .*no altimeter \(sensors\.altimeter\)'):
+        est.update(1, out['body_rates_rad_s'], (0.0, 0.0, -G), None, _reading(1, 10.0))
+    # with one, the same reading is taken
+    est = FlightEstimator(EstimatorSpec(), IMU, GNSS, ALT, 1.0 / RATE_HZ, out, G)
+    est.update(0, out['body_rates_rad_s'], (0.0, 0.0, -G), None, None)
+    est.update(1, out['body_rates_rad_s'], (0.0, 0.0, -G), None, _reading(1, 10.0))
+
+
 def test_quaternion_euler_round_trip():
     for eul in ((0.1, -0.2, 3.0), (-1.0, 1.2, -3.1), (0.0, 0.0, math.pi)):
         np.testing.assert_allclose(quaternion_to_euler(*euler_to_quaternion(*eul)), eul, atol=1e-12)

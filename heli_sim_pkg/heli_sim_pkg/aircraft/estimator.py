@@ -406,6 +406,9 @@ class FlightEstimator:
             self._pending.append((m, 0, float(p[0]), float(p[1]), float(p[2]),
                                   float(v[0]), float(v[1]), float(v[2])))
         if altimeter_reading is not None:
+            if self._alt_r is None:
+                raise ValueError(f'estimator: an altimeter reading at step {k}, but the aircraft '
+                                 f'has no altimeter (sensors.altimeter): nothing to fuse it with')
             self._pending.append((altimeter_reading.measured_step, 1,
                                   -float(altimeter_reading.height_m)))
         # --- Kalman filter at the delayed horizon, then the current state follows
