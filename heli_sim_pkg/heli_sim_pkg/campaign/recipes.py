@@ -15,13 +15,13 @@ boundary-layer rule; no rclpy, no Dask.
 from __future__ import annotations
 
 import copy
-import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional, Tuple
 
 from ..common.errors import ValidationError
+from .spec import _isnum
 
 __all__ = ['RecipeError', 'GainRecipes', 'GainSet', 'TunerVariant', 'recipes_path', 'load_recipes',
            'make_tuned', 'smc_bl_from_smc', 'make_gains', 'write_tuned', 'set_fuzzy',
@@ -101,10 +101,6 @@ def recipes_path() -> Path:
 # --------------------------------------------------------------------------------------
 # loading and validation
 # --------------------------------------------------------------------------------------
-
-def _isnum(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(float(v))
-
 
 def _mapping(c, obj, fld, allowed, required=()):
     if not isinstance(obj, dict):
