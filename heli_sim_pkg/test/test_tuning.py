@@ -293,6 +293,17 @@ def test_the_stop_rule_stops_a_study_where_its_history_says(first_study, train_f
      'expected a number >= 0'),
     ('name: t\ndescription: x\nscenarios: [{scenario: short_gust_test, cost: 0}]\n',
      'scenarios[0].cost', 'expected a mapping'),
+    # a base per type (issue 22 G): keys are controller types or default, values bases
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nbase_gains: {fesosmc: track6r}\n',
+     'base_gains.fesosmc', "unknown controller type 'fesosmc'"),
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nbase_gains: {smc: 3, '
+     'default: tuned5}\n', 'base_gains.smc', 'expected a gain-set name'),
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nbase_gains: {default: \'\'}\n',
+     'base_gains.default', 'expected a gain-set name'),
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nbase_gains: {}\n',
+     'base_gains', 'non-empty mapping'),
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nbase_gains: [tuned5]\n',
+     'base_gains', 'expected a gain-set name'),
 ])
 def test_bad_training_set_is_refused_naming_field_and_reason(tmp_path, body, field, reason):
     p = tmp_path / 'bad.yaml'
@@ -300,6 +311,38 @@ def test_bad_training_set_is_refused_naming_field_and_reason(tmp_path, body, fie
     with pytest.raises(SpecError) as ei:
         load_training_set(p)
     assert ei.value.field == field and reason in ei.value.reason
+
+
+def test_a_per_type_base_gives_each_type_its_own_base_file(tmp_path):
+    """``base_gains`` as a mapping (issue 22 G): a type's own entry, else ``default``; a path
+    entry is the training file's (relative to it); the study of a type the mapping neither
+    names nor defaults is refused before any trial, naming the training file and the type; a
+    study started from the mapping flies its type's base (trial 0 is the base file's gains)."""
+    from heli_sim_pkg.campaign.tuning import base_gain_path
+    shipped = os.path.dirname(gain_file('tuned5', 'smc'))
+    (tmp_path / 'mine').mkdir()
+    own = tmp_path / 'mine' / 'gains_mine_smc_bl.yaml'
+    own.write_text(open(gain_file('tuned5', 'smc_bl')).read())
+    p = tmp_path / 'per_type.yaml'
+    p.write_text(TRAIN.replace('base_gains: tuned5', 'base_gains: {feso_smc: track6r, smc_bl: '
+                               '"mine/gains_mine_{controller}.yaml", default: tuned6}'))
+    ts = load_training_set(p)
+    assert ts.base_gains == {'feso_smc': 'track6r', 'default': 'tuned6',
+                             'smc_bl': str(tmp_path / 'mine' / 'gains_mine_{controller}.yaml')}
+    assert base_gain_path(ts.base_gains, 'feso_smc') == gain_file('track6r', 'feso_smc')
+    assert base_gain_path(ts.base_gains, 'smc') == gain_file('tuned6', 'smc')
+    assert base_gain_path(ts.base_gains, 'smc_bl') == str(own)
+    assert os.path.dirname(base_gain_path(ts.base_gains, 'smc')) == shipped
+    q = tmp_path / 'no_default.yaml'
+    q.write_text(TRAIN.replace('base_gains: tuned5', 'base_gains: {feso_smc: track6r}'))
+    with pytest.raises(ValueError, match=r'no_default\.yaml: base_gains: no base for controller '
+                                         r'smc \(the mapping names feso_smc and no .default.\)'):
+        tune('smc', 'ideal', 1, q, tmp_path / 'g.yaml', workers=0, progress=False)
+    assert not (tmp_path / 'g.optuna.db').exists() and not (tmp_path / 'g.yaml').exists()
+    res = tune('smc_bl', 'ideal', 1, p, tmp_path / 'h.yaml', workers=0, progress=False)
+    assert study_header(res.out_path)['base_gains'] == str(own)
+    assert read_gain_doc(res.out_path)['attitude_controller']['ros__parameters']['attitude'] == \
+        read_gain_doc(str(own))['attitude_controller']['ros__parameters']['attitude']
 
 
 def test_tune_cli_refuses_an_unknown_controller_before_any_trial(train_file, tmp_path):

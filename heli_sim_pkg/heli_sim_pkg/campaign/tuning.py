@@ -50,7 +50,7 @@ import tempfile
 import time
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
-from typing import Tuple
+from typing import Dict, Tuple, Union
 
 import numpy as np
 import yaml
@@ -135,7 +135,7 @@ class TrainingSet:
 
     name: str
     description: str
-    base_gains: str
+    base_gains: Union[str, Dict[str, str]]     # one base, or {type: base, 'default': base}
     runs: Tuple[dict, ...]          # {'label', 'scenario' (dict), 'duration_s', 'weight', 'seed', 'cost' (CostWeights)}
     cost: CostWeights
     loops: Tuple[str, ...]
@@ -172,6 +172,7 @@ def load_training_set(path) -> TrainingSet:
         name: gust_train
         description: one line
         base_gains: tuned5           # shipped set or path template with {controller}
+        # or a base per type (issue 22 G): {feso_smc: track6r, default: tracklag8r}
         seeds: [0, 1]                # scenario seeds: every scenario runs once per seed
         scenarios:
           - {scenario: tuned_attitude_gust, duration_s: 8.0, weight: 1.0}
@@ -230,12 +231,7 @@ def load_training_set(path) -> TrainingSet:
     search = raw.get('search_space', 'per_loop')
     if search not in SEARCH_SPACES:
         raise c('search_space', f'expected one of {", ".join(SEARCH_SPACES)}, got {search!r}')
-    base = raw.get('base_gains', 'tuned5')
-    if not isinstance(base, str) or not base:
-        raise c('base_gains', f'expected a gain-set name or a path template, got {base!r}')
-    if base.endswith(('.yaml', '.yml')) or '/' in base:
-        if not Path(base).is_absolute():
-            base = str((path.resolve().parent / base))
+    base = _base_gains_field(raw.get('base_gains', 'tuned5'), path, c)
     scen = raw['scenarios']
     if not isinstance(scen, list) or not scen:
         raise c('scenarios', f'expected a non-empty list, got {scen!r}')
@@ -292,13 +288,64 @@ def load_training_set(path) -> TrainingSet:
                        sha1=sha, search=search)
 
 
+BASE_DEFAULT = 'default'
+"""The key of a ``base_gains`` mapping that names the base of every type without its own."""
+
+
+def _base_one(base, path, c, fld):
+    """One base: a gain-set name or a path template (a relative path is the file's)."""
+    if not isinstance(base, str) or not base:
+        raise c(fld, f'expected a gain-set name or a path template, got {base!r}')
+    if base.endswith(('.yaml', '.yml')) or '/' in base:
+        if not Path(base).is_absolute():
+            base = str((path.resolve().parent / base))
+    return base
+
+
+def _base_gains_field(base, path, c):
+    """The validated ``base_gains`` field: one base for every type (a string), or a mapping
+    ``{<controller type>: base, default: base}`` naming a base per type (issue 22 G: one
+    training set whose types start from their own newest gain sets). Every key is a known
+    controller type or ``default``; a mapping without ``default`` is a base only for the types
+    it names (another type is refused when its study starts)."""
+    if not isinstance(base, dict):
+        return _base_one(base, path, c, 'base_gains')
+    from feso_smc_controller_pkg.core.gains import CONTROLLER_TYPES
+    if not base:
+        raise c('base_gains', 'expected a gain-set name, a path template or a non-empty '
+                              'mapping {controller type: base, default: base}, got {}')
+    out = {}
+    for k, v in base.items():
+        if not isinstance(k, str) or (k != BASE_DEFAULT and k not in CONTROLLER_TYPES):
+            raise c(f'base_gains.{k}', f'unknown controller type {k!r} (expected one of '
+                                       f'{", ".join(CONTROLLER_TYPES)} or {BASE_DEFAULT!r})')
+        out[k] = _base_one(v, path, c, f'base_gains.{k}')
+    return out
+
+
 # --------------------------------------------------------------------------------------
 # search space and gain documents
 # --------------------------------------------------------------------------------------
 
-def base_gain_path(base: str, controller: str) -> str:
-    """The base gain file of ``controller``: a shipped set name or a path template."""
+def base_of(base, controller: str) -> str:
+    """The base (a set name or a path template) a training set's ``base_gains`` names for
+    ``controller``: the string itself, or the mapping's entry for the type, else its
+    ``default``."""
+    if not isinstance(base, dict):
+        return base
+    if controller in base:
+        return base[controller]
+    if BASE_DEFAULT in base:
+        return base[BASE_DEFAULT]
+    raise ValueError(f'base_gains: no base for controller {controller} (the mapping names '
+                     f'{", ".join(base)} and no {BASE_DEFAULT!r})')
+
+
+def base_gain_path(base, controller: str) -> str:
+    """The base gain file of ``controller``: a shipped set name or a path template, or the
+    entry of a per-type mapping (:func:`base_of`)."""
     from feso_smc_controller_pkg.loops import gain_file
+    base = base_of(base, controller)
     if base.endswith(('.yaml', '.yml')) or '/' in base:
         p = base.format(controller=controller)
         if not Path(p).is_file():
@@ -738,7 +785,10 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     if int(min_trials) < 1:
         raise ValueError(f'--min-trials: must be >= 1, got {min_trials}')
     min_trials = int(min_trials)
-    base_path = base_gain_path(train.base_gains, controller)
+    try:
+        base_path = base_gain_path(train.base_gains, controller)
+    except ValueError as exc:         # a per-type mapping without this type: name the file
+        raise ValueError(f'{train.source_path}: {exc}') from None
     base_doc = read_gain_doc(base_path)
     space = search_space(base_doc, controller, train.loops,
                          per_axis=train.search in ('per_axis', 'per_axis_filter'),
