@@ -4,9 +4,14 @@
 # 1.50 and 0.18 of the SMC's 1.68); issue 22's target asks for the SMC's position at <= 0.6x its
 # command activity, i.e. for a cost where activity matters. The same runs, sampler, seed, batch
 # and stop rule (--until-converged 0.01 --min-trials 400) for every type.
+# Each type starts from its own newest gain file (base_gains, a mapping since issue 22 G:
+# smc and feso_smc_ro tracklag8r (the default); the types tracklag8r has no file of their
+# newest sets: feso_smc_gyro, smc_bl and pid tracklag6r, eso_smc and feso_smc track6r). The smc and feso_smc_ro
+# studies read this file before it named a base per type (commit 4435e36, sha1 in their
+# headers: base_gains: tracklag8r, the same base, runs and cost).
 name: track_lag_judged_active_realistic
-description: "track_lag_jerk_realistic's six trajectory runs priced by position and activity only, plus the attitude pulse test priced by attitude; activity priced 0.2; base tracklag8r; per-axis space"
-base_gains: tracklag8r
+description: "track_lag_jerk_realistic's six trajectory runs priced by position and activity only, plus the attitude pulse test priced by attitude; activity priced 0.2; base each type's newest set (tracklag8r, tracklag6r, track6r); per-axis space"
+base_gains: {default: tracklag8r, feso_smc_gyro: tracklag6r, smc_bl: tracklag6r, pid: tracklag6r, eso_smc: track6r, feso_smc: track6r}
 seeds: [0]
 search_space: per_axis_filter
 scenarios:
