@@ -117,6 +117,52 @@ def test_interrupted_study_resumes_to_the_same_trials(first_study, train_file, t
         out.read_text().split('attitude_controller:')[1]
 
 
+def test_export_best_ships_an_interrupted_study_as_far_as_it_got(first_study, train_file,
+                                                                  tmp_path):
+    """``export_only`` (``tune.sh --export-best``, issue 22 G) runs no trial and leaves the study
+    as it is: an interrupted study (one trial finished, one asked and unfinished) exports its
+    finished trial's gains, the header saying so; the unfinished one is neither re-evaluated nor
+    told; a study that does not exist, or has no finished trial, is refused naming the flag."""
+    import json
+    res1, _ = first_study
+    out = tmp_path / 'gains.yaml'
+
+    def stop(number):
+        if number == 0:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        tune('feso_smc', 'ideal', TRIALS, train_file, out, workers=0, seed=3, batch=BATCH,
+             progress=False, _after_tell=stop)
+    storage = f'sqlite:///{tmp_path / "gains"}.optuna.db'
+    before = _trials(storage, res1.study_name)
+    assert [t[1] for t in before] == ['COMPLETE', 'RUNNING']
+    res = tune('feso_smc', 'ideal', 800, train_file, tmp_path / 'x.yaml', storage=storage,
+               workers=0, seed=3, batch=BATCH, progress=False, until_converged=0.01,
+               export_only=True)
+    assert _trials(storage, res1.study_name) == before          # nothing run, nothing told
+    assert res.best_trial == 0 and res.trials_complete == 1
+    head = study_header(res.out_path)
+    assert head['exported'].startswith('best of the 1 finished trials') and \
+        head['exported'].endswith('(1 asked but unfinished then: ignored)')
+    # the curve alone is flat (one trial), but the rule needs 30: not met, and the line says why
+    assert head['trial'] == '0' and head['converged'].startswith('False: best ')
+    assert head['converged'].endswith("; fewer than the rule's 30 trials)")
+    first = _trials(res1.storage, res1.study_name)[0]
+    assert json.loads(head['multipliers']) == first[2]
+    load_loops(res.out_path, 'feso_smc')
+    with pytest.raises(ValueError, match='--export-best: no study'):
+        tune('feso_smc', 'ideal', 800, train_file, tmp_path / 'y.yaml',
+             storage=storage, study_name='nope', workers=0, export_only=True, progress=False)
+    empty = f'sqlite:///{tmp_path / "empty.optuna.db"}'
+    optuna.create_study(study_name=res1.study_name, storage=empty)
+    with pytest.raises(ValueError, match='--export-best: .* has no finished trial'):
+        tune('feso_smc', 'ideal', 800, train_file, tmp_path / 'z.yaml',
+             storage=empty, workers=0, seed=3, batch=BATCH, export_only=True, progress=False)
+    assert _trials(empty, res1.study_name) == []              # not even trial 0 enqueued
+    assert not (tmp_path / 'y.yaml').exists() and not (tmp_path / 'z.yaml').exists()
+
+
 def test_a_study_with_another_definition_is_refused(first_study, train_file, tmp_path):
     res1, _ = first_study
     with pytest.raises(ValueError, match='another definition'):

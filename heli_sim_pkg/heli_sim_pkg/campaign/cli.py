@@ -168,6 +168,9 @@ def tune_main(argv=None):
                          'the last third of the trials; --trials is then the maximum')
     ap.add_argument('--min-trials', type=int, default=None,
                     help='fewest trials before --until-converged may stop (default 30)')
+    ap.add_argument('--export-best', action='store_true',
+                    help='run no trial: write the best finished trial of the study to --out (a '
+                         'study running in another process, or stopped before its rule)')
     a = ap.parse_args(argv)
     from .tuning import DEFAULT_MIN_TRIALS, load_training_set, tune
     _graceful_sigterm()
@@ -176,7 +179,8 @@ def tune_main(argv=None):
         res = tune(a.controller, a.profile, a.trials, train, a.out, storage=a.storage,
                    workers=a.workers, seed=a.seed, scheduler=a.scheduler, batch=a.batch,
                    study_name=a.study, until_converged=a.until_converged,
-                   min_trials=DEFAULT_MIN_TRIALS if a.min_trials is None else a.min_trials)
+                   min_trials=DEFAULT_MIN_TRIALS if a.min_trials is None else a.min_trials,
+                   export_only=a.export_best)
     except KeyboardInterrupt:
         print('tune: interrupted; the finished trials are in the study: run the same command '
               'again to resume', file=sys.stderr)
@@ -191,7 +195,9 @@ def tune_main(argv=None):
     print('multipliers: ' + ', '.join(f'{k} {v:.4g}' for k, v in res.best_params.items()))
     cv = res.convergence or {}
     if cv.get('rule'):
-        print(f'stop rule: {"converged" if cv["converged"] else "NOT converged (maximum reached)"}'
+        why = ('maximum reached' if res.trials_complete >= a.trials else
+               'exported before the rule or the maximum' if a.export_best else 'stopped early')
+        print(f'stop rule: {"converged" if cv["converged"] else f"NOT converged ({why})"}'
               f' after {cv["n"]} trials: best {cv["best"]:.4g}, {100 * cv["improvement"]:.2f} % '
               f'better than after trial {cv["m"]} (tolerance {100 * cv["rule"]["tol"]:g} %)')
         curve = cv['curve']

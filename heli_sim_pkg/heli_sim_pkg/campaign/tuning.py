@@ -722,7 +722,7 @@ def convergence(values, tol=0.01):
 
 def tune(controller, profile, trials, train, out, storage=None, workers=None, seed=0,
          scheduler=None, batch=4, study_name=None, progress=True, _after_tell=None,
-         until_converged=None, min_trials=DEFAULT_MIN_TRIALS):
+         until_converged=None, min_trials=DEFAULT_MIN_TRIALS, export_only=False):
     """Tune ``controller`` on a training set; write the best gains to ``out``.
 
     Parameters
@@ -760,6 +760,12 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
         continued with a larger maximum goes on where it stopped.
     min_trials : int
         Fewest trials before the stop rule may stop (default 30).
+    export_only : bool
+        Run no trial: write the best finished trial of the study (which must exist, made with
+        this definition) to ``out``, its header saying how many trials were finished and how
+        many asked but unfinished (ignored, not re-evaluated), so a study still running in
+        another process, or one stopped before its rule, can be shipped as far as it got
+        (issue 22 G). Nothing is written to the study.
 
     Returns
     -------
@@ -825,13 +831,16 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     except Exception as exc:  # noqa: BLE001 - sqlalchemy errors: name the argument
         raise ValueError(f'--storage: cannot open {storage}: {type(exc).__name__}: '
                          f'{str(exc).splitlines()[0]}') from None
+    if export_only and study_name not in {x.study_name for x in
+                                          optuna.get_all_study_summaries(storage=st)}:
+        raise ValueError(f'--export-best: no study {study_name!r} in {storage} to export')
     study = optuna.create_study(study_name=study_name, storage=st, direction='minimize',
                                 sampler=_sampler(seed, 0, trials), load_if_exists=True)
     if study.user_attrs.get('definition_sha1') not in (None, def_hash):
         raise ValueError(f'--storage: study {study_name!r} in {storage} was made with another '
                          f'definition (controller, profile, training set, seed, batch or base '
                          f'gains differ): use another --storage or --study')
-    if not study.trials:
+    if not study.trials and not export_only:
         study.set_user_attr('definition_sha1', def_hash)
         study.set_user_attr('definition', {k: v for k, v in definition.items() if k != 'base_gains'})
         study.enqueue_trial({n: 1.0 for n in space})
@@ -841,7 +850,12 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
         return apply_multipliers(base_doc, {n: params[n] for n in space}, controller, tag)
 
     client = close = None
-    if not (workers is not None and int(workers) == 0 and scheduler is None):
+    if export_only:
+        if not any(t.state == optuna.trial.TrialState.COMPLETE
+                   for t in study.get_trials(deepcopy=False)):
+            raise ValueError(f'--export-best: study {study_name!r} in {storage} has no finished '
+                             f'trial to export')
+    elif not (workers is not None and int(workers) == 0 and scheduler is None):
         from .runner import _open_client
         client, close = _open_client(scheduler, workers)
 
@@ -885,6 +899,9 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     try:
         TS = optuna.trial.TrialState
         stale = [t for t in study.get_trials(deepcopy=False) if t.state == TS.RUNNING]
+        n_unfinished = len(stale)
+        if export_only:
+            stale = []
         partial = [t for t in stale if set(t.params) != set(space)]
         if partial:
             # asked but not every parameter suggested when the run was stopped (before the
@@ -930,7 +947,7 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
         if progress:
             print(f'study {study_name} ({storage}): {done} of {trials} trials done, space '
                   f'{", ".join(space)}', file=sys.stderr, flush=True)
-        while done < trials and not stop_now(done):
+        while not export_only and done < trials and not stop_now(done):
             k = min(batch, trials - done)
             asked = []
             for _ in range(k):
@@ -964,15 +981,24 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     }
     if train.search != 'per_loop':
         provenance['search_space_rule'] = train.search
+    if export_only:
+        provenance['exported'] = (
+            f'best of the {n_done()} finished trials, written at '
+            f'{time.strftime("%Y-%m-%d %H:%M", time.gmtime())} UTC by --export-best without '
+            f'running a trial ({n_unfinished} asked but unfinished then: ignored)')
     if until_converged is not None:
         cv0 = conv()
         provenance['stop_rule'] = (f'best cost improved by < {100 * until_converged:g} % over '
                                    f'the last third of the trials, after >= {min_trials}, at most '
                                    f'{trials}')
         provenance['trials_done'] = cv0['n']
-        provenance['converged'] = (f'{cv0["converged"]}: best {cv0["best"]:.6g} after '
+        # the rule's verdict: below its minimum number of trials (a study exported or cut
+        # before it) it is not met, whatever the curve says; the curve's figures follow
+        met = cv0['converged'] and cv0['n'] >= min_trials
+        short = '' if cv0['n'] >= min_trials else f'; fewer than the rule\'s {min_trials} trials'
+        provenance['converged'] = (f'{met}: best {cv0["best"]:.6g} after '
                                    f'{cv0["n"]} trials, {cv0["best_before"]:.6g} after '
-                                   f'{cv0["m"]} ({100 * cv0["improvement"]:.3f} %)')
+                                   f'{cv0["m"]} ({100 * cv0["improvement"]:.3f} %{short})')
     write_gain_file(out, doc, provenance)
     load_loops(out, controller)        # the written file loads (refuses a bad one loudly)
     hist = [(t.number, t.value) for t in study.get_trials(deepcopy=False)
