@@ -197,7 +197,10 @@ def tune_main(argv=None):
     if cv.get('rule'):
         why = ('maximum reached' if res.trials_complete >= a.trials else
                'exported before the rule or the maximum' if a.export_best else 'stopped early')
-        print(f'stop rule: {"converged" if cv["converged"] else f"NOT converged ({why})"}'
+        if cv['converged'] and cv['n'] < cv['rule']['min_trials']:
+            why = f'fewer than the rule\'s {cv["rule"]["min_trials"]} trials'
+        met = cv['converged'] and cv['n'] >= cv['rule']['min_trials']
+        print(f'stop rule: {"converged" if met else f"NOT converged ({why})"}'
               f' after {cv["n"]} trials: best {cv["best"]:.4g}, {100 * cv["improvement"]:.2f} % '
               f'better than after trial {cv["m"]} (tolerance {100 * cv["rule"]["tol"]:g} %)')
         curve = cv['curve']
