@@ -680,3 +680,47 @@ def test_shipped_tracklag8r_is_its_study_best_trial_on_tracklag7r(ctype):
     want = study_gains(header, read_gain_doc(gain_file('tracklag7r', ctype)), ctype, 'tracklag8r')
     assert read_gain_doc(shipped) == want
     load_loops(shipped, ctype)
+
+
+TRACKLAG9R_TYPES = ('smc', 'feso_smc_ro', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'smc_bl', 'pid')
+
+
+@pytest.mark.parametrize('ctype', TRACKLAG9R_TYPES)
+def test_shipped_tracklag9r_is_its_study_best_trial_on_its_types_base(ctype):
+    """gains_tracklag9r_<type>.yaml (issue 22 G) exists for every type (a complete set) and is
+    what its header says: the header's multipliers applied, in the study's order, to the base
+    file the activity-priced training set names for the type (its per-type ``base_gains``:
+    tracklag8r for smc and feso_smc_ro, tracklag6r for feso_smc_gyro, smc_bl and pid, track6r
+    for eso_smc and feso_smc) give its gains exactly; the header names that training set, its
+    activity weight 0.2, the stop rule and whether the study met it."""
+    import json
+
+    from heli_sim_pkg.campaign.spec import spec_dir
+    from heli_sim_pkg.campaign.tuning import base_gain_path
+    ts = load_training_set(spec_dir() / 'train' / 'track_lag_judged_active_realistic.yaml')
+    base = {'smc': 'tracklag8r', 'feso_smc_ro': 'tracklag8r', 'eso_smc': 'track6r',
+            'feso_smc': 'track6r'}.get(ctype, 'tracklag6r')
+    base_path = base_gain_path(ts.base_gains, ctype)
+    assert base_path == gain_file(base, ctype)
+    shipped = gain_file('tracklag9r', ctype)
+    assert os.path.basename(shipped) == f'gains_tracklag9r_{ctype}.yaml'
+    header = study_header(shipped)
+    assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis_filter'
+    assert 'train/track_lag_judged_active_realistic.yaml' in header['training_set']
+    assert json.loads(header['cost_weights'])['activity_weight'] == 0.2
+    assert os.path.basename(header['base_gains']) == os.path.basename(base_path)
+    assert header['stop_rule'].startswith('best cost improved by < 1 % over the last third')
+    assert header['converged'].split(':')[0] in ('True', 'False')
+    base_doc = read_gain_doc(base_path)
+    mult = json.loads(header['multipliers'])
+    space = search_space(base_doc, ctype, ts.loops, per_axis=True, filters=True)
+    assert sorted(space) == sorted(mult)
+    want = apply_multipliers(base_doc, {n: mult[n] for n in space}, ctype, 'tracklag9r')
+    assert read_gain_doc(shipped) == want
+    load_loops(shipped, ctype)
+
+
+def test_tracklag9r_is_a_known_set():
+    """With a file of every type, tracklag9r is a set a scenario and a campaign spec may name."""
+    from heli_sim_pkg.world.scenario import known_gain_sets
+    assert 'tracklag9r' in known_gain_sets()
