@@ -7,11 +7,13 @@ seed: 2026
 replicates: 34
 controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro, pid]
 reference_controller: smc
-# every type with the gains its own tune.sh study found on this profile (issue 22: the same
-# training set train/track_realistic.yaml, per-axis search space and stop rule for every type;
-# the earlier optuna6r studies: --gains optuna6r): docs/results.md sec. 8. pid (issue 25): the
-# same recipe, stopped at 296 trials, not converged (docs/results.md "pid"); it has no optuna6r
-gains: [track6r]
+# every type with the gains its own tune.sh study found on this profile (issue 22 G: gain set
+# tracklag9r, the same training set train/track_lag_judged_active_realistic.yaml, cost,
+# per-axis space with the acceleration filter and stop rule for every type, each from its own
+# newest set; how far each study got is in its file's header): docs/results.md sec. 8, "Command
+# activity priced". The earlier sets: --gains track6r (issue 22), tracklag6r/7r/8r (22 C-E),
+# optuna6r (issue 11)
+gains: [tracklag9r]
 profiles: [realistic]
 worst_runs: 3
 scenarios:

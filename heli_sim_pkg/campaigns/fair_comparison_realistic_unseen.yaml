@@ -7,8 +7,9 @@ seed: 2031
 replicates: 20
 controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro, pid]
 reference_controller: smc
-# every type with its issue-22 study (train/track_realistic.yaml, docs/results.md sec. 8)
-gains: [track6r]
+# every type with its issue-22 G study (gain set tracklag9r, as fair_comparison_realistic;
+# docs/results.md sec. 8, "Command activity priced"); the earlier sets: --gains track6r etc.
+gains: [tracklag9r]
 profiles: [realistic]
 worst_runs: 2
 scenarios:
