@@ -2,10 +2,10 @@
 # One optimizer, one budget and one search-space rule for every controller type (docs/campaigns.md).
 # study: eso_smc-realistic-track_lag_judged_active_realistic-s0
 # storage: sqlite:///results/tune22g/gains_eso_smc_realistic.optuna.db
-# trial: 106
-# cost: 4.429233834515999
-# cost_terms: {"activity": 0.22503763820388742, "att_max": 0.4554390245292258, "att_rms": 0.22482540330225145, "divergence": 0.0, "limit": 0.0, "pos_max": 3.116109444811611, "pos_rms": 0.4078223236690242}
-# raw_terms: {"activity": 1.125188191019437, "activity_available": true, "att_max": 4.1795538620576265, "att_rms": 0.9305292882344822, "diverged_runs": 0, "limit": 0.0, "pos_max": 0.15580547224058056, "pos_rms": 0.04078223236690243}
+# trial: 147
+# cost: 3.8943285387290105
+# cost_terms: {"activity": 0.27355039034205725, "att_max": 0.43429857401102395, "att_rms": 0.21889336915616503, "divergence": 0.0, "limit": 0.0, "pos_max": 2.6078821314571003, "pos_rms": 0.3597040737626633}
+# raw_terms: {"activity": 1.3677519517102859, "activity_available": true, "att_max": 4.806228950029777, "att_rms": 1.079106138653756, "diverged_runs": 0, "limit": 0.0, "pos_max": 0.13039410657285502, "pos_rms": 0.035970407376266327}
 # controller: eso_smc
 # profile: realistic
 # training_set: heli_sim_pkg/campaigns/train/track_lag_judged_active_realistic.yaml (sha1 ad348f6d4f0a)
@@ -14,38 +14,38 @@
 # batch: 4
 # sampler: optuna TPESampler(multivariate, constant_liar), seed 0
 # search_space: {"attitude.c": [0.25, 4.0], "attitude.epsilon": [0.25, 4.0], "attitude.k": [0.25, 4.0], "attitude.observer": [0.25, 4.0], "position.c.h": [0.25, 4.0], "position.c.v": [0.25, 4.0], "position.epsilon.h": [0.25, 4.0], "position.epsilon.v": [0.25, 4.0], "position.k.h": [0.25, 4.0], "position.k.v": [0.25, 4.0], "position.observer.h": [0.25, 4.0], "position.observer.v": [0.25, 4.0], "velocity.c.h": [0.25, 4.0], "velocity.c.v": [0.25, 4.0], "velocity.epsilon.h": [0.25, 4.0], "velocity.epsilon.v": [0.25, 4.0], "velocity.k.h": [0.25, 4.0], "velocity.k.v": [0.25, 4.0], "velocity.observer.h": [0.25, 4.0], "velocity.observer.v": [0.25, 4.0]}
-# multipliers: {"attitude.c": 1.6977825187605209, "attitude.epsilon": 0.2667802890569062, "attitude.k": 1.8611096352701864, "attitude.observer": 1.3126598560067457, "position.c.h": 2.484797883635904, "position.c.v": 1.080731027283871, "position.epsilon.h": 0.5929131471553741, "position.epsilon.v": 1.0490114014054719, "position.k.h": 2.9225829914279533, "position.k.v": 2.1348441672036724, "position.observer.h": 0.8266649581810431, "position.observer.v": 0.37076933202539375, "velocity.c.h": 1.0670312934341646, "velocity.c.v": 2.892674718821802, "velocity.epsilon.h": 0.2721838474085603, "velocity.epsilon.v": 0.5947240812865044, "velocity.k.h": 1.1370261243873505, "velocity.k.v": 0.5798758070804338, "velocity.observer.h": 0.2883741790058042, "velocity.observer.v": 3.7042634549288107}
+# multipliers: {"attitude.c": 1.7091794495168988, "attitude.epsilon": 0.292741866564931, "attitude.k": 1.8070948036214345, "attitude.observer": 1.4148675513602458, "position.c.h": 3.878387467350437, "position.c.v": 1.0253334886691539, "position.epsilon.h": 0.6043336053026287, "position.epsilon.v": 0.8559801189242678, "position.k.h": 3.912237217720702, "position.k.v": 2.875855126389943, "position.observer.h": 0.7923945525010972, "position.observer.v": 0.3250775112928129, "velocity.c.h": 1.2712651608392016, "velocity.c.v": 3.3246900097839625, "velocity.epsilon.h": 0.35519143260918984, "velocity.epsilon.v": 0.6780274518518773, "velocity.k.h": 1.5805298167835862, "velocity.k.v": 0.6349297436165823, "velocity.observer.h": 0.2830088664544204, "velocity.observer.v": 3.558293259691019}
 # base_gains: /work/wt22g/feso_smc_controller_pkg/config/gains_track6r_eso_smc.yaml
 # cost_weights: {"activity_weight": 0.2, "attitude_max_weight": 0.5, "attitude_rms_weight": 1.0, "divergence_penalty": 1000.0, "limit_allowance": 0.01, "limit_penalty": 100.0, "position_max_weight": 20.0, "position_rms_weight": 10.0}
-# git_commit: 90683a7-dirty
+# git_commit: 61868b4
 # search_space_rule: per_axis_filter
-# exported: best of the 108 finished trials, written at 2026-12-25 01:30 UTC by --export-best without running a trial (4 asked but unfinished then: ignored)
+# exported: best of the 184 finished trials, written at 2026-12-25 01:49 UTC by --export-best without running a trial (4 asked but unfinished then: ignored)
 # stop_rule: best cost improved by < 1 % over the last third of the trials, after >= 400, at most 800
-# trials_done: 108
-# converged: False: best 4.42923 after 108 trials, 5.39278 after 72 (17.867 %; fewer than the rule's 400 trials)
-# cut: started 2026-12-25 00:55-00:57 UTC (nice 5, --workers 2, beside the smc and feso_smc_ro studies) and stopped by hand at 01:29 UTC, the session's deadline for studies (the verdict's campaigns had to start), far below the 400-trial minimum of the stop rule above (load average 30-53 on this 2-core machine from three sessions' studies, campaigns and builds: 15-60 s a trial); its converged line judges the trials done; exported with --export-best (docs/results.md, issue 22 G)
+# trials_done: 184
+# converged: False: best 3.89433 after 184 trials, 4.3366 after 123 (10.199 %; fewer than the rule's 400 trials)
+# cut: started 2026-12-25 00:55-00:57 UTC (nice 5, --workers 2, beside the smc and feso_smc_ro studies), stopped by hand at 01:20-01:29, resumed at 01:34 (the same command: its trials are the uninterrupted study's) and stopped by hand at 01:49 UTC, the session's deadline for studies (the verdict's campaigns had to run), far below the 400-trial minimum of the stop rule above (load average 30-55 on this 2-core machine from three sessions' studies, campaigns and builds: 15-60 s a trial); its converged line judges the trials done; exported with --export-best (docs/results.md, issue 22 G)
 # shipped as gain set tracklag9r by `scripts/tune_study.py ship-cascade` from results/tune22g/gains_eso_smc_realistic.yaml
 attitude_controller:
   ros__parameters:
     controller_type: eso_smc
     gain_table: tracklag9r
     attitude:
-      c: [4.387303, 4.387303, 4.387303]
-      epsilon: [0.639499, 0.639499, 0.639499]
-      k: [11.27689, 11.27689, 11.27689]
+      c: [4.416754, 4.416754, 4.416754]
+      epsilon: [0.7017315, 0.7017315, 0.7017315]
+      k: [10.9496, 10.9496, 10.9496]
       b0: [1.15, 0.32, 0.65]
-      beta1: [125.9406, 125.9406, 125.9406]
-      beta2: [373.848, 528.7007, 528.7007]
-      beta3: [1391.107, 2339.553, 2339.553]
+      beta1: [135.7467, 135.7467, 135.7467]
+      beta2: [434.3324, 614.2385, 614.2385]
+      beta3: [1742.012, 2929.704, 2929.704]
       zeta: [0.005, 0.01, 0.01]
       lambda1: [0.5, 0.5, 0.5]
       lambda2: [0.25, 0.25, 0.25]
       fuzzy:
         e_scale: [0.005, 0.01, 0.01]
         de_scale: [0.5, 1.0, 1.0]
-        delta_beta1_scale: [1.259406, 1.259406, 1.259406]
-        delta_beta2_scale: [3.73848, 5.287007, 5.287007]
-        delta_beta3_scale: [13.91107, 23.39553, 23.39553]
+        delta_beta1_scale: [1.357467, 1.357467, 1.357467]
+        delta_beta2_scale: [4.343324, 6.142385, 6.142385]
+        delta_beta3_scale: [17.42012, 29.29704, 29.29704]
         beta_lo_ratio: [0.7, 0.7, 0.7]
         beta_hi_ratio: [1.5, 1.5, 1.5]
       u_min: [-58.477, -144.58, -138.94]
@@ -59,22 +59,22 @@ position_controller:
     controller_type: eso_smc
     gain_table: tracklag9r
     position:
-      c: [0.9713368, 0.9713368, 0.9335462]
-      epsilon: [0.012724, 0.012724, 0.003400142]
-      k: [14.09376, 14.09376, 11.37277]
+      c: [1.516107, 1.516107, 0.8856932]
+      epsilon: [0.01296908, 0.01296908, 0.002774473]
+      k: [18.86623, 18.86623, 15.3203]
       b0: [2.41, 0.79, 0.92]
-      beta1: [8.144115, 8.144115, 4.144986]
-      beta2: [2.210887, 2.210887, 0.572697]
-      beta3: [0.6326563, 0.6326563, 0.08340756]
+      beta1: [7.80649, 7.80649, 3.634178]
+      beta2: [2.031376, 2.031376, 0.4402417]
+      beta3: [0.5571905, 0.5571905, 0.05621533]
       zeta: [0.01, 0.01, 0.01]
       lambda1: [0.5, 0.5, 0.5]
       lambda2: [0.25, 0.25, 0.25]
       fuzzy:
         e_scale: [0.01, 0.01, 0.01]
         de_scale: [1.0, 1.0, 1.0]
-        delta_beta1_scale: [0.08144115, 0.08144115, 0.04144986]
-        delta_beta2_scale: [0.02210887, 0.02210887, 0.00572697]
-        delta_beta3_scale: [0.006326563, 0.006326563, 0.0008340756]
+        delta_beta1_scale: [0.0780649, 0.0780649, 0.03634178]
+        delta_beta2_scale: [0.02031376, 0.02031376, 0.004402417]
+        delta_beta3_scale: [0.005571905, 0.005571905, 0.0005621533]
         beta_lo_ratio: [0.7, 0.7, 0.7]
         beta_hi_ratio: [1.5, 1.5, 1.5]
       output: velocity_rate
@@ -84,22 +84,22 @@ position_controller:
       u_rate_max: [100000.0, 100000.0, 100000.0]
       boundary_layer: [0.0, 0.0, 0.0]
     velocity:
-      c: [1.220033, 1.220033, 2.075212]
-      epsilon: [0.01331404, 0.01331404, 0.006199261]
-      k: [14.1906, 14.1906, 16.68904]
+      c: [1.453552, 1.453552, 2.385141]
+      epsilon: [0.01737441, 0.01737441, 0.007067595]
+      k: [19.72572, 19.72572, 18.27351]
       b0: [7.21, 9.35, 1.27]
-      beta1: [1.541915, 1.541915, 127.6751]
-      beta2: [0.07925001, 0.07925001, 543.3642]
-      beta3: [0.004293557, 0.004293557, 2437.558]
+      beta1: [1.513227, 1.513227, 122.6439]
+      beta2: [0.07632849, 0.07632849, 501.3843]
+      beta3: [0.004058338, 0.004058338, 2160.601]
       zeta: [0.01, 0.01, 0.01]
       lambda1: [0.5, 0.5, 0.5]
       lambda2: [0.25, 0.25, 0.25]
       fuzzy:
         e_scale: [0.01, 0.01, 0.01]
         de_scale: [1.0, 1.0, 1.0]
-        delta_beta1_scale: [0.01541915, 0.01541915, 1.276751]
-        delta_beta2_scale: [0.0007925001, 0.0007925001, 5.433642]
-        delta_beta3_scale: [4.293557e-05, 4.293557e-05, 24.37558]
+        delta_beta1_scale: [0.01513227, 0.01513227, 1.226439]
+        delta_beta2_scale: [0.0007632849, 0.0007632849, 5.013843]
+        delta_beta3_scale: [4.058338e-05, 4.058338e-05, 21.60601]
         beta_lo_ratio: [0.7, 0.7, 0.7]
         beta_hi_ratio: [1.5, 1.5, 1.5]
       output: tilt_rate

@@ -17,13 +17,13 @@
 # multipliers: {"attitude.angle_p": 1.0, "attitude.rate_i": 1.0, "attitude.rate_p": 1.0, "position.pos_p.h": 1.0, "position.pos_p.v": 1.0, "velocity.vel_i.h": 1.0, "velocity.vel_i.v": 1.0, "velocity.vel_p.h": 1.0, "velocity.vel_p.v": 1.0}
 # base_gains: /work/wt22g/feso_smc_controller_pkg/config/gains_tracklag6r_pid.yaml
 # cost_weights: {"activity_weight": 0.2, "attitude_max_weight": 0.5, "attitude_rms_weight": 1.0, "divergence_penalty": 1000.0, "limit_allowance": 0.01, "limit_penalty": 100.0, "position_max_weight": 20.0, "position_rms_weight": 10.0}
-# git_commit: bd1ba64-dirty
+# git_commit: 61868b4
 # search_space_rule: per_axis_filter
-# exported: best of the 4 finished trials, written at 2026-12-25 01:23 UTC by --export-best without running a trial (4 asked but unfinished then: ignored)
+# exported: best of the 24 finished trials, written at 2026-12-25 01:49 UTC by --export-best without running a trial (4 asked but unfinished then: ignored)
 # stop_rule: best cost improved by < 1 % over the last third of the trials, after >= 400, at most 800
-# trials_done: 4
-# converged: False: best 2.42663 after 4 trials, 2.42663 after 3 (0.000 %; fewer than the rule's 400 trials)
-# cut: started 2026-12-25 00:55-00:57 UTC (nice 5, --workers 2, beside the smc and feso_smc_ro studies) and stopped by hand at 01:20 UTC, before the session's deadline for studies (01:30), as no trial had beaten trial 0 (its base) and the CPU was wanted for the eso_smc and feso_smc studies and the verdict's campaigns; far below the 400-trial minimum of the stop rule above (load average 30-53 on this 2-core machine from three sessions' studies, campaigns and builds: 15-60 s a trial); its converged line judges the trials done; exported with --export-best (docs/results.md, issue 22 G)
+# trials_done: 24
+# converged: False: best 2.42663 after 24 trials, 2.42663 after 16 (0.000 %; fewer than the rule's 400 trials)
+# cut: started 2026-12-25 00:55-00:57 UTC (nice 5, --workers 2, beside the smc and feso_smc_ro studies), stopped by hand at 01:20-01:29, resumed at 01:34 (the same command: its trials are the uninterrupted study's) and stopped by hand at 01:49 UTC, the session's deadline for studies (the verdict's campaigns had to run), far below the 400-trial minimum of the stop rule above (load average 30-55 on this 2-core machine from three sessions' studies, campaigns and builds: 15-60 s a trial); its converged line judges the trials done; exported with --export-best (docs/results.md, issue 22 G)
 # shipped as gain set tracklag9r by `scripts/tune_study.py ship-cascade` from results/tune22g/gains_pid_realistic.yaml
 attitude_controller:
   ros__parameters:
