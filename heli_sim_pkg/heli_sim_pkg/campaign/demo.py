@@ -221,7 +221,8 @@ def campaign_section(out_dir, campaigns):
     """Markdown lines for DIR/report.md: each campaign's summary table and a link to its report."""
     lines = ['', '## The fair comparison (randomised campaigns, every controller type)', '',
              'Each controller type flies the gain set tuned for it by the same study rules '
-             '(docs/results.md sec. 8), on randomised scenarios none was tuned on; errors '
+             '(docs/results.md sec. 8; how far each study got is in its gain file\'s header), on '
+             'randomised scenarios none was tuned on; errors '
              'beside effort, '
              'paired ratios against SMC on the same draws with bootstrap 95 % intervals. How to '
              'read: docs/campaigns.md.', '']
