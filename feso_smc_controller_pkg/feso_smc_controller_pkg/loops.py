@@ -136,6 +136,7 @@ def _vec(d, key, where):
 
 
 _NAN6 = (NAN,) * 6
+_NAN3 = (NAN,) * 3
 
 
 def _tel(names, refs, meas, core_tel, observer):
@@ -277,8 +278,14 @@ class PositionLoop(StepAnswerer):
         if not _finite_all(pos + vel + eul + rates + rp + rv + ra + (yaw, yr, yacc)):
             self._fault('position: non-finite state or reference')
             return
-        res = self.core.step(VehicleState(pos, vel, eul, rates), Reference(rp, rv, ra, yaw, yr), dt)
-        if res.fault:  # cannot happen after the check above; kept for safety
+        # the measured ground acceleration (HeliState.acceleration_ground): read by the velocity
+        # loop only with acceleration_source: measured, which faults on a non-finite one (NaN
+        # when the state has none)
+        acc = state.get('accel_ned_m_s2')
+        acc = _NAN3 if acc is None else tuple(map(float, acc))
+        res = self.core.step(VehicleState(pos, vel, eul, rates, acc),
+                             Reference(rp, rv, ra, yaw, yr), dt)
+        if res.fault:  # a non-finite measured acceleration (the rest is checked above)
             self._fault(res.fault)
             return
         s = res.setpoint

@@ -121,8 +121,10 @@ def test_attitude_step_compiled_equals_python(ctype):
 @pytest.mark.parametrize('ctype', ['smc', 'feso_smc', 'feso_smc_ro'])
 def test_position_step_compiled_equals_python(modes, ctype):
     rng = np.random.default_rng(3)
-    # feso_smc_ro: the reduced-order outer loops, the filtered acceleration, no feed-forward
-    extra = dict(acceleration_filter_s=0.03, feed_forward=False) if ctype == 'feso_smc_ro' else {}
+    # feso_smc_ro: the reduced-order outer loops, the filtered measured acceleration (issue 22
+    # F), no feed-forward; smc (its law reads ẏ too): the differenced acceleration
+    extra = (dict(acceleration_filter_s=0.03, feed_forward=False, acceleration_source='measured')
+             if ctype == 'feso_smc_ro' else {})
     pos = LoopGains('position', ctype, tuple(_gains(rng, f'position.{n}', ctype) for n in 'xyz'))
     vel = LoopGains('velocity', ctype, tuple(_gains(rng, f'velocity.{n}', ctype, b0=9.80665)
                                              for n in 'xyz'))
@@ -134,9 +136,10 @@ def test_position_step_compiled_equals_python(modes, ctype):
     rows = (ctl._P, ctl._S, ctl._C, ctl._Q, ctl._QS)
     copies = tuple(a.copy() for a in rows)
     for k in range(150):
-        x = [float(v) for v in rng.normal(0.0, 1.0, 20)]
+        # position, velocity, the measured acceleration (3 each), attitude, reference ...
+        x = [float(v) for v in rng.normal(0.0, 1.0, 23)]
         if k % 29 == 28:
-            x[int(rng.integers(0, 20))] = math.inf
+            x[int(rng.integers(0, 23))] = math.inf
         _both_ways(K.position_step, rows, copies, *x, 0.01)
 
 

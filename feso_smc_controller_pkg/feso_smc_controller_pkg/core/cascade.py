@@ -30,14 +30,20 @@ __all__ = ['VehicleState', 'Reference', 'AttitudeSetpoint', 'RotorCommand', 'Att
            'PositionVelocityController', 'Cascade', 'outer_law']
 
 
+_NAN3 = (float('nan'),) * 3
+
+
 class VehicleState(NamedTuple):
     """Measured state: NED position (m), NED velocity (m/s), Z-Y-X Euler (φ, θ, ψ) rad,
-    FRD body rates (p, q, r) rad/s."""
+    FRD body rates (p, q, r) rad/s, and the NED ground acceleration (m/s², HeliState
+    ``acceleration_ground``; read only by a velocity loop with ``acceleration_source:
+    measured``, NaN when not known)."""
 
     position_ned: tuple
     velocity_ned: tuple
     euler_rad: tuple
     body_rates: tuple
+    accel_ned: tuple = _NAN3
 
 
 class Reference(NamedTuple):
@@ -255,7 +261,8 @@ class PositionVelocityController:
     -----
     Position channel i: x_g = p_ref, ẋ_g = v_ref, ẍ_g = a_ref; y = p, ẏ = v.
     Velocity channel i: x_g = v_cmd (position output), ẋ_g = a_ref, ẍ_g = 0; y = v,
-    ẏ = backward difference of v (SMC only). z is up (= −NED z). Tilt demand in
+    ẏ = backward difference of v, or the state's measured acceleration
+    (``acceleration_source: measured``), filtered by ``acceleration_filter_s``. z is up (= −NED z). Tilt demand in
     NED (u_x, u_y) is rotated by the measured yaw ψ into heading axes: forward
     u_f = cosψ·u_x + sinψ·u_y, right u_r = −sinψ·u_x + cosψ·u_y; θ_cmd = −u_f
     (forward accel ≈ −g·θ), φ_cmd = u_r (right accel ≈ g·φ).
@@ -288,6 +295,7 @@ class PositionVelocityController:
         Q[K.Q_ACC_TAU] = config.acceleration_filter_s
         Q[K.Q_NO_FF] = 0.0 if config.feed_forward else 1.0
         Q[K.Q_JERK_FF] = 1.0 if config.jerk_feed_forward else 0.0
+        Q[K.Q_ACC_MEASURED] = 1.0 if config.acceleration_source == 'measured' else 0.0
         # the velocity loop's reduced ESO models the lag of its command (velocity.input_lag_s)
         for i, ch in enumerate(self.velocity):
             if ch.gyro:
@@ -343,11 +351,13 @@ class PositionVelocityController:
         try:
             (pn, pe, pd), (vn, ve, vd), (phi, theta, psi) = (state.position_ned,
                                                             state.velocity_ned, state.euler_rad)
+            an, ae, ad = state.accel_ned
             (rpn, rpe, rpd), (rvn, rve, rvd), (ran, rae, rad) = (r.position_ned, r.velocity_ned,
                                                                 r.accel_ned)
             ok = K.position_step(
                 self._P, self._S, self._C, self._Q, self._QS, float(pn), float(pe), float(pd),
-                float(vn), float(ve), float(vd), float(phi), float(theta), float(psi),
+                float(vn), float(ve), float(vd), float(an), float(ae), float(ad), float(phi),
+                float(theta), float(psi),
                 float(rpn), float(rpe), float(rpd), float(rvn), float(rve), float(rvd),
                 float(ran), float(rae), float(rad), float(r.yaw_rad), float(r.yaw_rate_rad_s),
                 float(dt))

@@ -22,7 +22,8 @@ __all__ = ['CONTROLLER_TYPES', 'BUILTIN_TYPES', 'POSITION_OUTPUTS', 'VELOCITY_OU
            'ChannelGains', 'LoopGains', 'AttitudeConfig', 'PositionConfig', 'load_gains',
            'flatten_params', 'config_from_params', 'loop_from_params', 'read_gain_doc',
            'gains_from_doc', 'BOUND_TYPES', 'FUZZY_TYPES', 'boundary_layer_width',
-           'BOUNDARY_LAYER_SAMPLING_FRACTION', 'OBSERVER_ORDERS', 'default_observer_order']
+           'BOUNDARY_LAYER_SAMPLING_FRACTION', 'OBSERVER_ORDERS', 'default_observer_order',
+           'ACCELERATION_SOURCES']
 
 # smc: the paper's SMC baseline (bounds dL, dU, sgn). eso_smc / feso_smc: eq. 18-19 with the plain /
 # fuzzy ESO. smc_bl: the SMC with a boundary layer sat(s/φ) (φ from boundary_layer_width).
@@ -96,6 +97,12 @@ BOUNDARY_LAYER_SAMPLING_FRACTION = 0.2
 # 'velocity_rate' / 'tilt_rate': the output is integrated into it (ours), so that each channel
 # really is the double integrator x1'' = x3 + b0*u of eq. 2.
 POSITION_OUTPUTS = ('velocity', 'velocity_rate')
+# The velocity loop's measured x2 (gain-file field ``velocity.acceleration_source``, docs/control.md,
+# "Acceleration source"): 'differenced' = the backward difference of the measured velocity over the
+# outer period (the paper's ẏ; the default, every older file); 'measured' = the acceleration the
+# state message carries (HeliState.acceleration_ground: the plant's on the ideal profile, the
+# estimator's R·f_b + g − b̂ on the realistic one). acceleration_filter_s applies to either.
+ACCELERATION_SOURCES = ('differenced', 'measured')
 VELOCITY_OUTPUTS = ('tilt', 'tilt_rate')
 INF = float('inf')
 
@@ -397,7 +404,13 @@ class PositionConfig:
         Key ``velocity.acceleration_filter_s``: time constant τ (s, >= 0) of a first-order
         low-pass on the velocity loop's measured acceleration (the backward difference of the
         measured velocity, its channels' ẏ). 0 (default) = the raw difference, as before
-        (docs/control.md, "Observer order").
+        (docs/control.md, "Observer order"). It filters either acceleration source.
+    acceleration_source : {'differenced', 'measured'}
+        Key ``velocity.acceleration_source``: the velocity loop's measured acceleration (its
+        channels' ẏ). ``differenced`` (default, the paper's ẏ): the backward difference of the
+        measured velocity over the outer period; ``measured``: the state's ground-frame
+        acceleration (``accel_ned_m_s2``, HeliState ``acceleration_ground``; docs/control.md,
+        "Acceleration source").
     feed_forward : bool
         Key ``position.feed_forward``: True (default) gives the position channels the
         reference's velocity and acceleration (ẋ_g, ẍ_g); False gives them 0 (an ablation).
@@ -426,8 +439,12 @@ class PositionConfig:
     feed_forward: bool = True
     input_lag_s: tuple = (0.0, 0.0, 0.0)
     jerk_feed_forward: bool = False
+    acceleration_source: str = 'differenced'
 
     def __post_init__(self):
+        if self.acceleration_source not in ACCELERATION_SOURCES:
+            raise ValueError(f'velocity.acceleration_source: must be one of {ACCELERATION_SOURCES}, '
+                             f'got {self.acceleration_source!r}')
         if not isinstance(self.jerk_feed_forward, bool):
             raise ValueError(f'velocity.jerk_feed_forward: must be true or false, got '
                              f'{self.jerk_feed_forward!r}')
@@ -636,6 +653,8 @@ def config_from_params(params, node_name, controller_type=None, where='params'):
             opts['input_lag_s'] = params['velocity.input_lag_s']
         if 'velocity.jerk_feed_forward' in params:
             opts['jerk_feed_forward'] = params['velocity.jerk_feed_forward']
+        if 'velocity.acceleration_source' in params:
+            opts['acceleration_source'] = params['velocity.acceleration_source']
         try:
             return PositionConfig(
                 loop_from_params(params, 'position', ctype, where),

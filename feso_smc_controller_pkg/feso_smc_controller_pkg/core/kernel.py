@@ -80,12 +80,16 @@ N_ATT_STATE = 6
 
 # Position/velocity loops: parameters Q and state QS -------------------------------------------
 (Q_POS_RATE_MODE, Q_VEL_RATE_MODE, Q_PLIM0, Q_PLIM1, Q_PLIM2, Q_VLIM0, Q_VLIM1, Q_VLIM2,
- Q_KK0, Q_KK1, Q_COL_PER_U, Q_COL_TRIM, Q_ACC_TAU, Q_NO_FF, Q_JERK_FF) = range(15)
-N_POS_PARAMS = 15
+ Q_KK0, Q_KK1, Q_COL_PER_U, Q_COL_TRIM, Q_ACC_TAU, Q_NO_FF, Q_JERK_FF, Q_ACC_MEASURED) = range(16)
+N_POS_PARAMS = 16
+# Q_ACC_MEASURED: 1 = the velocity channels' ẏ is the measured ground acceleration handed to
+# position_step (an, ae, ad: HeliState.acceleration_ground; velocity.acceleration_source:
+# measured); 0 (default) = the backward difference of the velocity (the paper's ẏ)
 # Q_JERK_FF: 1 = the velocity channels get the reference's jerk as ẍ_g (the backward difference of
 # the reference acceleration over the outer period; velocity.jerk_feed_forward); 0 (default) = 0
 # Q_ACC_TAU: time constant (s) of the first-order filter on the velocity loop's measured
-# acceleration (the backward difference of the velocity); 0 = the raw difference (the paper's ẏ).
+# acceleration (the backward difference of the velocity, or the measured acceleration with
+# Q_ACC_MEASURED); 0 = unfiltered (the raw difference: the paper's ẏ).
 # Q_NO_FF: 1 = the position channels get no feed-forward (ẋ_g = ẍ_g = 0: the ablation's
 # "feed-forward off"); 0 (default) = the reference's velocity and acceleration
 (QS_VPREV0, QS_VPREV1, QS_VPREV2, QS_HAS_VPREV, QS_VCMD0, QS_VCMD1, QS_VCMD2, QS_TILT0, QS_TILT1,
@@ -522,12 +526,18 @@ def __set_applied(S, u):
     S[S_HAS_LAST] = 1.0
 
 
-def _position_step(P, S, C, Q, QS, pn, pe, pd, vn, ve, vd, phi, theta, psi, rpn, rpe, rpd, rvn,
-                  rve, rvd, ran, rae, rad, ryaw, ryaw_rate, dt):
+def _position_step(P, S, C, Q, QS, pn, pe, pd, vn, ve, vd, an, ae, ad, phi, theta, psi, rpn,
+                  rpe, rpd, rvn, rve, rvd, ran, rae, rad, ryaw, ryaw_rate, dt):
     """One position + velocity step (PositionVelocityController.step): False (nothing done) on
-    a non-finite input or dt <= 0; else the six channels stepped and the setpoint in QS."""
+    a non-finite input or dt <= 0; else the six channels stepped and the setpoint in QS.
+
+    (an, ae, ad): the measured ground acceleration (NED, m/s²), read only with Q_ACC_MEASURED
+    (then it must be finite; otherwise it is not looked at: NaN is fine)."""
+    measured = Q[Q_ACC_MEASURED] != 0.0
     if not (all_finite((pn, pe, pd, vn, ve, vd, phi, theta, psi, rpn, rpe, rpd, rvn, rve, rvd,
                         ran, rae, rad, ryaw, ryaw_rate, dt)) and dt > 0.0):
+        return False
+    if measured and not all_finite((an, ae, ad)):
         return False
     # NED -> (north, east, up)
     p = (1.0 * pn, 1.0 * pe, -1.0 * pd)
@@ -538,7 +548,16 @@ def _position_step(P, S, C, Q, QS, pn, pe, pd, vn, ve, vd, phi, theta, psi, rpn,
     if Q[Q_NO_FF] != 0.0:
         vr = (0.0, 0.0, 0.0)
         ar = (0.0, 0.0, 0.0)
-    if QS[QS_HAS_VPREV] == 0.0:
+    if measured:
+        # the measured acceleration (NED -> north, east, up), filtered as the difference is
+        acc = (1.0 * an, 1.0 * ae, -1.0 * ad)
+        tau = Q[Q_ACC_TAU]
+        if tau > 0.0:
+            g = 1.0 - math.exp(-dt / tau)
+            for i in range(3):
+                QS[QS_ACC0 + i] += g * (acc[i] - QS[QS_ACC0 + i])
+            acc = (QS[QS_ACC0], QS[QS_ACC1], QS[QS_ACC2])
+    elif QS[QS_HAS_VPREV] == 0.0:
         acc = (0.0, 0.0, 0.0)
     else:
         acc = ((v[0] - QS[QS_VPREV0]) / dt, (v[1] - QS[QS_VPREV1]) / dt,

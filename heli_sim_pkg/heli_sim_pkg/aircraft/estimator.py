@@ -358,7 +358,10 @@ class FlightEstimator:
         -------
         dict
             ``position_ned_m``, ``velocity_ned_m_s``, ``velocity_body_m_s``, ``euler_rad``
-            (Z-Y-X, yaw in (-pi, pi]), ``body_rates_rad_s``: tuples of 3 floats.
+            (Z-Y-X, yaw in (-pi, pi]), ``body_rates_rad_s``, ``accel_ned_m_s2`` (the ground
+            acceleration R(q)·f + (0, 0, g) − b̂, q the published attitude, f this step's
+            accelerometer sample, b̂ the acceleration-bias states after this step's fusion):
+            tuples of 3 floats.
         """
         dt = self.dt_s
         gx, gy, gz = float(gyro[0]), float(gyro[1]), float(gyro[2])
@@ -428,12 +431,17 @@ class FlightEstimator:
         xc = self._xc
         vn, ve, vd = xc[0][1], xc[1][1], xc[2][1]
         vb = self._rotate(q0, -q1, -q2, -q3, vn, ve, vd)   # R^T v
+        # the ground acceleration: this step's accelerometer sample rotated to NED by the
+        # published attitude (after this step's correction), plus gravity, minus the KF's
+        # acceleration-bias estimate (docs/sensors.md, "The estimate's acceleration")
+        cn, ce, cd = self._rotate(q0, q1, q2, q3, fx, fy, fz)
         return {
             'position_ned_m': (xc[0][0], xc[1][0], xc[2][0]),
             'velocity_ned_m_s': (vn, ve, vd),
             'velocity_body_m_s': vb,
             'euler_rad': (phi, theta, psi),
             'body_rates_rad_s': self._filter_rates(gx, gy, gz),
+            'accel_ned_m_s2': (cn - xc[0][2], ce - xc[1][2], cd + self.g - xc[2][2]),
         }
 
     def repropagated_current(self):

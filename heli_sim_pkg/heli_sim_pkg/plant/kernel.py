@@ -453,6 +453,31 @@ def _advance(s, u, k, dt, n, work):
     return True
 
 
+def _ground_acceleration(s, ds, out):
+    """The ground-frame (NED) acceleration at state ``s`` from its derivative ``ds`` into
+    ``out[0:3]``, m/s^2: d/dt (R v_b) = R (v_b' + omega x v_b) (R = rotation_body_to_ned of the
+    state's Euler angles; the same as R f_b + (0, 0, g) with f_b the specific force,
+    aircraft.sensors.specific_force_body). HeliState.acceleration_ground of the truth."""
+    u_ = s[3]
+    v = s[4]
+    w = s[5]
+    p = s[9]
+    q = s[10]
+    r = s[11]
+    ax = ds[3] + q * w - r * v
+    ay = ds[4] + r * u_ - p * w
+    az = ds[5] + p * v - q * u_
+    cf = math.cos(s[6])
+    sf = math.sin(s[6])
+    ct = math.cos(s[7])
+    st = math.sin(s[7])
+    cp = math.cos(s[8])
+    sp = math.sin(s[8])
+    out[0] = ct * cp * ax + (st * sf * cp - cf * sp) * ay + (st * cf * cp + sf * sp) * az
+    out[1] = ct * sp * ax + (st * sf * sp + cf * cp) * ay + (st * cf * sp - sf * cp) * az
+    out[2] = -st * ax + sf * ct * ay + cf * ct * az
+
+
 def _compile(py_func):
     """njit(cache=True), or njit without a cache when no cache directory is writable.
 
@@ -475,6 +500,7 @@ def _compile(py_func):
 # functions, and with NUMBA_DISABLE_JIT=1 (set there) njit returns the Python function itself.
 derivative_kernel = _compile(_derivative)
 advance_kernel = _compile(_advance)
+ground_acceleration_kernel = _compile(_ground_acceleration)
 
 
 def new_work():

@@ -124,7 +124,11 @@ class LayerIn(NamedTuple):
     :func:`_servo_update`, one row per sub-step); DB (d x 4) and dstate (d, index): the command
     delay line (d = 0: none); sensing: the controllers read E (n x 12, a state row per step,
     filled by the caller between steps) instead of the truth, and then ``ds`` (14) holds the
-    plant derivative at the new state after each advance."""
+    plant derivative at the new state after each advance. A (n x 3): the ground acceleration
+    (NED, m/s^2, HeliState.acceleration_ground) the controllers read at step k: with sensing
+    the estimate's (filled by the caller), else the truth's (row 0 by the caller, the others
+    computed here after each advance, only for a velocity loop with ``acceleration_source:
+    measured``; unread otherwise)."""
     mode: int
     DB: np.ndarray
     dstate: np.ndarray
@@ -133,6 +137,7 @@ class LayerIn(NamedTuple):
     sensing: bool
     E: np.ndarray
     ds: np.ndarray
+    A: np.ndarray
 
 
 class PositionIn(NamedTuple):
@@ -206,7 +211,7 @@ def plant_alone(n_steps):
     delay line, no servos, no sensing (E unused)."""
     return LayerIn(0, np.zeros((1, 4)), np.zeros(2, dtype=np.int64), np.zeros((4, 7)),
                    np.zeros((3, 4)), False, np.zeros((n_steps, LY.N_STATE)),
-                   np.zeros(STATE_SIZE))
+                   np.zeros(STATE_SIZE), np.full((n_steps, 3), np.nan))
 
 
 def unused_position(decimation, dt_s, collective_trim_rad):
@@ -218,6 +223,7 @@ def unused_position(decimation, dt_s, collective_trim_rad):
 
 advance_kernel = PK.advance_kernel
 derivative_kernel = PK.derivative_kernel
+ground_acceleration_kernel = PK.ground_acceleration_kernel
 position_step = CK.position_step
 attitude_step = CK.attitude_step
 pmin = CK.pmin
@@ -306,8 +312,10 @@ def _closed_loop(k0, k_end, X):
     s, U, kt, kidx, D, L = pl.s, pl.U, pl.kt, pl.kidx, pl.D, pl.limits
     dt_sub, nsub, vel0 = pl.dt_sub, pl.nsub, pl.vel0
     layer_mode, DB, dstate, SV, SS = ly.mode, ly.DB, ly.dstate, ly.SV, ly.SS
-    sensing, E, ds = ly.sensing, ly.E, ly.ds
+    sensing, E, ds, A = ly.sensing, ly.E, ly.ds, ly.A
     pP, pS, pC, pQ, pQS = po.P, po.S, po.C, po.Q, po.QS
+    # the truth's acceleration is computed only for a loop that reads it
+    truth_accel = (not sensing) and (not attitude_mode) and pQ[CK.Q_ACC_MEASURED] != 0.0
     pos_dec, pos_dt, pos_observer, collective_trim = (po.decimation, po.dt_s, po.observer,
                                                       po.collective_trim_rad)
     aP, aS, aC, aA, aAS = at.P, at.S, at.C, at.A, at.AS
@@ -353,9 +361,9 @@ def _closed_loop(k0, k_end, X):
                 if not all_finite((pn, pe, pd, vn, ve, vd, phi, theta, psi, p, q, r, rpn, rpe,
                                    rpd, rvn, rve, rvd, ran, rae, rad, yaw, yr, yacc)):
                     return k, FALLBACK
-                if not position_step(pP, pS, pC, pQ, pQS, pn, pe, pd, vn, ve, vd, phi, theta,
-                                     psi, rpn, rpe, rpd, rvn, rve, rvd, ran, rae, rad, yaw, yr,
-                                     pos_dt):
+                if not position_step(pP, pS, pC, pQ, pQS, pn, pe, pd, vn, ve, vd, A[k, 0],
+                                     A[k, 1], A[k, 2], phi, theta, psi, rpn, rpe, rpd, rvn, rve,
+                                     rvd, ran, rae, rad, yaw, yr, pos_dt):
                     return k, FALLBACK
                 # the setpoint: roll, pitch, yaw, their rates, their accelerations, collective
                 hold[HOLD_SP] = pQS[QS_ROLL]
@@ -455,6 +463,10 @@ def _closed_loop(k0, k_end, X):
             # the accelerometer's derivative at the new state (Simulator._sense): the inputs of
             # the last sub-step, the disturbance of this step
             derivative_kernel(s, U[rows - 1], kt[kidx[k]], ds, work[1, STATE_SIZE:])
+        elif truth_accel:
+            # Simulator._truth_acceleration: the same derivative, rotated to the ground frame
+            derivative_kernel(s, U[rows - 1], kt[kidx[k]], ds, work[1, STATE_SIZE:])
+            ground_acceleration_kernel(s, ds, A[k + 1])
         if not inside:
             vel0[:] = work[4, WORK_VEL:WORK_VEL + 3]
             return k + 1, ENVELOPE

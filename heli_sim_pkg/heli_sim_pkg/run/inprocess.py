@@ -53,7 +53,7 @@ LOOPS = ('auto', 'compiled', 'python')
 DEFAULT_RATES = {'state_rate_hz': 200.0, 'physics_rate_hz': 1000.0, 'attitude_rate_hz': 200.0,
                  'position_rate_hz': 100.0}
 _STATE_KEYS = ('position_ned_m', 'velocity_ned_m_s', 'velocity_body_m_s', 'euler_rad',
-               'body_rates_rad_s')
+               'body_rates_rad_s', 'accel_ned_m_s2')
 
 
 @dataclass
@@ -137,13 +137,14 @@ class RunResult:
 
 def _message_floats(out):
     """The _STATE_KEYS vectors of ``out`` as tuples of Python floats (in that key order)."""
-    p, vn, vb, e, w = (out['position_ned_m'], out['velocity_ned_m_s'], out['velocity_body_m_s'],
-                       out['euler_rad'], out['body_rates_rad_s'])
+    p, vn, vb, e, w, a = (out['position_ned_m'], out['velocity_ned_m_s'], out['velocity_body_m_s'],
+                          out['euler_rad'], out['body_rates_rad_s'], out['accel_ned_m_s2'])
     return {'position_ned_m': (float(p[0]), float(p[1]), float(p[2])),
             'velocity_ned_m_s': (float(vn[0]), float(vn[1]), float(vn[2])),
             'velocity_body_m_s': (float(vb[0]), float(vb[1]), float(vb[2])),
             'euler_rad': (float(e[0]), float(e[1]), float(e[2])),
-            'body_rates_rad_s': (float(w[0]), float(w[1]), float(w[2]))}
+            'body_rates_rad_s': (float(w[0]), float(w[1]), float(w[2])),
+            'accel_ned_m_s2': (float(a[0]), float(a[1]), float(a[2]))}
 
 
 def _rows_array(rows, width):
@@ -548,10 +549,14 @@ def _compiled_loop(run):
             SS[0], SS[1], SS[2] = bank._pos, bank._target, [float(x) for x in bank._limited]
         ly = ly._replace(mode=1 if layer.servos is None else 2, DB=DB,
                          sensing=layer.imu is not None)
-    sensing, E = ly.sensing, ly.E
+    sensing, E, A = ly.sensing, ly.E, ly.A
     X = CL.LoopInputs(N, attitude_mode, Rt, plant_in, ly, position, attitude, records)
     if sensing:
-        _state_row(E[0], sim.estimate())
+        est0 = sim.estimate()
+        _state_row(E[0], est0)
+        A[0] = est0['accel_ned_m_s2']
+    else:
+        A[0] = sim.accel_ned_m_s2
     k_end = 1 if sensing else N
     k, diverged = 0, None
     loop = CL.specialised(X)
@@ -575,7 +580,9 @@ def _compiled_loop(run):
                    'velocity_ned_m_s': tuple(vel0.tolist()),
                    'euler_rad': (state[6], state[7], state[8]),
                    'body_rates_rad_s': (state[9], state[10], state[11])}
-            _state_row(E[k], layer.sense(k, state, tuple(ly.ds.tolist()), out))
+            est = layer.sense(k, state, tuple(ly.ds.tolist()), out)
+            _state_row(E[k], est)
+            A[k] = est['accel_ned_m_s2']
             k_end = k + 1
         elif status == CL.ENVELOPE:
             k_end = N

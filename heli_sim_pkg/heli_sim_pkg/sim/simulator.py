@@ -28,8 +28,11 @@ Rules (docs/graph.md, docs/plant.md):
 """
 import math
 
+import numpy as np
+
 from ..aircraft.layer import NAN3, AircraftLayer, is_ideal
 from ..plant import HeliPlant, check_envelope, clip_inputs, plant_outputs, trim_hover
+from ..plant.kernel import ground_acceleration_kernel
 from ..plant.ground import crash_reason, ground_contact, skid_clearance_m
 
 ZERO3 = (0.0, 0.0, 0.0)
@@ -161,10 +164,13 @@ class Simulator:
         self.last_reject_reason = None
         self.profile = profile
         self.layer = None
+        self.accel_ned_m_s2 = ZERO3             # the truth's ground acceleration (outputs())
         if not is_ideal(profile):
             self.layer = AircraftLayer(profile, params, state_rate_hz, physics_rate_hz,
                                        self.trim_inputs, seed)
             self._sense()
+        else:
+            self._truth_acceleration()
 
     # ------------------------------------------------------------------ time
     @property
@@ -356,6 +362,8 @@ class Simulator:
         self.step += 1
         if layer is not None:
             self._sense()
+        else:
+            self._truth_acceleration()
         return new
 
     def _advance_layer(self, layer, h, before_substep):
@@ -380,10 +388,27 @@ class Simulator:
             new = self.plant.advance(hs, applied, *args, n_substeps=1)
         return new, applied
 
-    def _sense(self):
+    def _derivative_now(self):
+        """The plant's state and its derivative with the inputs and disturbance in force over
+        the step that produced it (what the accelerometer sees, Simulator._sense)."""
         state = self.plant.state
-        deriv = self.plant.derivative(state, self.applied_inputs, self.wind_ned_m_s,
-                                      self.force_body_n, self.moment_body_nm)
+        return state, self.plant.derivative(state, self.applied_inputs, self.wind_ned_m_s,
+                                            self.force_body_n, self.moment_body_nm)
+
+    def _set_acceleration(self, state, deriv):
+        """HeliState.acceleration_ground of the truth: the derivative of the ground velocity at
+        the published state (plant.kernel.ground_acceleration_kernel), m/s^2."""
+        a = np.empty(3)
+        ground_acceleration_kernel(np.array(state, dtype=np.float64),
+                                   np.array(deriv, dtype=np.float64), a)
+        self.accel_ned_m_s2 = tuple(a.tolist())
+
+    def _truth_acceleration(self):
+        self._set_acceleration(*self._derivative_now())
+
+    def _sense(self):
+        state, deriv = self._derivative_now()
+        self._set_acceleration(state, deriv)
         out = self.plant.outputs()
         self.layer.sense(self.step, state, deriv, out)
 
@@ -391,7 +416,8 @@ class Simulator:
         """What the flight computer knows at the current step (what the controllers read).
 
         The same keys as :meth:`outputs`. Ideal profile: :meth:`outputs` itself (the truth).
-        Otherwise the estimator's position, velocities, attitude and rates; the quantities a
+        Otherwise the estimator's position, velocities, attitude, rates and ground acceleration
+        (``accel_ned_m_s2``: R·f_b + g − b̂, FlightEstimator.update); the quantities a
         flight computer does not estimate (flapping, mass, inertia, the servos' positions) are
         NaN.
         """
@@ -400,14 +426,18 @@ class Simulator:
         e = self.layer.estimate
         return {'position_ned_m': e['position_ned_m'], 'velocity_body_m_s': e['velocity_body_m_s'],
                 'velocity_ned_m_s': e['velocity_ned_m_s'], 'euler_rad': e['euler_rad'],
+                'accel_ned_m_s2': e['accel_ned_m_s2'],
                 'body_rates_rad_s': e['body_rates_rad_s'], 'flapping_rad': (math.nan, math.nan),
                 'mass_kg': math.nan, 'inertia_diag_kg_m2': NAN3, 'step': self.step,
                 'stamp_ns': self.time_ns, 'applied_inputs': (math.nan,) * 4}
 
     def outputs(self):
-        """Message quantities of the current state (``plant_outputs`` + step, stamp, applied inputs)."""
+        """Message quantities of the current state (``plant_outputs`` + step, stamp, applied inputs
+        and ``accel_ned_m_s2``, the ground acceleration: the derivative of the ground velocity at
+        this state with the inputs and disturbance of the step that produced it, m/s^2)."""
         out = self.plant.outputs()
         out['step'] = self.step
         out['stamp_ns'] = self.time_ns
         out['applied_inputs'] = self.applied_inputs
+        out['accel_ned_m_s2'] = self.accel_ned_m_s2
         return out
