@@ -73,6 +73,7 @@ class Variant:
     flapping_lag_s: float = None  # the scenario's rotor lag overridden (None: the case's own)
     input_lag_s: tuple = None     # velocity.input_lag_s (x, y, z), the reduced ESO's input-lag model
     jerk_ff: bool = False         # velocity.jerk_feed_forward: the reference's jerk as ẍ_g
+    acceleration_source: str = None   # velocity.acceleration_source; None: the file's
 
 
 def _v(name, ctype, **kw):
@@ -198,6 +199,22 @@ SENSOR_VARIANTS = [
     _v('feso_smc_ro/vel-h-ck-x2/truth', 'feso_smc_ro', truth=True,
        axis_gains=(('velocity', ('c', 'k'), _H, 2.0),),
        note='horizontal velocity c, k x2, on the truth'),
+    # issue 22 F: the velocity loop's acceleration measured (HeliState.acceleration_ground: the
+    # estimator's R·f_b + g − b̂; on the truth rows the plant's), the same gains
+    _v('smc/acc-measured', 'smc', acceleration_source='measured',
+       note='velocity loop: the measured acceleration'),
+    _v('smc/acc-measured/truth', 'smc', acceleration_source='measured', truth=True,
+       note='the measured acceleration, on the truth'),
+    _v('smc/acc-measured/acc-0.02', 'smc', acceleration_source='measured',
+       acceleration_filter_s=0.02, note='the measured acceleration, filter 0.02 s'),
+    _v('feso_smc_ro/acc-measured', 'feso_smc_ro', acceleration_source='measured',
+       note='velocity loop: the measured acceleration'),
+    _v('feso_smc_ro/acc-measured/truth', 'feso_smc_ro', acceleration_source='measured',
+       truth=True, note='the measured acceleration, on the truth'),
+    _v('feso_smc_ro/acc-measured/acc-0.01', 'feso_smc_ro', acceleration_source='measured',
+       acceleration_filter_s=0.01, note='the measured acceleration, filter 0.01 s'),
+    _v('feso_smc_ro/acc-measured/acc-0.05', 'feso_smc_ro', acceleration_source='measured',
+       acceleration_filter_s=0.05, note='the measured acceleration, filter 0.05 s'),
 ]
 QUICK = ('smc', 'feso_smc/full', 'feso_smc/reduced', 'feso_smc_gyro/full', 'feso_smc_ro',
          'feso_smc_ro/truth', 'feso_smc_ro/no-ff', 'feso_smc/full/fal-linear')
@@ -240,6 +257,8 @@ def edited_gains(variant, gains, out_dir, innovations=None):
         loops['velocity']['input_lag_s'] = [float(x) for x in variant.input_lag_s]
     if variant.jerk_ff:
         loops['velocity']['jerk_feed_forward'] = True
+    if variant.acceleration_source is not None:
+        loops['velocity']['acceleration_source'] = variant.acceleration_source
     for loop, keys, axes, factor in variant.axis_gains:
         for key in keys:
             loops[loop][key] = [v * factor if i in axes else v for i, v in enumerate(loops[loop][key])]
