@@ -169,6 +169,10 @@ def _orders(att, pos, vel, **vel_extra):
         d['position_controller']['ros__parameters']['velocity'].update(acceleration_filter_s=0.05),
         d['position_controller']['ros__parameters']['position'].update(feed_forward=False)),
         'feso_smc_ro', True, id='ro-filtered-no-ff'),
+    # issue 22 F: the velocity loop on the estimate's measured acceleration, filtered
+    pytest.param('feso_smc_ro', lambda d: d['position_controller']['ros__parameters']['velocity']
+                 .update(acceleration_filter_s=0.01, acceleration_source='measured'),
+                 'feso_smc_ro', True, id='ro-measured'),
 ])
 def test_compiled_loop_matches_on_the_outer_loop_structures(tmp_path, base, edit, controller,
                                                             vel_reduced):
@@ -181,6 +185,50 @@ def test_compiled_loop_matches_on_the_outer_loop_structures(tmp_path, base, edit
     # the structure reached the loops: reduced channels report x̂2 = the measured rate and β1 = 0
     z = py.telemetry['vz']
     assert np.all(z[:, TEL_BETA1] == 0.0) == vel_reduced
+
+
+@pytest.mark.parametrize('controller', ['smc', 'feso_smc_ro'])
+def test_the_truths_measured_acceleration_compiled_equals_python(tmp_path, controller):
+    """Ideal profile, acceleration_source: measured (issue 22 F): the compiled loop computes the
+    plant's ground acceleration after each step itself (the Simulator's rule) and flies the
+    Python loop's run bit for bit; the measured source did act (another run than differenced)."""
+    def edit(d):
+        d['position_controller']['ros__parameters']['velocity']['acceleration_source'] = 'measured'
+    gains = _structure_file(tmp_path, controller, edit)
+    kw = dict(duration_s=4.0, gains=gains)
+    py = run_scenario('tuned_figure8', controller, loop='python', **kw)
+    co = run_scenario('tuned_figure8', controller, loop='compiled', **kw)
+    _assert_same_run(py, co)
+    assert py.diverged is None and py.fault_counts == {'position': 0, 'attitude': 0}
+    (tmp_path / 'plain').mkdir()
+    plain = run_scenario('tuned_figure8', controller, loop='compiled', duration_s=4.0,
+                         gains=_structure_file(tmp_path / 'plain', controller, lambda d: None))
+    assert not np.array_equal(plain.command, co.command)
+
+
+# The last command and the sum of |command| of 1-s runs, from commit 4435e36 (before issue 22 F
+# added the acceleration source and the state's acceleration): files without the field fly as
+# before (on this machine bit for bit; the tolerance is for another CPU's last ulp).
+BEFORE_22F = [
+    ('realistic_figure8', 'feso_smc_ro', 'tracklag8r',
+     (0.12122782538129798, -0.014968868864266946, 0.025445574926412064, 0.1622821647118243),
+     69.77545819069277),
+    ('realistic_figure8', 'smc', 'tracklag8r',
+     (0.12229848242187495, -0.02561309193559742, 0.020999597884734475, 0.17302505182070932),
+     67.88207211083565),
+    ('tuned_figure8', 'smc', 'tuned6',
+     (0.11818954242222147, -0.15000247290000002, -0.150000916944, -0.017098950114903783),
+     126.63581701778321),
+]
+
+
+@pytest.mark.parametrize('scenario, controller, gains, last, total', BEFORE_22F)
+def test_old_gain_files_fly_as_before_the_acceleration_source(scenario, controller, gains, last,
+                                                               total):
+    for loop in ('compiled', 'python'):
+        r = run_scenario(scenario, controller, gains=gains, duration_s=1.0, loop=loop)
+        assert tuple(r.command[-1]) == pytest.approx(last, rel=1e-9, abs=1e-12), loop
+        assert float(np.abs(r.command).sum()) == pytest.approx(total, rel=1e-9), loop
 
 
 @pytest.mark.parametrize('scenario, controller, kw', CASES)

@@ -289,7 +289,8 @@ def _random_state_msg(r):
     m.header.frame_id = r.choice(['', 'ned', 'ned;run=' + 'x' * r.randrange(0, 64), 'né'])
     m.header.stamp.sec, m.header.stamp.nanosec = r.randrange(0, 2**31), r.randrange(0, 10**9)
     m.step = r.randrange(0, 2**64)
-    for f in ('position', 'velocity_body', 'velocity_ground', 'angular_velocity', 'inertia'):
+    for f in ('position', 'velocity_body', 'velocity_ground', 'angular_velocity', 'inertia',
+              'acceleration_ground'):
         v = getattr(m, f)
         v.x, v.y, v.z = (r.uniform(-1e6, 1e6) for _ in range(3))
     m.roll, m.pitch, m.yaw, m.flap_lon, m.flap_lat, m.mass = (r.uniform(-4, 4) for _ in range(6))
@@ -404,7 +405,9 @@ def test_state_bytes_are_the_serialized_state_message():
                                     m.angular_velocity.z),
                'flapping_rad': (m.flap_lon, m.flap_lat), 'mass_kg': m.mass,
                'inertia_diag_kg_m2': (m.inertia.x, m.inertia.y, m.inertia.z),
-               'applied_inputs': convert.rotor_inputs_tuple(m.applied_inputs)}
+               'applied_inputs': convert.rotor_inputs_tuple(m.applied_inputs),
+               'accel_ned_m_s2': (m.acceleration_ground.x, m.acceleration_ground.y,
+                                  m.acceleration_ground.z)}
         msg = convert.state_msg(out)
         msg.header.frame_id = m.header.frame_id
         ours, theirs = graph.state_bytes(out, m.header.frame_id), bytearray(serialize_message(msg))

@@ -151,10 +151,12 @@ def test_new_controller_types_fly_in_a_real_graph_as_in_process(ros_env, tmp_pat
 
 def test_the_engineered_outer_loops_fly_the_realistic_figure8_over_dds_as_in_process(ros_env,
                                                                                     tmp_path):
-    """feso_smc_ro (reduced-order observers in every loop, issue 22) with its shipped optuna6r
-    file: the graph (every node its own process, the controllers on /heli/state_estimate)
-    equals the in-process run on every topic the simulator publishes and on the position loop's
-    observer telemetry, whose channels say reduced order (x̂2 = the measured velocity)."""
+    """feso_smc_ro (reduced-order observers in every loop, issue 22) with its shipped tracklag8rm
+    file (the velocity loop on the measured acceleration, issue 22 F): the graph (every node its
+    own process, the controllers on /heli/state_estimate) equals the in-process run on every
+    topic the simulator publishes (acceleration_ground included) and on the position loop's
+    observer telemetry, whose channels say reduced order (x̂2 = the measured velocity; in the
+    velocity loop the estimate's acceleration_ground through the acceleration filter)."""
     from interfaces_pkg.msg import ObserverState
     from rosbags.highlevel import AnyReader
 
@@ -162,14 +164,14 @@ def test_the_engineered_outer_loops_fly_the_realistic_figure8_over_dds_as_in_pro
     from heli_sim_pkg.run.inprocess_bag import run_to_bag
     scenario = realistic_scenario(tmp_path, 'realistic_ro')
     doc = yaml.safe_load(scenario.read_text())
-    doc['gains'] = 'optuna6r'
+    doc['gains'] = 'tracklag8rm'
     scenario.write_text(yaml.safe_dump(doc))
     code, out = finish(start_run(ros_env, scenario, tmp_path / 'g', controller='feso_smc_ro',
                                  extra=('--separate',)))
     assert code == 0, out
     graph = read_messages(tmp_path / 'g' / 'bag')
     result = run_to_bag(str(scenario), 'feso_smc_ro', tmp_path / 'ip', run_id=RUN_ID)
-    assert result.diverged is None and result.gains == 'optuna6r'
+    assert result.diverged is None and result.gains == 'tracklag8rm'
     local = read_messages(tmp_path / 'ip')
     n = len(result.t_s)
     for topic in ('/heli/state', '/heli/state_estimate', '/heli/rotor_cmd',
@@ -194,8 +196,21 @@ def test_the_engineered_outer_loops_fly_the_realistic_figure8_over_dds_as_in_pro
     assert vx.beta1 == 0.0 and vx.beta3 > 0.0
     # reduced order: x̂2 of the position channel IS the estimate's velocity (last state, a loop step)
     assert x.x2_hat == graph['/heli/state_estimate'][-1].velocity_ground.x
+    # measured: x̂2 of vx is the estimate's acceleration_ground.x through the first-order filter
+    # of acceleration_filter_s (x̂2_k = x̂2_j + (1 − e^(−T/τ))·(a_k − x̂2_j), T = 0.01 s between
+    # the last two loop steps j, k)
+    import math
+
+    from feso_smc_controller_pkg.loops import loop_configs
+    tau = loop_configs('tracklag8rm', 'feso_smc_ro')[1].acceleration_filter_s
+    vxs = [(m.state_step, c.x2_hat) for m in og for c in m.channels if c.name == 'vx']
+    (j, xj), (k, xk) = vxs[-3], vxs[-1]
+    assert (j, k) == (n - 3, n - 1)
+    a_k = graph['/heli/state_estimate'][k].acceleration_ground.x
+    assert a_k != 0.0 and math.isclose(xk, xj + (1.0 - math.exp(-0.01 / tau)) * (a_k - xj),
+                                       rel_tol=1e-12, abs_tol=1e-12)
     logs = ''.join(p.read_text(errors='replace') for p in (tmp_path / 'g' / 'logs').glob('*.log'))
-    assert 'gains_optuna6r_feso_smc_ro.yaml' in logs
+    assert 'gains_tracklag8rm_feso_smc_ro.yaml' in logs
 
 
 def test_the_structure_fields_reach_the_controller_nodes(ros_env, tmp_path):

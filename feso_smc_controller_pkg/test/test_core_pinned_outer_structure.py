@@ -426,3 +426,144 @@ def test_a_bad_jerk_feed_forward_names_the_file_and_the_field(tmp_path):
     with pytest.raises(ValueError, match=rf'^{path} \(position_controller\): velocity\.'
                                          r"jerk_feed_forward: must be true or false, got 'yes'$"):
         load_loops(path, 'feso_smc_ro')
+
+
+# --- issue 22 F: the velocity loop's acceleration source ---------------------------------------
+def _accel(j):
+    """A measured NED acceleration for state j of _states (not the velocity's difference)."""
+    t = j * DT
+    return (0.4 * math.sin(3.0 * t) + 0.05, -0.2 * math.cos(2.0 * t), 0.3 * math.sin(5.0 * t))
+
+
+def _states_with_accel(n):
+    return [(VehicleState(st.position_ned, st.velocity_ned, st.euler_rad, st.body_rates, _accel(j)),
+             r) for j, (st, r) in enumerate(_states(n))]
+
+
+def _reference_run_measured(cfg, seq, tau):
+    """_reference_run with the velocity channels' ẏ = the state's acceleration (z up), filtered
+    by the first-order low-pass of τ from 0 (docs/control.md, "Acceleration source")."""
+    up = (1.0, 1.0, -1.0)
+    pos = [_Reduced(g) for g in cfg.position.channels]
+    vel = [_Reduced(g) for g in cfg.velocity.channels]
+    a_f, out = [0.0] * 3, []
+    for st, r in seq:
+        p = [up[i] * st.position_ned[i] for i in range(3)]
+        v = [up[i] * st.velocity_ned[i] for i in range(3)]
+        acc = [up[i] * st.accel_ned[i] for i in range(3)]
+        if tau > 0.0:
+            a_f = [a_f[i] + (1.0 - math.exp(-DT / tau)) * (acc[i] - a_f[i]) for i in range(3)]
+            acc = list(a_f)
+        v_cmd = [pos[i].step(up[i] * r.position_ned[i], up[i] * r.velocity_ned[i],
+                             up[i] * r.accel_ned[i], p[i], v[i], DT) for i in range(3)]
+        u = [vel[i].step(v_cmd[i], up[i] * r.accel_ned[i], 0.0, v[i], acc[i], DT)
+             for i in range(3)]
+        out.append((v_cmd, u[:2], cfg.collective_trim_rad + cfg.collective_per_u * u[2], acc))
+    return out
+
+
+def _measured(cfg, source='measured'):
+    return PositionConfig(cfg.position, cfg.velocity, cfg.collective_trim_rad, cfg.collective_per_u,
+                          acceleration_filter_s=cfg.acceleration_filter_s,
+                          acceleration_source=source)
+
+
+@pytest.mark.parametrize('tau', [0.0, 0.02])
+def test_measured_acceleration_pinned_by_an_independent_computation(tau):
+    """acceleration_source: measured: the velocity channels' x̂2 is the state's acceleration
+    (NED -> up), through the filter of acceleration_filter_s; the law written out above gives
+    the same commands to 1e-12 over 40 steps."""
+    cfg = _measured(_config('feso_smc_ro', tau=tau))
+    ctl = PositionVelocityController(cfg)
+    seq = _states_with_accel(40)
+    for (st, r), (v_cmd, tilt, col, acc) in zip(seq, _reference_run_measured(cfg, seq, tau)):
+        res = ctl.step(st, r, DT)
+        assert res.fault == ''
+        assert list(res.velocity_command) == pytest.approx(v_cmd, rel=1e-12, abs=1e-15)
+        assert list(res.tilt_command_ned) == pytest.approx(tilt, rel=1e-12, abs=1e-15)
+        assert res.setpoint.collective_rad == pytest.approx(col, rel=1e-12)
+        assert [t.x2_hat for t in res.velocity_telemetry] == pytest.approx(acc, rel=1e-12,
+                                                                           abs=1e-15)
+
+
+@pytest.mark.parametrize('ctype', ['smc', 'feso_smc_ro'])
+def test_the_acceleration_source_reaches_the_velocity_loop(ctype):
+    """The same states with an acceleration that is not the velocity's difference: differenced
+    reads the difference (the acceleration is ignored), measured the acceleration; the commands
+    differ, the position loop does not (a kernel that ignored Q_ACC_MEASURED fails here)."""
+    if ctype == 'smc':
+        wide = dict(d_lower=[-0.1, -0.2, -0.3], d_upper=[0.2, 0.3, 0.5])
+        pos, vel = dict(POS, **wide), dict(VEL, **wide)
+        for d in (pos, vel):
+            for k in ('beta1', 'beta2', 'beta3', 'zeta'):
+                d.pop(k)
+        base = _config('smc', pos=pos, vel=vel)
+    else:
+        base = _config('feso_smc_ro')
+    assert base.acceleration_source == 'differenced'
+    d, m = (PositionVelocityController(_measured(base, s)) for s in ('differenced', 'measured'))
+    seq = _states_with_accel(12)
+    differ = 0
+    for k, (st, r) in enumerate(seq):
+        rd, rm = d.step(st, r, DT), m.step(st, r, DT)
+        assert rd.position_telemetry == rm.position_telemetry
+        up = -1.0
+        assert rm.velocity_telemetry[2].x2_hat == up * st.accel_ned[2]
+        if k >= 1:
+            raw = (seq[k][0].velocity_ned[0] - seq[k - 1][0].velocity_ned[0]) / DT
+            assert rd.velocity_telemetry[0].x2_hat == raw
+        differ += rd.tilt_command_ned != rm.tilt_command_ned
+    assert differ >= 10
+
+
+def test_a_measured_acceleration_must_be_finite_a_differenced_one_is_not_read():
+    """measured: a state without an acceleration (NaN, VehicleState's default) or with a
+    non-finite one is refused (fault counted, the last command held); differenced never reads
+    it, so NaN there changes nothing."""
+    seq = _states_with_accel(6)
+    nan = (math.nan,) * 3
+    d1, d2 = (PositionVelocityController(_config('feso_smc_ro')) for _ in range(2))
+    for st, r in seq:
+        a, b = d1.step(st, r, DT), d2.step(st._replace(accel_ned=nan), r, DT)
+        assert a == b and a.fault == ''
+    m = PositionVelocityController(_measured(_config('feso_smc_ro')))
+    good = m.step(seq[0][0], seq[0][1], DT)
+    assert good.fault == ''
+    bad = m.step(seq[1][0]._replace(accel_ned=(0.1, math.inf, 0.0)), seq[1][1], DT)
+    assert bad.fault.startswith('position: non-finite') and bad.fault_count == 1
+    assert bad.tilt_command_ned == good.tilt_command_ned
+    assert m.step(seq[2][0]._replace(accel_ned=nan), seq[2][1], DT).fault_count == 2
+
+
+@pytest.mark.parametrize('value', ['sometimes', 1, True])
+def test_a_bad_acceleration_source_names_the_file_and_the_field(tmp_path, value):
+    path = _edited(tmp_path, 'tracklag8r', 'feso_smc_ro', 'position_controller', 'velocity',
+                   'acceleration_source', value)
+    with pytest.raises(ValueError, match=rf'^{path} \(position_controller\): velocity\.'
+                                         r"acceleration_source: must be one of \('differenced', "
+                                         rf"'measured'\), got {value!r}$"):
+        load_loops(path, 'feso_smc_ro')
+
+
+def test_every_shipped_file_without_the_field_is_differenced_and_tracklag8rm_measured():
+    """Old gain files fly as before: no shipped file but the tracklag8rm/tracklag10r sets names
+    the field, and without it the source is differenced (Q_ACC_MEASURED 0)."""
+    import glob
+    import os
+
+    from feso_smc_controller_pkg.core import kernel as K
+    cfg_dir = os.path.dirname(gain_file('tracklag8r', 'smc'))
+    for path in sorted(glob.glob(os.path.join(cfg_dir, 'gains_*.yaml'))):
+        doc = yaml.safe_load(open(path))
+        vel = ((doc.get('position_controller') or {}).get('ros__parameters') or {}).get('velocity')
+        if not vel:
+            continue
+        name = os.path.basename(path)
+        if name.startswith(('gains_tracklag8rm_', 'gains_tracklag10r_')):
+            assert vel['acceleration_source'] == 'measured', name
+        else:
+            assert 'acceleration_source' not in vel, name
+    for table, ctype, flag in (('tracklag8r', 'feso_smc_ro', 0.0), ('tracklag8rm', 'feso_smc_ro', 1.0),
+                               ('tracklag8r', 'smc', 0.0), ('tracklag8rm', 'smc', 1.0)):
+        pos = load_loops(table, ctype)[0]
+        assert pos.core._Q[K.Q_ACC_MEASURED] == flag

@@ -80,10 +80,12 @@ def fly(duration_s, seed=1, imu=IMU, gnss=GNSS, alt=ALT, spec=None):
             'velocity_body_m_s')
     truth, est = np.empty((n, 15)), np.empty((n, 15))
     bias, bias_hat, f_true = np.empty((n, 6)), np.empty((n, 3)), np.empty((n, 3))
+    acc_meas, acc_bias_hat, acc_true = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
     inputs, estimator, outputs = TRIM.inputs, None, []
     for k in range(n):
         out = plant_outputs(plant.state, plant.mass_kg, plant.inertia_diag_kg_m2)
-        f = specific_force_body(plant.state, plant.derivative(plant.state, inputs), G)
+        deriv = plant.derivative(plant.state, inputs)
+        f = specific_force_body(plant.state, deriv, G)
         gyro, accel = sensors[0].sample(out['body_rates_rad_s'], f)
         fix = sensors[1].step(k, out['position_ned_m'], out['velocity_ned_m_s'], out['euler_rad'][2])
         reading = sensors[2].step(k, out['position_ned_m'][2])
@@ -96,6 +98,12 @@ def fly(duration_s, seed=1, imu=IMU, gnss=GNSS, alt=ALT, spec=None):
         bias[k] = sensors[0].gyro_bias + sensors[0].accel_bias
         bias_hat[k] = estimator.gyro_bias_estimate
         f_true[k] = f
+        acc_meas[k] = accel
+        acc_bias_hat[k] = estimator.accel_bias_estimate_ned
+        # the true ground acceleration: the NED velocity's derivative, R (v_b' + w x v_b)
+        st, w = plant.state, np.array(plant.state[9:12])
+        R = _rotation(*st[6:9])
+        acc_true[k] = R @ (np.array(deriv[3:6]) + np.cross(w, np.array(st[3:6])))
         inputs = _stabiliser(out, k / RATE_HZ, TRIM.state[6])
         plant.advance(1.0 / RATE_HZ, inputs)
     err = est - truth
@@ -105,7 +113,18 @@ def fly(duration_s, seed=1, imu=IMU, gnss=GNSS, alt=ALT, spec=None):
     f_meas = f_true + bias[:, 3:]
     tilt = np.cross(f_meas, f_true) / np.sum(f_true * f_true, axis=1)[:, None]
     return NS(truth=truth, est=est, err=err, bias=bias, bias_hat=bias_hat, tilt=tilt[:, :2],
-              estimator=estimator, outputs=outputs)
+              estimator=estimator, outputs=outputs, acc_meas=acc_meas, acc_bias_hat=acc_bias_hat,
+              acc_true=acc_true)
+
+
+def _rotation(phi, theta, psi):
+    """Body (FRD) -> NED rotation of Z-Y-X Euler angles, Rz(psi) Ry(theta) Rx(phi) (numpy)."""
+    cf, sf, ct, st, cp, sp = (math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta),
+                              math.cos(psi), math.sin(psi))
+    Rz = np.array([[cp, -sp, 0.0], [sp, cp, 0.0], [0.0, 0.0, 1.0]])
+    Ry = np.array([[ct, 0.0, st], [0.0, 1.0, 0.0], [-st, 0.0, ct]])
+    Rx = np.array([[1.0, 0.0, 0.0], [0.0, cf, -sf], [0.0, sf, cf]])
+    return Rz @ Ry @ Rx
 
 
 def rms(x, axis=0):
@@ -167,10 +186,33 @@ def test_gyro_turn_on_bias_is_estimated_out(flight):
 def test_outputs_are_tuples_of_floats_with_wrapped_yaw(flight):
     for e in flight.outputs[::500]:
         assert set(e) == {'position_ned_m', 'velocity_ned_m_s', 'velocity_body_m_s', 'euler_rad',
-                          'body_rates_rad_s'}
+                          'body_rates_rad_s', 'accel_ned_m_s2'}
         for v in e.values():
             assert type(v) is tuple and len(v) == 3 and all(type(x) is float for x in v)
         assert -math.pi < e['euler_rad'][2] <= math.pi
+
+
+def test_acceleration_is_the_accelerometer_rotated_by_the_published_attitude(flight):
+    """accel_ned_m_s2 (HeliState.acceleration_ground of the estimate, issue 22 F) against an
+    independent computation: each step's accelerometer sample rotated to NED with a rotation
+    matrix built from the published Euler angles, plus (0, 0, g), minus the estimator's
+    acceleration-bias states; and against the truth: within the accelerometer's noise and
+    the bias estimate's error."""
+    got = np.array([e['accel_ned_m_s2'] for e in flight.outputs])
+    mine = np.array([_rotation(*e['euler_rad']) @ a for e, a in zip(flight.outputs,
+                                                                       flight.acc_meas)])
+    mine += np.array([0.0, 0.0, G]) - flight.acc_bias_hat
+    np.testing.assert_allclose(got, mine, rtol=0, atol=1e-12)
+    # against the truth (after the bias loop settled): the white noise (4e-3 * sqrt(200) =
+    # 0.057 m/s^2 per sample; measured 0.06) and what the bias states have not yet taken out
+    err = rms(got[SETTLED:] - flight.acc_true[SETTLED:])
+    sigma = IMU.accel.noise_density * math.sqrt(RATE_HZ)
+    assert np.all(err > 0.9 * sigma) and np.all(err < 2.0 * sigma), err
+    # the difference of the estimated velocity over a 100-Hz period is noisier (0.23-0.25)
+    v = flight.est[SETTLED::2, 3:6]
+    dv = np.diff(v, axis=0) / 0.01
+    a2 = flight.acc_true[SETTLED + 2::2][:len(dv)]
+    assert np.all(rms(dv - a2) > err), (rms(dv - a2), err)
 
 
 def test_current_state_equals_the_horizon_state_repropagated(flight):

@@ -290,7 +290,7 @@ def _write_activity_bag(path, with_estimate=True, profile='realistic'):
                       velocity_ground=v3(v['vx'], v['vy'], v['vz']), roll=v['roll'],
                       pitch=v['pitch'], yaw=v['yaw'], angular_velocity=v3(v['p'], v['q'], v['r']),
                       flap_lon=0.0, flap_lat=0.0, mass=30.0, inertia=v3(0.5, 1.2, 1.3),
-                      applied_inputs=rin)
+                      applied_inputs=rin, acceleration_ground=v3(0, 0, 0))
 
     def rotor(k, t_ns, c):
         return T_['interfaces_pkg/msg/RotorCommand'](

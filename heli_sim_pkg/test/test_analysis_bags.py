@@ -48,12 +48,20 @@ def truth(controller, attitude_mode=False):
 
 
 def make_bag(path, controller='feso_smc', storage='mcap', run_info=True, status=True,
-             skip_topics=(), attitude_mode=False, scenario_mode='trajectory', split=1.0):
-    """Write a synthetic bag of the graph; return the truth dict."""
+             skip_topics=(), attitude_mode=False, scenario_mode='trajectory', split=1.0,
+             store=None):
+    """Write a synthetic bag of the graph; return the truth dict. ``store``: the typestore
+    whose message definitions the bag carries (default: today's)."""
+    STORE = store or globals()['STORE']
+    T = STORE.types
     tr = truth(controller, attitude_mode)
     topics = {t: typ for t, typ in GRAPH_TOPICS.items() if t not in skip_topics}
     w = SplitBagWriter(path, storage=storage, split_duration_s=split, topics=topics,
                        typestore=STORE)
+    hs = T['interfaces_pkg/msg/HeliState']
+    # a bag of a store before issue 22 F has no acceleration_ground
+    acc = ({'acceleration_ground': _v3(0.2, -0.1, 0.05)}
+           if 'acceleration_ground' in hs.__dataclass_fields__ else {})
 
     def put(topic, t_ns, msg):
         if topic in topics:
@@ -77,7 +85,7 @@ def make_bag(path, controller='feso_smc', storage='mcap', run_info=True, status=
             header=_header(t_ns), step=k, position=_v3(p['x'][k], p['y'][k], p['z'][k]),
             velocity_body=_v3(), velocity_ground=_v3(), roll=a['roll'][k], pitch=a['pitch'][k],
             yaw=a['yaw'][k], angular_velocity=_v3(0.01, 0.0, 0.0), flap_lon=0.0, flap_lat=0.0,
-            mass=30.0, inertia=_v3(0.51, 1.2, 1.3), applied_inputs=rin))
+            mass=30.0, inertia=_v3(0.51, 1.2, 1.3), applied_inputs=rin, **acc))
         put('/clock', t_ns, T['rosgraph_msgs/msg/Clock'](clock=_time(t_ns)))
         if k == 20:
             continue  # step 20 has no answers: excluded from the errors
@@ -161,6 +169,38 @@ def test_analysis_metrics_match_independent_recomputation(two_bags, which):
         _assert_errors(m['windows'][name], want)
         assert m['windows'][name]['attitude_samples'] == n
     json.dumps(m)  # serialisable
+
+
+def _store_before_22f():
+    """A typestore whose HeliState is the definition before issue 22 F (no acceleration_ground),
+    as a bag recorded then carries it."""
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+
+    from heli_sim_pkg.recording.bag import INTERFACE_MSGS, interfaces_msg_dir
+    store = get_typestore(Stores.ROS2_JAZZY)
+    types = {}
+    for name in INTERFACE_MSGS:
+        text = (interfaces_msg_dir() / f'{name}.msg').read_text(encoding='utf8')
+        if name == 'HeliState':
+            assert 'geometry_msgs/Vector3 acceleration_ground' in text
+            text = text.replace('geometry_msgs/Vector3 acceleration_ground', '')
+        types.update(get_types_from_msg(text, f'interfaces_pkg/msg/{name}'))
+    store.register(types)
+    return store
+
+
+def test_a_bag_recorded_before_the_acceleration_field_still_reads(tmp_path, two_bags):
+    """A bag whose HeliState has no acceleration_ground (its own definition, before issue 22 F)
+    reads: the same metrics as today's bag of the same signals, the acceleration columns NaN;
+    today's bag carries the field."""
+    d, _tr_smc, _tr_feso = two_bags
+    make_bag(tmp_path / 'old', 'feso_smc', storage='mcap', store=_store_before_22f())
+    old, new = load_run(tmp_path / 'old'), load_run(d / 'feso')
+    assert np.all(np.isnan(old.state['ax'])) and np.all(new.state['ax'] == 0.2)
+    assert np.all(new.state['az'] == 0.05)
+    mo, mn = compute_metrics(old), compute_metrics(new)
+    for key in ('attitude_rms_error_deg', 'position_rms_error_m', 'position_max_abs_error_m'):
+        assert mo[key] == mn[key], key
 
 
 def test_analysis_observers_and_tables_keyed_by_step(two_bags):

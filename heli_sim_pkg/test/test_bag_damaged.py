@@ -55,7 +55,8 @@ def messages(n_steps, finished=True):
             header=hdr(stamp=_time(t_ns), frame_id='ned'), step=k, position=_v3(0.01 * k),
             velocity_body=_v3(), velocity_ground=_v3(), roll=0.01, pitch=0.0, yaw=0.0,
             angular_velocity=_v3(), flap_lon=0.0, flap_lat=0.0, mass=30.0,
-            inertia=_v3(0.5, 1.2, 1.3), applied_inputs=rin), '/heli/state')))
+            inertia=_v3(0.5, 1.2, 1.3), applied_inputs=rin,
+            acceleration_ground=_v3()), '/heli/state')))
         out.append(('/heli/attitude_setpoint', t_ns, _ser(T['interfaces_pkg/msg/AttitudeSetpoint'](
             header=hdr(stamp=_time(t_ns), frame_id='ned'), roll=0.0, pitch=0.0, yaw=0.0,
             rate=_v3(), acceleration=_v3(), collective=0.1, state_stamp=_time(t_ns),

@@ -14,6 +14,7 @@ from nav_msgs.msg import Odometry
 from sensor_msgs.msg import Imu
 
 FRAME_NED = 'ned'
+_NAN3 = (math.nan,) * 3
 
 
 def _vec(v):
@@ -50,6 +51,7 @@ def state_msg(out):
     msg.mass = float(out['mass_kg'])
     msg.inertia = _vec(out['inertia_diag_kg_m2'])
     msg.applied_inputs = rotor_inputs_msg(out['applied_inputs'])
+    msg.acceleration_ground = _vec(out.get('accel_ned_m_s2', _NAN3))   # NaN: not known
     return msg
 
 
@@ -146,6 +148,8 @@ def state_from_msg(msg):
         'body_rates_rad_s': (msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z),
         'mass_kg': msg.mass,
         'inertia_diag_kg_m2': (msg.inertia.x, msg.inertia.y, msg.inertia.z),
+        'accel_ned_m_s2': (msg.acceleration_ground.x, msg.acceleration_ground.y,
+                           msg.acceleration_ground.z),
     }
 
 

@@ -25,8 +25,9 @@ from builtin_interfaces.msg import Time
 # encapsulation: 0x00 0x00 big endian CDR, 0x00 0x01 little endian CDR (XCDR1)
 _ENDIAN = {b'\x00\x00': '>', b'\x00\x01': '<'}
 # after the header and the step: position, velocity_body, velocity_ground (3 each), roll,
-# pitch, yaw, angular_velocity (3), flap_lon, flap_lat, mass, inertia (3), applied_inputs (4)
-_N_DOUBLES = 25
+# pitch, yaw, angular_velocity (3), flap_lon, flap_lat, mass, inertia (3), applied_inputs (4),
+# acceleration_ground (3)
+_N_DOUBLES = 28
 
 
 class StateHeader:
@@ -87,13 +88,15 @@ class StateView:
                 'body_rates_rad_s': d[12:15],
                 'mass_kg': d[17],
                 'inertia_diag_kg_m2': d[18:21],
+                'accel_ned_m_s2': d[25:28],
             }
             self._raw = None               # the bytes are no longer needed
         return self._values
 
 
 _HEAD = struct.Struct('<4siII')
-_BODY = struct.Struct('<Q25d')
+_BODY = struct.Struct('<Q28d')
+_NAN3 = (float('nan'),) * 3      # an acceleration not known (convert.state_msg's rule)
 
 
 def state_bytes(out, frame_id):
@@ -107,4 +110,5 @@ def state_bytes(out, frame_id):
                      _BODY.pack(int(out['step']), *out['position_ned_m'], *out['velocity_body_m_s'],
                                 *out['velocity_ned_m_s'], *out['euler_rad'],
                                 *out['body_rates_rad_s'], *out['flapping_rad'], out['mass_kg'],
-                                *out['inertia_diag_kg_m2'], *out['applied_inputs'])))
+                                *out['inertia_diag_kg_m2'], *out['applied_inputs'],
+                                *out.get('accel_ned_m_s2', _NAN3))))

@@ -20,3 +20,11 @@ float64 mass                      # mass the simulator uses now, kg (changes on 
 geometry_msgs/Vector3 inertia     # principal moments of inertia Ixx, Iyy, Izz in use now, kg*m^2
 
 RotorInputs applied_inputs        # rotor inputs (after saturation) held over the step that produced this state
+
+# Ground-frame linear acceleration d(velocity_ground)/dt (NED), m/s^2 (issue 22 F). On /heli/state
+# the plant's: the derivative of the ground velocity at this state, with the rotor inputs and the
+# disturbance of the step that produced it (what an ideal accelerometer reads, plus gravity). On
+# /heli/state_estimate with a realistic profile the flight computer's: the accelerometer sample
+# rotated to NED by the estimated attitude, plus gravity, minus the estimator's acceleration-bias
+# estimate (R*f_b + g - b). The velocity loop reads it with velocity.acceleration_source: measured.
+geometry_msgs/Vector3 acceleration_ground

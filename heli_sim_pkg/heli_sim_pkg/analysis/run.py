@@ -162,12 +162,17 @@ def _dedupe(rows: list, key='step') -> Table:
 
 
 def _row_state(m):
+    # acceleration_ground (issue 22 F): a bag recorded before it has no such field (its own
+    # message definition, read from the bag): NaN
+    a = getattr(m, 'acceleration_ground', None)
     return {'step': m.step, 't_s': _stamp_s(m.header.stamp),
             'x': m.position.x, 'y': m.position.y, 'z': m.position.z,
             'vx': m.velocity_ground.x, 'vy': m.velocity_ground.y, 'vz': m.velocity_ground.z,
             'roll': m.roll, 'pitch': m.pitch, 'yaw': m.yaw,
             'p': m.angular_velocity.x, 'q': m.angular_velocity.y, 'r': m.angular_velocity.z,
-            'mass': m.mass}
+            'mass': m.mass,
+            'ax': math.nan if a is None else a.x, 'ay': math.nan if a is None else a.y,
+            'az': math.nan if a is None else a.z}
 
 
 def _row_setpoint(m):
