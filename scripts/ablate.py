@@ -420,8 +420,9 @@ def measure_acceleration(taus=(0.01, 0.02, 0.05, 0.1), controller='feso_smc_ro',
     realistic_figure8 (60 s), against the truth's mean acceleration over each 100-Hz loop period
     (Δv_true/T): the raw difference of the estimate's velocity (what the loop differentiates),
     its first-order low-pass, and the estimator's specific force plus gravity rotated to NED
-    (R(φ̂, θ̂, ψ̂)·f_imu + g: not on /heli/state_estimate). RMS and max |error| per NED axis, m/s²,
-    after the first second. Returns the table's lines."""
+    (R(φ̂, θ̂, ψ̂)·f_imu + g), and since issue 22 F the estimate's acceleration_ground
+    (R·f + g − b̂, what the loop reads with ``acceleration_source: measured``). RMS and max
+    |error| per NED axis, m/s², after the first second. Returns the table's lines."""
     import numpy as np
 
     from heli_sim_pkg.run.inprocess import run_scenario
@@ -437,9 +438,10 @@ def measure_acceleration(taus=(0.01, 0.02, 0.05, 0.1), controller='feso_smc_ro',
                       [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
                       [-st, sf * ct, cf * ct]])
         rec.append((outputs['velocity_ned_m_s'], estimate['velocity_ned_m_s'],
-                    R @ np.asarray(layer.last_imu[1]) + np.array([0.0, 0.0, g0])))
+                    R @ np.asarray(layer.last_imu[1]) + np.array([0.0, 0.0, g0]),
+                    estimate['accel_ned_m_s2'], outputs['accel_ned_m_s2']))
     run_scenario(FIG8, controller, gains=gains, recorder=recorder)
-    vt, ve, sf_ned = (np.array([r[i] for r in rec]) for i in range(3))
+    vt, ve, sf_ned, a_meas, a_truth = (np.array([r[i] for r in rec]) for i in range(5))
     dt = 0.01                                  # the position loop's period (every 2nd state)
     a_true = np.diff(vt[::2], axis=0) / dt
     a_raw = np.diff(ve[::2], axis=0) / dt
@@ -456,6 +458,12 @@ def measure_acceleration(taus=(0.01, 0.02, 0.05, 0.1), controller='feso_smc_ro',
     rows += [(f'(the truth itself low-passed, tau {tau:g} s: the lag alone)', lowpass(a_true, tau))
              for tau in taus]
     rows += [('specific force + g, rotated to NED (estimator attitude)', a_sf)]
+    # issue 22 F: HeliState.acceleration_ground of the estimate (R·f + g − b̂), what the loop
+    # reads with acceleration_source: measured: its sample at the loop's step, and filtered
+    a_m = a_meas[2::2][:n]
+    rows += [('acceleration_ground of the estimate (R f + g - b), at the loop step', a_m)]
+    rows += [(f'  the same, low-pass tau {tau:g} s', lowpass(a_m, tau)) for tau in taus[:2]]
+    rows += [('(acceleration_ground of the truth, at the loop step)', a_truth[2::2][:n])]
     lines = ['| acceleration source | RMS error N / E / D (m/s²) | max error N / E / D (m/s²) |',
              '| --- | --- | --- |']
     keep = slice(100, None)
