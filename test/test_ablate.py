@@ -120,7 +120,8 @@ def test_ablate_sensors_table_flies_truth_rows_on_the_truth(ros_env, tmp_path):
     out = tmp_path / 'se'
     proc = subprocess.run([sys.executable, str(SCRIPT), '--sensors', '--gains', 'tracklag7r',
                            '--draws', '1', '--duration', '3', '--variants', 'feso_smc_ro',
-                           'feso_smc_ro/truth', 'feso_smc_ro/acc-0.01', '--out', str(out)],
+                           'feso_smc_ro/truth', 'feso_smc_ro/acc-0.01',
+                           'feso_smc_ro/acc-measured', '--out', str(out)],
                           env=ros_env, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     doc = json.loads((out / 'ablation.json').read_text())
@@ -132,6 +133,10 @@ def test_ablate_sensors_table_flies_truth_rows_on_the_truth(ros_env, tmp_path):
     assert files['feso_smc_ro/truth'] == files['feso_smc_ro']
     assert vel('feso_smc_ro/acc-0.01').pop('acceleration_filter_s') == 0.01
     assert vel('feso_smc_ro').pop('acceleration_filter_s') == 0.02
-    assert vel('feso_smc_ro/acc-0.01') == vel('feso_smc_ro')
+    # issue 22 F: the measured-acceleration row carries exactly that field and flies otherwise
+    assert vel('feso_smc_ro/acc-measured').pop('acceleration_source') == 'measured'
+    assert vel('feso_smc_ro/acc-measured').pop('acceleration_filter_s') == 0.02
+    assert vel('feso_smc_ro/acc-measured') == vel('feso_smc_ro')
     res = doc['results']
     assert res['feso_smc_ro/truth'] != res['feso_smc_ro']
+    assert res['feso_smc_ro/acc-measured'] != res['feso_smc_ro']
