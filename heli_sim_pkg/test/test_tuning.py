@@ -591,3 +591,16 @@ def test_shipped_tracklag8r_is_its_study_best_trial_on_tracklag7r(ctype):
     want = study_gains(header, read_gain_doc(gain_file('tracklag7r', ctype)), ctype, 'tracklag8r')
     assert read_gain_doc(shipped) == want
     load_loops(shipped, ctype)
+
+
+@pytest.mark.parametrize('ctype', ['smc', 'feso_smc_ro'])
+def test_tracklag8rm_is_tracklag8r_with_the_measured_acceleration(ctype):
+    """gains_tracklag8rm_<type>.yaml (issue 22 F, the base of the tracklag10r studies) is the
+    type's tracklag8r file with velocity.acceleration_source: measured and nothing else."""
+    old = read_gain_doc(gain_file('tracklag8r', ctype))
+    new = read_gain_doc(gain_file('tracklag8rm', ctype))
+    vel = new['position_controller']['ros__parameters']['velocity']
+    assert vel.pop('acceleration_source') == 'measured'
+    assert new == old
+    assert load_loops(gain_file('tracklag8rm', ctype), ctype)[0].core.config.acceleration_source \
+        == 'measured'
