@@ -604,3 +604,26 @@ def test_tracklag8rm_is_tracklag8r_with_the_measured_acceleration(ctype):
     assert new == old
     assert load_loops(gain_file('tracklag8rm', ctype), ctype)[0].core.config.acceleration_source \
         == 'measured'
+
+
+@pytest.mark.parametrize('ctype', ['smc', 'feso_smc_ro'])
+def test_shipped_tracklag10r_is_its_study_best_trial_on_tracklag8rm(ctype):
+    """gains_tracklag10r_<type>.yaml (issue 22 F) is what its header says: the header's
+    multipliers applied to the type's tracklag8rm file (tracklag8r with the measured
+    acceleration) give its gains exactly; the header names the activity-priced training set
+    from that base; the velocity loop reads the measured acceleration."""
+    import json
+    shipped = gain_file('tracklag10r', ctype)
+    assert os.path.basename(shipped) == f'gains_tracklag10r_{ctype}.yaml'
+    header = study_header(shipped)
+    assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis_filter'
+    assert 'train/track_lag_judged_active_measured_realistic.yaml' in header['training_set']
+    runs = json.loads(header['training_runs'])
+    assert len(runs) == 7 and runs[-1] == 'tuned_attitude_gust/s0'
+    space = json.loads(header['search_space'])
+    assert ('velocity.acceleration_filter' in space) == (ctype == 'feso_smc_ro')
+    want = study_gains(header, read_gain_doc(gain_file('tracklag8rm', ctype)), ctype, 'tracklag10r')
+    assert read_gain_doc(shipped) == want
+    assert want['position_controller']['ros__parameters']['velocity']['acceleration_source'] == \
+        'measured'
+    load_loops(shipped, ctype)
