@@ -73,6 +73,7 @@ class Variant:
     flapping_lag_s: float = None  # the scenario's rotor lag overridden (None: the case's own)
     input_lag_s: tuple = None     # velocity.input_lag_s (x, y, z), the reduced ESO's input-lag model
     jerk_ff: bool = False         # velocity.jerk_feed_forward: the reference's jerk as ẍ_g
+    acceleration_source: str = None   # velocity.acceleration_source; None: the file's
 
 
 def _v(name, ctype, **kw):
@@ -198,6 +199,22 @@ SENSOR_VARIANTS = [
     _v('feso_smc_ro/vel-h-ck-x2/truth', 'feso_smc_ro', truth=True,
        axis_gains=(('velocity', ('c', 'k'), _H, 2.0),),
        note='horizontal velocity c, k x2, on the truth'),
+    # issue 22 F: the velocity loop's acceleration measured (HeliState.acceleration_ground: the
+    # estimator's R·f_b + g − b̂; on the truth rows the plant's), the same gains
+    _v('smc/acc-measured', 'smc', acceleration_source='measured',
+       note='velocity loop: the measured acceleration'),
+    _v('smc/acc-measured/truth', 'smc', acceleration_source='measured', truth=True,
+       note='the measured acceleration, on the truth'),
+    _v('smc/acc-measured/acc-0.02', 'smc', acceleration_source='measured',
+       acceleration_filter_s=0.02, note='the measured acceleration, filter 0.02 s'),
+    _v('feso_smc_ro/acc-measured', 'feso_smc_ro', acceleration_source='measured',
+       note='velocity loop: the measured acceleration'),
+    _v('feso_smc_ro/acc-measured/truth', 'feso_smc_ro', acceleration_source='measured',
+       truth=True, note='the measured acceleration, on the truth'),
+    _v('feso_smc_ro/acc-measured/acc-0.01', 'feso_smc_ro', acceleration_source='measured',
+       acceleration_filter_s=0.01, note='the measured acceleration, filter 0.01 s'),
+    _v('feso_smc_ro/acc-measured/acc-0.05', 'feso_smc_ro', acceleration_source='measured',
+       acceleration_filter_s=0.05, note='the measured acceleration, filter 0.05 s'),
 ]
 QUICK = ('smc', 'feso_smc/full', 'feso_smc/reduced', 'feso_smc_gyro/full', 'feso_smc_ro',
          'feso_smc_ro/truth', 'feso_smc_ro/no-ff', 'feso_smc/full/fal-linear')
@@ -240,6 +257,8 @@ def edited_gains(variant, gains, out_dir, innovations=None):
         loops['velocity']['input_lag_s'] = [float(x) for x in variant.input_lag_s]
     if variant.jerk_ff:
         loops['velocity']['jerk_feed_forward'] = True
+    if variant.acceleration_source is not None:
+        loops['velocity']['acceleration_source'] = variant.acceleration_source
     for loop, keys, axes, factor in variant.axis_gains:
         for key in keys:
             loops[loop][key] = [v * factor if i in axes else v for i, v in enumerate(loops[loop][key])]
@@ -401,8 +420,9 @@ def measure_acceleration(taus=(0.01, 0.02, 0.05, 0.1), controller='feso_smc_ro',
     realistic_figure8 (60 s), against the truth's mean acceleration over each 100-Hz loop period
     (Δv_true/T): the raw difference of the estimate's velocity (what the loop differentiates),
     its first-order low-pass, and the estimator's specific force plus gravity rotated to NED
-    (R(φ̂, θ̂, ψ̂)·f_imu + g: not on /heli/state_estimate). RMS and max |error| per NED axis, m/s²,
-    after the first second. Returns the table's lines."""
+    (R(φ̂, θ̂, ψ̂)·f_imu + g), and since issue 22 F the estimate's acceleration_ground
+    (R·f + g − b̂, what the loop reads with ``acceleration_source: measured``). RMS and max
+    |error| per NED axis, m/s², after the first second. Returns the table's lines."""
     import numpy as np
 
     from heli_sim_pkg.run.inprocess import run_scenario
@@ -418,9 +438,10 @@ def measure_acceleration(taus=(0.01, 0.02, 0.05, 0.1), controller='feso_smc_ro',
                       [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
                       [-st, sf * ct, cf * ct]])
         rec.append((outputs['velocity_ned_m_s'], estimate['velocity_ned_m_s'],
-                    R @ np.asarray(layer.last_imu[1]) + np.array([0.0, 0.0, g0])))
+                    R @ np.asarray(layer.last_imu[1]) + np.array([0.0, 0.0, g0]),
+                    estimate['accel_ned_m_s2'], outputs['accel_ned_m_s2']))
     run_scenario(FIG8, controller, gains=gains, recorder=recorder)
-    vt, ve, sf_ned = (np.array([r[i] for r in rec]) for i in range(3))
+    vt, ve, sf_ned, a_meas, a_truth = (np.array([r[i] for r in rec]) for i in range(5))
     dt = 0.01                                  # the position loop's period (every 2nd state)
     a_true = np.diff(vt[::2], axis=0) / dt
     a_raw = np.diff(ve[::2], axis=0) / dt
@@ -437,6 +458,12 @@ def measure_acceleration(taus=(0.01, 0.02, 0.05, 0.1), controller='feso_smc_ro',
     rows += [(f'(the truth itself low-passed, tau {tau:g} s: the lag alone)', lowpass(a_true, tau))
              for tau in taus]
     rows += [('specific force + g, rotated to NED (estimator attitude)', a_sf)]
+    # issue 22 F: HeliState.acceleration_ground of the estimate (R·f + g − b̂), what the loop
+    # reads with acceleration_source: measured: its sample at the loop's step, and filtered
+    a_m = a_meas[2::2][:n]
+    rows += [('acceleration_ground of the estimate (R f + g - b), at the loop step', a_m)]
+    rows += [(f'  the same, low-pass tau {tau:g} s', lowpass(a_m, tau)) for tau in taus[:2]]
+    rows += [('(acceleration_ground of the truth, at the loop step)', a_truth[2::2][:n])]
     lines = ['| acceleration source | RMS error N / E / D (m/s²) | max error N / E / D (m/s²) |',
              '| --- | --- | --- |']
     keep = slice(100, None)
