@@ -83,6 +83,49 @@ def test_shipped_ap_sets_are_the_retargeted_base_sets(gain_set):
     assert trim.inputs[0] == pytest.approx(0.0964560, abs=1e-6)   # docs/plant.md: 5.53 deg
 
 
+
+def test_the_pid_file_is_retargeted_by_b_real_and_its_reference_checked():
+    """track6rap's pid file (scripts/retarget_gains.py): a pid file has no b0, so its values in
+    blade-pitch units (rate P/I/D/FF, integrator limit, leak floor; per_accel) are scaled by
+    b_real of the aircraft it was made for over the new one's, channel by channel, the trims are
+    the new aircraft's and every other gain is the file's. Without a reference, or with a file
+    whose trims are not the reference's, it is refused with the reason."""
+    from heli_sim_pkg.aircraft.retarget import PID_OUTPUT_GAINS, retarget_pid_gains
+    ap, al = load_params(aircraft_file('ardupilot_sitl_heli')), load_params()
+    base = _doc('gains_track6r_pid.yaml')
+    shipped = _doc('gains_track6rap_pid.yaml')
+    assert shipped == retarget_gains(base, ap, tag='track6rap', reference=al), \
+        'gains_track6rap_pid.yaml: regenerate with scripts/retarget_gains.py'
+    (ap_trim, ap_qs), (_, al_qs) = plant_mapping(ap), plant_mapping(al)
+    a0 = base['attitude_controller']['ros__parameters']['attitude']
+    a1 = shipped['attitude_controller']['ros__parameters']['attitude']
+    for key in PID_OUTPUT_GAINS:
+        assert a1[key] == pytest.approx([v * al_qs[ch] / ap_qs[ch] for v, ch in
+                                         zip(a0[key], ('roll', 'pitch', 'yaw'))], rel=1e-12), key
+    assert a1['rate_p'][0] == pytest.approx(a0['rate_p'][0] * 417.29 / 3590.3, rel=1e-4)
+    for key in ('angle_p', 'rate_max', 'i_leak_per_s', 'filt_d_hz'):
+        assert a1[key] == a0[key], key
+    col, lon, lat, tail = ap_trim.inputs
+    assert a1['trim_rad'] == [lat, lon, tail]
+    c1 = shipped['position_controller']['ros__parameters']
+    c0 = base['position_controller']['ros__parameters']
+    assert c1['collective']['trim_rad'] == col
+    assert c1['collective']['per_accel'] == pytest.approx(
+        0.0092 * al_qs['vertical'] / ap_qs['vertical'], rel=1e-12)
+    assert c1['position'] == c0['position'] and c1['velocity'] == c0['velocity']
+    onto_itself = retarget_pid_gains(base, al, al)            # ratio 1, the ALIGN's own trims
+    assert onto_itself['attitude_controller']['ros__parameters']['attitude']['rate_p'] == \
+        pytest.approx(a0['rate_p'], rel=1e-12)
+    with pytest.raises(ValueError, match='needs reference='):
+        retarget_gains(base, ap)
+    with pytest.raises(ValueError, match=r"attitude.trim_rad\[0\] \(lat\) .* not the reference "
+                                         r"aircraft's hover trim"):
+        retarget_pid_gains(shipped, ap, al)                   # made for the AP, not the ALIGN
+    broken = _doc('gains_track6r_pid.yaml')
+    del broken['position_controller']['ros__parameters']['collective']
+    with pytest.raises(ValueError, match="not a pid gain file: missing .*'collective'"):
+        retarget_pid_gains(broken, ap, al)
+
 def _on_ap(name, gains, **extra):
     d = load_scenario(name).to_dict()
     d.pop('source_path')
@@ -92,12 +135,15 @@ def _on_ap(name, gains, **extra):
     return scenario_from_dict(d, f'{name}_ap')
 
 
-@pytest.mark.parametrize('ctype', TYPES)
+@pytest.mark.parametrize('ctype', TYPES + ('pid',))
 def test_every_controller_type_flies_on_the_second_airframe(ctype):
-    att = run_scenario(_on_ap('short_gust_test', 'tuned5ap'), ctype, duration_s=2.0)
+    # pid: its only *ap files are track6rap's (the sets before track6r have no pid file)
+    att = run_scenario(_on_ap('short_gust_test', 'track6rap' if ctype == 'pid' else 'tuned5ap'),
+                       ctype, duration_s=2.0)
     assert att.diverged is None and att.crashed is None and att.t_s[-1] == pytest.approx(2.0)
     assert att.metrics['evaluation']['attitude_deg']['roll']['max_abs'] < 10.0
-    fig = run_scenario(_on_ap('tuned_figure8', 'tuned6ap'), ctype, duration_s=8.0)
+    fig = run_scenario(_on_ap('tuned_figure8', 'track6rap' if ctype == 'pid' else 'tuned6ap'),
+                       ctype, duration_s=8.0)
     assert fig.diverged is None and fig.crashed is None and fig.t_s[-1] == pytest.approx(8.0)
     # flown, not tuned for this airframe: metres of error (docs/plant.md, "The second airframe")
     assert max(fig.metrics['evaluation']['position_m'][a]['max_abs'] for a in 'xyz') < 8.0
