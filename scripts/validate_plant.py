@@ -63,6 +63,20 @@ def main(argv=None):
         print(f"| {o}/{i}{note} | {v['max_db_full']:.2f} | {v['max_deg_full']:.1f} | "
               f"{v['max_db_cross']:.2f} | {v['max_deg_cross']:.1f} |")
     assert LIN_STATES  # the state layout is documented in the module
+    cb = r['collective_breakdown']
+    print()
+    print('| hover collective, where it comes from | deg |')
+    print('| --- | --- |')
+    print(f"| trim (thrust {cb['thrust_n']:.2f} N = {cb['thrust_n'] / cb['weight_n']:.4f} x weight; "
+          f"fuselage download {cb['download_n']:.2f} N) | {cb['collective_deg']:.3f} |")
+    print(f"| blade term 3/2 T/(K Omega R) | {cb['blade_term_deg']:.3f} |")
+    print(f"| induced-inflow term 3/2 v_i/(Omega R) (v_i {cb['induced_velocity_m_s']:.2f} m/s, "
+          f"lambda {cb['lambda_i']:.4f}) | {cb['inflow_term_deg']:.3f} |")
+    print(f"| for T = m g (no download, no lean) | {cb['weight_only_deg']:.3f} |")
+    print(f"| for T = m g without the inflow term (thrust linear through zero) | "
+          f"{cb['no_inflow_deg']:.3f} |")
+    print(f"| chord for {cb['reference_deg']:.1f} deg (this file: {params.main_rotor_chord_m} m) | "
+          f"{cb['chord_for_reference_m']:.4f} m |")
 
     if args.no_figures:
         return 0

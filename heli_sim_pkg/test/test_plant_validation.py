@@ -126,3 +126,24 @@ def test_linear_model_predicts_the_nonlinear_plant(ap_params):
     assert dx_lin[p] > 1e-4 and dx_lin[phi] > 1e-5
     assert dx_nl[p] == pytest.approx(dx_lin[p], rel=2e-3)
     assert dx_nl[phi] == pytest.approx(dx_lin[phi], rel=2e-3)
+
+
+def test_where_the_hover_collective_comes_from(ap_params, result):
+    """docs/plant.md, "Why the hover collective is 10.5 % above ArduPilot's": this plant's
+    collective is its thrust equation's blade term plus its induced-inflow term (their sum is the
+    trim's collective, solved by the kernel); for T = m g alone it is 5.47 deg (the download and
+    the lean add 0.06 deg); without the inflow term 2.58 deg; and the chord found for 5.0 deg does
+    trim the plant at 5.0 deg (everything else unchanged)."""
+    from heli_sim_pkg.plant import trim_hover
+    cb = result['collective_breakdown']
+    assert cb['blade_term_deg'] + cb['inflow_term_deg'] == pytest.approx(cb['collective_deg'], rel=1e-9)
+    assert cb['collective_deg'] == pytest.approx(PINNED_TRIM['collective_deg'], rel=REL)
+    pinned = {'blade_term_deg': 2.61775, 'inflow_term_deg': 2.90877, 'weight_only_deg': 5.4688,
+              'no_inflow_deg': 2.5807, 'chord_for_reference_m': 0.072603, 'lambda_i': 0.033845,
+              'download_n': 0.79665}
+    for name, val in pinned.items():
+        assert cb[name] == pytest.approx(val, rel=2e-4), name
+    assert cb['no_inflow_deg'] < cb['weight_only_deg'] < cb['collective_deg']
+    wide = ap_params.replace(main_rotor_chord_m=cb['chord_for_reference_m'])
+    # within 0.01 deg: the wider blade's profile torque, hence the tail thrust and lean, grow a little
+    assert math.degrees(trim_hover(wide).inputs[0]) == pytest.approx(5.0, abs=1e-2)

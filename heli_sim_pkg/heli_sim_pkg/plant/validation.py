@@ -21,7 +21,8 @@ import math
 
 import numpy as np
 
-from .model import make_derivative
+from .kernel import _rotor_constants
+from .model import inflow_thrust, make_derivative
 from .trim import trim_hover
 
 LIN_STATES = ('u', 'v', 'w', 'phi', 'theta', 'p', 'q', 'r', 'a1s', 'b1s')
@@ -209,6 +210,59 @@ def response_mismatch(ours, ref, output, inp, omega_rad_s, normalise_dc=False):
     return db, deg, h1, h2
 
 
+
+def hover_collective_breakdown(params, trim=None, reference_deg=None):
+    """Where this plant's hover collective comes from (its thrust equation, docs/plant.md).
+
+    The main rotor's thrust is Gavrilets' blade-element / momentum form for an untwisted blade
+    with uniform inflow, T = K ((2/3) Omega R theta - v_i) at hover (no axial or in-plane air
+    speed), so theta = 3 / (2 Omega R) (T / K + v_i): a blade term and an induced-inflow term.
+    Returns a dict: ``collective_deg`` (the trim's), ``thrust_n`` and ``induced_velocity_m_s``
+    (the thrust equation at the trim's collective), ``weight_n``, ``download_n`` (the fuselage's
+    vertical drag in the downwash), ``blade_term_deg`` and ``inflow_term_deg`` (their sum is
+    the trim's collective), ``weight_only_deg`` (the collective for T = m g: no download, no
+    lean), ``no_inflow_deg`` (T = m g with v_i left out: thrust linear in collective through
+    zero, the form of ArduPilot's model), ``lambda_i`` (v_i / Omega R), ``ct_over_sigma``, and
+    ``chord_for_reference_m`` (the main-rotor chord at which this plant would hover at
+    ``reference_deg``, default ArduPilot's hover_coll; everything else unchanged).
+    """
+    if trim is None:
+        trim = trim_hover(params)
+    if reference_deg is None:
+        reference_deg = ARDUPILOT_SITL_CONVENTIONAL['hover_coll_deg']
+    rho, r_m, om = params.air_density_kg_m3, params.main_rotor_radius_m, params.main_rotor_speed_rad_s
+    n_it = params.induced_inflow_iterations
+
+    def consts(chord):
+        return _rotor_constants(rho, r_m, om, params.main_rotor_blades, chord,
+                                params.main_rotor_lift_slope_per_rad)
+
+    k_t, c_m, b_v = consts(params.main_rotor_chord_m)
+    col = trim.inputs[0]
+    thrust, vi = inflow_thrust(k_t, c_m, b_v, col, 0.0, 0.0, n_it)
+    weight = trim.mass_kg * params.gravity_m_s2
+    omr = om * r_m
+
+    def theta_deg(t_n, chord=params.main_rotor_chord_m, inflow=True):
+        k, c, _ = consts(chord)
+        return math.degrees(1.5 * (t_n / k + (math.sqrt(t_n / c) if inflow else 0.0)) / omr)
+
+    lo, hi = 0.1 * params.main_rotor_chord_m, 10.0 * params.main_rotor_chord_m
+    for _ in range(80):                      # theta falls as the chord grows
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if theta_deg(thrust, mid) > reference_deg else (lo, mid)
+    area = math.pi * r_m * r_m
+    sigma = params.main_rotor_blades * params.main_rotor_chord_m / (math.pi * r_m)
+    return {
+        'collective_deg': math.degrees(col), 'thrust_n': thrust, 'induced_velocity_m_s': vi,
+        'weight_n': weight, 'download_n': 0.5 * rho * params.fuselage_area_z_m2 * vi * vi,
+        'blade_term_deg': math.degrees(1.5 * thrust / k_t / omr),
+        'inflow_term_deg': math.degrees(1.5 * vi / omr),
+        'weight_only_deg': theta_deg(weight), 'no_inflow_deg': theta_deg(weight, inflow=False),
+        'lambda_i': vi / omr, 'ct_over_sigma': thrust / (rho * area * omr * omr) / sigma,
+        'chord_for_reference_m': 0.5 * (lo + hi), 'reference_deg': reference_deg,
+    }
+
 #: Frequency bands (rad/s): the whole range asked for, and the attitude-loop crossover band.
 FULL_BAND = (0.1, 30.0)
 CROSSOVER_BAND = (2.0, 12.0)
@@ -245,4 +299,5 @@ def validate(params, reference=None, n_freq=121):
                         'max_deg_cross': float(np.max(np.abs(deg[cross]))),
                         'db': db, 'deg': deg, 'ours': h1, 'ref': h2}
     out['responses'] = resp
+    out['collective_breakdown'] = hover_collective_breakdown(params, trim)
     return out
