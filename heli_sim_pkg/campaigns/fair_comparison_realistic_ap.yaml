@@ -8,15 +8,16 @@
 # are the ALIGN's, scaled by the aircraft file's payload rule (each the same fraction of the
 # 4.54 kg as of the 30 kg); the figure-8's pulse_moment_nm (3-12 N m) is the ALIGN's too, scaled
 # axis by axis by the inertia ratio (disturbance_loads rule: the ALIGN's angular accelerations);
-# the winds and turbulence draws are air velocities and fly as drawn. Fewer replicates than the
-# ALIGN spec (12 against 34): CPU.
+# the winds and turbulence draws are air velocities and fly as drawn. The ALIGN spec's 34
+# replicates and seven types (pid since issue 26 D: its track6rap file is track6r's retargeted by
+# b_real; 12 replicates and six types before, 2026-12-24).
 # Gains: track6rap = the ALIGN's track6r retargeted (untuned on this airframe), and the sets of
 # the studies on this airframe (--gains with the tune.sh files; docs/plant.md).
 name: fair_comparison_realistic_ap
-description: "216 randomised runs (36 per controller type) of fair_comparison_realistic on the 4.54 kg ArduPilot SITL airframe, realistic_ap profile"
+description: "714 randomised runs (102 per controller type) of fair_comparison_realistic on the 4.54 kg ArduPilot SITL airframe, realistic_ap profile"
 seed: 2026
-replicates: 12
-controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro]
+replicates: 34
+controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro, pid]
 reference_controller: smc
 gains: [track6rap]
 profiles: [realistic_ap]

@@ -349,7 +349,7 @@ def test_the_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs()
     aircraft set on every run, payload draws in the ALIGN's kg and flown scaled."""
     from heli_sim_pkg.campaign import load_spec
     ap, al = load_spec('fair_comparison_realistic_ap'), load_spec('fair_comparison_realistic')
-    assert len(ap.runs) == 216 and {r.profile for r in ap.runs} == {'realistic_ap'}
+    assert len(ap.runs) == len(al.runs) == 714 and {r.profile for r in ap.runs} == {'realistic_ap'}
     align = {(r.label, r.replicate): r.params for r in al.runs}
     for r in ap.runs:
         params = dict(r.params)
