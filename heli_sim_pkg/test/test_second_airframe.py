@@ -370,6 +370,24 @@ def test_the_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs()
         [pulse * r if a in axes else 0.0 for a, r in zip('xyz', ratio)], rel=1e-12)
 
 
+
+def test_the_ideal_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs():
+    """fair_comparison_ap: fair_comparison's draws at the same seed on the AP, ideal profile,
+    except the rotor-lag draw (the AP flies its own 0.068 s rotor: the spec's decision)."""
+    from heli_sim_pkg.campaign import load_spec
+    ap, al = load_spec('fair_comparison_ap'), load_spec('fair_comparison')
+    assert len(ap.runs) == 714 and {r.profile for r in ap.runs} == {'ideal'}
+    assert set(ap.controllers) == set(al.controllers) | {'feso_smc_ro'}
+    align = {(r.label, r.replicate): r.params for r in al.runs}
+    for r in ap.runs:
+        params = dict(r.params)
+        assert params.pop('param_aircraft') == 'ardupilot_sitl_heli'
+        want = dict(align[(r.label, r.replicate)])
+        lag = want.pop('param_flapping_lag_s', None)
+        assert params == want
+        assert (lag is not None) == (r.family == 'figure8_variants')
+        assert r.scenario['plant'].get('flapping_time_constant_s') is None   # the file's 0.068 s
+
 TRACKAP6R_TYPES = ['smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'feso_smc_ro']
 
 
