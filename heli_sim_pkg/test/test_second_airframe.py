@@ -388,7 +388,7 @@ def test_the_ideal_fair_comparison_on_the_second_airframe_draws_the_align_specs_
         assert (lag is not None) == (r.family == 'figure8_variants')
         assert r.scenario['plant'].get('flapping_time_constant_s') is None   # the file's 0.068 s
 
-TRACKAP6R_TYPES = ['smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'feso_smc_ro']
+TRACKAP6R_TYPES = ['smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'feso_smc_ro', 'pid']
 
 
 @pytest.mark.parametrize('ctype', TRACKAP6R_TYPES)
@@ -405,6 +405,12 @@ def test_shipped_trackap6r_is_its_study_best_trial_on_track6rap(ctype):
     assert header['controller'] == ctype and header['profile'] == 'realistic_ap'
     assert 'train/track_realistic_ap.yaml' in header['training_set']
     assert header['converged'].split(':')[0] in ('True', 'False')
-    want = study_gains(header, read_gain_doc(gain_file('track6rap', ctype)), ctype, 'trackap6r')
+    base = read_gain_doc(gain_file('track6rap', ctype))
+    if ctype == 'pid':          # a plugin type's groups are its own: each names its own fields
+        import json
+        from heli_sim_pkg.campaign.tuning import apply_multipliers
+        want = apply_multipliers(base, json.loads(header['multipliers']), ctype, 'trackap6r')
+    else:
+        want = study_gains(header, base, ctype, 'trackap6r')
     assert read_gain_doc(shipped) == want
     load_loops(shipped, ctype)
