@@ -99,6 +99,7 @@ def test_the_pid_file_is_retargeted_by_b_real_and_its_reference_checked():
     (ap_trim, ap_qs), (_, al_qs) = plant_mapping(ap), plant_mapping(al)
     a0 = base['attitude_controller']['ros__parameters']['attitude']
     a1 = shipped['attitude_controller']['ros__parameters']['attitude']
+    assert set(PID_OUTPUT_GAINS) == {'rate_p', 'rate_i', 'rate_d', 'rate_ff', 'rate_imax', 'i_leak_min'}
     for key in PID_OUTPUT_GAINS:
         assert a1[key] == pytest.approx([v * al_qs[ch] / ap_qs[ch] for v, ch in
                                          zip(a0[key], ('roll', 'pitch', 'yaw'))], rel=1e-12), key
