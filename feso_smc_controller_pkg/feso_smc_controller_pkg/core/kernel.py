@@ -548,27 +548,23 @@ def _position_step(P, S, C, Q, QS, pn, pe, pd, vn, ve, vd, an, ae, ad, phi, thet
     if Q[Q_NO_FF] != 0.0:
         vr = (0.0, 0.0, 0.0)
         ar = (0.0, 0.0, 0.0)
+    have_acc = True
     if measured:
-        # the measured acceleration (NED -> north, east, up), filtered as the difference is
+        # the measured acceleration (NED -> north, east, up)
         acc = (1.0 * an, 1.0 * ae, -1.0 * ad)
-        tau = Q[Q_ACC_TAU]
-        if tau > 0.0:
-            g = 1.0 - math.exp(-dt / tau)
-            for i in range(3):
-                QS[QS_ACC0 + i] += g * (acc[i] - QS[QS_ACC0 + i])
-            acc = (QS[QS_ACC0], QS[QS_ACC1], QS[QS_ACC2])
     elif QS[QS_HAS_VPREV] == 0.0:
         acc = (0.0, 0.0, 0.0)
+        have_acc = False
     else:
         acc = ((v[0] - QS[QS_VPREV0]) / dt, (v[1] - QS[QS_VPREV1]) / dt,
                (v[2] - QS[QS_VPREV2]) / dt)
-        tau = Q[Q_ACC_TAU]
-        if tau > 0.0:
-            # first-order low-pass of the difference, exact for a held input over dt
-            g = 1.0 - math.exp(-dt / tau)
-            for i in range(3):
-                QS[QS_ACC0 + i] += g * (acc[i] - QS[QS_ACC0 + i])
-            acc = (QS[QS_ACC0], QS[QS_ACC1], QS[QS_ACC2])
+    tau = Q[Q_ACC_TAU]
+    if have_acc and tau > 0.0:
+        # first-order low-pass of either source, exact for a held input over dt
+        g = 1.0 - math.exp(-dt / tau)
+        for i in range(3):
+            QS[QS_ACC0 + i] += g * (acc[i] - QS[QS_ACC0 + i])
+        acc = (QS[QS_ACC0], QS[QS_ACC1], QS[QS_ACC2])
     QS[QS_VPREV0] = v[0]
     QS[QS_VPREV1] = v[1]
     QS[QS_VPREV2] = v[2]
