@@ -40,10 +40,11 @@ def _start_recorder(procs, ros_env, name, bag, *params):
     return procs.python(name, args, ros_env)
 
 
-def _publish(procs, ros_env, tmp_path):
+def _publish(procs, ros_env, tmp_path, readers=None):
+    """Publish N messages per graph topic; ``readers`` {topic: n}: wait for n subscribers there."""
     expected_file = tmp_path / 'expected.json'
     pub = procs.python('publisher', [WS / 'test' / 'nodes' / 'fake_graph_publisher.py',
-                                     expected_file, N, 7], ros_env)
+                                     expected_file, N, 7, json.dumps(readers or {})], ros_env)
     assert pub.wait(START_TIMEOUT_S) == 0, procs.output(pub)
     return json.loads(expected_file.read_text())
 
@@ -156,7 +157,9 @@ def test_recorder_sqlite3_storage_and_topic_selection(ros_env, procs, tmp_path):
     _wait_for(procs, rec_all, 'recorder ready')
     _wait_for(procs, rec_sel, 'recorder ready: 2 topics')
     assert 'sqlite3' in procs.output(rec_sel)
-    expected = _publish(procs, ros_env, tmp_path)
+    # both recorders must have matched the selected topics before the publisher goes (CI run of
+    # 5a6a761: the selective one matched /heli/state after the publisher had left: 0 messages)
+    expected = _publish(procs, ros_env, tmp_path, readers={t: 2 for t in SELECTED})
     _stop_recorder(procs, rec_sel, signal.SIGINT)
     _stop_recorder(procs, rec_all, signal.SIGINT)
     meta = yaml.safe_load((bag_sel / 'metadata.yaml').read_text())['rosbag2_bagfile_information']

@@ -1,12 +1,16 @@
 """Test helper node: publishes N known messages on every graph topic with the graph QoS, then exits.
 
-    python test/nodes/fake_graph_publisher.py EXPECTED_JSON [N] [SEED]
+    python test/nodes/fake_graph_publisher.py EXPECTED_JSON [N] [SEED] [READERS_JSON]
 
 Content: every field random (seeded, test/nodes/msg_fill.py), header stamps increasing by 0.1 s
-of sim time, ``step``/``state_step`` = message index; the String topics carry JSON. Waits until
-every topic has a subscriber, publishes round-robin over the topics, waits for every message to
-be acknowledged (``wait_for_all_acked``), writes ``{topic: [hex of serialized bytes, ...]}`` to
-EXPECTED_JSON (rclpy.serialization.serialize_message: exactly the bytes on the wire) and exits 0.
+of sim time, ``step``/``state_step`` = message index; the String topics carry JSON.
+
+Waits until every topic has a subscriber (with READERS_JSON ``{topic: n}``: n subscribers on those
+topics; with two recorders, leaving once the first has matched would give the second nothing, as
+a late reader gets the transient_local history only from a live publisher), publishes round-robin
+over the topics, waits for every message to be acknowledged (``wait_for_all_acked``), writes
+``{topic: [hex of serialized bytes, ...]}`` to EXPECTED_JSON (rclpy.serialization.serialize_message:
+exactly the bytes on the wire) and exits 0.
 """
 import json
 import pathlib
@@ -69,13 +73,18 @@ def main():
     out = pathlib.Path(sys.argv[1])
     n = int(sys.argv[2]) if len(sys.argv) > 2 else 10
     seed = int(sys.argv[3]) if len(sys.argv) > 3 else 0
+    readers = json.loads(sys.argv[4]) if len(sys.argv) > 4 else {}
+    unknown = sorted(set(readers) - set(GRAPH_TOPICS))
+    if unknown:
+        print(f'fake_graph_publisher: READERS_JSON: {unknown} are not graph topics', flush=True)
+        return 2
     rng = random.Random(seed)
     rclpy.init()
     node = rclpy.create_node('fake_graph_publisher')
     pubs = {t: node.create_publisher(msg_class(typ), t, graph_qos(t))
             for t, typ in GRAPH_TOPICS.items()}
     deadline = time.monotonic() + 20.0
-    while any(p.get_subscription_count() == 0 for p in pubs.values()):
+    while any(p.get_subscription_count() < readers.get(t, 1) for t, p in pubs.items()):
         if time.monotonic() > deadline:
             print('fake_graph_publisher: no subscriber on some topics', flush=True)
             return 3
