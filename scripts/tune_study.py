@@ -11,6 +11,9 @@
         --study-files 'results/tune22/gains_{controller}_realistic.yaml'
         # ships whole-cascade studies as they are: gains_<set>_<type>.yaml (issue 22)
     python scripts/tune_study.py verdict DIR [DIR ...]   # issue 22's targets from campaign tables
+    python scripts/tune_study.py front --study STORAGE[::NAME] [--study ...] [--train FILE \
+        --export-at 0.6,0.8 --relative-to smc:477 --set-prefix front9r [--ship]] [--plot PNG]
+        # the studies' position-activity fronts (issue 22 H); exports front points as gain sets
     python scripts/tune_study.py tuner [--out DIR]   # why FESO does not beat SMC: option sweep
 
 The numbers (the gain-set recipes, the verdict targets, the tau and tuner study lists) are
@@ -101,6 +104,21 @@ def main(argv=None):
     v.add_argument('--ref', default='smc')
     v.add_argument('--ref-gains', default=None, help='pair against the reference with this set')
     v.add_argument('--pool', action='store_true', help='one table of every directory\'s rows')
+    f = sub.add_parser('front', help='position-activity fronts of tuning studies (issue 22 H)')
+    f.add_argument('--study', action='append', required=True, metavar='STORAGE[::NAME]',
+                   help='an Optuna storage (URL or .db path; read only), ::NAME if it holds '
+                        'several studies; repeat for more studies')
+    f.add_argument('--train', default=None, help='the studies\' training file (for --export-at)')
+    f.add_argument('--export-at', default=None, metavar='L1,L2,...',
+                   help='activity levels: fractions of --relative-to, else rad/s')
+    f.add_argument('--relative-to', default=None, metavar='CTRL-best|CTRL:N|RAD_S',
+                   help='reference activity of the levels (a study\'s best trial, a trial)')
+    f.add_argument('--set-prefix', default='front', help='gain sets <prefix>_a060 ...')
+    f.add_argument('--export-dir', default='results/front', help='where the exports go')
+    f.add_argument('--ship', action='store_true',
+                   help='also ship each level as a gain set into --config-dir (ship-cascade)')
+    f.add_argument('--config-dir', default=_CONFIG)
+    f.add_argument('--plot', default=None, help='write a figure of the fronts (PNG)')
     u = sub.add_parser('tuner')
     u.add_argument('--out', default='results/tuner')
     u.add_argument('--scenario', default=None, help="default: the recipes' tuner.scenario")
@@ -137,6 +155,8 @@ def _run(a, rc, R):
     if a.cmd == 'tuner':
         print('\n'.join(tuner_study(a.out, rc, a.scenario, a.workers)))
         return 0
+    if a.cmd == 'front':
+        return _front(a, R)
     # tau: the flapping-lag sweep, a batch of the recipes' scenario with the scenario's lag set
     from heli_sim_pkg.campaign.batch import BatchJob, batch_tables
     taus = rc.taus if a.taus is None else [float(x) for x in a.taus.split(',')]
@@ -145,6 +165,40 @@ def _run(a, rc, R):
             for x in taus for c in rc.tau_controllers]
     md = batch_tables(jobs, a.out, workers=a.workers)
     print('\n'.join(md))
+    return 0
+
+
+def _front(a, R):
+    from heli_sim_pkg.campaign import front as F
+    fronts = []
+    for spec in a.study:
+        storage, _, name = spec.partition('::')
+        fronts.append(F.load_front(storage, name or None))
+    ref = F.reference_activity(a.relative_to, fronts) if a.relative_to else None
+    for f in fronts:
+        print('\n'.join(F.front_table(f, f'{f.controller}: {f.label}')))
+    if ref is not None:
+        print(f'reference activity: {ref[1]}\n')
+    if a.export_at is not None:
+        if not a.train:
+            raise F.FrontError('--export-at: needs --train (the studies\' training file)')
+        try:
+            levels = [float(x) for x in a.export_at.split(',') if x.strip()]
+        except ValueError:
+            raise F.FrontError(f'--export-at: expected comma-separated numbers, got '
+                               f'{a.export_at!r}') from None
+        md, out = F.export_levels(fronts, levels, a.train, a.export_dir, a.set_prefix, ref)
+        print('\n'.join(md))
+        for _, _, pth in out:
+            print(pth)
+        if a.ship:
+            for name in dict.fromkeys(n for n, _, _ in out):
+                ctrls = [c for n, c, _ in out if n == name]
+                tmpl = os.path.join(a.export_dir, f'gains_{name}_{{controller}}.yaml')
+                for pth in R.ship_cascade(tmpl, name, a.config_dir, ctrls):
+                    print(pth)
+    if a.plot:
+        print(F.plot_fronts(fronts, a.plot, ref))
     return 0
 
 

@@ -6,7 +6,8 @@
 - :mod:`.tuning`: Optuna studies with one budget and one search-space rule for every controller;
 - :mod:`.batch`: batches (scenarios x controllers as their files say) on the runner, metrics tables;
 - :mod:`.recipes`: the tuned gain sets' procedure over config/gain_recipes.yaml (make-gains);
-- :mod:`.verdict`: issue 22's verdict tables from campaign tables.
+- :mod:`.verdict`: issue 22's verdict tables from campaign tables;
+- :mod:`.front`: a tuning study's position-activity front, front points exported as gain files.
 
 Entry points for scripts (the demo)::
 

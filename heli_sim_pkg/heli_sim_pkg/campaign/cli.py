@@ -171,7 +171,13 @@ def tune_main(argv=None):
     ap.add_argument('--export-best', action='store_true',
                     help='run no trial: write the best finished trial of the study to --out (a '
                          'study running in another process, or stopped before its rule)')
+    ap.add_argument('--export-trial', type=int, default=None, metavar='N',
+                    help='with --export-best: write finished trial N instead of the best (a '
+                         'front point: scripts/tune_study.py front, issue 22 H)')
     a = ap.parse_args(argv)
+    if a.export_trial is not None and not a.export_best:
+        print('tune: --export-trial: only with --export-best', file=sys.stderr)
+        return 2
     from .tuning import DEFAULT_MIN_TRIALS, load_training_set, tune
     _graceful_sigterm()
     try:
@@ -180,7 +186,7 @@ def tune_main(argv=None):
                    workers=a.workers, seed=a.seed, scheduler=a.scheduler, batch=a.batch,
                    study_name=a.study, until_converged=a.until_converged,
                    min_trials=DEFAULT_MIN_TRIALS if a.min_trials is None else a.min_trials,
-                   export_only=a.export_best)
+                   export_only=a.export_best, export_trial=a.export_trial)
     except KeyboardInterrupt:
         print('tune: interrupted; the finished trials are in the study: run the same command '
               'again to resume', file=sys.stderr)

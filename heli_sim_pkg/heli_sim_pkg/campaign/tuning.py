@@ -722,7 +722,8 @@ def convergence(values, tol=0.01):
 
 def tune(controller, profile, trials, train, out, storage=None, workers=None, seed=0,
          scheduler=None, batch=4, study_name=None, progress=True, _after_tell=None,
-         until_converged=None, min_trials=DEFAULT_MIN_TRIALS, export_only=False):
+         until_converged=None, min_trials=DEFAULT_MIN_TRIALS, export_only=False,
+         export_trial=None, export_note=None):
     """Tune ``controller`` on a training set; write the best gains to ``out``.
 
     Parameters
@@ -766,6 +767,12 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
         many asked but unfinished (ignored, not re-evaluated), so a study still running in
         another process, or one stopped before its rule, can be shipped as far as it got
         (issue 22 G). Nothing is written to the study.
+    export_trial : int, optional
+        With ``export_only``: write this finished trial instead of the best one (a point of the
+        study's position-activity front, issue 22 H: ``heli_sim_pkg.campaign.front``); the
+        header's ``exported`` line names it and the study's best.
+    export_note : dict, optional
+        With ``export_only``: more ``# key: value`` header lines (why this trial was chosen).
 
     Returns
     -------
@@ -783,6 +790,8 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
         train = load_training_set(train)
     if int(trials) < 1:
         raise ValueError(f'--trials: must be >= 1, got {trials}')
+    if (export_trial is not None or export_note) and not export_only:
+        raise ValueError('export_trial/export_note: only with export_only (--export-best)')
     if int(batch) < 1:
         raise ValueError(f'--batch: must be >= 1, got {batch}')
     trials, batch = int(trials), int(batch)
@@ -855,6 +864,11 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
                    for t in study.get_trials(deepcopy=False)):
             raise ValueError(f'--export-best: study {study_name!r} in {storage} has no finished '
                              f'trial to export')
+        if export_trial is not None:
+            chosen = [t for t in study.get_trials(deepcopy=False) if t.number == export_trial]
+            if not chosen or chosen[0].state != optuna.trial.TrialState.COMPLETE:
+                raise ValueError(f'--export-trial: study {study_name!r} in {storage} has no '
+                                 f'finished trial {export_trial!r}')
     elif not (workers is not None and int(workers) == 0 and scheduler is None):
         from .runner import _open_client
         client, close = _open_client(scheduler, workers)
@@ -967,6 +981,9 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
             close()
     wall = time.perf_counter() - t_start
     best = study.best_trial
+    study_best = best
+    if export_only and export_trial is not None:
+        best = next(t for t in study.get_trials(deepcopy=False) if t.number == export_trial)
     doc = trial_doc(best.params)
     provenance = {
         'study': study_name, 'storage': storage, 'trial': best.number,
@@ -982,10 +999,16 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     if train.search != 'per_loop':
         provenance['search_space_rule'] = train.search
     if export_only:
+        which = ('best' if export_trial is None else
+                 f'trial {best.number} (the study\'s best)' if best.number == study_best.number
+                 else f'trial {best.number} (not the study\'s best: trial {study_best.number}, '
+                      f'cost {study_best.value:.6g})')
         provenance['exported'] = (
-            f'best of the {n_done()} finished trials, written at '
+            f'{which} of the {n_done()} finished trials, written at '
             f'{time.strftime("%Y-%m-%d %H:%M", time.gmtime())} UTC by --export-best without '
             f'running a trial ({n_unfinished} asked but unfinished then: ignored)')
+        for k, v in (export_note or {}).items():
+            provenance[k] = v
     if until_converged is not None:
         cv0 = conv()
         provenance['stop_rule'] = (f'best cost improved by < {100 * until_converged:g} % over '
