@@ -546,8 +546,9 @@ def test_a_bad_acceleration_source_names_the_file_and_the_field(tmp_path, value)
 
 
 def test_every_shipped_file_without_the_field_is_differenced_and_tracklag8rm_measured():
-    """Old gain files fly as before: no shipped file but the tracklag8rm/tracklag10r sets names
-    the field, and without it the source is differenced (Q_ACC_MEASURED 0)."""
+    """Old gain files fly as before: no shipped file but the tracklag8rm/tracklag10r sets (and
+    front10r, issue 22 H: front points of the tracklag10r studies) names the field, and without
+    it the source is differenced (Q_ACC_MEASURED 0)."""
     import glob
     import os
 
@@ -559,7 +560,7 @@ def test_every_shipped_file_without_the_field_is_differenced_and_tracklag8rm_mea
         if not vel:
             continue
         name = os.path.basename(path)
-        if name.startswith(('gains_tracklag8rm_', 'gains_tracklag10r_')):
+        if name.startswith(('gains_tracklag8rm_', 'gains_tracklag10r_', 'gains_front10r_')):
             assert vel['acceleration_source'] == 'measured', name
         else:
             assert 'acceleration_source' not in vel, name

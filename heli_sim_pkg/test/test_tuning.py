@@ -762,47 +762,55 @@ def test_shipped_tracklag10r_is_its_study_best_trial_on_tracklag8rm(ctype):
     load_loops(shipped, ctype)
 
 
-FRONT9R_LEVELS = ('a052', 'a055', 'a060', 'a065', 'a070', 'a080', 'a090', 'a100')
+# (set prefix, levels, base set, training file, its sha1, reference smc trial, its activity)
+FRONT_SETS = (('front9r', ('a052', 'a055', 'a060', 'a065', 'a070', 'a080', 'a090', 'a100'),
+               'tracklag8r', 'track_lag_judged_active_realistic', 'df23b5f84405', 477, '2.194'),
+              ('front10r', ('a070', 'a080', 'a090', 'a100'), 'tracklag8rm',
+               'track_lag_judged_active_measured_realistic', '2b8b3c63aa10', 241, '1.601'))
 
 
-@pytest.mark.parametrize('level', FRONT9R_LEVELS)
+@pytest.mark.parametrize('prefix,level,base,train,sha,ref_trial,ref_act',
+                         [(p, lv, b, t, h, r, a) for p, lvs, b, t, h, r, a in FRONT_SETS
+                          for lv in lvs])
 @pytest.mark.parametrize('ctype', ['smc', 'feso_smc_ro'])
-def test_shipped_front9r_sets_are_their_front_trials_on_tracklag8r(ctype, level):
-    """gains_front9r_<level>_<type>.yaml (issue 22 H) is what its header says: a trial of the
-    type's 22 G study (the activity-priced training set, base tracklag8r) exported as a front
-    point, not necessarily the study's best: the header's multipliers applied in the study's
-    order to the type's tracklag8r file give its gains exactly; its training activity is at or
-    below the level's bound (level x the smc trial 477's 2.194 rad/s, the tracklag9r SMC)."""
+def test_shipped_front_sets_are_their_front_trials_on_their_base(ctype, prefix, level, base,
+                                                                 train, sha, ref_trial, ref_act):
+    """gains_<prefix>_<level>_<type>.yaml (issue 22 H) is what its header says: a trial of the
+    type's study exported as a front point, not necessarily the study's best (front9r: the 22 G
+    studies, the activity-priced training set from tracklag8r; front10r: 22 F's, the same with
+    the measured acceleration from tracklag8rm): the header's multipliers applied in the
+    study's order to the type's base file give its gains exactly; its training activity is at
+    or below the level's bound (level x the reference SMC trial's: 477 = tracklag9r, 241 =
+    tracklag10r)."""
     import json
     import re
 
     from heli_sim_pkg.world.scenario import known_gain_sets
-    name = f'front9r_{level}'
+    name = f'{prefix}_{level}'
     assert name in known_gain_sets()
     shipped = gain_file(name, ctype)
     assert os.path.basename(shipped) == f'gains_{name}_{ctype}.yaml'
     header = study_header(shipped)
     assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis_filter'
-    assert header['study'] == f'{ctype}-realistic-track_lag_judged_active_realistic-s0'
-    assert 'train/track_lag_judged_active_realistic.yaml (sha1 df23b5f84405)' in \
-        header['training_set']
+    assert header['study'] == f'{ctype}-realistic-{train}-s0'
+    assert f'train/{train}.yaml (sha1 {sha})' in header['training_set']
     assert json.loads(header['cost_weights'])['activity_weight'] == 0.2
-    assert os.path.basename(header['base_gains']) == f'gains_tracklag8r_{ctype}.yaml'
+    assert os.path.basename(header['base_gains']) == f'gains_{base}_{ctype}.yaml'
     trial = int(header['trial'])
     assert header['exported'].startswith(f'trial {trial} (')
     assert header['front_point'].startswith(f"a front point, not the study's best (issue 22 H): "
                                             f'trial {trial},')
-    m = re.match(r'activity <= ([0-9.]+) x the training activity of smc\'s trial 477 '
-                 r'\(2\.194 rad/s, .*\) = ([0-9.]+) rad/s;', header['front_level'])
+    m = re.match(rf'activity <= ([0-9.]+) x the training activity of smc\'s trial {ref_trial} '
+                 rf'\({re.escape(ref_act)} rad/s, .*\) = ([0-9.]+) rad/s;', header['front_level'])
     assert m and float(m.group(1)) == int(level[1:]) / 100
     act = json.loads(header['raw_terms'])['activity']
-    assert act <= float(m.group(2)) == pytest.approx(float(m.group(1)) * 2.194, rel=1e-3)
-    want = study_gains(header, read_gain_doc(gain_file('tracklag8r', ctype)), ctype, name)
-    space = search_space(read_gain_doc(gain_file('tracklag8r', ctype)), ctype,
-                         ('attitude', 'velocity', 'position'), per_axis=True, filters=True)
+    assert act <= float(m.group(2)) == pytest.approx(float(m.group(1)) * float(ref_act), rel=1e-3)
+    base_doc = read_gain_doc(gain_file(base, ctype))
+    space = search_space(base_doc, ctype, ('attitude', 'velocity', 'position'), per_axis=True,
+                         filters=True)
     mult = json.loads(header['multipliers'])
     assert sorted(space) == sorted(mult)
-    assert read_gain_doc(shipped) == apply_multipliers(
-        read_gain_doc(gain_file('tracklag8r', ctype)), {n: mult[n] for n in space}, ctype, name)
-    assert read_gain_doc(shipped) == want
+    assert read_gain_doc(shipped) == apply_multipliers(base_doc, {n: mult[n] for n in space},
+                                                       ctype, name)
+    assert read_gain_doc(shipped) == study_gains(header, base_doc, ctype, name)
     load_loops(shipped, ctype)

@@ -313,8 +313,9 @@ def export_levels(fronts, levels, train, export_dir, prefix='front', reference=N
 
 
 def plot_fronts(fronts, path, reference=None):
-    """A figure of every study's points (grey) and Pareto set (line), activity on x and the
-    position cost on y (log), the reference activity as a vertical line; written to ``path``."""
+    """A figure of every study's points (dots) and Pareto set (steps), activity on x and the
+    position cost on y (within 2x the least), the reference activity as a vertical line;
+    written to ``path``."""
     import os
 
     import matplotlib
@@ -332,7 +333,13 @@ def plot_fronts(fronts, path, reference=None):
         ax.plot([b.activity], [b.position], marker='*', ms=11, color=sc.get_facecolor()[0][:3])
     if reference is not None:
         ax.axvline(reference[0], color='k', lw=0.8, ls='--')
-    ax.set_yscale('log')
+    # the region where the fronts differ: position within 2x the least, activity up to twice
+    # the reference (or the studies' best trials)
+    lo = min(p.position for f in fronts for p in f.points)
+    ref_x = reference[0] if reference is not None else max(f.trial(f.best_trial).activity
+                                                           for f in fronts)
+    ax.set_ylim(0.95 * lo, 2.0 * lo)
+    ax.set_xlim(0.0, 2.0 * ref_x)
     ax.set_xlabel('training command activity (rad/s)')
     ax.set_ylabel('training position cost (terms pos_rms + pos_max)')
     ax.set_title('position-activity fronts (star: the study\'s best trial)')
