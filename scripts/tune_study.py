@@ -113,6 +113,9 @@ def main(argv=None):
                    help='activity levels: fractions of --relative-to, else rad/s')
     f.add_argument('--relative-to', default=None, metavar='CTRL-best|CTRL:N|RAD_S',
                    help='reference activity of the levels (a study\'s best trial, a trial)')
+    f.add_argument('--max-attitude', default=None, metavar='X|ref',
+                   help='only trials whose attitude terms are <= X (ref: the --relative-to '
+                        'trial\'s)')
     f.add_argument('--set-prefix', default='front', help='gain sets <prefix>_a060 ...')
     f.add_argument('--export-dir', default='results/front', help='where the exports go')
     f.add_argument('--ship', action='store_true',
@@ -175,8 +178,19 @@ def _front(a, R):
         storage, _, name = spec.partition('::')
         fronts.append(F.load_front(storage, name or None))
     ref = F.reference_activity(a.relative_to, fronts) if a.relative_to else None
+    att = None
+    if a.max_attitude == 'ref':
+        if not a.relative_to:
+            raise F.FrontError('--max-attitude ref: needs --relative-to a trial')
+        att = F.reference_activity(a.relative_to, fronts, want_point=True).attitude
+    elif a.max_attitude is not None:
+        try:
+            att = float(a.max_attitude)
+        except ValueError:
+            raise F.FrontError(f'--max-attitude: expected a number or ref, got '
+                               f'{a.max_attitude!r}') from None
     for f in fronts:
-        print('\n'.join(F.front_table(f, f'{f.controller}: {f.label}')))
+        print('\n'.join(F.front_table(f, f'{f.controller}: {f.label}', att)))
     if ref is not None:
         print(f'reference activity: {ref[1]}\n')
     if a.export_at is not None:
@@ -187,7 +201,7 @@ def _front(a, R):
         except ValueError:
             raise F.FrontError(f'--export-at: expected comma-separated numbers, got '
                                f'{a.export_at!r}') from None
-        md, out = F.export_levels(fronts, levels, a.train, a.export_dir, a.set_prefix, ref)
+        md, out = F.export_levels(fronts, levels, a.train, a.export_dir, a.set_prefix, ref, att)
         print('\n'.join(md))
         for _, _, pth in out:
             print(pth)

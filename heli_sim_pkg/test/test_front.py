@@ -18,8 +18,9 @@ import optuna
 import pytest
 
 from feso_smc_controller_pkg.loops import gain_file, load_loops, read_gain_doc
-from heli_sim_pkg.campaign.front import (FrontError, export_point, front_point_at, load_front,
-                                         pareto, reference_activity, study_points)
+from heli_sim_pkg.campaign.front import (FrontError, attitude_bounded, export_point,
+                                         front_point_at, load_front, pareto, reference_activity,
+                                         study_points)
 from heli_sim_pkg.campaign.tuning import apply_multipliers, search_space, tune
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -97,6 +98,23 @@ def test_a_small_front_by_hand():
     with pytest.raises(FrontError, match=r'^here: no finished, non-diverged trial at activity '
                                          r'<= 0\.5 rad/s \(its least: 1 rad/s\)$'):
         front_point_at(pts, 0.5, 'here')
+
+
+def test_an_attitude_bound_keeps_a_front_point_from_buying_position_with_attitude():
+    """With the attitude terms bounded, the point that is best in position only because its
+    attitude is worse drops out, and the front point under the activity bound is the next one;
+    a bad bound is refused naming the flag."""
+    study = optuna.create_study()
+    for pm, act, att in ((0.05, 2.0, 1.5), (0.06, 1.9, 0.4), (0.07, 1.5, 0.5), (0.2, 1.0, 0.3)):
+        study.add_trial(_trial(pm, 0.0, act, att=att / 2))
+    pts = study_points(study.get_trials())
+    assert [p.attitude for p in pts] == pytest.approx([1.5, 0.4, 0.5, 0.3])
+    assert front_point_at(pts, 2.0).trial == 0
+    assert front_point_at(attitude_bounded(pts, 0.5), 2.0).trial == 1
+    assert [p.trial for p in pareto(attitude_bounded(pts, 0.45))] == [3, 1]
+    assert attitude_bounded(pts, None) == pts
+    with pytest.raises(FrontError, match=r"^--max-attitude: must be a number > 0, got -1$"):
+        attitude_bounded(pts, -1)
 
 
 def test_load_front_names_the_storage_and_the_study(tmp_path):
@@ -249,6 +267,9 @@ def test_the_cli_prints_the_front_exports_ships_and_plots(tiny_study, tmp_path):
             and f"study '{res.study_name}' in {res.storage}: no finished, non-diverged trial at "
                 f"activity <= " in p.stderr), p.stderr
     assert not (tmp_path / 'none').exists()
+    p = _cli('--study', res.storage, '--max-attitude', 'ref')
+    assert p.returncode == 2 and 'tune_study: --max-attitude ref: needs --relative-to a trial' \
+        in p.stderr
     p = _cli('--study', f'{res.storage}::nope')
     assert p.returncode == 2 and f"tune_study: {res.storage}: no study 'nope'" in p.stderr
     missing = tmp_path / 'missing.db'

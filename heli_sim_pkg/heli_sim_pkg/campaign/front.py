@@ -29,7 +29,8 @@ figures count. Pure: optuna, no rclpy.
 import math
 from dataclasses import dataclass, field
 
-__all__ = ['FrontError', 'FrontPoint', 'StudyFront', 'export_levels', 'export_point',
+__all__ = ['FrontError', 'FrontPoint', 'StudyFront', 'attitude_bounded', 'export_levels',
+           'export_point',
            'front_point_at', 'level_set_name', 'plot_fronts',
            'front_table', 'load_front', 'pareto', 'reference_activity', 'study_points']
 
@@ -121,6 +122,17 @@ def pareto(points):
     return front
 
 
+def attitude_bounded(points, max_attitude):
+    """The points whose attitude terms (``terms att_rms + att_max``) are <= ``max_attitude``
+    (None: all): a third objective held as a bound, so that a front point cannot buy position
+    with attitude (issue 22 H)."""
+    if max_attitude is None:
+        return list(points)
+    if not (_finite(max_attitude) and max_attitude > 0):
+        raise FrontError(f'--max-attitude: must be a number > 0, got {max_attitude!r}')
+    return [p for p in points if p.attitude <= max_attitude]
+
+
 def front_point_at(points, activity_max, where='the study'):
     """The front point at activity <= ``activity_max``: the least position cost among those
     points (ties: lower activity, then lower trial number). Always a Pareto-efficient point.
@@ -178,16 +190,19 @@ def load_front(storage, study_name=None):
                       best_trial=best.trial, best_cost=best.cost, n_trials=len(trials))
 
 
-def reference_activity(spec, fronts):
+def reference_activity(spec, fronts, want_point=False):
     """(activity in rad/s, description) of ``--relative-to``: ``CONTROLLER-best`` (that study's
     best trial), ``CONTROLLER:N`` (its trial N) or a number (rad/s). ``fronts``: StudyFront
-    list; the controller is read from each study's definition."""
+    list; the controller is read from each study's definition. ``want_point``: the reference
+    trial's FrontPoint instead (a study's trial only)."""
     spec = str(spec).strip()
     try:
         v = float(spec)
     except ValueError:
         v = None
     if v is not None:
+        if want_point:
+            raise FrontError(f'--max-attitude ref: needs --relative-to a trial, got {spec!r}')
         if not (_finite(v) and v > 0):
             raise FrontError(f'--relative-to: a reference activity must be > 0, got {spec!r}')
         return v, f'{v:g} rad/s'
@@ -210,21 +225,26 @@ def reference_activity(spec, fronts):
                          f'{", ".join(str(f.controller) for f in fronts)}): need exactly one')
     f = mine[0]
     p = f.trial(f.best_trial if number is None else number)
+    if want_point:
+        return p
     what = 'best trial' if number is None else 'trial'
     return p.activity, (f'the training activity of {ctrl}\'s {what} {p.trial} ({p.activity:.4g} '
                         f'rad/s, {f.label})')
 
 
-def front_table(front, title=None):
+def front_table(front, title=None, max_attitude=None):
     """Markdown lines: the Pareto set of one study (trial, position cost, position max and RMS
-    in cm, activity, attitude terms, training cost; the study's best marked)."""
+    in cm, activity, attitude terms, training cost; the study's best marked); with
+    ``max_attitude`` of the points whose attitude terms are at or below it."""
+    pts = attitude_bounded(front.points, max_attitude)
+    bound = '' if max_attitude is None else f', attitude terms <= {max_attitude:.4g} ({len(pts)})'
     md = [f'### {title or front.label}', '',
           f'{len(front.points)} finished, non-diverged trials of {front.n_trials}; best trial '
           f'{front.best_trial} (cost {front.best_cost:.4g}); Pareto set of (position cost, '
-          f'activity):', '',
+          f'activity){bound}:', '',
           '| trial | position cost | pos max (cm) | pos RMS (cm) | activity (rad/s) | '
           'attitude terms | cost |', '| --- | --- | --- | --- | --- | --- | --- |']
-    for p in pareto(front.points):
+    for p in pareto(pts):
         mark = ' (best)' if p.trial == front.best_trial else ''
         md.append(f'| {p.trial}{mark} | {p.position:.4g} | {100 * p.raw.get("pos_max", math.nan):.3g}'
                   f' | {100 * p.raw.get("pos_rms", math.nan):.3g} | {p.activity:.4g} | '
@@ -268,12 +288,14 @@ def level_set_name(prefix, level, relative):
     return f'{prefix}_r{level:g}'.replace('.', 'p')
 
 
-def export_levels(fronts, levels, train, export_dir, prefix='front', reference=None):
+def export_levels(fronts, levels, train, export_dir, prefix='front', reference=None,
+                  max_attitude=None):
     """Export, per level and study, the front point at activity <= level (x the reference
     activity when ``reference`` = (rad/s, description) is given, else rad/s) as
     ``export_dir/gains_<set>_<controller>.yaml`` (set = :func:`level_set_name`). Returns
     (markdown lines, [(set, controller, path)]). Every point is chosen before anything is
-    written, so a level without a point writes nothing."""
+    written, so a level without a point writes nothing. ``max_attitude``: only the points
+    whose attitude terms are at or below it (:func:`attitude_bounded`)."""
     import os
     rel = reference is not None
     if not levels:
@@ -290,8 +312,11 @@ def export_levels(fronts, levels, train, export_dir, prefix='front', reference=N
         bound = lv * reference[0] if rel else lv
         for f in fronts:
             where = (f'--export-at {lv:g}' + (f' (x {reference[1]} = {bound:.4g} rad/s)' if rel
-                                              else ' rad/s') + f': {f.label}')
-            chosen.append((lv, bound, f, front_point_at(f.points, bound, where)))
+                                              else ' rad/s')
+                     + (f', attitude terms <= {max_attitude:.4g}' if max_attitude is not None
+                        else '') + f': {f.label}')
+            pts = attitude_bounded(f.points, max_attitude)
+            chosen.append((lv, bound, f, front_point_at(pts, bound, where)))
     md = ['| level | activity bound (rad/s) | set | controller | trial | position cost | '
           'pos max (cm) | activity (rad/s) | attitude terms | cost |',
           '| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |']
@@ -301,6 +326,8 @@ def export_levels(fronts, levels, train, export_dir, prefix='front', reference=N
         path = os.path.join(export_dir, f'gains_{name}_{f.controller}.yaml')
         note = {'front_level': (f'activity <= {lv:g} x {reference[1]} = {bound:.6g} rad/s' if rel
                                 else f'activity <= {bound:.6g} rad/s')
+                + (f' and attitude terms <= {max_attitude:.6g}' if max_attitude is not None
+                   else '')
                 + f'; the least position cost of the {len(f.points)} finished, non-diverged '
                   f'trials of the {f.n_trials} there'}
         export_point(f, p, train, path, note)
