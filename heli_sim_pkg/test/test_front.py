@@ -240,7 +240,10 @@ def test_the_cli_prints_the_front_exports_ships_and_plots(tiny_study, tmp_path):
              '--relative-to', 'smc-best', '--set-prefix', 'tf', '--export-dir',
              str(tmp_path / 'exp'), '--ship', '--config-dir', str(cfg), '--plot', str(png))
     assert p.returncode == 0, p.stderr
-    assert f'| {fr.best_trial} (best) |' in p.stdout
+    rows = [ln.split(' | ')[0].lstrip('| ').split(' ')[0] for ln in p.stdout.splitlines()
+            if ln.startswith('| ') and ln.split(' | ')[0].lstrip('| ').split(' ')[0].isdigit()]
+    eff = _brute_efficient([(q.position, q.activity) for q in fr.points])
+    assert sorted(int(r) for r in rows[:len(eff)]) == sorted(fr.points[i].trial for i in eff)
     shipped = cfg / 'gains_tf_a100_smc.yaml'
     assert shipped.exists() and png.stat().st_size > 1000
     doc = read_gain_doc(str(shipped))
