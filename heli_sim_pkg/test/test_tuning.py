@@ -765,6 +765,8 @@ def test_shipped_tracklag10r_is_its_study_best_trial_on_tracklag8rm(ctype):
 # (set prefix, levels, base set, training file, its sha1, reference smc trial, its activity)
 FRONT_SETS = (('front9r', ('a052', 'a055', 'a060', 'a065', 'a070', 'a080', 'a090', 'a100'),
                'tracklag8r', 'track_lag_judged_active_realistic', 'df23b5f84405', 477, '2.194'),
+              ('front9rl', ('a052', 'a055'), 'tracklag8r', 'track_lag_judged_active_realistic',
+               'df23b5f84405', 477, '2.194'),
               ('front10r', ('a070', 'a080', 'a090', 'a100'), 'tracklag8rm',
                'track_lag_judged_active_measured_realistic', '2b8b3c63aa10', 241, '1.601'))
 
@@ -777,7 +779,8 @@ def test_shipped_front_sets_are_their_front_trials_on_their_base(ctype, prefix, 
                                                                  train, sha, ref_trial, ref_act):
     """gains_<prefix>_<level>_<type>.yaml (issue 22 H) is what its header says: a trial of the
     type's study exported as a front point, not necessarily the study's best (front9r: the 22 G
-    studies, the activity-priced training set from tracklag8r; front10r: 22 F's, the same with
+    studies, the activity-priced training set from tracklag8r, read at 03:31 UTC; front9rl: the
+    same studies read at 04:31 UTC, further on; front10r: 22 F's, the same with
     the measured acceleration from tracklag8rm): the header's multipliers applied in the
     study's order to the type's base file give its gains exactly; its training activity is at
     or below the level's bound (level x the reference SMC trial's: 477 = tracklag9r, 241 =
