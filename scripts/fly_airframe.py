@@ -9,6 +9,8 @@ realistic profile). Payload events are scaled by the aircraft file's payload rul
 (heli_sim_pkg.aircraft.payload). A cell: ``ok`` with the max |error| over the evaluation window
 (attitude: the largest axis, deg; position: the largest of x, y, z, m), ``diverged t = ...`` or
 ``crashed t = ...``; the last line counts the runs by status (ok / crashed / diverged / error).
+The default --types: every registered controller type (the built-ins, ``pid`` and any installed
+plugin type, ``feso_smc_controller_pkg.plugins.names()``).
 Exit status 1 if any run failed (diverged, crashed or refused). docs/plant.md, "The second
 airframe". The table is Markdown (stdout); one line per run goes to stderr as it finishes.
 
@@ -21,7 +23,11 @@ import argparse
 import sys
 import time
 
-BUILTIN = ('smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'feso_smc_ro')
+
+def default_types():
+    """Every registered controller type: the built-ins, then ``pid`` and the plugins."""
+    from feso_smc_controller_pkg.plugins import names
+    return list(names())
 
 
 def airframe_scenario(name, aircraft, gains, profile_map):
@@ -68,10 +74,12 @@ def main(argv=None):
                     'every run instead of SET+SUFFIX')
     ap.add_argument('--profile-map', nargs='*', default=['realistic=realistic_ap'],
                     help='FROM=TO profile renames (default realistic=realistic_ap)')
-    ap.add_argument('--types', nargs='+', default=list(BUILTIN))
+    ap.add_argument('--types', nargs='+', default=None,
+                    help='controller types (default: every registered type, pid included)')
     ap.add_argument('--scenarios', nargs='+', default=None)
     ap.add_argument('--duration', type=float, default=None, help='cut every run to S seconds')
     a = ap.parse_args(argv)
+    a.types = a.types or default_types()
     from heli_sim_pkg.world.scenario import list_scenarios
     pmap = dict(kv.split('=', 1) for kv in a.profile_map)
     names = a.scenarios or [n for n, _ in list_scenarios()]

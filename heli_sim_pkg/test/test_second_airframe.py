@@ -345,6 +345,26 @@ def test_the_fly_everything_table_on_a_subset(capsys):
     assert '4 runs on ardupilot_sitl_heli, 0 failed' in out
 
 
+def test_the_fly_everything_table_flies_every_registered_type_by_default(capsys):
+    """scripts/fly_airframe.py without --types: one column per registered type, pid included
+    (the docs' "every built-in type and pid"), each flown (1 s of one scenario)."""
+    import importlib.util
+    from feso_smc_controller_pkg.plugins import names
+    spec = importlib.util.spec_from_file_location('fly_airframe',
+                                                  os.path.join(ROOT, 'scripts', 'fly_airframe.py'))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    rc = mod.main(['--scenarios', 'paper_attitude_payload', '--duration', '1'])
+    out = capsys.readouterr().out
+    types = list(names())
+    assert 'pid' in types and set(types) >= {'smc', 'eso_smc', 'feso_smc', 'smc_bl',
+                                              'feso_smc_gyro', 'feso_smc_ro'}
+    assert f'| scenario | gains | profile | {" | ".join(types)} |' in out, out
+    row = next(ln for ln in out.splitlines() if ln.startswith('| paper_attitude_payload |'))
+    assert rc == 0 and row.count('| ok, att ') == len(types), out
+    assert f'{len(types)} runs on ardupilot_sitl_heli, 0 failed' in out
+
+
 def test_the_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs():
     """fair_comparison_realistic_ap: the ALIGN spec's draws (every parameter its own stream), the
     aircraft set on every run, payload draws in the ALIGN's kg and flown scaled."""
