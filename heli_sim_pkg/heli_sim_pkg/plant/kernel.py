@@ -368,6 +368,23 @@ def _derivative(s, u, k, ds, bd):
     bd[34] = n_t
 
 
+def _body_to_ned(s, x, y, z, out, i):
+    """``out[i:i + 3]`` = R_eb (x, y, z): the body vector (x, y, z) in NED, R_eb the
+    body-to-NED rotation of the state's Euler angles ``s[6:9]`` (the rows of
+    :func:`heli_sim_pkg.plant.rotation.rotation_body_to_ned`, the same operations); compiled as
+    :data:`body_to_ned_kernel`, called by :func:`_advance` (ground velocity) and
+    :func:`_ground_acceleration`."""
+    cf = math.cos(s[6])
+    sf = math.sin(s[6])
+    ct = math.cos(s[7])
+    st = math.sin(s[7])
+    cp = math.cos(s[8])
+    sp = math.sin(s[8])
+    out[i] = ct * cp * x + (st * sf * cp - cf * sp) * y + (st * cf * cp + sf * sp) * z
+    out[i + 1] = ct * sp * x + (st * sf * sp + cf * cp) * y + (st * cf * sp - sf * cp) * z
+    out[i + 2] = -st * x + sf * ct * y + cf * ct * z
+
+
 def _advance(s, u, k, dt, n, work):
     """``n`` classical RK4 steps of ``dt`` in place on ``s``; compiled as :data:`advance_kernel`.
 
@@ -425,18 +442,10 @@ def _advance(s, u, k, dt, n, work):
         for i in range(14):
             s[i] = s[i] + h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i])
     # ground velocity of the new state (plant_outputs' rotation_body_to_ned rows times L)
-    cf = math.cos(s[6])
-    sf = math.sin(s[6])
-    ct = math.cos(s[7])
-    st = math.sin(s[7])
-    cp = math.cos(s[8])
-    sp = math.sin(s[8])
     u_ = s[3]
     v = s[4]
     w = s[5]
-    work[4, 14] = ct * cp * u_ + (st * sf * cp - cf * sp) * v + (st * cf * cp + sf * sp) * w
-    work[4, 15] = ct * sp * u_ + (st * sf * sp + cf * cp) * v + (st * cf * sp - sf * cp) * w
-    work[4, 16] = -st * u_ + sf * ct * v + cf * ct * w
+    body_to_ned_kernel(s, u_, v, w, work[4], 14)
     # the default sanity envelope (check_envelope), conservative on the speed
     for i in range(14):
         if not math.isfinite(s[i]):
@@ -467,15 +476,7 @@ def _ground_acceleration(s, ds, out):
     ax = ds[3] + q * w - r * v
     ay = ds[4] + r * u_ - p * w
     az = ds[5] + p * v - q * u_
-    cf = math.cos(s[6])
-    sf = math.sin(s[6])
-    ct = math.cos(s[7])
-    st = math.sin(s[7])
-    cp = math.cos(s[8])
-    sp = math.sin(s[8])
-    out[0] = ct * cp * ax + (st * sf * cp - cf * sp) * ay + (st * cf * cp + sf * sp) * az
-    out[1] = ct * sp * ax + (st * sf * sp + cf * cp) * ay + (st * cf * sp - sf * cp) * az
-    out[2] = -st * ax + sf * ct * ay + cf * ct * az
+    body_to_ned_kernel(s, ax, ay, az, out, 0)
 
 
 def _compile(py_func):
@@ -499,6 +500,7 @@ def _compile(py_func):
 # Compiled here, not with a decorator: mutmut (scripts/mutation.sh plant) does not mutate decorated
 # functions, and with NUMBA_DISABLE_JIT=1 (set there) njit returns the Python function itself.
 derivative_kernel = _compile(_derivative)
+body_to_ned_kernel = _compile(_body_to_ned)
 advance_kernel = _compile(_advance)
 ground_acceleration_kernel = _compile(_ground_acceleration)
 
