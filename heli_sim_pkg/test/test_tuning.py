@@ -660,63 +660,62 @@ def test_the_filter_rule_searches_the_acceleration_filter_where_it_is_nonzero(tm
     assert head['search_space_rule'] == 'per_axis_filter'
 
 
-@pytest.mark.parametrize('ctype', ['smc', 'feso_smc_ro'])
-def test_shipped_tracklag8r_is_its_study_best_trial_on_tracklag7r(ctype):
-    """gains_tracklag8r_<type>.yaml (issue 22 E) is what its header says: the header's
-    multipliers applied to the type's tracklag7r file give its gains exactly; the header names
-    the judged training set, its per-run cost weights (the trajectory runs' attitude weights 0)
-    and the filter rule (feso_smc_ro's acceleration filter searched, the SMC's τ 0 not)."""
-    import json
-    shipped = gain_file('tracklag8r', ctype)
-    assert os.path.basename(shipped) == f'gains_tracklag8r_{ctype}.yaml'
-    header = study_header(shipped)
-    assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis_filter'
-    assert 'train/track_lag_judged_realistic.yaml' in header['training_set']
-    runs = json.loads(header['training_runs'])
-    assert len(runs) == 7 and runs[-1] == 'tuned_attitude_gust/s0'
-    assert all('+attitude_rms_weight=0+attitude_max_weight=0' in r for r in runs[:6])
-    space = json.loads(header['search_space'])
-    assert ('velocity.acceleration_filter' in space) == (ctype == 'feso_smc_ro')
-    want = study_gains(header, read_gain_doc(gain_file('tracklag7r', ctype)), ctype, 'tracklag8r')
-    assert read_gain_doc(shipped) == want
-    load_loops(shipped, ctype)
+# The activity-priced sets (issue 22 E-G) and their studies: set -> (types, training set, the
+# base set of each type (the training set's base_gains), the activity weight, the velocity loop's
+# acceleration_source). One check for every shipped file of them, below.
+TRACKLAG_STUDIES = {
+    'tracklag8r': (('smc', 'feso_smc_ro'), 'track_lag_judged_realistic',
+                   {'smc': 'tracklag7r', 'feso_smc_ro': 'tracklag7r'}, 0.05, None),
+    'tracklag9r': (('smc', 'feso_smc_ro', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'smc_bl', 'pid'),
+                   'track_lag_judged_active_realistic',
+                   {'smc': 'tracklag8r', 'feso_smc_ro': 'tracklag8r', 'eso_smc': 'track6r',
+                    'feso_smc': 'track6r', 'feso_smc_gyro': 'tracklag6r', 'smc_bl': 'tracklag6r',
+                    'pid': 'tracklag6r'}, 0.2, None),
+    'tracklag10r': (('smc', 'feso_smc_ro'), 'track_lag_judged_active_measured_realistic',
+                    {'smc': 'tracklag8rm', 'feso_smc_ro': 'tracklag8rm'}, 0.2, 'measured'),
+}
 
 
-TRACKLAG9R_TYPES = ('smc', 'feso_smc_ro', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'smc_bl', 'pid')
-
-
-@pytest.mark.parametrize('ctype', TRACKLAG9R_TYPES)
-def test_shipped_tracklag9r_is_its_study_best_trial_on_its_types_base(ctype):
-    """gains_tracklag9r_<type>.yaml (issue 22 G) exists for every type (a complete set) and is
-    what its header says: the header's multipliers applied, in the study's order, to the base
-    file the activity-priced training set names for the type (its per-type ``base_gains``:
-    tracklag8r for smc and feso_smc_ro, tracklag6r for feso_smc_gyro, smc_bl and pid, track6r
-    for eso_smc and feso_smc) give its gains exactly; the header names that training set, its
-    activity weight 0.2, the stop rule and whether the study met it."""
+@pytest.mark.parametrize('gset,ctype', [(g, c) for g, spec in TRACKLAG_STUDIES.items()
+                                        for c in spec[0]])
+def test_shipped_tracklag_set_is_its_study_best_trial_on_its_types_base(gset, ctype):
+    """gains_<set>_<type>.yaml of tracklag8r (issue 22 E), tracklag9r (22 G: every type, each
+    from its own newest set) and tracklag10r (22 F: tracklag8rm, the measured acceleration) is
+    what its header says: the header's multipliers applied, in the study's order (the search
+    space of the base file), to the base file its training set names for the type give its gains
+    exactly; the header names that training set and base, its activity weight, the filter rule
+    (feso_smc_ro's acceleration filter searched, the others' τ 0 not), the judged runs (six
+    trajectory runs priced by position only, the attitude pulse test last), the stop rule and
+    whether the study met it."""
     import json
 
     from heli_sim_pkg.campaign.spec import spec_dir
     from heli_sim_pkg.campaign.tuning import base_gain_path
-    ts = load_training_set(spec_dir() / 'train' / 'track_lag_judged_active_realistic.yaml')
-    base = {'smc': 'tracklag8r', 'feso_smc_ro': 'tracklag8r', 'eso_smc': 'track6r',
-            'feso_smc': 'track6r'}.get(ctype, 'tracklag6r')
+    _types, train, bases, activity, acc_source = TRACKLAG_STUDIES[gset]
+    ts = load_training_set(spec_dir() / 'train' / f'{train}.yaml')
     base_path = base_gain_path(ts.base_gains, ctype)
-    assert base_path == gain_file(base, ctype)
-    shipped = gain_file('tracklag9r', ctype)
-    assert os.path.basename(shipped) == f'gains_tracklag9r_{ctype}.yaml'
+    assert base_path == gain_file(bases[ctype], ctype)
+    shipped = gain_file(gset, ctype)
+    assert os.path.basename(shipped) == f'gains_{gset}_{ctype}.yaml'
     header = study_header(shipped)
     assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis_filter'
-    assert 'train/track_lag_judged_active_realistic.yaml' in header['training_set']
-    assert json.loads(header['cost_weights'])['activity_weight'] == 0.2
+    assert f'train/{train}.yaml' in header['training_set']
     assert os.path.basename(header['base_gains']) == os.path.basename(base_path)
+    assert json.loads(header['cost_weights'])['activity_weight'] == activity
+    runs = json.loads(header['training_runs'])
+    assert len(runs) == 7 and runs[-1] == 'tuned_attitude_gust/s0'
+    assert all('+attitude_rms_weight=0+attitude_max_weight=0' in r for r in runs[:6])
     assert header['stop_rule'].startswith('best cost improved by < 1 % over the last third')
     assert header['converged'].split(':')[0] in ('True', 'False')
     base_doc = read_gain_doc(base_path)
     mult = json.loads(header['multipliers'])
     space = search_space(base_doc, ctype, ts.loops, per_axis=True, filters=True)
     assert sorted(space) == sorted(mult)
-    want = apply_multipliers(base_doc, {n: mult[n] for n in space}, ctype, 'tracklag9r')
+    assert ('velocity.acceleration_filter' in space) == (ctype == 'feso_smc_ro')
+    want = apply_multipliers(base_doc, {n: mult[n] for n in space}, ctype, gset)
     assert read_gain_doc(shipped) == want
+    vel = want['position_controller']['ros__parameters'].get('velocity', {})
+    assert vel.get('acceleration_source') == acc_source
     load_loops(shipped, ctype)
 
 
@@ -737,26 +736,3 @@ def test_tracklag8rm_is_tracklag8r_with_the_measured_acceleration(ctype):
     assert new == old
     assert load_loops(gain_file('tracklag8rm', ctype), ctype)[0].core.config.acceleration_source \
         == 'measured'
-
-
-@pytest.mark.parametrize('ctype', ['smc', 'feso_smc_ro'])
-def test_shipped_tracklag10r_is_its_study_best_trial_on_tracklag8rm(ctype):
-    """gains_tracklag10r_<type>.yaml (issue 22 F) is what its header says: the header's
-    multipliers applied to the type's tracklag8rm file (tracklag8r with the measured
-    acceleration) give its gains exactly; the header names the activity-priced training set
-    from that base; the velocity loop reads the measured acceleration."""
-    import json
-    shipped = gain_file('tracklag10r', ctype)
-    assert os.path.basename(shipped) == f'gains_tracklag10r_{ctype}.yaml'
-    header = study_header(shipped)
-    assert header['controller'] == ctype and header['search_space_rule'] == 'per_axis_filter'
-    assert 'train/track_lag_judged_active_measured_realistic.yaml' in header['training_set']
-    runs = json.loads(header['training_runs'])
-    assert len(runs) == 7 and runs[-1] == 'tuned_attitude_gust/s0'
-    space = json.loads(header['search_space'])
-    assert ('velocity.acceleration_filter' in space) == (ctype == 'feso_smc_ro')
-    want = study_gains(header, read_gain_doc(gain_file('tracklag8rm', ctype)), ctype, 'tracklag10r')
-    assert read_gain_doc(shipped) == want
-    assert want['position_controller']['ros__parameters']['velocity']['acceleration_source'] == \
-        'measured'
-    load_loops(shipped, ctype)
