@@ -23,7 +23,7 @@
 # trials_done: 627
 # converged: False: best 23.9848 after 627 trials, 25.7411 after 418 (6.823 %)
 # shipped as gain set trackap6r by `scripts/tune_study.py ship-cascade` from results/tune26/gains_feso_smc_ro_realistic_ap.yaml
-# CUT at 627 trials for the session's time (issue 26, 2026-12-24, stopped at 19:43 UTC, nice 19 beside other sessions' studies, serial; the study definition unchanged): NOT converged, the stop rule not met (6.8 % better than after trial 418: still improving); the rule's maximum was 800 (the `trials` / `at most 624` above are what the stopped run wrote, not the study's budget); a rerun to the rule (2026-12-25 00:48-01:45 UTC, its storage in results/tune26d) reproduced the first trials and was stopped at 320: this file stays the 627-trial best (docs/plant.md, "Tuning on it")
+# CUT at 627 trials for the session's time (issue 26, 2026-12-24, stopped at 19:43 UTC, nice 19 beside other sessions' studies, serial; the study definition unchanged): NOT converged, the stop rule not met (6.8 % better than after trial 418: still improving); the rule's maximum was 800 (the `trials` / `at most 624` above are the --trials of the command that wrote this file at the cut, not the study's budget); a rerun to the rule (2026-12-25 00:48-01:45 UTC, its storage in results/tune26d) reproduced the first trials and was stopped at 320: this file stays the 627-trial best (docs/plant.md, "Tuning on it")
 attitude_controller:
   ros__parameters:
     controller_type: feso_smc_ro

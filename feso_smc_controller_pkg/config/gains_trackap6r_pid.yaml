@@ -23,7 +23,7 @@
 # trials_done: 256
 # converged: False: best 10.2296 after 256 trials, 10.6028 after 171 (3.519 %)
 # shipped as gain set trackap6r by `scripts/tune_study.py ship-cascade` from results/tune26d/gains_pid_realistic_ap.yaml
-# CUT at 256 trials for the session's time (issue 26 D, 2026-12-25 00:47-01:57 UTC, nice 15 beside other sessions' studies, load 8-54; trials 0-91 serial, then 4 workers, the study definition unchanged): BELOW the 400-trial minimum, the stop rule not met (3.5 % better than after trial 171); base track6rap (track6r's pid retargeted by b_real, docs/plant.md); the `trials` / `at most 252` above are what the stopped run wrote, not the study's budget: the rule's maximum was 800
+# CUT at 256 trials for the session's time (issue 26 D, 2026-12-25 00:47-01:57 UTC, nice 15 beside other sessions' studies, load 8-54; trials 0-91 serial, then 4 workers, the study definition unchanged): BELOW the 400-trial minimum, the stop rule not met (3.5 % better than after trial 171); base track6rap (track6r's pid retargeted by b_real, docs/plant.md); the `trials` / `at most 252` above are the --trials of the command that wrote this file at the cut, not the study's budget: the rule's maximum was 800
 attitude_controller:
   ros__parameters:
     controller_type: pid
