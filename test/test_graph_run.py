@@ -30,6 +30,19 @@ PER_STEP_TOPICS = ('/heli/state', '/heli/state_estimate', '/heli/odom', '/clock'
                    '/heli/observer/position', '/heli/observer/attitude')
 
 
+def without_startup_repeats(steps):
+    """The state steps of a bag with the startup handshake's repeats of state 0 dropped.
+
+    A lockstep simulator sends state 0 again when its answers have not come after
+    STARTUP_RESEND_S (docs/graph.md, "startup_resends"), so on a loaded machine a bag may start
+    0, 0, 1, 2, ... (seen in a full suite beside other work). Only leading repeats of 0 are
+    dropped: a repeat or a gap anywhere else still fails the caller's check."""
+    k = 0
+    while k + 1 < len(steps) and steps[k] == 0 and steps[k + 1] == 0:
+        k += 1
+    return steps[k:]
+
+
 def scenario_file(tmp_path, duration_s, name='graph_test'):
     """An attitude-gust scenario of the paper's shape, shortened, at the default 200 Hz."""
     doc = {
@@ -229,9 +242,10 @@ def test_ctrl_c_leaves_a_readable_complete_bag_and_no_process(ros_env, tmp_path)
     assert run_id, text
     bag = read_bag(out / 'bag')
     assert {m.header.frame_id for m in states(bag)} == {f'ned;run={run_id.group(1)}'}
-    steps = [m.step for m in states(bag)]
+    raw = [m.step for m in states(bag)]
+    steps = without_startup_repeats(raw)
     assert len(steps) > 200 and steps == list(range(len(steps))), 'states missing before the signal'
-    n = len(steps)
+    n = len(raw)   # a repeated state 0 is answered again (from the nodes' caches)
     for topic in ('/heli/rotor_cmd', '/heli/reference', '/heli/observer/attitude'):
         # each answers a state; the last state may have gone out unanswered when the signal came
         assert n - 1 <= len(bag[topic]) <= n, (topic, len(bag[topic]), n)
@@ -251,7 +265,7 @@ def test_killed_controller_is_named_and_the_bag_survives(ros_env, tmp_path, comp
     assert ('node flight_computer (attitude_controller, position_controller) exited' if compose
             else 'node attitude_controller exited') in text, text
     assert not graph_processes(out), graph_processes(out)
-    steps = [m.step for m in states(read_bag(out / 'bag'))]
+    steps = without_startup_repeats([m.step for m in states(read_bag(out / 'bag'))])
     assert len(steps) > 200 and steps == list(range(len(steps)))
 
 
@@ -279,7 +293,7 @@ def test_start_graph_and_stop_graph(ros_env, tmp_path, short_scenario):
     assert 'killed' not in stop.stdout, stop.stdout  # every node stopped on SIGINT
     assert not graph_processes(out), graph_processes(out)
     msgs = states(read_bag(out / 'bag'))
-    steps = [m.step for m in msgs]
+    steps = without_startup_repeats([m.step for m in msgs])
     assert len(steps) > 200 and steps == list(range(len(steps)))  # ran past the scenario's 1 s
     assert {graph.run_of(m.header.frame_id) for m in msgs} == {'510876e5'}
 
