@@ -673,7 +673,11 @@ TRACKLAG_STUDIES = {
                     'pid': 'tracklag6r'}, 0.2, None),
     'tracklag10r': (('smc', 'feso_smc_ro'), 'track_lag_judged_active_measured_realistic',
                     {'smc': 'tracklag8rm', 'feso_smc_ro': 'tracklag8rm'}, 0.2, 'measured'),
+    # tracklag9r's smc and feso_smc_ro studies resumed to the stop rule (both converged)
+    'tracklag11r': (('smc', 'feso_smc_ro'), 'track_lag_judged_active_realistic',
+                    {'smc': 'tracklag8r', 'feso_smc_ro': 'tracklag8r'}, 0.2, None),
 }
+CONVERGED_SETS = ('tracklag11r',)
 
 
 @pytest.mark.parametrize('gset,ctype', [(g, c) for g, spec in TRACKLAG_STUDIES.items()
@@ -706,7 +710,8 @@ def test_shipped_tracklag_set_is_its_study_best_trial_on_its_types_base(gset, ct
     assert len(runs) == 7 and runs[-1] == 'tuned_attitude_gust/s0'
     assert all('+attitude_rms_weight=0+attitude_max_weight=0' in r for r in runs[:6])
     assert header['stop_rule'].startswith('best cost improved by < 1 % over the last third')
-    assert header['converged'].split(':')[0] in ('True', 'False')
+    assert header['converged'].split(':')[0] in (('True',) if gset in CONVERGED_SETS
+                                                 else ('True', 'False'))
     base_doc = read_gain_doc(base_path)
     mult = json.loads(header['multipliers'])
     space = search_space(base_doc, ctype, ts.loops, per_axis=True, filters=True)
