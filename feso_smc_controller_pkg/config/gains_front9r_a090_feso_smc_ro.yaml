@@ -8,7 +8,7 @@
 # raw_terms: {"activity": 1.9478347513211478, "activity_available": true, "att_max": 3.9879875142251855, "att_rms": 0.8535103882429023, "diverged_runs": 0, "limit": 0.0, "pos_max": 0.030481377536988593, "pos_rms": 0.010245217183518063}
 # controller: feso_smc_ro
 # profile: realistic
-# training_set: /work/main/results/tune22h/c/train/track_lag_judged_active_realistic.yaml (sha1 df23b5f84405)
+# training_set: heli_sim_pkg/campaigns/train/track_lag_judged_active_realistic.yaml (sha1 df23b5f84405), the text of commit 4435e36 (the study was made with it; read from a copy)
 # training_runs: ["train_helix_climb_ramp+attitude_rms_weight=0+attitude_max_weight=0/s0", "train_helix_descend_gust+attitude_rms_weight=0+attitude_max_weight=0/s0", "train_hover_payload_gust+attitude_rms_weight=0+attitude_max_weight=0/s0", "train_helix_climb_ramp+flapping_time_constant_s=0.1+attitude_rms_weight=0+attitude_max_weight=0/s0", "train_hover_payload_gust+flapping_time_constant_s=0.1+attitude_rms_weight=0+attitude_max_weight=0/s0", "train_helix_descend_gust+flapping_time_constant_s=0.025+attitude_rms_weight=0+attitude_max_weight=0/s0", "tuned_attitude_gust/s0"]
 # trials: 732
 # batch: 4
