@@ -366,8 +366,10 @@ def test_startup_gate_waits_for_the_clock_readers_it_is_asked_for(ros_env, procs
                                             'min_clock_subscribers': 1}, [_commander()])
     assert code == 1, log
     assert 'waiting for 1 subscriber(s) of /heli/state, 0 of /heli/state_estimate, 1 of /clock' in log, log
+    # the commander's publisher may not be discovered within the 3 s on a loaded machine (seen
+    # in a full suite beside another): what is checked is the count of /clock readers, 0
     assert re.search(r'startup: no controller found within 3\.0 s \(\d+ subscriber\(s\) of '
-                     r'/heli/state, \d+ of /heli/state_estimate, 0 of /clock, 1 publisher\(s\) of '
+                     r'/heli/state, \d+ of /heli/state_estimate, 0 of /clock, \d+ publisher\(s\) of '
                      r'/heli/rotor_cmd\)', log), log
     assert states == []
 
