@@ -147,25 +147,31 @@ def front_point_at(points, activity_max, where='the study'):
     return min(cand, key=lambda p: (p.position, p.activity, p.trial))
 
 
+def _storage_url(storage):
+    """The Optuna URL of ``storage`` (an URL as it is, a .db path as a sqlite URL)."""
+    return storage if '://' in storage else f'sqlite:///{storage}'
+
+
 def load_front(storage, study_name=None):
     """Read a study (``storage`` an Optuna URL or a path to a .db file, never written): a
     :class:`StudyFront`. ``study_name`` may be omitted when the storage holds one study."""
     import os
 
     import optuna
+
+    from .tuning import _storage
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    url = storage
-    if '://' not in url:
-        if not os.path.isfile(url):
+    url = _storage_url(storage)
+    if '://' not in storage:
+        if not os.path.isfile(storage):
             raise FrontError(f'{storage}: no such storage (an Optuna URL or a .db file)')
-        url = f'sqlite:///{os.path.abspath(url)}'
     elif url.startswith('sqlite:///'):
         path = url[len('sqlite:///'):]
         if path and path != ':memory:' and not os.path.isfile(path):
             # optuna would create an empty database: refuse instead (nothing is written)
             raise FrontError(f'{storage}: no such storage file {path}')
     try:
-        st = optuna.storages.RDBStorage(url) if url.startswith('sqlite:') else url
+        st = _storage(url)
         names = [s.study_name for s in optuna.get_all_study_summaries(storage=st)]
     except Exception as exc:  # noqa: BLE001 - sqlalchemy errors: name the storage
         raise FrontError(f'{storage}: cannot open the storage: {type(exc).__name__}: '
@@ -270,7 +276,7 @@ def export_point(front, point, train, out, note=None):
         raise FrontError(f'{front.label}: was made with another training file (sha1 '
                          f'{str(d.get("train_sha1"))[:12]}) than {ts.source_path} (sha1 '
                          f'{ts.sha1[:12]})')
-    url = front.storage if '://' in front.storage else f'sqlite:///{front.storage}'
+    url = _storage_url(front.storage)
     why = {'front_point': f'a front point, not the study\'s best (issue 22 H): trial {point.trial}, '
                           f'position cost {point.position:.6g} (terms pos_rms + pos_max), activity '
                           f'{point.activity:.6g} rad/s, training cost {point.cost:.6g}'}

@@ -983,7 +983,7 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     best = study.best_trial
     study_best = best
     if export_only and export_trial is not None:
-        best = next(t for t in study.get_trials(deepcopy=False) if t.number == export_trial)
+        best = chosen[0]            # found and checked finished above
     doc = trial_doc(best.params)
     provenance = {
         'study': study_name, 'storage': storage, 'trial': best.number,
