@@ -75,7 +75,9 @@ GROUPS = (('c', (('c', 1),)), ('k', (('k', 1),)), ('epsilon', (('epsilon', 1),))
 _LOOP_NODE = {'attitude': 'attitude_controller', 'velocity': 'position_controller',
               'position': 'position_controller'}
 _TRAIN_FIELDS = ('name', 'description', 'base_gains', 'seeds', 'scenarios', 'cost',
-                 'search_space')
+                 'search_space', 'loops')
+LOOPS = ('attitude', 'velocity', 'position')
+"""The loops of the cascade, inner to outer (a training set's ``loops`` field)."""
 SEARCH_SPACES = ('per_loop', 'per_axis', 'per_axis_filter')
 """Search-space rules: ``per_loop`` (one multiplier per loop and group, all three channels:
 the studies before issue 22), ``per_axis`` (in the position and velocity loops one multiplier
@@ -180,6 +182,11 @@ def load_training_set(path) -> TrainingSet:
           - {scenario: train_helix_climb_ramp, cost: {attitude_rms_weight: 0}}
         cost: {activity_weight: 0.01}   # overrides of CostWeights
         search_space: per_axis       # per_loop (default) or per_axis (SEARCH_SPACES)
+        # the loops searched (default: every loop the runs exercise, attitude alone for a set
+        # of attitude-mode runs); a cascade re-tuned a stage at a time (issue 22, the seventh
+        # session): [attitude] searches the inner loop's gains with the outer loops' held,
+        # judged on every run of the set
+        loops: [attitude]
 
     Raises
     ------
@@ -281,6 +288,19 @@ def load_training_set(path) -> TrainingSet:
             runs.append({'label': f'{sc.name}{tag}{cost_tag}/s{s}', 'scenario': d,
                          'duration_s': None if dur is None or dur >= sc.duration_s else float(dur),
                          'weight': float(w), 'seed': int(s), 'cost': run_w})
+    if raw.get('loops') is not None:
+        want = raw['loops']
+        if (not isinstance(want, list) or not want
+                or any(not isinstance(x, str) or x not in LOOPS for x in want)):
+            raise c('loops', f'expected a non-empty list of loops from {", ".join(LOOPS)}, '
+                             f'got {want!r}')
+        if len(set(want)) != len(want):
+            raise c('loops', f'a loop is given twice: {want!r}')
+        idle = [x for x in want if x not in loops]
+        if idle:
+            raise c('loops', f'{", ".join(idle)}: no run of the set flies this loop (only '
+                             f'trajectory-mode runs fly the velocity and position loops)')
+        loops = [x for x in LOOPS if x in want]
     with open(path, 'rb') as fh:
         sha = hashlib.sha1(fh.read()).hexdigest()
     return TrainingSet(name=name, description=str(raw['description']).strip(), base_gains=base,
