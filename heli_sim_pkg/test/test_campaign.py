@@ -384,6 +384,9 @@ def test_shipped_specs_are_valid_and_fair_comparison_is_large_enough():
         assert d['trajectory']['type'] != 'figure8_climb', d['name']
         assert 'dryden' not in kinds, d['name']
         assert not (d['trajectory']['type'] == 'hover_hold' and 'payload_ramp' in kinds), d['name']
+        # nor the wind-gust family's: an attitude hold through a 1-cos gust (the wind runs of
+        # the training are sharp-edged steps, issue 22's second stage)
+        assert not (d['mode'] == 'attitude' and 'gust_1cos' in kinds), d['name']
     # the realistic one can start every set-up (rates fit the profile's sensors and delays)
     from heli_sim_pkg.campaign.runner import preflight
     preflight(load_spec('fair_comparison_realistic'))

@@ -350,6 +350,17 @@ def test_the_stop_rule_stops_a_study_where_its_history_says(first_study, train_f
      'base_gains', 'non-empty mapping'),
     ('name: t\ndescription: x\nscenarios: [short_gust_test]\nbase_gains: [tuned5]\n',
      'base_gains', 'expected a gain-set name'),
+    # the loops searched (a cascade re-tuned a stage at a time): known, unique, flown
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nloops: [rate]\n',
+     'loops', 'expected a non-empty list of loops from attitude, velocity, position'),
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nloops: []\n',
+     'loops', 'expected a non-empty list'),
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nloops: attitude\n',
+     'loops', 'expected a non-empty list'),
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nloops: [attitude, attitude]\n',
+     'loops', 'a loop is given twice'),
+    ('name: t\ndescription: x\nscenarios: [short_gust_test]\nloops: [attitude, position]\n',
+     'loops', 'position: no run of the set flies this loop'),
 ])
 def test_bad_training_set_is_refused_naming_field_and_reason(tmp_path, body, field, reason):
     p = tmp_path / 'bad.yaml'
@@ -389,6 +400,38 @@ def test_a_per_type_base_gives_each_type_its_own_base_file(tmp_path):
     assert study_header(res.out_path)['base_gains'] == str(own)
     assert read_gain_doc(res.out_path)['attitude_controller']['ros__parameters']['attitude'] == \
         read_gain_doc(str(own))['attitude_controller']['ros__parameters']['attitude']
+
+
+def test_a_stage_study_searches_only_its_loops_and_holds_the_others(tmp_path):
+    """``loops: [attitude]`` on a set with a trajectory run (a cascade's second stage): the
+    space is the attitude loop's groups only, every trial's file keeps the base's velocity and
+    position sections value for value, and the attitude loop does move; without the field the
+    same set searches all three loops."""
+    from heli_sim_pkg.campaign.spec import spec_dir
+    helix = spec_dir() / 'scenarios' / 'train_helix_climb_ramp.yaml'
+    body = ('name: stage\ndescription: x\nbase_gains: tracklag11r\nsearch_space: per_axis\n'
+            f'scenarios:\n  - {{scenario: {helix}, duration_s: 0.4}}\n')
+    (tmp_path / 'all.yaml').write_text(body)
+    (tmp_path / 'stage.yaml').write_text(body + 'loops: [attitude]\n')
+    assert load_training_set(tmp_path / 'all.yaml').loops == ('attitude', 'velocity', 'position')
+    ts = load_training_set(tmp_path / 'stage.yaml')
+    assert ts.loops == ('attitude',)
+    res = tune('smc', 'realistic', 3, ts, tmp_path / 'g.yaml', workers=0, progress=False,
+               batch=3)
+    assert res.best_params and all(n.startswith('attitude.') for n in res.best_params)
+    base = read_gain_doc(gain_file('tracklag11r', 'smc'))
+    st = optuna.load_study(study_name=res.study_name, storage=res.storage)
+    moved = 0
+    for t in st.get_trials():
+        doc = apply_multipliers(base, t.params, 'smc', 'x')
+        pos = doc['position_controller']['ros__parameters']
+        bpos = base['position_controller']['ros__parameters']
+        assert pos['position'] == bpos['position'] and pos['velocity'] == bpos['velocity']
+        moved += doc['attitude_controller']['ros__parameters']['attitude'] != \
+            base['attitude_controller']['ros__parameters']['attitude']
+    assert moved == 2                       # trial 0 is the base; the sampled ones move it
+    out = read_gain_doc(res.out_path)['position_controller']['ros__parameters']
+    assert out['position'] == base['position_controller']['ros__parameters']['position']
 
 
 def test_tune_cli_refuses_an_unknown_controller_before_any_trial(train_file, tmp_path):
