@@ -361,6 +361,12 @@ def test_the_stop_rule_stops_a_study_where_its_history_says(first_study, train_f
      'loops', 'a loop is given twice'),
     ('name: t\ndescription: x\nscenarios: [short_gust_test]\nloops: [attitude, position]\n',
      'loops', 'position: no run of the set flies this loop'),
+    # an entry's window: one of its scenario's, starting before the run ends
+    ('name: t\ndescription: x\nscenarios: [{scenario: short_gust_test, window: gust}]\n',
+     'scenarios[0].window', 'expected a window of scenario short_gust_test (disturbance, '
+     'evaluation)'),
+    ('name: t\ndescription: x\nscenarios: [{scenario: short_gust_test, duration_s: 0.5, '
+     'window: disturbance}]\n', 'scenarios[0].window', 'after the run ends (0.5 s)'),
 ])
 def test_bad_training_set_is_refused_naming_field_and_reason(tmp_path, body, field, reason):
     p = tmp_path / 'bad.yaml'
@@ -432,6 +438,33 @@ def test_a_stage_study_searches_only_its_loops_and_holds_the_others(tmp_path):
     assert moved == 2                       # trial 0 is the base; the sampled ones move it
     out = read_gain_doc(res.out_path)['position_controller']['ros__parameters']
     assert out['position'] == base['position_controller']['ros__parameters']['position']
+
+
+def test_an_entrys_window_is_the_only_window_its_cost_reads(tmp_path):
+    """``window: disturbance``: the run's terms are that window's statistics (attitude max =
+    the largest axis, the campaign headline), computed here from the flown run's own error
+    trace; without it the mean over its windows, ``evaluation`` included (the earlier rule)."""
+    import numpy as np
+    from heli_sim_pkg.run.inprocess import run_scenario
+    p = tmp_path / 'w.yaml'
+    p.write_text(TRAIN.replace('duration_s: 1.0}', 'duration_s: 2.0, window: disturbance}\n'
+                               '  - {scenario: short_gust_test, duration_s: 2.0}'))
+    ts = load_training_set(p)
+    assert [r['label'] for r in ts.runs] == ['short_gust_test@disturbance/s0',
+                                             'short_gust_test/s0']
+    text = open(gain_file('tuned5', 'smc')).read()
+    win, every = (evaluate_run('smc', text, r['scenario'], r['duration_s'], r.get('window'))
+                  for r in ts.runs)
+    res = run_scenario(scenario_from_dict(ts.runs[0]['scenario'], 'x'), 'smc',
+                       gains=gain_file('tuned5', 'smc'), duration_s=2.0)
+    t = np.asarray(res.t_s)
+    err = np.degrees(np.abs(np.asarray(res.euler_rad) - np.asarray(res.reference_attitude_rad)))
+    sel = (t >= 1.0) & (t < 2.0 + 1e-9)
+    assert win['att_max'] == pytest.approx(err[sel].max(), rel=1e-6, abs=1e-9)
+    assert every['att_max'] == pytest.approx(
+        np.mean([max(v['max_abs'] for v in m['attitude_deg'].values())
+                 for m in res.metrics.values()]), rel=1e-12)
+    assert every['att_max'] > win['att_max']      # the whole run holds the initial transient
 
 
 def test_tune_cli_refuses_an_unknown_controller_before_any_trial(train_file, tmp_path):

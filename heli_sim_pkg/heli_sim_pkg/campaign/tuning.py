@@ -93,7 +93,7 @@ AXIS_GROUPS = {'h': (0, 1), 'v': (2,)}
 PER_AXIS_LOOPS = ('position', 'velocity')
 DEFAULT_MIN_TRIALS = 30
 """Fewest trials before the convergence rule may stop a study (:func:`convergence`)."""
-_TRAIN_SCEN = ('scenario', 'duration_s', 'weight', 'plant', 'cost')
+_TRAIN_SCEN = ('scenario', 'duration_s', 'weight', 'plant', 'cost', 'window')
 _TRAIN_PLANT = ('flapping_time_constant_s',)
 """Plant fields a training entry may override (``plant:``; issue 22: a training set that spans
 rotor lags flies one scenario at several lags)."""
@@ -180,6 +180,9 @@ def load_training_set(path) -> TrainingSet:
           - {scenario: tuned_attitude_gust, duration_s: 8.0, weight: 1.0}
           # an entry's own cost: overrides of the set's weights for this run only (issue 22 E)
           - {scenario: train_helix_climb_ramp, cost: {attitude_rms_weight: 0}}
+          # the window its cost reads (default: the mean over all its windows, `evaluation`,
+          # the whole run, included), as a campaign family's `window` (seventh session)
+          - {scenario: tuned_attitude_gust, window: disturbance}
         cost: {activity_weight: 0.01}   # overrides of CostWeights
         search_space: per_axis       # per_loop (default) or per_axis (SEARCH_SPACES)
         # the loops searched (default: every loop the runs exercise, attitude alone for a set
@@ -282,12 +285,25 @@ def load_training_set(path) -> TrainingSet:
             except ScenarioError as exc:
                 raise c(f'{fld}.plant', str(exc)) from None
         run_w, cost_tag = entry_cost(it, fld)
+        win = it.get('window')
+        if win is not None:
+            if not isinstance(win, str) or win not in sc.windows:
+                raise c(f'{fld}.window', f'expected a window of scenario {sc.name} '
+                                         f'({", ".join(sc.windows)}), got {win!r}')
+            end = sc.duration_s if dur is None else min(float(dur), sc.duration_s)
+            if sc.windows[win][0] >= end:
+                raise c(f'{fld}.window', f'window {win} starts at {sc.windows[win][0]:g} s, '
+                                         f'after the run ends ({end:g} s)')
+            cost_tag += f'@{win}'
         for s in seeds:
             d = copy.deepcopy(doc)
             d['seed'] = int(s)
-            runs.append({'label': f'{sc.name}{tag}{cost_tag}/s{s}', 'scenario': d,
-                         'duration_s': None if dur is None or dur >= sc.duration_s else float(dur),
-                         'weight': float(w), 'seed': int(s), 'cost': run_w})
+            run = {'label': f'{sc.name}{tag}{cost_tag}/s{s}', 'scenario': d,
+                   'duration_s': None if dur is None or dur >= sc.duration_s else float(dur),
+                   'weight': float(w), 'seed': int(s), 'cost': run_w}
+            if win is not None:
+                run['window'] = win
+            runs.append(run)
     if raw.get('loops') is not None:
         want = raw['loops']
         if (not isinstance(want, list) or not want
@@ -544,8 +560,11 @@ def _dump(doc):
 # cost
 # --------------------------------------------------------------------------------------
 
-def evaluate_run(controller, gains_text, scenario_doc, duration_s=None):
+def evaluate_run(controller, gains_text, scenario_doc, duration_s=None, window=None):
     """Fly one training run with the gains given as YAML text; the raw terms (dict).
+
+    ``window``: read the error terms in that window of the scenario only (a training entry's
+    ``window``), else the mean over all its windows.
 
     Returns ``{'att_rms', 'att_max', 'pos_rms', 'pos_max' (deg / m, mean over windows),
     'activity' (rad/s, NaN if unavailable), 'limit' (max at_limit_fraction), 'diverged' (bool),
@@ -575,7 +594,7 @@ def evaluate_run(controller, gains_text, scenario_doc, duration_s=None):
     out['flown'] = min(1.0, end / dur) if dur > 0 else 0.0
     # a crash (the skids touched the ground, issue 26) costs what a divergence costs
     out['diverged'] = bool(res.diverged) or bool(getattr(res, 'crashed', None))
-    wins = list(res.metrics.values())
+    wins = list(res.metrics.values()) if window is None else [res.metrics[window]]
 
     def agg(err, stat, red):
         vals = []
@@ -835,10 +854,10 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     for r in train.runs:
         d = copy.deepcopy(r['scenario'])
         d['plant']['profile'] = prof
-        runs.append((d, r['duration_s']))
+        runs.append((d, r['duration_s'], r.get('window')))
     # validated now (an unknown profile is refused before any trial)
     from heli_sim_pkg.world.scenario import ScenarioError, scenario_from_dict
-    for d, _ in runs:
+    for d, _, _ in runs:
         try:
             scenario_from_dict(d, f'{train.source_path} ({d["name"]})')
         except ScenarioError as exc:
@@ -896,7 +915,7 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     def evaluate(batch_trials):
         """[(trial, [run terms])] for trials (frozen or live) in this batch."""
         texts = [_dump(trial_doc(t.params)) for t in batch_trials]
-        jobs = [(controller, txt, d, du) for txt in texts for d, du in runs]
+        jobs = [(controller, txt, d, du, win) for txt in texts for d, du, win in runs]
         if client is None:
             res = [evaluate_run(*j) for j in jobs]
         else:
