@@ -177,6 +177,10 @@ class AttitudeController:
         self.channels, self._P, self._S, self._C = _rows(
             loop.channels, [loop.controller_type] * len(loop.channels), substep_safety,
             [loop.observer_order] * len(loop.channels))
+        # the attitude loop's reduced ESO models the lag of its output (attitude.input_lag_s)
+        for i, ch in enumerate(self.channels):
+            if ch.gyro:
+                ch.observer.input_lag_s = config.input_lag_s[i]
         self._A = np.zeros(K.N_ATT_PARAMS)
         self._A[K.A_K0:K.A_K2 + 1] = config.output_to_blade_pitch
         self._A[K.A_TRIM0:K.A_TRIM2 + 1] = config.trim_rad

@@ -360,11 +360,19 @@ class AttitudeConfig:
 
     ``δ = trim_rad + output_to_blade_pitch · u`` per channel, outputs in the order
     (lat_cyclic, lon_cyclic, tail_collective) for (roll, pitch, yaw).
+
+    ``input_lag_s`` (key ``attitude.input_lag_s``; roll, pitch, yaw; s, >= 0): the design time
+    constant of the chain between the attitude law's output and the moment it produces (command
+    delay, servo, the rotor's flapping lag), modelled in the attitude loop's reduced ESO as the
+    velocity loop's ``velocity.input_lag_s`` is (docs/control.md, "Input-lag model"; seventh
+    session). 0 (default) = no model, the law as before. A value > 0 needs the attitude loop
+    reduced-order (``feso_smc_gyro``, ``feso_smc_ro`` or ``attitude.observer_order: reduced``).
     """
 
     attitude: LoopGains
     output_to_blade_pitch: tuple = (1.0, 1.0, 1.0)
     trim_rad: tuple = (0.0, 0.0, 0.0)
+    input_lag_s: tuple = (0.0, 0.0, 0.0)
 
     def __post_init__(self):
         for key in ('output_to_blade_pitch', 'trim_rad'):
@@ -374,6 +382,16 @@ class AttitudeConfig:
             object.__setattr__(self, key, tuple(
                 _num(f'attitude.{key}[{i}]', x, positive=(key == 'output_to_blade_pitch'))
                 for i, x in enumerate(v)))
+        v = self.input_lag_s
+        if not isinstance(v, (list, tuple)) or len(v) != 3:
+            raise ValueError(f'attitude.input_lag_s: expected 3 values, got {v!r}')
+        lag = tuple(_num(f'attitude.input_lag_s[{i}]', x, nonneg=True) for i, x in enumerate(v))
+        if any(x > 0.0 for x in lag) and not self.attitude.reduced:
+            raise ValueError(f'attitude.input_lag_s: models the input of the reduced-order ESO; '
+                             f'needs attitude.observer_order reduced, got '
+                             f'{self.attitude.observer_order!r} (controller_type '
+                             f'{self.attitude.controller_type}), values {list(lag)!r}')
+        object.__setattr__(self, 'input_lag_s', lag)
 
 
 @dataclass(frozen=True)
@@ -631,10 +649,16 @@ def config_from_params(params, node_name, controller_type=None, where='params'):
             raise ValueError(f'{where}: {exc}') from None
         return plugin_config(get(ctype), params, node_name, where)
     if node_name == 'attitude_controller':
-        return AttitudeConfig(
-            loop_from_params(params, 'attitude', ctype, where),
-            tuple(_list3(params, 'attitude.output_to_blade_pitch', where)),
-            tuple(_list3(params, 'attitude.trim_rad', where)))
+        loop = loop_from_params(params, 'attitude', ctype, where)
+        try:
+            return AttitudeConfig(
+                loop, tuple(_list3(params, 'attitude.output_to_blade_pitch', where)),
+                tuple(_list3(params, 'attitude.trim_rad', where)),
+                params.get('attitude.input_lag_s', (0.0, 0.0, 0.0)))
+        except ValueError as exc:
+            if str(exc).startswith(where):
+                raise
+            raise ValueError(f'{where}: {exc}') from None
     if node_name == 'position_controller':
         opts = {}
         for key, pkey in (('position_output', 'position.output'),

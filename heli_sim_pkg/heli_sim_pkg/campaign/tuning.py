@@ -71,7 +71,12 @@ GROUPS = (('c', (('c', 1),)), ('k', (('k', 1),)), ('epsilon', (('epsilon', 1),))
           ('fuzzy', (('fuzzy.delta_beta1_scale', 1), ('fuzzy.delta_beta2_scale', 1),
                      ('fuzzy.delta_beta3_scale', 1))),
           ('boundary_layer', (('boundary_layer', 1),)),
-          ('acceleration_filter', (('acceleration_filter_s', 1),)))
+          ('acceleration_filter', (('acceleration_filter_s', 1),)),
+          ('input_lag', (('input_lag_s', 1),)))
+"""Gain groups of the built-in types: (group, ((key, power), ...)). ``boundary_layer`` and
+``input_lag`` (the reduced ESO's input-lag model, ``<loop>.input_lag_s``; seventh session) are
+searched only where the base file's value is not all zero (a zero scaled stays zero), so no
+study of a file without them changes."""
 _LOOP_NODE = {'attitude': 'attitude_controller', 'velocity': 'position_controller',
               'position': 'position_controller'}
 _TRAIN_FIELDS = ('name', 'description', 'base_gains', 'seeds', 'scenarios', 'cost',
@@ -438,7 +443,7 @@ def search_space(doc, controller, loops, per_axis=False, filters=False):
                 continue
             if group == 'observer' and not any(_get(sec, k) is not None for k, _ in keys[:3]):
                 continue
-            if group == 'boundary_layer' and not any(float(x) != 0.0 for x in first):
+            if group in ('boundary_layer', 'input_lag') and not any(float(x) != 0.0 for x in first):
                 continue
             if group in FILTER_GROUPS:
                 if filters and loop == 'velocity' and float(first) > 0.0:
