@@ -568,3 +568,68 @@ def test_every_shipped_file_without_the_field_is_differenced_and_tracklag8rm_mea
                                ('tracklag8r', 'smc', 0.0), ('tracklag8rm', 'smc', 1.0)):
         pos = load_loops(table, ctype)[0]
         assert pos.core._Q[K.Q_ACC_MEASURED] == flag
+
+
+# --- the attitude loop's input-lag model (attitude.input_lag_s; seventh session) -----------------
+
+def _attitude_run(path, ctype, n=40):
+    """Telemetry rows of an AttitudeController built from a gain file, over a fixed sequence of
+    states (a roll/pitch wobble the setpoint does not follow)."""
+    from feso_smc_controller_pkg.core.cascade import AttitudeController, AttitudeSetpoint, VehicleState
+    from feso_smc_controller_pkg.core.gains import load_gains
+    ctl = AttitudeController(load_gains(path, 'attitude_controller', ctype))
+    rows = []
+    for k in range(n):
+        e = (0.05 * math.sin(0.3 * k), -0.04 * math.cos(0.2 * k), 0.01 * k)
+        w = (0.3 * math.cos(0.3 * k), 0.2 * math.sin(0.2 * k), 0.1)
+        st = VehicleState((0.0, 0.0, -10.0), (0.0, 0.0, 0.0), e, w)
+        res = ctl.step(st, AttitudeSetpoint(0.02, -0.01, 0.0), 0.005)
+        rows.append((res.command, res.telemetry))
+    return ctl, rows
+
+
+def test_attitude_input_lag_reaches_its_channels_and_zero_is_the_law_as_before(tmp_path):
+    """attitude.input_lag_s sets each attitude channel's reduced-ESO input lag (the law pinned
+    above for the velocity loop: the same kernel function); an explicit 0 flies bit for bit as a
+    file without the key; a lag on one channel changes that channel's observer and leaves the
+    others' telemetry equal."""
+    base = gain_file('front9rl_a052', 'feso_smc_ro')
+    zero = _edited(tmp_path, 'front9rl_a052', 'feso_smc_ro', 'attitude_controller', 'attitude',
+                   'input_lag_s', [0.0, 0.0, 0.0])
+    ctl0, r0 = _attitude_run(base, 'feso_smc_ro')
+    _, rz = _attitude_run(zero, 'feso_smc_ro')
+    assert r0 == rz
+    (tmp_path / 'one').mkdir()
+    one = _edited(tmp_path / 'one', 'front9rl_a052', 'feso_smc_ro', 'attitude_controller',
+                  'attitude', 'input_lag_s', [0.0, 0.068, 0.0])
+    ctl1, r1 = _attitude_run(one, 'feso_smc_ro')
+    assert [ch.observer.input_lag_s for ch in ctl0.channels] == [0.0, 0.0, 0.0]
+    assert [ch.observer.input_lag_s for ch in ctl1.channels] == [0.0, 0.068, 0.0]
+    assert all(a[1][0] == b[1][0] and a[1][2] == b[1][2] for a, b in zip(r0, r1))
+    assert any(a[1][1] != b[1][1] for a, b in zip(r0, r1))
+    # the shipped base of the stage-2 study carries the nominal chain's lags
+    ctlu, _ = _attitude_run(gain_file('front9rl_a052u', 'feso_smc_ro'), 'feso_smc_ro', n=1)
+    assert [ch.observer.input_lag_s for ch in ctlu.channels] == [0.068, 0.068, 0.013]
+
+
+@pytest.mark.parametrize('value, reason', [
+    ([0.05, -0.01, 0.0], r'attitude\.input_lag_s\[1\]: must be >= 0, got -0\.01'),
+    ([0.05, 0.05], r'attitude\.input_lag_s: expected 3 values, got \[0\.05, 0\.05\]'),
+    ([0.05, 'slow', 0.0], r"attitude\.input_lag_s\[1\]: expected a number, got 'slow'"),
+])
+def test_a_bad_attitude_input_lag_names_the_file_and_the_field(tmp_path, value, reason):
+    path = _edited(tmp_path, 'front9rl_a052', 'feso_smc_ro', 'attitude_controller', 'attitude',
+                   'input_lag_s', value)
+    with pytest.raises(ValueError, match=rf'^{path} \(attitude_controller\): {reason}$'):
+        load_loops(path, 'feso_smc_ro')
+
+
+@pytest.mark.parametrize('ctype, order', [('feso_smc', "'full'"), ('smc', 'no observer')])
+def test_an_attitude_input_lag_without_a_reduced_observer_is_refused(tmp_path, ctype, order):
+    path = _edited(tmp_path, 'tracklag9r', ctype, 'attitude_controller', 'attitude',
+                   'input_lag_s', [0.05, 0.05, 0.0])
+    with pytest.raises(ValueError, match=rf'^{path} \(attitude_controller\): attitude\.input_lag_s: '
+                                         r'models the input of the reduced-order ESO; needs '
+                                         rf"attitude\.observer_order reduced, got {order} "
+                                         rf'\(controller_type {ctype}\)'):
+        load_loops(path, ctype)

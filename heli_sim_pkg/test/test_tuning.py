@@ -440,6 +440,23 @@ def test_a_stage_study_searches_only_its_loops_and_holds_the_others(tmp_path):
     assert out['position'] == base['position_controller']['ros__parameters']['position']
 
 
+def test_the_input_lag_group_is_searched_only_where_the_base_sets_a_lag():
+    """``<loop>.input_lag`` (the reduced ESO's input-lag model): in the space of a base whose
+    ``input_lag_s`` is nonzero (front9rl_a052u), absent where it is zero or missing (so no
+    earlier study's space changed); its multiplier scales the three channels' lags."""
+    lagged = read_gain_doc(gain_file('front9rl_a052u', 'feso_smc_ro'))
+    plain = read_gain_doc(gain_file('front9rl_a052', 'feso_smc_ro'))
+    sp = search_space(lagged, 'feso_smc_ro', ('attitude',))
+    assert sp == search_space(plain, 'feso_smc_ro', ('attitude',)) + ['attitude.input_lag']
+    doc = apply_multipliers(lagged, {'attitude.input_lag': 0.5}, 'feso_smc_ro', 'x')
+    assert doc['attitude_controller']['ros__parameters']['attitude']['input_lag_s'] == \
+        [0.034, 0.034, 0.0065]
+    for ct in ('smc', 'feso_smc', 'feso_smc_ro'):
+        doc = read_gain_doc(gain_file('tracklag9r', ct))
+        assert not [n for n in search_space(doc, ct, ('attitude', 'velocity', 'position'), True,
+                                            True) if 'input_lag' in n]
+
+
 def test_an_entrys_window_is_the_only_window_its_cost_reads(tmp_path):
     """``window: disturbance``: the run's terms are that window's statistics (attitude max =
     the largest axis, the campaign headline), computed here from the flown run's own error

@@ -387,9 +387,10 @@ class AttitudeConfig:
             raise ValueError(f'attitude.input_lag_s: expected 3 values, got {v!r}')
         lag = tuple(_num(f'attitude.input_lag_s[{i}]', x, nonneg=True) for i, x in enumerate(v))
         if any(x > 0.0 for x in lag) and not self.attitude.reduced:
+            order = self.attitude.observer_order
             raise ValueError(f'attitude.input_lag_s: models the input of the reduced-order ESO; '
                              f'needs attitude.observer_order reduced, got '
-                             f'{self.attitude.observer_order!r} (controller_type '
+                             f'{"no observer" if order is None else repr(order)} (controller_type '
                              f'{self.attitude.controller_type}), values {list(lag)!r}')
         object.__setattr__(self, 'input_lag_s', lag)
 
