@@ -264,3 +264,33 @@ def test_the_structure_fields_reach_the_controller_nodes(ros_env, tmp_path):
     est = graph['/heli/state_estimate']
     raw = (est[-1].velocity_ground.x - est[-3].velocity_ground.x) / 0.01
     assert abs(ch['vx'].x2_hat - raw) > 1e-6
+
+
+def test_the_attitude_input_lag_reaches_the_attitude_node(ros_env, tmp_path):
+    """attitude.input_lag_s (a float list, seventh session) of a shipped file (wind12ru's
+    feso_smc_ro) becomes the attitude node's parameter and acts there as in process: the graph
+    commands what the in-process run commands, and the same file without the field flies
+    otherwise (in process, same draw)."""
+    from feso_smc_controller_pkg.loops import gain_file
+    from heli_sim_pkg.run.inprocess import run_scenario
+    doc = yaml.safe_load(open(gain_file('wind12ru', 'feso_smc_ro')))
+    assert doc['attitude_controller']['ros__parameters']['attitude']['input_lag_s'][0] > 0.0
+    scenario = realistic_scenario(tmp_path, 'realistic_ulag', duration_s=1.0)
+    sdoc = yaml.safe_load(scenario.read_text())
+    sdoc['gains'] = 'wind12ru'
+    scenario.write_text(yaml.safe_dump(sdoc))
+    code, out = finish(start_run(ros_env, scenario, tmp_path / 'g', controller='feso_smc_ro'))
+    assert code == 0, out
+    graph = read_messages(tmp_path / 'g' / 'bag')
+    result = run_scenario(str(scenario), 'feso_smc_ro')
+    assert result.diverged is None and result.gains == 'wind12ru'
+    cmds = [(m.inputs.collective, m.inputs.lon_cyclic, m.inputs.lat_cyclic, m.inputs.tail_collective)
+            for m in graph['/heli/rotor_cmd']]
+    assert len(cmds) == len(result.t_s) == 201
+    assert cmds == [tuple(c) for c in result.command], 'the graph commanded otherwise'
+    doc['attitude_controller']['ros__parameters']['attitude'].pop('input_lag_s')
+    plain = tmp_path / 'gains_nolag_feso_smc_ro.yaml'
+    plain.write_text(yaml.safe_dump(doc))
+    sdoc['gains'] = str(plain)
+    scenario.write_text(yaml.safe_dump(sdoc))
+    assert run_scenario(str(scenario), 'feso_smc_ro').command.tolist() != result.command.tolist()

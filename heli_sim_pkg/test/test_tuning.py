@@ -817,6 +817,54 @@ def test_shipped_tracklag_set_is_its_study_best_trial_on_its_types_base(gset, ct
     load_loops(shipped, ctype)
 
 
+# The cascade's second stage (seventh session): the attitude loop alone re-tuned through wind.
+# set -> (training set, the base set of each type)
+STAGE2_STUDIES = {
+    'wind12r': ('track_lag_wind_attitude_realistic',
+                {'smc': 'tracklag11r', 'feso_smc_ro': 'front9rl_a052'}),
+    'wind12ru': ('track_lag_wind_attitude_ulag_realistic',
+                 {'smc': 'tracklag11r', 'feso_smc_ro': 'front9rl_a052u'}),
+}
+
+
+@pytest.mark.parametrize('gset,ctype', [(g, c) for g in STAGE2_STUDIES
+                                        for c in ('smc', 'feso_smc_ro')])
+def test_shipped_stage2_set_is_its_study_best_on_its_base_with_the_outer_loops_held(gset, ctype):
+    """gains_<set>_<type>.yaml of a stage-2 study: the header's multipliers (attitude groups
+    only) applied to the base its training set names give the file exactly; its velocity and
+    position sections are the base's; the header names the set, its ten runs (the last four
+    reading their disturbance window) and a study that met the stop rule."""
+    import json
+
+    from heli_sim_pkg.campaign.spec import spec_dir
+    from heli_sim_pkg.campaign.tuning import base_gain_path
+    train, bases = STAGE2_STUDIES[gset]
+    ts = load_training_set(spec_dir() / 'train' / f'{train}.yaml')
+    assert ts.loops == ('attitude',)
+    base_path = base_gain_path(ts.base_gains, ctype)
+    assert base_path == gain_file(bases[ctype], ctype)
+    shipped = gain_file(gset, ctype)
+    header = study_header(shipped)
+    assert f'train/{train}.yaml' in header['training_set'] and header['controller'] == ctype
+    assert os.path.basename(header['base_gains']) == os.path.basename(base_path)
+    assert header['converged'].startswith('True')
+    runs = json.loads(header['training_runs'])
+    assert len(runs) == 10 and all('@disturbance' in r for r in runs[6:])
+    assert not any('@' in r for r in runs[:6])
+    base_doc = read_gain_doc(base_path)
+    mult = json.loads(header['multipliers'])
+    space = search_space(base_doc, ctype, ('attitude',))
+    assert sorted(space) == sorted(mult) and all(n.startswith('attitude.') for n in mult)
+    assert ('attitude.input_lag' in space) == (bases[ctype] == 'front9rl_a052u')
+    want = apply_multipliers(base_doc, {n: mult[n] for n in space}, ctype, gset)
+    got = read_gain_doc(shipped)
+    assert got == want
+    pos = lambda d: d['position_controller']['ros__parameters']  # noqa: E731
+    assert {k: v for k, v in pos(got).items() if k != 'gain_table'} == \
+        {k: v for k, v in pos(base_doc).items() if k != 'gain_table'}
+    load_loops(shipped, ctype)
+
+
 def test_tracklag9r_is_a_known_set():
     """With a file of every type, tracklag9r is a set a scenario and a campaign spec may name."""
     from heli_sim_pkg.world.scenario import known_gain_sets
