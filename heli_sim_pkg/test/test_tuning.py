@@ -824,6 +824,11 @@ STAGE2_STUDIES = {
                 {'smc': 'tracklag11r', 'feso_smc_ro': 'front9rl_a052'}),
     'wind12ru': ('track_lag_wind_attitude_ulag_realistic',
                  {'smc': 'tracklag11r', 'feso_smc_ro': 'front9rl_a052u'}),
+    # repeated from its result while feso_smc_ro's best ended at a range edge
+    'wind12rv': ('track_lag_wind_attitude_ulag2_realistic',
+                 {'smc': 'wind12ru', 'feso_smc_ro': 'wind12ru'}),
+    'wind12rx': ('track_lag_wind_attitude_ulag3_realistic',
+                 {'smc': 'wind12rv', 'feso_smc_ro': 'wind12rv'}),
 }
 
 
@@ -855,7 +860,9 @@ def test_shipped_stage2_set_is_its_study_best_on_its_base_with_the_outer_loops_h
     mult = json.loads(header['multipliers'])
     space = search_space(base_doc, ctype, ('attitude',))
     assert sorted(space) == sorted(mult) and all(n.startswith('attitude.') for n in mult)
-    assert ('attitude.input_lag' in space) == (bases[ctype] == 'front9rl_a052u')
+    lag = base_doc['attitude_controller']['ros__parameters']['attitude'].get('input_lag_s')
+    assert ('attitude.input_lag' in space) == (ctype == 'feso_smc_ro' and gset != 'wind12r')
+    assert ('attitude.input_lag' in space) == bool(lag and any(lag))
     want = apply_multipliers(base_doc, {n: mult[n] for n in space}, ctype, gset)
     got = read_gain_doc(shipped)
     assert got == want
