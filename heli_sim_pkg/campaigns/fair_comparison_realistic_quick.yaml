@@ -8,13 +8,15 @@ seed: 2026
 replicates: 2
 controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro, pid]
 reference_controller: smc
-# every type with the gains its own tune.sh study found on this profile (issue 22 G: gain set
-# tracklag9r, the same training set train/track_lag_judged_active_realistic.yaml, cost,
-# per-axis space with the acceleration filter and stop rule for every type, each from its own
-# newest set; how far each study got is in its file's header): docs/results.md sec. 8, "Command
-# activity priced". The earlier sets: --gains track6r (issue 22), tracklag6r/7r/8r (22 C-E),
-# optuna6r (issue 11)
-gains: [tracklag9r]
+# every type with the gains its own tune.sh study found on this profile, each study run to the
+# stop rule (issue 22, seventh session: gain set tracklag12r = issue 22 G's tracklag9r studies
+# resumed to the rule; the same training set train/track_lag_judged_active_realistic.yaml,
+# cost, per-axis space with the acceleration filter and stop rule for every type, each from its
+# own newest set; smc and feso_smc_ro are tracklag11r's; each file's header has its curve):
+# docs/results.md sec. 8, "The complete set run to the rule". The earlier sets: --gains
+# tracklag9r (22 G, studies cut), track6r (issue 22), tracklag6r/7r/8r (22 C-E), optuna6r
+# (issue 11); the attitude loop's second stage for smc and feso_smc_ro: --gains wind12rx
+gains: [tracklag12r]
 profiles: [realistic]
 worst_runs: 3
 scenarios:

@@ -7,9 +7,10 @@ seed: 2031
 replicates: 20
 controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro, pid]
 reference_controller: smc
-# every type with its issue-22 G study (gain set tracklag9r, as fair_comparison_realistic;
-# docs/results.md sec. 8, "Command activity priced"); the earlier sets: --gains track6r etc.
-gains: [tracklag9r]
+# every type with its study run to the stop rule (gain set tracklag12r, as
+# fair_comparison_realistic; docs/results.md sec. 8, "The complete set run to the rule"); the
+# earlier sets: --gains tracklag9r, track6r etc.
+gains: [tracklag12r]
 profiles: [realistic]
 worst_runs: 2
 scenarios:

@@ -769,8 +769,17 @@ TRACKLAG_STUDIES = {
     # tracklag9r's smc and feso_smc_ro studies resumed to the stop rule (both converged)
     'tracklag11r': (('smc', 'feso_smc_ro'), 'track_lag_judged_active_realistic',
                     {'smc': 'tracklag8r', 'feso_smc_ro': 'tracklag8r'}, 0.2, None),
+    # every type's tracklag9r study resumed to the rule (seventh session; smc and feso_smc_ro
+    # are tracklag11r's); pid's stopped by hand at 448 trials, not converged
+    'tracklag12r': (('smc', 'feso_smc_ro', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'smc_bl', 'pid'),
+                    'track_lag_judged_active_realistic',
+                    {'smc': 'tracklag8r', 'feso_smc_ro': 'tracklag8r', 'eso_smc': 'track6r',
+                     'feso_smc': 'track6r', 'feso_smc_gyro': 'tracklag6r', 'smc_bl': 'tracklag6r',
+                     'pid': 'tracklag6r'}, 0.2, None),
 }
-CONVERGED_SETS = ('tracklag11r',)
+CONVERGED_SETS = {'tracklag11r': ('smc', 'feso_smc_ro'),
+                  'tracklag12r': ('smc', 'feso_smc_ro', 'eso_smc', 'feso_smc', 'feso_smc_gyro',
+                                  'smc_bl')}
 
 
 @pytest.mark.parametrize('gset,ctype', [(g, c) for g, spec in TRACKLAG_STUDIES.items()
@@ -803,7 +812,7 @@ def test_shipped_tracklag_set_is_its_study_best_trial_on_its_types_base(gset, ct
     assert len(runs) == 7 and runs[-1] == 'tuned_attitude_gust/s0'
     assert all('+attitude_rms_weight=0+attitude_max_weight=0' in r for r in runs[:6])
     assert header['stop_rule'].startswith('best cost improved by < 1 % over the last third')
-    assert header['converged'].split(':')[0] in (('True',) if gset in CONVERGED_SETS
+    assert header['converged'].split(':')[0] in (('True',) if ctype in CONVERGED_SETS.get(gset, ())
                                                  else ('True', 'False'))
     base_doc = read_gain_doc(base_path)
     mult = json.loads(header['multipliers'])
@@ -873,9 +882,14 @@ def test_shipped_stage2_set_is_its_study_best_on_its_base_with_the_outer_loops_h
 
 
 def test_tracklag9r_is_a_known_set():
-    """With a file of every type, tracklag9r is a set a scenario and a campaign spec may name."""
+    """With a file of every type, tracklag9r and tracklag12r (the realistic specs' set) are sets
+    a scenario and a campaign spec may name."""
+    from heli_sim_pkg.campaign.spec import load_spec
     from heli_sim_pkg.world.scenario import known_gain_sets
-    assert 'tracklag9r' in known_gain_sets()
+    assert {'tracklag9r', 'tracklag12r'} <= set(known_gain_sets())
+    for name in ('fair_comparison_realistic', 'fair_comparison_realistic_quick',
+                 'fair_comparison_realistic_unseen'):
+        assert {r.gains for r in load_spec(name).runs} == {'tracklag12r'}, name
 
 
 @pytest.mark.parametrize('ctype', ['smc', 'feso_smc_ro'])

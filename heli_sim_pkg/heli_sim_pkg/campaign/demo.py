@@ -18,8 +18,9 @@ Then the fair comparison (issue 11): every controller type with the gain sets tu
 the same study rules, judged on randomised runs none was tuned on, in process on all cores
 (:func:`heli_sim_pkg.campaign.run_campaign`, docs/campaigns.md): ``fair_comparison`` (ideal
 profile, gains ``optuna6``) and ``fair_comparison_realistic`` (realistic profile, gains
-``tracklag9r``: issue 22 G's studies, tracking runs across rotor lags priced by position and
-command activity, every type from its own newest set by the same rules, seven types with
+``tracklag12r``: issue 22 G's studies run to the stop rule, tracking runs across rotor lags
+priced by position and command activity, every type from its own newest set by the same
+rules, seven types with
 ``feso_smc_ro`` and ``pid``), 102 runs per controller type each; ``--quick`` runs their small
 versions (6 runs per type each). The gain sets are the specs' (``heli_sim_pkg/campaigns/``).
 Each campaign's report is
