@@ -370,15 +370,18 @@ def test_input_lag_reaches_the_velocity_channels_only_and_zero_is_the_law_as_bef
     assert differ
 
 
+@pytest.mark.parametrize('base, node, loop', [
+    ('optuna6r', 'position_controller', 'velocity'),
+    # the attitude loop's model (attitude.input_lag_s, seventh session): the same rules
+    ('front9rl_a052', 'attitude_controller', 'attitude')])
 @pytest.mark.parametrize('value, reason', [
-    ([0.1, -0.1, 0.0], r'velocity\.input_lag_s\[1\]: must be >= 0, got -0\.1'),
-    ([0.1, 0.1], r'velocity\.input_lag_s: expected 3 values, got \[0\.1, 0\.1\]'),
-    ([0.1, 'slow', 0.0], r"velocity\.input_lag_s\[1\]: expected a number, got 'slow'"),
+    ([0.1, -0.1, 0.0], r'{loop}\.input_lag_s\[1\]: must be >= 0, got -0\.1'),
+    ([0.1, 0.1], r'{loop}\.input_lag_s: expected 3 values, got \[0\.1, 0\.1\]'),
+    ([0.1, 'slow', 0.0], r"{loop}\.input_lag_s\[1\]: expected a number, got 'slow'"),
 ])
-def test_a_bad_input_lag_names_the_file_and_the_field(tmp_path, value, reason):
-    path = _edited(tmp_path, 'optuna6r', 'feso_smc_ro', 'position_controller', 'velocity',
-                   'input_lag_s', value)
-    with pytest.raises(ValueError, match=rf'^{path} \(position_controller\): {reason}$'):
+def test_a_bad_input_lag_names_the_file_and_the_field(tmp_path, value, reason, base, node, loop):
+    path = _edited(tmp_path, base, 'feso_smc_ro', node, loop, 'input_lag_s', value)
+    with pytest.raises(ValueError, match=rf'^{path} \({node}\): {reason.format(loop=loop)}$'):
         load_loops(path, 'feso_smc_ro')
 
 
