@@ -599,7 +599,10 @@ def evaluate_run(controller, gains_text, scenario_doc, duration_s=None, window=N
     out['flown'] = min(1.0, end / dur) if dur > 0 else 0.0
     # a crash (the skids touched the ground, issue 26) costs what a divergence costs
     out['diverged'] = bool(res.diverged) or bool(getattr(res, 'crashed', None))
-    wins = list(res.metrics.values()) if window is None else [res.metrics[window]]
+    # an entry's window only (validated at load; a run that ended before it has none: its
+    # terms are NaN, priced as 0, and a diverged run is the divergence penalty anyway)
+    wins = (list(res.metrics.values()) if window is None
+            else [res.metrics[window]] if window in res.metrics else [])
 
     def agg(err, stat, red):
         vals = []
