@@ -157,6 +157,13 @@ def outer_law(controller_type):
                                                                           controller_type)
 
 
+def _set_input_lags(channels, lags):
+    """Give each reduced-order channel's observer its input-lag time constant (s)."""
+    for ch, lag in zip(channels, lags):
+        if ch.gyro:
+            ch.observer.input_lag_s = lag
+
+
 class AttitudeController:
     """Attitude loop: 3 channels (roll, pitch, yaw) -> rotor command.
 
@@ -178,9 +185,7 @@ class AttitudeController:
             loop.channels, [loop.controller_type] * len(loop.channels), substep_safety,
             [loop.observer_order] * len(loop.channels))
         # the attitude loop's reduced ESO models the lag of its output (attitude.input_lag_s)
-        for i, ch in enumerate(self.channels):
-            if ch.gyro:
-                ch.observer.input_lag_s = config.input_lag_s[i]
+        _set_input_lags(self.channels, config.input_lag_s)
         self._A = np.zeros(K.N_ATT_PARAMS)
         self._A[K.A_K0:K.A_K2 + 1] = config.output_to_blade_pitch
         self._A[K.A_TRIM0:K.A_TRIM2 + 1] = config.trim_rad
@@ -301,9 +306,7 @@ class PositionVelocityController:
         Q[K.Q_JERK_FF] = 1.0 if config.jerk_feed_forward else 0.0
         Q[K.Q_ACC_MEASURED] = 1.0 if config.acceleration_source == 'measured' else 0.0
         # the velocity loop's reduced ESO models the lag of its command (velocity.input_lag_s)
-        for i, ch in enumerate(self.velocity):
-            if ch.gyro:
-                ch.observer.input_lag_s = config.input_lag_s[i]
+        _set_input_lags(self.velocity, config.input_lag_s)
         self._QS = np.zeros(K.N_POS_STATE)
         sp = AttitudeSetpoint(collective_rad=config.collective_trim_rad)
         self._last = PositionResult(sp, (0.0, 0.0, 0.0), (0.0, 0.0),

@@ -354,6 +354,21 @@ class LoopGains:
         return self.observer_order == 'reduced'
 
 
+def _input_lag(name, v, loop):
+    """The validated ``<name>.input_lag_s`` of ``loop`` (3 values, s, >= 0; a value > 0 needs
+    the loop's observer reduced-order: the input-lag model is the reduced ESO's)."""
+    if not isinstance(v, (list, tuple)) or len(v) != 3:
+        raise ValueError(f'{name}.input_lag_s: expected 3 values, got {v!r}')
+    lag = tuple(_num(f'{name}.input_lag_s[{i}]', x, nonneg=True) for i, x in enumerate(v))
+    if any(x > 0.0 for x in lag) and not loop.reduced:
+        order = loop.observer_order
+        raise ValueError(f'{name}.input_lag_s: models the input of the reduced-order ESO; '
+                         f'needs {name}.observer_order reduced, got '
+                         f'{"no observer" if order is None else repr(order)} (controller_type '
+                         f'{loop.controller_type}), values {list(lag)!r}')
+    return lag
+
+
 @dataclass(frozen=True)
 class AttitudeConfig:
     """Attitude loop (roll, pitch, yaw) and its output-to-blade-pitch map.
@@ -382,17 +397,8 @@ class AttitudeConfig:
             object.__setattr__(self, key, tuple(
                 _num(f'attitude.{key}[{i}]', x, positive=(key == 'output_to_blade_pitch'))
                 for i, x in enumerate(v)))
-        v = self.input_lag_s
-        if not isinstance(v, (list, tuple)) or len(v) != 3:
-            raise ValueError(f'attitude.input_lag_s: expected 3 values, got {v!r}')
-        lag = tuple(_num(f'attitude.input_lag_s[{i}]', x, nonneg=True) for i, x in enumerate(v))
-        if any(x > 0.0 for x in lag) and not self.attitude.reduced:
-            order = self.attitude.observer_order
-            raise ValueError(f'attitude.input_lag_s: models the input of the reduced-order ESO; '
-                             f'needs attitude.observer_order reduced, got '
-                             f'{"no observer" if order is None else repr(order)} (controller_type '
-                             f'{self.attitude.controller_type}), values {list(lag)!r}')
-        object.__setattr__(self, 'input_lag_s', lag)
+        object.__setattr__(self, 'input_lag_s', _input_lag('attitude', self.input_lag_s,
+                                                           self.attitude))
 
 
 @dataclass(frozen=True)
@@ -467,16 +473,8 @@ class PositionConfig:
         if not isinstance(self.jerk_feed_forward, bool):
             raise ValueError(f'velocity.jerk_feed_forward: must be true or false, got '
                              f'{self.jerk_feed_forward!r}')
-        v = self.input_lag_s
-        if not isinstance(v, (list, tuple)) or len(v) != 3:
-            raise ValueError(f'velocity.input_lag_s: expected 3 values, got {v!r}')
-        lag = tuple(_num(f'velocity.input_lag_s[{i}]', x, nonneg=True) for i, x in enumerate(v))
-        if any(x > 0.0 for x in lag) and not self.velocity.reduced:
-            raise ValueError(f'velocity.input_lag_s: models the input of the reduced-order ESO; '
-                             f'needs velocity.observer_order reduced, got '
-                             f'{self.velocity.observer_order!r} (controller_type '
-                             f'{self.velocity.controller_type}), values {list(lag)!r}')
-        object.__setattr__(self, 'input_lag_s', lag)
+        object.__setattr__(self, 'input_lag_s', _input_lag('velocity', self.input_lag_s,
+                                                           self.velocity))
         if not isinstance(self.feed_forward, bool):
             raise ValueError(f'position.feed_forward: must be true or false, got '
                              f'{self.feed_forward!r}')
