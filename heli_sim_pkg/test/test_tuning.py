@@ -756,14 +756,15 @@ def test_the_filter_rule_searches_the_acceleration_filter_where_it_is_nonzero(tm
 # The activity-priced sets (issue 22 E-G) and their studies: set -> (types, training set, the
 # base set of each type (the training set's base_gains), the activity weight, the velocity loop's
 # acceleration_source). One check for every shipped file of them, below.
+_ALL_TYPES = ('smc', 'feso_smc_ro', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'smc_bl', 'pid')
+# track_lag_judged_active_realistic's base per type (its base_gains mapping, spelled out here)
+_ACTIVE_BASES = {'smc': 'tracklag8r', 'feso_smc_ro': 'tracklag8r', 'eso_smc': 'track6r',
+                 'feso_smc': 'track6r', 'feso_smc_gyro': 'tracklag6r', 'smc_bl': 'tracklag6r',
+                 'pid': 'tracklag6r'}
 TRACKLAG_STUDIES = {
     'tracklag8r': (('smc', 'feso_smc_ro'), 'track_lag_judged_realistic',
                    {'smc': 'tracklag7r', 'feso_smc_ro': 'tracklag7r'}, 0.05, None),
-    'tracklag9r': (('smc', 'feso_smc_ro', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'smc_bl', 'pid'),
-                   'track_lag_judged_active_realistic',
-                   {'smc': 'tracklag8r', 'feso_smc_ro': 'tracklag8r', 'eso_smc': 'track6r',
-                    'feso_smc': 'track6r', 'feso_smc_gyro': 'tracklag6r', 'smc_bl': 'tracklag6r',
-                    'pid': 'tracklag6r'}, 0.2, None),
+    'tracklag9r': (_ALL_TYPES, 'track_lag_judged_active_realistic', _ACTIVE_BASES, 0.2, None),
     'tracklag10r': (('smc', 'feso_smc_ro'), 'track_lag_judged_active_measured_realistic',
                     {'smc': 'tracklag8rm', 'feso_smc_ro': 'tracklag8rm'}, 0.2, 'measured'),
     # tracklag9r's smc and feso_smc_ro studies resumed to the stop rule (both converged)
@@ -771,15 +772,10 @@ TRACKLAG_STUDIES = {
                     {'smc': 'tracklag8r', 'feso_smc_ro': 'tracklag8r'}, 0.2, None),
     # every type's tracklag9r study resumed to the rule (seventh session; smc and feso_smc_ro
     # are tracklag11r's); pid's stopped by hand at 448 trials, not converged
-    'tracklag12r': (('smc', 'feso_smc_ro', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'smc_bl', 'pid'),
-                    'track_lag_judged_active_realistic',
-                    {'smc': 'tracklag8r', 'feso_smc_ro': 'tracklag8r', 'eso_smc': 'track6r',
-                     'feso_smc': 'track6r', 'feso_smc_gyro': 'tracklag6r', 'smc_bl': 'tracklag6r',
-                     'pid': 'tracklag6r'}, 0.2, None),
+    'tracklag12r': (_ALL_TYPES, 'track_lag_judged_active_realistic', _ACTIVE_BASES, 0.2, None),
 }
 CONVERGED_SETS = {'tracklag11r': ('smc', 'feso_smc_ro'),
-                  'tracklag12r': ('smc', 'feso_smc_ro', 'eso_smc', 'feso_smc', 'feso_smc_gyro',
-                                  'smc_bl')}
+                  'tracklag12r': tuple(t for t in _ALL_TYPES if t != 'pid')}
 
 
 @pytest.mark.parametrize('gset,ctype', [(g, c) for g, spec in TRACKLAG_STUDIES.items()
