@@ -38,6 +38,31 @@ def test_tracking_errors_state_minus_setpoint_in_degrees_yaw_wrapped():
     assert euler[0, 2] == 3.0 and sp[0, 2] == -3.0
 
 
+def test_control_error_is_estimate_minus_setpoint_and_the_truth_error_is_it_plus_the_estimators():
+    """The attitude control error (eighth session): the estimate the law flew on minus the
+    setpoint, deg, yaw wrapped as the truth error; the truth error minus it is the estimator's
+    error (estimate minus truth, negated), worked out by hand here."""
+    euler = np.array([[0.10, -0.20, 3.10], [0.00, 0.05, -3.10]])
+    est = np.array([[0.12, -0.20, -3.10], [-0.01, 0.05, 3.10]])
+    sp = np.array([[0.10, -0.10, 3.00], [0.00, 0.00, 3.00]])
+    errs = tracking_errors(euler, sp, estimate_euler_rad=est)
+    assert set(errs) == {'attitude_deg', 'attitude_control_deg'}
+    ctl, axes = errs['attitude_control_deg']
+    assert axes == AXES_ATT
+    np.testing.assert_allclose(ctl[:, 0], [math.degrees(0.02), math.degrees(-0.01)], atol=1e-12)
+    np.testing.assert_allclose(ctl[:, 1], [math.degrees(-0.10), math.degrees(0.05)], atol=1e-12)
+    # -3.10 - 3.00 = -6.10 rad wraps to 2 pi - 6.10; 3.10 - 3.00 = 0.10
+    np.testing.assert_allclose(ctl[:, 2], [math.degrees(2 * math.pi - 6.10), math.degrees(0.10)],
+                               atol=1e-9)
+    truth = errs['attitude_deg'][0]
+    # truth - control = truth - estimate (roll, pitch; yaw modulo 360)
+    np.testing.assert_allclose(truth[:, :2] - ctl[:, :2], np.degrees(euler - est)[:, :2], atol=1e-12)
+    # the estimate equal to the truth (the ideal profile): the two errors are the same numbers
+    same = tracking_errors(euler, sp, estimate_euler_rad=euler.copy())
+    assert np.array_equal(same['attitude_control_deg'][0], same['attitude_deg'][0])
+    assert est[0, 2] == -3.10 and sp[0, 2] == 3.00
+
+
 def test_tracking_errors_position_in_metres_when_given():
     pos = np.array([[1.0, 2.0, -3.0], [0.5, 0.0, -1.0]])
     ref = np.array([[0.5, 2.5, -2.0], [0.5, 1.0, -1.0]])

@@ -10,6 +10,8 @@ on its own arrays). Time is the state's stamp in integer nanoseconds times 1e-9,
 graph run's metrics from its bag and the same run's in process and finds them equal.
 Command activity (effort) of /heli/rotor_cmd: :mod:`heli_sim_pkg.analysis.activity`.
 Estimation error: /heli/state_estimate(k) - /heli/state(k) per axis, when the bag has it.
+Attitude control error: /heli/state_estimate(k) Euler angle - attitude setpoint answering k (the
+error the law acts on; ``attitude_control_*`` keys, null without /heli/state_estimate).
 """
 
 from __future__ import annotations
@@ -68,7 +70,11 @@ def _bag_errors(run: Run):
         if valid.any():
             pos = np.column_stack([st[a] for a in _POS])
             ref_pos = np.column_stack([np.where(valid, ref[a], np.nan) for a in _POS])
-    return st['t_s'], tracking_errors(euler, setp, pos, ref_pos)
+    est = None
+    if run.state_estimate is not None:
+        e = align(run.state_estimate, st['step'])
+        est = np.column_stack([e[a] for a in _ATT])
+    return st['t_s'], tracking_errors(euler, setp, pos, ref_pos, estimate_euler_rad=est)
 
 
 def bag_tracking_stats(run: Run, samples=False) -> dict:
@@ -118,10 +124,13 @@ def _span(stats) -> dict:
     def per_axis(st, axes, what):
         return None if st is None else {a: _none_if_nan(st[a][what]) for a in axes}
 
+    ctl = stats.get('attitude_control_deg')
     return {'attitude_max_abs_error_deg': per_axis(att, _ATT, 'max_abs'),
             'attitude_rms_error_deg': per_axis(att, _ATT, 'rms'),
             'position_max_abs_error_m': per_axis(pos, _POS, 'max_abs'),
             'position_rms_error_m': per_axis(pos, _POS, 'rms'),
+            'attitude_control_max_abs_error_deg': per_axis(ctl, _ATT, 'max_abs'),
+            'attitude_control_rms_error_deg': per_axis(ctl, _ATT, 'rms'),
             'attitude_samples': att['samples'], 'position_samples': 0 if pos is None else pos['samples']}
 
 
@@ -260,7 +269,9 @@ def compute_metrics(run: Run, limits=None) -> dict:
 
     Keys: ``scenario``, ``controller``, ``mode``, ``bag``, ``sim_time_s``, ``wall_time_s``,
     ``realtime_factor``, the four :data:`ERROR_KEYS` (each ``{roll, pitch, yaw}`` or
-    ``{x, y, z}``; position ones None without a position reference), ``evaluation``
+    ``{x, y, z}``; position ones None without a position reference),
+    ``attitude_control_max_abs_error_deg`` and ``attitude_control_rms_error_deg`` (the estimate
+    minus the setpoint; None without /heli/state_estimate), ``evaluation``
     ``[start_s, end_s]``, ``attitude_samples``, ``position_samples``, ``steps``,
     ``windows`` {name: the same error keys over that window}, and the sim_status counters
     (:data:`STATUS_COUNTERS`, None without a /heli/sim_status), ``command_activity``

@@ -23,7 +23,14 @@ def wrap_pi(angle_rad):
     return (angle_rad + np.pi) % (2.0 * np.pi) - np.pi
 
 
-def tracking_errors(euler_rad, setpoint_rad, position_ned_m=None, reference_position_ned_m=None):
+def _attitude_error_deg(euler_rad, setpoint_rad):
+    att = np.asarray(euler_rad, dtype=float) - np.asarray(setpoint_rad, dtype=float)
+    att[:, 2] = wrap_pi(att[:, 2])
+    return np.degrees(att)
+
+
+def tracking_errors(euler_rad, setpoint_rad, position_ned_m=None, reference_position_ned_m=None,
+                    estimate_euler_rad=None):
     """The tracking errors of a run, the one definition for runs and bags.
 
     Parameters
@@ -34,19 +41,27 @@ def tracking_errors(euler_rad, setpoint_rad, position_ned_m=None, reference_posi
     position_ned_m, reference_position_ned_m : ndarray (N, 3), optional
         State position and the reference answering each step (NED, m); omitted (attitude-only
         runs): no position error.
+    estimate_euler_rad : ndarray (N, 3), optional
+        The attitude estimate the controllers flew on at each step (/heli/state_estimate; NaN
+        rows: none); omitted: no control error.
 
     Returns
     -------
     dict
         ``attitude_deg``: ((N, 3) state minus setpoint, deg, yaw wrapped to [-180, 180),
-        AXES_ATT); ``position_m``: ((N, 3) state minus reference, m, AXES_POS) when given.
+        AXES_ATT); ``position_m``: ((N, 3) state minus reference, m, AXES_POS) when given;
+        ``attitude_control_deg``: ((N, 3) estimate minus setpoint, deg, as ``attitude_deg``)
+        when the estimate is given: the error the control law sees and acts on. The truth
+        error is this plus the estimator's error (estimate minus truth), which no control law
+        can remove (docs/analysis.md, "Control error and estimation error").
     """
-    att = np.asarray(euler_rad, dtype=float) - np.asarray(setpoint_rad, dtype=float)
-    att[:, 2] = wrap_pi(att[:, 2])
-    errors = {'attitude_deg': (np.degrees(att), AXES_ATT)}
+    errors = {'attitude_deg': (_attitude_error_deg(euler_rad, setpoint_rad), AXES_ATT)}
     if position_ned_m is not None:
         errors['position_m'] = (np.asarray(position_ned_m, dtype=float)
                                 - np.asarray(reference_position_ned_m, dtype=float), AXES_POS)
+    if estimate_euler_rad is not None:
+        errors['attitude_control_deg'] = (_attitude_error_deg(estimate_euler_rad, setpoint_rad),
+                                          AXES_ATT)
     return errors
 
 

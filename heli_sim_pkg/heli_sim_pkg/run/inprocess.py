@@ -690,7 +690,8 @@ def _result(run, rec, scenario, controller_type, duration_s):
                     loop=rec.loop, crashed=rec.crashed)
     errors = tracking_errors(res.euler_rad, res.setpoint[:, :3],
                              None if attitude_mode else res.position_ned_m,
-                             None if attitude_mode else res.reference_position_ned_m)
+                             None if attitude_mode else res.reference_position_ned_m,
+                             estimate_euler_rad=res.estimate['euler_rad'])
     windows = {k: (float(a), float(b)) for k, (a, b) in scenario.windows.items()}
     if duration_s is not None:
         windows = {k: (a, min(b, dur + 1e-9)) for k, (a, b) in windows.items() if a < dur}
