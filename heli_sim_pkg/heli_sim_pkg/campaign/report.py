@@ -29,7 +29,8 @@ import yaml
 
 from .runner import AXES_ATT, AXES_POS, CHANNELS, read_table
 
-__all__ = ['write_report', 'paired_comparison', 'bootstrap_median_ci', 'headline_error']
+__all__ = ['write_report', 'paired_comparison', 'bootstrap_median_ci', 'headline_error',
+           'control_error']
 
 N_BOOT = 2000
 BOOT_SEED = 20261215
@@ -58,6 +59,22 @@ def headline_error(row, position: bool):
     keys = ([f'position_max_abs_error_m_{a}' for a in AXES_POS] if position
             else [f'attitude_max_abs_error_deg_{a}' for a in AXES_ATT])
     vals = [row[k] for k in keys if row[k] is not None and not math.isnan(row[k])]
+    return max(vals) if vals else math.nan
+
+
+def control_error(row):
+    """The attitude *control* error of a row: the largest max |estimate - setpoint| over roll,
+    pitch, yaw (deg) in the row's window (``metrics_json``'s ``attitude_control_deg``; docs/
+    analysis.md, "Control error and estimation error"). inf if the run did not end ok, NaN when
+    the row has none (a table written before the eighth session)."""
+    if row['status'] != 'ok':
+        return math.inf
+    try:
+        m = json.loads(row['metrics_json'])['metrics'][row['window']]['attitude_control_deg']
+    except (KeyError, TypeError, ValueError):
+        return math.nan
+    vals = [v['max_abs'] for v in m.values()
+            if v.get('max_abs') is not None and not math.isnan(v['max_abs'])]
     return max(vals) if vals else math.nan
 
 

@@ -3,7 +3,9 @@
 Per campaign directory (``DIR/results.parquet``), family and controller/gain set: the paired
 median headline-error ratio against the reference [bootstrap 95 % CI], the win rate, the median
 effort and its ratio to the reference's, and whether the targets of
-``heli_sim_pkg/config/gain_recipes.yaml`` (``verdict_targets``) are met. Pure (pyarrow, numpy,
+``heli_sim_pkg/config/gain_recipes.yaml`` (``verdict_targets``) are met; an attitude family has a
+second row, the same comparison of the attitude *control* error (estimate minus setpoint: the
+truth error less the attitude estimator's, which no law removes; docs/analysis.md). Pure (pyarrow, numpy,
 the campaign report's statistics); no rclpy, no Dask.
 """
 
@@ -27,7 +29,7 @@ def verdict(dirs, ref='smc', ref_gains=None, pool=False, recipes=None):
     import pyarrow.parquet as pq
 
     from .recipes import load_recipes
-    from .report import headline_error, paired_comparison
+    from .report import control_error, headline_error, paired_comparison
     rc = recipes or load_recipes()
     pos_t, att_t = rc.position_targets, rc.attitude_target
     md = []
@@ -84,5 +86,22 @@ def verdict(dirs, ref='smc', ref_gains=None, pool=False, recipes=None):
                 md.append(f'| {fam} | {c} | {g} | {e["median_ratio"]:.3g} [{e["ci_low"]:.3g}, '
                           f'{e["ci_high"]:.3g}] | {100 * e["win_rate"]:.0f} % | {eff:.3g} | {er:.2f} '
                           f'| {"met" if ok else "not met"}{f", {ndiv} not ok" if ndiv else ""} |')
+                if not position:
+                    md.extend(_control_row(fam, c, g, mine, refs, common, att_t,
+                                           control_error, paired_comparison))
         md.append('')
     return md
+
+
+def _control_row(fam, c, g, mine, refs, common, att_t, control_error, paired_comparison):
+    """The attitude family's second row: the paired ratio of the *control* error (estimate
+    minus setpoint, what the law acts on), read against the same target; none when the table's
+    rows have no control error (written before the eighth session)."""
+    mc = [control_error(mine[k]) for k in common]
+    rc = [control_error(refs[k]) for k in common]
+    if not common or all(math.isnan(x) for x in mc + rc):
+        return []
+    e = paired_comparison(mc, rc)
+    ok = e['median_ratio'] <= att_t
+    return [f'| {fam} (control error) | {c} | {g} | {e["median_ratio"]:.3g} [{e["ci_low"]:.3g}, '
+            f'{e["ci_high"]:.3g}] | {100 * e["win_rate"]:.0f} % | | | {"met" if ok else "not met"} |']

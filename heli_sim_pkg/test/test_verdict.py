@@ -1,0 +1,112 @@
+"""Issue 22's verdict tables (campaign/verdict.py, ``scripts/tune_study.py verdict``) on real
+campaign tables: the attitude family's control-error row (eighth session) equals an independent
+computation from re-flown runs, equals the truth row where the estimate is the truth, and is
+absent from a table written without it.
+
+Kept short: 5 draws x 2 laws of a 6 s gust run in process (about 0.2 s a run)."""
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pyarrow as pa
+import pyarrow.parquet as pq
+import pytest
+
+from heli_sim_pkg.campaign import read_table, run_campaign, spec_from_dict
+from heli_sim_pkg.campaign.report import control_error
+from heli_sim_pkg.campaign.verdict import verdict
+from heli_sim_pkg.run.inprocess import run_scenario
+from heli_sim_pkg.world.scenario import scenario_from_dict
+
+SPEC = {
+    'name': 'test_verdict', 'description': 'test: 5 draws of the gust family, two laws',
+    'seed': 11, 'replicates': 5, 'duration_s': 6.0, 'window': 'disturbance',
+    'controllers': ['smc', 'feso_smc_ro'], 'gains': ['tracklag12r'], 'profiles': ['realistic'],
+    'worst_runs': 1,
+    'scenarios': [{'scenario': 'scenarios/attitude_wind_gust.yaml', 'family': 'wind_gust',
+                   'randomize': [{'name': 'gust_scale', 'target': 'disturbances[0].amplitude_ned_m_s',
+                                  'op': 'scale', 'distribution': 'uniform', 'low': 0.5,
+                                  'high': 1.5}]}],
+}
+
+
+CAMPAIGNS = Path(__file__).resolve().parents[1] / 'campaigns'
+
+
+def _campaign(tmp_path_factory, name, **change):
+    d = tmp_path_factory.mktemp(name)
+    run_campaign(spec_from_dict(dict(SPEC, **change), name, base_dir=CAMPAIGNS), d,
+                 scheduler='serial', progress=False)
+    return d
+
+
+@pytest.fixture(scope='module')
+def realistic_dir(tmp_path_factory):
+    return _campaign(tmp_path_factory, 'realistic')
+
+
+def _row(md, family, controller):
+    got = [ln for ln in md if ln.startswith(f'| {family} | {controller} |')]
+    assert len(got) == 1, (family, controller, md)
+    cells = [c.strip() for c in got[0].strip('|').split('|')]
+    return cells
+
+
+def _ratio(cell):
+    return float(cell.split(' [')[0])
+
+
+def _control_max(res, window):
+    t = np.asarray(res.t_s)
+    m = (t >= window[0]) & (t < window[1])
+    e = np.degrees(np.asarray(res.estimate['euler_rad']) - np.asarray(res.setpoint)[:, :3])
+    e[:, 2] = (e[:, 2] + 180.0) % 360.0 - 180.0
+    return float(np.max(np.abs(e[m])))
+
+
+def test_the_control_error_row_equals_the_runs_flown_again(realistic_dir):
+    md = verdict([str(realistic_dir)])
+    truth = _row(md, 'wind_gust', 'feso_smc_ro')
+    ctl = _row(md, 'wind_gust (control error)', 'feso_smc_ro')
+    assert ctl[2] == 'tracklag12r' and ctl[-1] in ('met', 'not met')
+    rows = read_table(realistic_dir).to_pylist()
+    ratios = []
+    for rep in range(SPEC['replicates']):
+        err = {}
+        for r in rows:
+            if r['replicate'] != rep:
+                continue
+            sc = json.loads(r['scenario_json'])
+            res = run_scenario(scenario_from_dict(sc, 'again'), r['controller'], gains=r['gains'],
+                               duration_s=SPEC['duration_s'])
+            err[r['controller']] = _control_max(res, sc['windows']['disturbance'])
+            assert control_error(r) == pytest.approx(err[r['controller']], rel=1e-12)
+        ratios.append(err['feso_smc_ro'] / err['smc'])
+    assert _ratio(ctl[3]) == pytest.approx(float(np.median(ratios)), rel=2e-3)
+    # on the realistic profile the estimator's error is in the truth error, not in this one
+    assert _ratio(ctl[3]) != pytest.approx(_ratio(truth[3]), rel=1e-3)
+
+
+def test_with_the_estimate_equal_to_the_truth_the_two_rows_agree(tmp_path_factory):
+    d = _campaign(tmp_path_factory, 'ideal', profiles=['ideal'])
+    md = verdict([str(d)])
+    truth, ctl = _row(md, 'wind_gust', 'feso_smc_ro'), _row(md, 'wind_gust (control error)',
+                                                           'feso_smc_ro')
+    assert ctl[3:5] == truth[3:5]
+
+
+def test_a_table_without_the_control_error_has_no_such_row(realistic_dir, tmp_path):
+    table = pq.read_table(realistic_dir / 'results.parquet')
+    rows = table.to_pylist()
+    for r in rows:
+        m = json.loads(r['metrics_json'])
+        for w in m['metrics'].values():
+            w.pop('attitude_control_deg', None)
+        r['metrics_json'] = json.dumps(m)
+    pq.write_table(pa.Table.from_pylist(rows, schema=table.schema), tmp_path / 'results.parquet')
+    assert math.isnan(control_error(rows[0]))
+    md = verdict([str(tmp_path)])
+    assert not any('(control error)' in ln for ln in md)
+    assert _row(md, 'wind_gust', 'feso_smc_ro') == _row(verdict([str(realistic_dir)]),
+                                                         'wind_gust', 'feso_smc_ro')
