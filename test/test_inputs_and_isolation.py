@@ -322,6 +322,10 @@ BAD = [
     ('position_controller', 'controller_type:=banana', 'controller_type'),
     ('attitude_controller', 'gains:=/nonexistent/gains.yaml', 'gains'),
     ('attitude_controller', 'attitude_rate_hz:=0.5', 'attitude_rate_hz'),
+    # an override of a gain the file has not (the default file's feso_smc loop has no input-lag
+    # model; a misspelt key) would be kept by rclpy and never applied: refused, named
+    ('attitude_controller', 'attitude.input_lag_s:=[0.04,0.04,0.0]', 'attitude.input_lag_s'),
+    ('position_controller', 'velocity.eps:=[1.0,1.0,1.0]', 'velocity.eps'),
 ]
 
 

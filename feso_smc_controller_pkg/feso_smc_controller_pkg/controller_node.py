@@ -141,7 +141,32 @@ class ControllerNode(Node):
                 default = [float(x) for x in default]  # ROS arrays are homogeneous: [0.01, 0, 0.16]
             values[key] = graph.declare(self, key, default, f'Gain from {path} (docs/control.md).',
                                         read_only=True)
+        self._refuse_stray_gain_overrides(path, section, values)
         return values
+
+    def _refuse_stray_gain_overrides(self, path, section, declared):
+        """A ``-p`` or parameter-file override of a gain the file does not have is refused,
+        naming it: rclpy keeps an override of a parameter nobody declares and never applies it,
+        so ``-p attitude.input_lag_s:=[..]`` on a file without that key (or a typo such as
+        ``attitude.eps``) would fly the file's gains without a word. A gain is a key under one
+        of the file's loop sections (``attitude``; ``position``, ``velocity``)."""
+        sections = {k for k, v in section.items() if isinstance(v, dict)}
+        overrides = getattr(self, '_parameter_overrides', None)
+        if overrides is None:       # rclpy keeps the node's overrides there since Foxy
+            raise RuntimeError('rclpy.Node has no _parameter_overrides: cannot check the gain '
+                               'overrides of this node')
+        stray = sorted(n for n in overrides if n.split('.')[0] in sections and n not in declared)
+        if stray:
+            import difflib
+            loop = stray[0].split('.')[0]
+            known = sorted(k for k in declared if k.split('.')[0] == loop)
+            hint = difflib.get_close_matches(stray[0], known, n=1)
+            raise ValueError(f'parameter {stray[0]!r}: {path} has no such gain for '
+                             f'{self.controller_type!r}, so the override would be ignored'
+                             + (f"; did you mean '{hint[0]}'?" if hint else '')
+                             + f' (overrides set only gains the file has; its {loop} gains: '
+                             f'{", ".join(known)})'
+                             + (f'; also not in the file: {", ".join(stray[1:])}' if stray[1:] else ''))
 
     def _validate(self, params):
         for p in params:
