@@ -110,3 +110,15 @@ def test_a_table_without_the_control_error_has_no_such_row(realistic_dir, tmp_pa
     assert not any('(control error)' in ln for ln in md)
     assert _row(md, 'wind_gust', 'feso_smc_ro') == _row(verdict([str(realistic_dir)]),
                                                          'wind_gust', 'feso_smc_ro')
+
+
+def test_a_directory_without_a_table_is_refused_naming_it(tmp_path):
+    import subprocess
+    import sys
+    ws = Path(__file__).resolve().parents[2]
+    with pytest.raises(ValueError, match='no results.parquet'):
+        verdict([str(tmp_path)])
+    p = subprocess.run([sys.executable, str(ws / 'scripts' / 'tune_study.py'), 'verdict',
+                        str(tmp_path / 'nope')], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and 'Traceback' not in p.stderr, p.stderr
+    assert p.stderr.startswith(f'tune_study: {tmp_path / "nope"}: no results.parquet'), p.stderr

@@ -33,6 +33,10 @@ def verdict(dirs, ref='smc', ref_gains=None, pool=False, recipes=None):
     rc = recipes or load_recipes()
     pos_t, att_t = rc.position_targets, rc.attitude_target
     md = []
+    for d in dirs:
+        if not os.path.isfile(os.path.join(d, 'results.parquet')):
+            raise ValueError(f'{d}: no results.parquet (not a campaign directory, or its '
+                             f'campaign has not written its table yet)')
     tables = [(d, pq.read_table(os.path.join(d, 'results.parquet')).to_pylist()) for d in dirs]
     if pool:
         tables = [(' + '.join(dirs), [r for _, rows in tables for r in rows])]
