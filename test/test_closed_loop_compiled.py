@@ -208,7 +208,9 @@ def test_the_truths_measured_acceleration_compiled_equals_python(tmp_path, contr
 
 # The last command and the sum of |command| of 1-s runs, from commit 4435e36 (before issue 22 F
 # added the acceleration source and the state's acceleration): files without the field fly as
-# before (on this machine bit for bit; the tolerance is for another CPU's last ulp).
+# before (on this machine bit for bit; the tolerance is for another CPU's last ulp). The realistic
+# rows on the profile of that commit: the estimator's gyro-bias estimate starting at 0 (the
+# profile's converged start came with the eighth session).
 BEFORE_22F = [
     ('realistic_figure8', 'feso_smc_ro', 'tracklag8r',
      (0.12122782538129798, -0.014968868864266946, 0.025445574926412064, 0.1622821647118243),
@@ -225,8 +227,15 @@ BEFORE_22F = [
 @pytest.mark.parametrize('scenario, controller, gains, last, total', BEFORE_22F)
 def test_old_gain_files_fly_as_before_the_acceleration_source(scenario, controller, gains, last,
                                                                total):
+    from heli_sim_pkg.aircraft.profile import load_profile
+    profile = None
+    if scenario.startswith('realistic'):
+        p = load_profile('realistic')
+        profile = dataclasses.replace(p, estimator=dataclasses.replace(p.estimator,
+                                                                       initial_gyro_bias='zero'))
     for loop in ('compiled', 'python'):
-        r = run_scenario(scenario, controller, gains=gains, duration_s=1.0, loop=loop)
+        r = run_scenario(scenario, controller, gains=gains, duration_s=1.0, loop=loop,
+                         profile=profile)
         assert tuple(r.command[-1]) == pytest.approx(last, rel=1e-9, abs=1e-12), loop
         assert float(np.abs(r.command).sum()) == pytest.approx(total, rel=1e-9), loop
 

@@ -107,4 +107,11 @@ sensors:
 
 # Flight-controller estimator (attitude filter + position/velocity Kalman filter with delayed
 # fusion): fields and defaults in heli_sim_pkg/aircraft/estimator.py and docs/sensors.md.
-estimator: {}
+estimator:
+  # [ours] a run starts in trimmed flight with the estimator aligned on the true attitude and
+  # position; its gyro-bias estimate starts converged too (the gyro's turn-on bias: what the
+  # boot-time gyro calibration, ArduPilot INS_GYR_CAL / PX4's, and a few time constants of the
+  # bias loop leave), not at 0: from 0, the 0.5 deg/s turn-on bias took the bias loop's 4 s to
+  # settle and put 1-2 deg of attitude error into the first 8 s of every run, the same for every
+  # law (eighth session, docs/sensors.md "The estimator's start").
+  initial_gyro_bias: converged

@@ -90,7 +90,8 @@ def fly(duration_s, seed=1, imu=IMU, gnss=GNSS, alt=ALT, spec=None):
         fix = sensors[1].step(k, out['position_ned_m'], out['velocity_ned_m_s'], out['euler_rad'][2])
         reading = sensors[2].step(k, out['position_ned_m'][2])
         if estimator is None:
-            estimator = FlightEstimator(spec, imu, gnss, alt, 1.0 / RATE_HZ, out, G)
+            estimator = FlightEstimator(spec, imu, gnss, alt, 1.0 / RATE_HZ, out, G,
+                                        gyro_turn_on_bias_rad_s=sensors[0].gyro_turn_on_bias)
         e = estimator.update(k, gyro, accel, fix, reading)
         outputs.append(e)
         truth[k] = sum((out[key] for key in keys), ())
@@ -287,12 +288,40 @@ def test_estimator_spec_defaults_and_round_trip():
     ({'heading_ki_per_s2': math.nan}, 'estimator.heading_ki_per_s2', 'not finite'),
     ({'accel_noise_m_s2_sqrt_hz': 50.0}, 'estimator.accel_noise_m_s2_sqrt_hz', 'above'),
     ({'linear_accel_compensation': 1}, 'estimator.linear_accel_compensation', 'true or false'),
+    ({'initial_gyro_bias': 'calibrated'}, 'estimator.initial_gyro_bias', 'zero, converged'),
 ])
 def test_estimator_spec_errors_name_the_field(mapping, field, reason):
     with pytest.raises(ValueError) as info:
         EstimatorSpec.from_mapping(mapping, 'estimator')
     msg = str(info.value)
     assert msg.startswith(f'{field}: ') and reason in msg
+
+
+def test_a_converged_start_has_no_gyro_bias_transient():
+    """``initial_gyro_bias: converged`` (the realistic profiles since the eighth session): the
+    bias estimate starts at the gyro's turn-on bias, so the first seconds carry no bias-loop
+    transient: on the same sensor draws, over 2-8 s (the gust family's window), the attitude
+    error (after the accelerometer bias's unobservable tilt) is smaller than with the zero start,
+    and the yaw error stays at the heading noise's level (the zero start: up to 1.3 deg)."""
+    spec = EstimatorSpec.from_mapping({'initial_gyro_bias': 'converged'})
+    late = slice(int(2.0 * RATE_HZ), None)
+    for seed in (1, 3, 4):
+        zero, conv = fly(8.0, seed=seed), fly(8.0, seed=seed, spec=spec)
+        np.testing.assert_allclose(conv.bias_hat[0], conv.bias[0, :3], atol=1e-9)
+        assert np.array_equal(zero.truth, conv.truth) and np.array_equal(zero.bias, conv.bias)
+
+        def worst(r):
+            return (np.degrees(np.abs(r.err[late, 6:8] - r.tilt[late])).max(),
+                    np.degrees(np.abs(r.err[late, 8])).max())
+        (tilt_z, yaw_z), (tilt_c, yaw_c) = worst(zero), worst(conv)
+        assert tilt_c < tilt_z and yaw_c < min(yaw_z, 0.2), (seed, tilt_z, tilt_c, yaw_z, yaw_c)
+
+
+def test_a_converged_start_without_the_gyro_bias_is_refused():
+    out = plant_outputs(TRIM.state, PARAMS.mass_kg, PARAMS.inertia_diag_kg_m2)
+    with pytest.raises(ValueError, match='estimator.initial_gyro_bias: converged needs'):
+        FlightEstimator(EstimatorSpec(initial_gyro_bias='converged'), IMU, GNSS, ALT,
+                        1.0 / RATE_HZ, out, G)
 
 
 def test_estimator_refuses_a_gyro_filter_above_nyquist_and_a_missing_gnss():
@@ -307,12 +336,15 @@ def test_estimator_refuses_a_gyro_filter_above_nyquist_and_a_missing_gnss():
 
 
 def test_the_shipped_realistic_profile_builds_an_estimator_with_the_defaults():
+    """The realistic profiles keep every estimator default but the gyro-bias start (converged,
+    eighth session)."""
     from heli_sim_pkg.aircraft.profile import load_profile
-    prof = load_profile('realistic')
-    assert prof.estimator == EstimatorSpec()
+    for name in ('realistic', 'realistic_ap'):
+        prof = load_profile(name)
+        assert prof.estimator == EstimatorSpec(initial_gyro_bias='converged'), name
     out = plant_outputs(TRIM.state, PARAMS.mass_kg, PARAMS.inertia_diag_kg_m2)
     est = FlightEstimator(prof.estimator, prof.imu, prof.gnss, prof.altimeter,
-                          1.0 / prof.imu.rate_hz, out, G)
+                          1.0 / prof.imu.rate_hz, out, G, gyro_turn_on_bias_rad_s=(0.0, 0.0, 0.0))
     assert est.horizon_steps == 10 and est.gnss_decimation == 20
 
 

@@ -564,13 +564,22 @@ def test_the_shipped_realistic_cascade_recipe_reproduces_optuna6r(tmp_path):
     """docs/campaigns.md's recipe on the realistic cascade (train/cascade_realistic.yaml from
     optuna6r_base, 30 trials, seed 7, batch 4) gives the shipped optuna6r: the same study and best
     trial (exact), and within STUDY_REL the cost, its terms and multipliers of that file's header and
-    its gains. (Until the base was shipped as its own set, the training set started from optuna6r
-    itself, the study's own result.)"""
+    its gains, on the profile it was made on (the estimator's cold start). (Until the base was
+    shipped as its own set, the training set started from optuna6r itself, the study's own
+    result.)"""
     import json
     from heli_sim_pkg.campaign.spec import spec_dir
+    from heli_sim_pkg.aircraft.profile import load_profile
     shipped = gain_file('optuna6r', 'feso_smc')
     header = study_header(shipped)
-    res = tune('feso_smc', 'realistic', 30, spec_dir() / 'train' / 'cascade_realistic.yaml',
+    # optuna6r was made on the realistic profile as it was before the estimator's converged start
+    # (eighth session, docs/sensors.md "The estimator's start"): that profile, the same name
+    cold = tmp_path / 'cold' / 'profile_realistic.yaml'
+    cold.parent.mkdir()
+    text = open(load_profile('realistic').source_path).read()
+    assert text.count('initial_gyro_bias: converged') == 1
+    cold.write_text(text.replace('initial_gyro_bias: converged', 'initial_gyro_bias: zero'))
+    res = tune('feso_smc', str(cold), 30, spec_dir() / 'train' / 'cascade_realistic.yaml',
                tmp_path / 'gains.yaml', workers=0, seed=7, batch=4, progress=False)
     assert res.study_name == header['study']
     assert res.best_trial == int(header['trial'])

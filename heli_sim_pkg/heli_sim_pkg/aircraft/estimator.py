@@ -79,6 +79,13 @@ class EstimatorSpec:
     initial_accel_bias_sigma_m_s2 : float
         Initial standard deviation of the bias states, m/s^2. Default 0.2 (the ADIS16448-class
         turn-on bias).
+    initial_gyro_bias : str
+        The gyro-bias estimate the run starts with: ``'zero'`` (default: a flight computer just
+        booted, its bias loop converging with time constant 2 / k_P from 0 while the gyro reads
+        its turn-on bias) or ``'converged'`` (the estimate equals the gyro's turn-on bias, as
+        after the boot-time gyro calibration and a flight long enough for the bias loop to
+        settle: the estimator already starts aligned on the true attitude and position, and a
+        run starts in trimmed flight; the realistic profiles, eighth session, docs/sensors.md).
     """
 
     gyro_filter_hz: float = 40.0
@@ -92,6 +99,7 @@ class EstimatorSpec:
     initial_position_sigma_m: float = 0.01
     initial_velocity_sigma_m_s: float = 0.01
     initial_accel_bias_sigma_m_s2: float = 0.2
+    initial_gyro_bias: str = 'zero'
 
     @classmethod
     def from_mapping(cls, m, field_prefix='estimator'):
@@ -131,6 +139,12 @@ class EstimatorSpec:
                     raise ValueError(f'{name}: expected true or false, got {value!r}')
                 kwargs[key] = value
                 continue
+            if key == 'initial_gyro_bias':
+                if value not in INITIAL_GYRO_BIAS:
+                    raise ValueError(f'{name}: expected one of {", ".join(INITIAL_GYRO_BIAS)}, '
+                                     f'got {value!r}')
+                kwargs[key] = value
+                continue
             if isinstance(value, bool) or not isinstance(value, (int, float)):
                 raise ValueError(f'{name}: expected a number, got {value!r}')
             x = float(value)
@@ -148,6 +162,9 @@ class EstimatorSpec:
         """The fields as a plain dict (round-trips through :meth:`from_mapping`)."""
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
+
+INITIAL_GYRO_BIAS = ('zero', 'converged')
+"""Values of ``estimator.initial_gyro_bias``."""
 
 # name -> (lower bound, strict, upper bound, why the upper bound)
 _BOUNDS = {
@@ -230,9 +247,13 @@ class FlightEstimator:
     initial : dict
         ``plant_outputs()``-style dict of the true state at the step of the first :meth:`update`
         (keys ``position_ned_m``, ``velocity_ned_m_s``, ``euler_rad``, ``body_rates_rad_s``):
-        the flight computer starts aligned; bias estimates start at 0.
+        the flight computer starts aligned; bias estimates start at 0 (the gyro's: see
+        ``gyro_turn_on_bias_rad_s``).
     gravity_m_s2 : float
         Gravity, m/s^2.
+    gyro_turn_on_bias_rad_s : sequence of 3 float, optional
+        The gyro's turn-on bias (``Imu.gyro_turn_on_bias``): the gyro-bias estimate's start
+        when ``spec.initial_gyro_bias`` is ``'converged'`` (required then), unused otherwise.
 
     Raises
     ------
@@ -240,7 +261,8 @@ class FlightEstimator:
         Bad spec values (naming the field), a missing GNSS, a gyro filter above Nyquist.
     """
 
-    def __init__(self, spec, imu_spec, gnss_spec, altimeter_spec, dt_s, initial, gravity_m_s2):
+    def __init__(self, spec, imu_spec, gnss_spec, altimeter_spec, dt_s, initial, gravity_m_s2,
+                 gyro_turn_on_bias_rad_s=None):
         if spec is None or hasattr(spec, 'items'):
             spec = EstimatorSpec.from_mapping(spec or {})
         self.spec = spec
@@ -296,6 +318,11 @@ class FlightEstimator:
         rates = _vec3('body_rates_rad_s', initial['body_rates_rad_s'])
         self._q = euler_to_quaternion(*eul)
         self._bg = [0.0, 0.0, 0.0]
+        if spec.initial_gyro_bias == 'converged':
+            if gyro_turn_on_bias_rad_s is None:
+                raise ValueError('estimator.initial_gyro_bias: converged needs the gyro\'s '
+                                 'turn-on bias (gyro_turn_on_bias_rad_s), got none')
+            self._bg = list(_vec3('gyro_turn_on_bias_rad_s', gyro_turn_on_bias_rad_s))
         if self._bq is not None:
             b0, b1, b2, a1, a2 = self._bq
             dc = [w / (1.0 + a1 + a2) for w in rates]     # the biquad at rest at the true rate

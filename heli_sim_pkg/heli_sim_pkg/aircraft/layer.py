@@ -158,6 +158,7 @@ class AircraftLayer:
             from .estimator import FlightEstimator
             self.estimator = FlightEstimator(self.profile.estimator, self.profile.imu,
                                              self.profile.gnss, self.profile.altimeter, self.dt_s,
-                                             out, self.params.gravity_m_s2)
+                                             out, self.params.gravity_m_s2,
+                                             gyro_turn_on_bias_rad_s=self.imu.gyro_turn_on_bias)
         self.estimate = self.estimator.update(k, gyro, accel, self.last_gnss, self.last_altimeter)
         return self.estimate
