@@ -782,9 +782,14 @@ TRACKLAG_STUDIES = {
     # every type's tracklag9r study resumed to the rule (seventh session; smc and feso_smc_ro
     # are tracklag11r's); pid's stopped by hand at 448 trials, not converged
     'tracklag12r': (_ALL_TYPES, 'track_lag_judged_active_realistic', _ACTIVE_BASES, 0.2, None),
+    # the same training flown on the profile with the estimator's converged start (ninth
+    # session), both types from tracklag12r, both converged
+    'conv13r': (('smc', 'feso_smc_ro'), 'track_lag_judged_active_conv_realistic',
+                {'smc': 'tracklag12r', 'feso_smc_ro': 'tracklag12r'}, 0.2, None),
 }
 CONVERGED_SETS = {'tracklag11r': ('smc', 'feso_smc_ro'),
-                  'tracklag12r': tuple(t for t in _ALL_TYPES if t != 'pid')}
+                  'tracklag12r': tuple(t for t in _ALL_TYPES if t != 'pid'),
+                  'conv13r': ('smc', 'feso_smc_ro')}
 
 
 @pytest.mark.parametrize('gset,ctype', [(g, c) for g, spec in TRACKLAG_STUDIES.items()
@@ -814,8 +819,8 @@ def test_shipped_tracklag_set_is_its_study_best_trial_on_its_types_base(gset, ct
     assert os.path.basename(header['base_gains']) == os.path.basename(base_path)
     assert json.loads(header['cost_weights'])['activity_weight'] == activity
     runs = json.loads(header['training_runs'])
-    assert len(runs) == 7 and runs[-1] == 'tuned_attitude_gust/s0'
-    assert all('+attitude_rms_weight=0+attitude_max_weight=0' in r for r in runs[:6])
+    assert len(runs) == len(ts.runs) >= 7 and runs[-1] == 'tuned_attitude_gust/s0'
+    assert all('+attitude_rms_weight=0+attitude_max_weight=0' in r for r in runs[:-1])
     assert header['stop_rule'].startswith('best cost improved by < 1 % over the last third')
     assert header['converged'].split(':')[0] in (('True',) if ctype in CONVERGED_SETS.get(gset, ())
                                                  else ('True', 'False'))
@@ -916,7 +921,10 @@ FRONT_SETS = (('front9r', ('a052', 'a055', 'a060', 'a065', 'a070', 'a080', 'a090
               ('front9rl', ('a052', 'a055'), 'tracklag8r', 'track_lag_judged_active_realistic',
                'df23b5f84405', 477, '2.194'),
               ('front10r', ('a070', 'a080', 'a090', 'a100'), 'tracklag8rm',
-               'track_lag_judged_active_measured_realistic', '2b8b3c63aa10', 241, '1.601'))
+               'track_lag_judged_active_measured_realistic', '2b8b3c63aa10', 241, '1.601'),
+              # conv13r's studies (the converged estimator start), levels of their smc's best
+              ('front13r', ('a040', 'a052'), 'tracklag12r',
+               'track_lag_judged_active_conv_realistic', '052fa22d3a26', 493, '2.489'))
 
 
 @pytest.mark.parametrize('prefix,level,base,train,sha,ref_trial,ref_act',
@@ -929,10 +937,11 @@ def test_shipped_front_sets_are_their_front_trials_on_their_base(ctype, prefix, 
     type's study exported as a front point, not necessarily the study's best (front9r: the 22 G
     studies, the activity-priced training set from tracklag8r, read at 03:31 UTC; front9rl: the
     same studies read at 04:31 UTC, further on; front10r: 22 F's, the same with
-    the measured acceleration from tracklag8rm): the header's multipliers applied in the
+    the measured acceleration from tracklag8rm; front13r: conv13r's studies on the converged
+    estimator start, from tracklag12r): the header's multipliers applied in the
     study's order to the type's base file give its gains exactly; its training activity is at
     or below the level's bound (level x the reference SMC trial's: 477 = tracklag9r, 241 =
-    tracklag10r)."""
+    tracklag10r, 493 = conv13r)."""
     import json
     import re
 
@@ -951,7 +960,8 @@ def test_shipped_front_sets_are_their_front_trials_on_their_base(ctype, prefix, 
     assert header['exported'].startswith(f'trial {trial} (')
     assert header['front_point'].startswith(f"a front point, not the study's best (issue 22 H): "
                                             f'trial {trial},')
-    m = re.match(rf'activity <= ([0-9.]+) x the training activity of smc\'s trial {ref_trial} '
+    m = re.match(rf'activity <= ([0-9.]+) x the training activity of smc\'s (?:best )?trial '
+                 rf'{ref_trial} '
                  rf'\({re.escape(ref_act)} rad/s, .*\) = ([0-9.]+) rad/s;', header['front_level'])
     assert m and float(m.group(1)) == int(level[1:]) / 100
     act = json.loads(header['raw_terms'])['activity']
