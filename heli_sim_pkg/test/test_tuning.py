@@ -786,23 +786,27 @@ TRACKLAG_STUDIES = {
     # session), both types from tracklag12r, both converged
     'conv13r': (('smc', 'feso_smc_ro'), 'track_lag_judged_active_conv_realistic',
                 {'smc': 'tracklag12r', 'feso_smc_ro': 'tracklag12r'}, 0.2, None),
+    # ... plus a hold through a train of 1-cos gusts at two rotor lags (nine runs)
+    'conv14r': (('smc', 'feso_smc_ro'), 'track_lag_judged_active_gusts_realistic',
+                {'smc': 'tracklag12r', 'feso_smc_ro': 'tracklag12r'}, 0.2, None),
 }
 CONVERGED_SETS = {'tracklag11r': ('smc', 'feso_smc_ro'),
                   'tracklag12r': tuple(t for t in _ALL_TYPES if t != 'pid'),
-                  'conv13r': ('smc', 'feso_smc_ro')}
+                  'conv13r': ('smc', 'feso_smc_ro'), 'conv14r': ('smc', 'feso_smc_ro')}
 
 
 @pytest.mark.parametrize('gset,ctype', [(g, c) for g, spec in TRACKLAG_STUDIES.items()
                                         for c in spec[0]])
 def test_shipped_tracklag_set_is_its_study_best_trial_on_its_types_base(gset, ctype):
     """gains_<set>_<type>.yaml of tracklag8r (issue 22 E), tracklag9r (22 G: every type, each
-    from its own newest set) and tracklag10r (22 F: tracklag8rm, the measured acceleration) is
-    what its header says: the header's multipliers applied, in the study's order (the search
-    space of the base file), to the base file its training set names for the type give its gains
-    exactly; the header names that training set and base, its activity weight, the filter rule
-    (feso_smc_ro's acceleration filter searched, the others' τ 0 not), the judged runs (six
-    trajectory runs priced by position only, the attitude pulse test last), the stop rule and
-    whether the study met it."""
+    from its own newest set), tracklag10r (22 F: tracklag8rm, the measured acceleration), and
+    conv13r / conv14r (ninth session: the converged estimator start) is what its header says:
+    the header's multipliers applied, in the study's order (the search space of the base file),
+    to the base file its training set names for the type give its gains exactly; the header
+    names that training set and base, its activity weight, the filter rule (feso_smc_ro's
+    acceleration filter searched, the others' τ 0 not), the judged runs (the training set's
+    trajectory runs priced by position only, six or eight, the attitude pulse test last), the
+    stop rule and whether the study met it."""
     import json
 
     from heli_sim_pkg.campaign.spec import spec_dir
