@@ -14,7 +14,11 @@ reference_controller: smc
 # own newest set; smc and feso_smc_ro are tracklag11r's; each file's header has its curve):
 # docs/results.md sec. 8, "The complete set run to the rule". The earlier sets: --gains
 # tracklag9r (22 G, studies cut), track6r (issue 22), tracklag6r/7r/8r (22 C-E), optuna6r
-# (issue 11); the attitude loop's second stage for smc and feso_smc_ro: --gains wind12rx
+# (issue 11); the attitude loop's second stage for smc and feso_smc_ro: --gains wind12rx.
+# tracklag12r was tuned on the profile's cold estimator start; since the eighth session the
+# profile starts it converged, and re-tuning smc and feso_smc_ro on that start moved their
+# training costs by 1.2 % and 0.3 % (--gains conv13r; with a gust train added: conv14r;
+# docs/results.md sec. 8, "The estimator's floor")
 gains: [tracklag12r]
 profiles: [realistic]
 worst_runs: 3
