@@ -58,7 +58,12 @@ def headline_error(row, position: bool):
         return math.inf
     keys = ([f'position_max_abs_error_m_{a}' for a in AXES_POS] if position
             else [f'attitude_max_abs_error_deg_{a}' for a in AXES_ATT])
-    vals = [row[k] for k in keys if row[k] is not None and not math.isnan(row[k])]
+    return _largest([row[k] for k in keys])
+
+
+def _largest(vals):
+    """The largest of the per-axis values that are there (not None, not NaN); NaN if none."""
+    vals = [v for v in vals if v is not None and not math.isnan(v)]
     return max(vals) if vals else math.nan
 
 
@@ -73,9 +78,7 @@ def control_error(row):
         m = json.loads(row['metrics_json'])['metrics'][row['window']]['attitude_control_deg']
     except (KeyError, TypeError, ValueError):
         return math.nan
-    vals = [v['max_abs'] for v in m.values()
-            if v.get('max_abs') is not None and not math.isnan(v['max_abs'])]
-    return max(vals) if vals else math.nan
+    return _largest([v.get('max_abs') for v in m.values()])
 
 
 def _crash_text(row):

@@ -87,25 +87,24 @@ def verdict(dirs, ref='smc', ref_gains=None, pool=False, recipes=None):
                 else:
                     ok = e['median_ratio'] <= att_t
                 ndiv = sum(r['status'] != 'ok' for r in mine.values())
-                md.append(f'| {fam} | {c} | {g} | {e["median_ratio"]:.3g} [{e["ci_low"]:.3g}, '
-                          f'{e["ci_high"]:.3g}] | {100 * e["win_rate"]:.0f} % | {eff:.3g} | {er:.2f} '
+                md.append(f'| {fam} | {c} | {g} | {_ratio_cells(e)} | {eff:.3g} | {er:.2f} '
                           f'| {"met" if ok else "not met"}{f", {ndiv} not ok" if ndiv else ""} |')
                 if not position:
-                    md.extend(_control_row(fam, c, g, mine, refs, common, att_t,
-                                           control_error, paired_comparison))
+                    # the second row: the paired ratio of the *control* error (estimate minus
+                    # setpoint, what the law acts on) against the same target; none when the
+                    # table's rows have no control error (written before the eighth session)
+                    mine_c = [control_error(mine[k]) for k in common]
+                    ref_c = [control_error(refs[k]) for k in common]
+                    if common and not all(math.isnan(x) for x in mine_c + ref_c):
+                        e = paired_comparison(mine_c, ref_c)
+                        ok = e['median_ratio'] <= att_t
+                        md.append(f'| {fam} (control error) | {c} | {g} | {_ratio_cells(e)} '
+                                  f'| | | {"met" if ok else "not met"} |')
         md.append('')
     return md
 
 
-def _control_row(fam, c, g, mine, refs, common, att_t, control_error, paired_comparison):
-    """The attitude family's second row: the paired ratio of the *control* error (estimate
-    minus setpoint, what the law acts on), read against the same target; none when the table's
-    rows have no control error (written before the eighth session)."""
-    mc = [control_error(mine[k]) for k in common]
-    rc = [control_error(refs[k]) for k in common]
-    if not common or all(math.isnan(x) for x in mc + rc):
-        return []
-    e = paired_comparison(mc, rc)
-    ok = e['median_ratio'] <= att_t
-    return [f'| {fam} (control error) | {c} | {g} | {e["median_ratio"]:.3g} [{e["ci_low"]:.3g}, '
-            f'{e["ci_high"]:.3g}] | {100 * e["win_rate"]:.0f} % | | | {"met" if ok else "not met"} |']
+def _ratio_cells(e):
+    """'median [ci_low, ci_high] | wins %' of a :func:`paired_comparison` result."""
+    return (f'{e["median_ratio"]:.3g} [{e["ci_low"]:.3g}, {e["ci_high"]:.3g}] | '
+            f'{100 * e["win_rate"]:.0f} %')
