@@ -326,6 +326,8 @@ BAD = [
     # model; a misspelt key) would be kept by rclpy and never applied: refused, named
     ('attitude_controller', 'attitude.input_lag_s:=[0.04,0.04,0.0]', 'attitude.input_lag_s'),
     ('position_controller', 'velocity.eps:=[1.0,1.0,1.0]', 'velocity.eps'),
+    # the hint is matched within the loop's gains, not on the shared 'attitude.' prefix
+    ('attitude_controller', 'attitude.epsillon:=[1.0,1.0,1.0]', "did you mean 'attitude.epsilon'?"),
 ]
 
 

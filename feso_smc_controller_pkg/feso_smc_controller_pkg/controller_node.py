@@ -160,7 +160,11 @@ class ControllerNode(Node):
             import difflib
             loop = stray[0].split('.')[0]
             known = sorted(k for k in declared if k.split('.')[0] == loop)
-            hint = difflib.get_close_matches(stray[0], known, n=1)
+            # matched within the loop (the shared '<loop>.' prefix would make any key look
+            # close: 'attitude.input_lag' against 'attitude.u_max')
+            names = [k[len(loop) + 1:] for k in known]
+            hint = [f'{loop}.{n}' for n in
+                    difflib.get_close_matches(stray[0][len(loop) + 1:], names, n=1)]
             raise ValueError(f'parameter {stray[0]!r}: {path} has no such gain for '
                              f'{self.controller_type!r}, so the override would be ignored'
                              + (f"; did you mean '{hint[0]}'?" if hint else '')
