@@ -11,6 +11,7 @@
         --study-files 'results/tune22/gains_{controller}_realistic.yaml'
         # ships whole-cascade studies as they are: gains_<set>_<type>.yaml (issue 22)
     python scripts/tune_study.py verdict DIR [DIR ...]   # issue 22's targets from campaign tables
+    python scripts/tune_study.py verdict --airframes DIR DIR   # which verdicts hold on both airframes
     python scripts/tune_study.py front --study STORAGE[::NAME] [--study ...] [--train FILE \
         --export-at 0.6,0.8 --relative-to smc:477 --set-prefix front9r [--ship]] [--plot PNG]
         # the studies' position-activity fronts (issue 22 H); exports front points as gain sets
@@ -104,6 +105,9 @@ def main(argv=None):
     v.add_argument('--ref', default='smc')
     v.add_argument('--ref-gains', default=None, help='pair against the reference with this set')
     v.add_argument('--pool', action='store_true', help='one table of every directory\'s rows')
+    v.add_argument('--airframes', action='store_true',
+                   help='one table per airframe (the same spec on each): which verdicts hold on '
+                        'every airframe and which depend on it (issue 26)')
     f = sub.add_parser('front', help='position-activity fronts of tuning studies (issue 22 H)')
     f.add_argument('--study', action='append', required=True, metavar='STORAGE[::NAME]',
                    help='an Optuna storage (URL or .db path; read only), ::NAME if it holds '
@@ -152,8 +156,14 @@ def _run(a, rc, R):
             print(pth)
         return 0
     if a.cmd == 'verdict':
-        from heli_sim_pkg.campaign.verdict import verdict
-        print('\n'.join(verdict(a.dirs, a.ref, a.ref_gains, a.pool, rc)))
+        from heli_sim_pkg.campaign.verdict import airframe_verdicts, verdict
+        if a.airframes:
+            if a.pool or a.ref_gains:
+                raise ValueError('verdict --airframes: --pool and --ref-gains do not apply (each '
+                                 'table is paired with its own reference)')
+            print('\n'.join(airframe_verdicts(a.dirs, a.ref)))
+        else:
+            print('\n'.join(verdict(a.dirs, a.ref, a.ref_gains, a.pool, rc)))
         return 0
     if a.cmd == 'tuner':
         print('\n'.join(tuner_study(a.out, rc, a.scenario, a.workers)))

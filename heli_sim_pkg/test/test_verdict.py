@@ -122,3 +122,95 @@ def test_a_directory_without_a_table_is_refused_naming_it(tmp_path):
                         str(tmp_path / 'nope')], capture_output=True, text=True, timeout=120)
     assert p.returncode == 2 and 'Traceback' not in p.stderr, p.stderr
     assert p.stderr.startswith(f'tune_study: {tmp_path / "nope"}: no results.parquet'), p.stderr
+
+
+# --- issue 26: which verdicts hold on both airframes (airframe_verdicts) ---
+
+AP = {'profiles': ['realistic_ap'], 'gains': ['trackap6r'],
+      'randomize': [{'name': 'aircraft', 'target': 'plant.aircraft', 'distribution': 'choice',
+                     'values': ['ardupilot_sitl_heli']}]}
+
+
+@pytest.fixture(scope='module')
+def ap_dir(tmp_path_factory):
+    return _campaign(tmp_path_factory, 'ap', **AP)
+
+
+def _ci(cell):
+    """(median, low, high) of a 'm [lo, hi]' verdict cell."""
+    med, rest = cell.split(' [')
+    lo, hi = rest.rstrip(']').split(', ')
+    return float(med), float(lo), float(hi)
+
+
+def test_the_airframe_table_pairs_each_airframe_with_its_own_verdict(realistic_dir, ap_dir):
+    from heli_sim_pkg.campaign.verdict import airframe_verdicts
+    md = airframe_verdicts([str(realistic_dir), str(ap_dir)])
+    assert 'align_e1_plus: `realistic' in md[0] and 'ardupilot_sitl_heli: `ap' in md[0]
+    assert 'gains tracklag12r' in md[0] and 'gains trackap6r' in md[0]
+    row = _row(md, 'wind_gust', 'feso_smc_ro')
+    assert not any(ln.startswith('| wind_gust | smc |') for ln in md)   # the reference
+    # each airframe's cell is that table's own verdict row (same pairing, same bootstrap)
+    expect = []
+    for d, cell in ((realistic_dir, row[2]), (ap_dir, row[3])):
+        own = _row(verdict([str(d)]), 'wind_gust', 'feso_smc_ro')
+        med, lo, hi = _ci(own[3])
+        assert cell.startswith(f'{own[3]} ({own[4]}) ')
+        expect.append('wins' if hi < 1 else 'loses' if lo > 1 else 'level')
+        assert f' {expect[-1]}, effort {float(own[6]):.2f}' in cell
+    assert row[4] == (f'holds: {expect[0]} on both' if expect[0] == expect[1] else
+                      f'depends on the airframe: {expect[0]} on align_e1_plus, '
+                      f'{expect[1]} on ardupilot_sitl_heli')
+    # the two tables flew different aircraft: their reference errors differ
+    ref = [_row(verdict([str(d)]), 'wind_gust', 'smc')[3] for d in (realistic_dir, ap_dir)]
+    assert ref[0] != ref[1]
+
+
+def test_the_airframe_table_refuses_what_it_cannot_compare(realistic_dir, ap_dir, tmp_path):
+    import subprocess
+    import sys
+    from heli_sim_pkg.campaign.verdict import airframe_verdicts, direction
+    with pytest.raises(ValueError, match='at least two'):
+        airframe_verdicts([str(realistic_dir)])
+    with pytest.raises(ValueError, match='flew align_e1_plus, as .* did: give one table per airframe'):
+        airframe_verdicts([str(realistic_dir), str(realistic_dir)])
+    # a pooled table of both airframes is one table of two aircraft
+    rows = [r for d in (realistic_dir, ap_dir) for r in pq.read_table(d / 'results.parquet').to_pylist()]
+    for r in rows:     # distinct labels, so that only the aircraft check can refuse it
+        if 'ardupilot' in r['scenario_json']:
+            r['label'] = r['label'] + '_ap'
+    schema = pq.read_table(realistic_dir / 'results.parquet').schema
+    (tmp_path / 'mixed').mkdir()
+    pq.write_table(pa.Table.from_pylist(rows, schema=schema), tmp_path / 'mixed' / 'results.parquet')
+    with pytest.raises(ValueError, match=r'flew 2 aircraft \(align_e1_plus, ardupilot_sitl_heli\)'):
+        airframe_verdicts([str(tmp_path / 'mixed'), str(ap_dir)])
+    assert direction({'ci_low': 0.5, 'ci_high': 0.99}) == 'wins'
+    assert direction({'ci_low': 1.01, 'ci_high': 2.0}) == 'loses'
+    assert direction({'ci_low': 0.9, 'ci_high': 1.0}) == 'level'
+    ws = Path(__file__).resolve().parents[2]
+    p = subprocess.run([sys.executable, str(ws / 'scripts' / 'tune_study.py'), 'verdict',
+                        '--airframes', str(realistic_dir), str(ap_dir)],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.splitlines() == airframe_verdicts([str(realistic_dir), str(ap_dir)])
+    p = subprocess.run([sys.executable, str(ws / 'scripts' / 'tune_study.py'), 'verdict',
+                        '--airframes', '--pool', str(realistic_dir), str(ap_dir)],
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and '--pool and --ref-gains do not apply' in p.stderr, p.stderr
+
+
+def test_the_demo_report_says_which_verdicts_hold_on_both_airframes(realistic_dir, ap_dir, tmp_path):
+    from heli_sim_pkg.campaign import write_report
+    from heli_sim_pkg.campaign.demo import campaign_section
+    from heli_sim_pkg.campaign.verdict import airframe_verdicts
+    done = [(name, write_report(d, figures=False), None)
+            for name, d in (('align', realistic_dir), ('ap', ap_dir))]
+    text = campaign_section(tmp_path, done, airframe_sets=(('align', 'ap'),))
+    i = text.index('### Which verdicts hold on both airframes (`align`, `ap`)')
+    table = airframe_verdicts([str(realistic_dir), str(ap_dir)])
+    assert text[i + 4:i + 4 + len(table)] == table
+    # one of the set missing (a failed campaign): no such section
+    text = campaign_section(tmp_path, [done[0], ('ap', None, 'RuntimeError: boom')],
+                            airframe_sets=(('align', 'ap'),))
+    assert not any(ln.startswith('### Which verdicts') for ln in text)
+    assert '- `ap`: failed: RuntimeError: boom' in text

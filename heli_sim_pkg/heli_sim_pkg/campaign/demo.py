@@ -21,10 +21,12 @@ profile, gains ``optuna6``) and ``fair_comparison_realistic`` (realistic profile
 ``tracklag12r``: issue 22 G's studies run to the stop rule, tracking runs across rotor lags
 priced by position and command activity, every type from its own newest set by the same
 rules, seven types with
-``feso_smc_ro`` and ``pid``), 102 runs per controller type each; ``--quick`` runs their small
-versions (6 runs per type each). The gain sets are the specs' (``heli_sim_pkg/campaigns/``).
-Each campaign's report is
-``DIR/campaign/<spec>/report.md``; its summary table is copied into ``DIR/report.md``.
+``feso_smc_ro`` and ``pid``), and ``fair_comparison_realistic_ap`` (issue 26: the same families
+and draws on the second airframe, the ArduPilot SITL helicopter, each type with the set tuned on
+it), 102 runs per controller type each; ``--quick`` runs their small versions (6 runs per type
+each). The gain sets are the specs' (``heli_sim_pkg/campaigns/``). Each campaign's report is
+``DIR/campaign/<spec>/report.md``; its summary table is copied into ``DIR/report.md``, and the
+report says which verdicts hold on both airframes (:data:`AIRFRAME_SETS`).
 
 Imports no rclpy itself; the nodes run as processes of :mod:`heli_sim_pkg.run.experiment`.
 """
@@ -44,8 +46,13 @@ PAPER_SCENARIOS = ('paper_attitude_gust', 'paper_attitude_payload', 'paper_figur
 TUNED_SCENARIOS = ('tuned_attitude_gust', 'tuned_attitude_payload', 'tuned_figure8')
 REALISTIC_SCENARIOS = ('realistic_attitude_gust', 'realistic_attitude_payload', 'realistic_figure8')
 DEFAULT_SCENARIOS = PAPER_SCENARIOS + TUNED_SCENARIOS + REALISTIC_SCENARIOS
-DEFAULT_CAMPAIGNS = ('fair_comparison', 'fair_comparison_realistic')
-QUICK_CAMPAIGNS = ('fair_comparison_quick', 'fair_comparison_realistic_quick')
+DEFAULT_CAMPAIGNS = ('fair_comparison', 'fair_comparison_realistic', 'fair_comparison_realistic_ap')
+QUICK_CAMPAIGNS = ('fair_comparison_quick', 'fair_comparison_realistic_quick',
+                   'fair_comparison_realistic_ap_quick')
+#: Campaigns of one spec flown on each airframe: when all of a tuple ran, the report says which
+#: verdicts hold on every airframe (:func:`heli_sim_pkg.campaign.verdict.airframe_verdicts`).
+AIRFRAME_SETS = (('fair_comparison_realistic', 'fair_comparison_realistic_ap'),
+                 ('fair_comparison_realistic_quick', 'fair_comparison_realistic_ap_quick'))
 DEFAULT_CONTROLLERS = ('smc', 'feso_smc')
 MARKER = '.heli_demo'
 
@@ -218,8 +225,9 @@ def run_campaigns(out_dir, specs, echo=print, workers=None):
     return done
 
 
-def campaign_section(out_dir, campaigns):
-    """Markdown lines for DIR/report.md: each campaign's summary table and a link to its report."""
+def campaign_section(out_dir, campaigns, airframe_sets=AIRFRAME_SETS):
+    """Markdown lines for DIR/report.md: each campaign's summary table and a link to its report;
+    for each tuple of ``airframe_sets`` that all ran, which verdicts hold on every airframe."""
     lines = ['', '## The fair comparison (randomised campaigns, every controller type)', '',
              'Each controller type flies the gain set tuned for it by the same study rules '
              '(docs/results.md sec. 8; how far each study got is in its gain file\'s header), on '
@@ -238,6 +246,20 @@ def campaign_section(out_dir, campaigns):
             i = text.index('## Summary') + 1
             j = next((k for k in range(i, len(text)) if text[k].startswith('## ')), len(text))
             lines += [ln for ln in text[i:j]]
+        lines.append('')
+    ran = {name: pathlib.Path(report).parent for name, report, _ in campaigns if report is not None}
+    for names in airframe_sets:
+        if not all(n in ran for n in names):
+            continue
+        from .verdict import airframe_verdicts
+        lines += [f'### Which verdicts hold on both airframes ({", ".join(f"`{n}`" for n in names)})',
+                  '', 'The same families and draws on the ALIGN E1 PLUS and the ArduPilot SITL '
+                  'helicopter, each type with the gains tuned for it on that airframe by the same '
+                  'study rules (docs/plant.md, "Which verdicts hold on both airframes").', '']
+        try:
+            lines += airframe_verdicts([str(ran[n]) for n in names])
+        except ValueError as exc:
+            lines.append(f'Not compared: {exc}')
         lines.append('')
     return lines
 
@@ -286,8 +308,8 @@ def main(argv=None):
                     help='controllers (default: smc feso_smc)')
     ap.add_argument('--campaigns', nargs='+', metavar='SPEC',
                     help='campaign specs after the graph runs (default: fair_comparison '
-                         'fair_comparison_realistic; with --quick their _quick versions; with '
-                         '--scenarios none unless given)')
+                         'fair_comparison_realistic fair_comparison_realistic_ap; with --quick '
+                         'their _quick versions; with --scenarios none unless given)')
     ap.add_argument('--no-campaign', action='store_true', help='no campaign (graph runs only)')
     ap.add_argument('--report-only', action='store_true',
                     help='no runs: rebuild DIR/report.md from the result.json of earlier runs')
