@@ -10,6 +10,8 @@
     python scripts/tune_study.py ship-cascade --set track6r \
         --study-files 'results/tune22/gains_{controller}_realistic.yaml'
         # ships whole-cascade studies as they are: gains_<set>_<type>.yaml (issue 22)
+    python scripts/tune_study.py pick --train FILE --profile P --candidates 'A_{controller}.yaml' \
+        'B_{controller}.yaml' --out-dir DIR   # per type the file with the lowest training cost
     python scripts/tune_study.py verdict DIR [DIR ...]   # issue 22's targets from campaign tables
     python scripts/tune_study.py verdict --airframes DIR DIR   # which verdicts hold on both airframes
     python scripts/tune_study.py front --study STORAGE[::NAME] [--study ...] [--train FILE \
@@ -100,6 +102,13 @@ def main(argv=None):
     sc.add_argument('--study-files', required=True, help='path template with {controller}')
     sc.add_argument('--controllers', default='smc,smc_bl,eso_smc,feso_smc,feso_smc_gyro,feso_smc_ro')
     sc.add_argument('--config-dir', default=_CONFIG)
+    pk = sub.add_parser('pick', help='per type the candidate file with the lowest training cost')
+    pk.add_argument('--train', required=True, help='the training set the candidates are judged on')
+    pk.add_argument('--profile', required=True, help='the profile they are judged on')
+    pk.add_argument('--candidates', nargs='+', required=True,
+                    help='path templates with {controller}; a tie keeps the first')
+    pk.add_argument('--controllers', default='smc,smc_bl,eso_smc,feso_smc,feso_smc_gyro,feso_smc_ro,pid')
+    pk.add_argument('--out-dir', required=True, help='writes OUT_DIR/gains_<type>.yaml')
     v = sub.add_parser('verdict')
     v.add_argument('dirs', nargs='+', help='campaign output directories (results.parquet)')
     v.add_argument('--ref', default='smc')
@@ -154,6 +163,11 @@ def _run(a, rc, R):
     if a.cmd == 'ship-cascade':
         for pth in R.ship_cascade(a.study_files, a.set, a.config_dir, a.controllers.split(',')):
             print(pth)
+        return 0
+    if a.cmd == 'pick':
+        for ctype, best, _ in R.pick_best(a.candidates, a.controllers.split(','), a.train,
+                                          a.profile, a.out_dir):
+            print(f'{ctype}: {best}')
         return 0
     if a.cmd == 'verdict':
         from heli_sim_pkg.campaign.verdict import airframe_verdicts, verdict

@@ -979,3 +979,34 @@ def test_shipped_front_sets_are_their_front_trials_on_their_base(ctype, prefix, 
                                                        ctype, name)
     assert read_gain_doc(shipped) == study_gains(header, base_doc, ctype, name)
     load_loops(shipped, ctype)
+
+
+def test_pick_scores_a_file_as_its_study_scored_it_and_keeps_the_lowest(first_study, train_file,
+                                                                        tmp_path):
+    """tune_study.py pick (issue 26, tenth session): each candidate's training cost is what a
+    study's trial of those gains scored (the study's best file = its best value; the base file =
+    trial 0, the enqueued base), the lowest is copied with a line naming every cost, and a
+    missing candidate is refused naming it."""
+    from heli_sim_pkg.campaign.recipes import pick_best
+    res, d = first_study
+    study = optuna.load_study(study_name=res.study_name, storage=res.storage)
+    base = gain_file('tuned5', 'feso_smc')
+    trial0 = next(t for t in study.get_trials() if t.number == 0)
+    assert trial0.params == {n: 1.0 for n in trial0.params}          # the base, enqueued
+    out = tmp_path / 'pick'
+    (ctype, best, costs), = pick_best([str(base), res.out_path], ['feso_smc'], train_file,
+                                      'ideal', out, echo=lambda *_: None)
+    assert costs[res.out_path] == pytest.approx(res.best_cost, rel=1e-12)
+    assert costs[str(base)] == pytest.approx(trial0.value, rel=1e-12)
+    want = min(costs, key=costs.get)
+    assert best == want
+    text = (out / 'gains_feso_smc.yaml').read_text()
+    with open(want) as fh:
+        src = fh.read()
+    assert read_gain_doc(out / 'gains_feso_smc.yaml') == read_gain_doc(want)
+    line = next(ln for ln in text.splitlines() if ln.startswith('# picked by'))
+    assert f'{res.out_path}: {costs[res.out_path]:.6g}' in line and line.endswith(f'): {want}')
+    assert all(ln in text for ln in src.splitlines() if ln.startswith('#'))   # its header kept
+    with pytest.raises(ValueError, match=r"--candidates: .*nope_feso_smc.yaml: no such gain file"):
+        pick_best([str(tmp_path / 'nope_{controller}.yaml')], ['feso_smc'], train_file, 'ideal',
+                  out, echo=lambda *_: None)

@@ -549,3 +549,44 @@ def ship_cascade(study_files, set_name, config_dir, controllers):
     both sections' ``gain_table`` = the set)."""
     return [_ship_as_set(study_files, ctype, set_name, config_dir, 'ship-cascade')[0]
             for ctype in controllers]
+
+
+def pick_best(candidates, controllers, train_path, profile, out_dir, echo=print):
+    """Per controller type, the candidate gain file with the lowest training cost on one
+    training set and profile, copied to ``out_dir/gains_<type>.yaml`` (then ship it with
+    :func:`ship_cascade`); issue 26, tenth session.
+
+    Why: a study re-run after a change of what it is judged on (the estimator's start) can stop
+    by the rule at a point worse, under the new cost, than the point the earlier study shipped
+    (the sampler takes another path); shipping the worse one would make a type's verdict a
+    property of the sampler's path. So every type ships the best point known under the cost it is
+    judged on, by the same rule for every type. ``candidates``: path templates with
+    ``{controller}`` (a study's output file, a shipped set's file); each scored by
+    :func:`heli_sim_pkg.campaign.tuning.training_cost` (the runs, cost and terms of a study's
+    trial). A tie keeps the first. The copy keeps the winner's header and adds a line with every
+    candidate's cost. Returns ``[(type, chosen path, {path: cost})]``; a missing candidate file
+    is refused naming it."""
+    from .tuning import load_training_set, read_text, training_cost
+    train = load_training_set(train_path)
+    os.makedirs(out_dir, exist_ok=True)
+    done = []
+    for ctype in controllers:
+        paths = [t.format(controller=ctype) for t in candidates]
+        for pth in paths:
+            if not os.path.isfile(pth):
+                raise ValueError(f'--candidates: {pth}: no such gain file (for {ctype})')
+        costs = {}
+        for pth in paths:
+            costs[pth] = training_cost(ctype, pth, train, profile)[0]
+            echo(f'pick: {ctype}: {pth}: training cost {costs[pth]:.6g}')
+        best = min(paths, key=lambda q: (costs[q], paths.index(q)))
+        text = read_text(best)
+        listed = '; '.join(f'{q}: {costs[q]:.6g}' for q in paths)
+        line = (f'# picked by `scripts/tune_study.py pick` (the lowest training cost on '
+                f'{train_path}, profile {profile}, of: {listed}): {best}\n')
+        head = ''.join(ln + '\n' for ln in text.splitlines() if ln.startswith('#'))
+        body = ''.join(ln + '\n' for ln in text.splitlines() if not ln.startswith('#'))
+        with open(os.path.join(out_dir, f'gains_{ctype}.yaml'), 'w', encoding='utf-8') as fh:
+            fh.write(head + line + body)
+        done.append((ctype, best, costs))
+    return done

@@ -58,7 +58,8 @@ import yaml
 from .spec import SpecError, _mapping, _isnum, _read_yaml
 
 __all__ = ['CostWeights', 'TrainingSet', 'TuneResult', 'load_training_set', 'search_space',
-           'apply_multipliers', 'search_ranges', 'evaluate_run', 'run_cost', 'tune', 'write_gain_file',
+           'apply_multipliers', 'search_ranges', 'evaluate_run', 'run_cost', 'training_cost',
+           'tune', 'write_gain_file',
            'MULT_LOW', 'MULT_HIGH', 'GROUPS']
 
 MULT_LOW, MULT_HIGH = 0.25, 4.0
@@ -668,6 +669,26 @@ def trial_cost(run_terms, train: TrainingSet):
     return float(cost), wterms, raw
 
 
+def training_runs(train: TrainingSet, profile):
+    """[(scenario document, duration_s, window)] of a training set flown on ``profile``, as a
+    study flies them."""
+    runs = []
+    for r in train.runs:
+        d = copy.deepcopy(r['scenario'])
+        d['plant']['profile'] = profile
+        runs.append((d, r['duration_s'], r.get('window')))
+    return runs
+
+
+def training_cost(controller, gain_path, train: TrainingSet, profile):
+    """(cost, mean weighted terms, mean raw terms) of a gain file on a training set and
+    profile: what a study's trial of those gains would score (the same runs, cost and terms)."""
+    text = read_text(gain_path)
+    terms = [evaluate_run(controller, text, d, du, win)
+             for d, du, win in training_runs(train, profile)]
+    return trial_cost(terms, train)
+
+
 # --------------------------------------------------------------------------------------
 # the study
 # --------------------------------------------------------------------------------------
@@ -858,11 +879,7 @@ def tune(controller, profile, trials, train, out, storage=None, workers=None, se
     if not space:
         raise ValueError(f'{base_path}: no searchable gain group for {controller}')
     prof = profile
-    runs = []
-    for r in train.runs:
-        d = copy.deepcopy(r['scenario'])
-        d['plant']['profile'] = prof
-        runs.append((d, r['duration_s'], r.get('window')))
+    runs = training_runs(train, prof)
     # validated now (an unknown profile is refused before any trial)
     from heli_sim_pkg.world.scenario import ScenarioError, scenario_from_dict
     for d, _, _ in runs:
