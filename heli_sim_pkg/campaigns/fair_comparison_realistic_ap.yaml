@@ -11,15 +11,20 @@
 # the winds and turbulence draws are air velocities and fly as drawn. The ALIGN spec's 34
 # replicates and seven types (pid since issue 26 D: its track6rap file is track6r's retargeted by
 # b_real; 12 replicates and six types before, 2026-12-24).
-# Gains: track6rap = the ALIGN's track6r retargeted (untuned on this airframe), and the sets of
-# the studies on this airframe (--gains with the tune.sh files; docs/plant.md).
+# Gains (since issue 26's tenth session): trackap7r, every type tuned on this airframe by the
+# study rules on the converged estimator start of realistic_ap, each study to the stop rule
+# (eso_smc to its 800 maximum), each type's file the lowest training cost of that study's best
+# and its trackap6r file (scripts/tune_study.py pick; docs/plant.md "Tuning on it"). Also:
+# --gains trackap6r (the cold-start studies, three cut), track6rap (the ALIGN's track6r
+# retargeted, untuned here). The demo flies this spec beside fair_comparison_realistic and says
+# which verdicts hold on both airframes.
 name: fair_comparison_realistic_ap
 description: "714 randomised runs (102 per controller type) of fair_comparison_realistic on the 4.54 kg ArduPilot SITL airframe, realistic_ap profile"
 seed: 2026
 replicates: 34
 controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro, pid]
 reference_controller: smc
-gains: [track6rap]
+gains: [trackap7r]
 profiles: [realistic_ap]
 worst_runs: 3
 randomize:

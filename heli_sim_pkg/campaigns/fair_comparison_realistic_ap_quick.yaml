@@ -2,14 +2,14 @@
 # --quick: the same three families and draws on the second airframe (plant.aircraft
 # ardupilot_sitl_heli, profile realistic_ap; the payloads and pulse moments scaled by the
 # aircraft file's rules, the winds flown as drawn: fair_comparison_realistic_ap.yaml says how).
-# Gains: the set tuned on this airframe by the study rules (docs/plant.md, "Tuning on it").
+# Gains: trackap7r, the set tuned on this airframe by the study rules (docs/plant.md, "Tuning on it").
 name: fair_comparison_realistic_ap_quick
 description: "42 randomised runs (6 per controller type): fair_comparison_realistic_ap in small, for run_demo.sh --quick"
 seed: 2026
 replicates: 2
 controllers: [smc, eso_smc, feso_smc, smc_bl, feso_smc_gyro, feso_smc_ro, pid]
 reference_controller: smc
-gains: [trackap6r]
+gains: [trackap7r]
 profiles: [realistic_ap]
 worst_runs: 3
 randomize:

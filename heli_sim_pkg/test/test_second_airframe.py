@@ -409,19 +409,21 @@ def test_the_ideal_fair_comparison_on_the_second_airframe_draws_the_align_specs_
         assert (lag is not None) == (r.family == 'figure8_variants')
         assert r.scenario['plant'].get('flapping_time_constant_s') is None   # the file's 0.068 s
 
-TRACKAP6R_TYPES = ['smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'feso_smc_ro', 'pid']
+TRACKAP_TYPES = ['smc', 'smc_bl', 'eso_smc', 'feso_smc', 'feso_smc_gyro', 'feso_smc_ro', 'pid']
 
 
-@pytest.mark.parametrize('ctype', TRACKAP6R_TYPES)
-def test_shipped_trackap6r_is_its_study_best_trial_on_track6rap(ctype):
-    """gains_trackap6r_<type>.yaml (the studies on the second airframe) is what its header says:
-    the header's multipliers applied to the type's track6rap file in the study's order give its
+@pytest.mark.parametrize('gset', ['trackap6r', 'trackap7r'])
+@pytest.mark.parametrize('ctype', TRACKAP_TYPES)
+def test_shipped_ap_sets_are_their_study_best_trial_on_track6rap(ctype, gset):
+    """gains_trackap6r_<type>.yaml and gains_trackap7r_<type>.yaml (the studies on the second
+    airframe: on the cold and on the converged estimator start) are what their headers say: the
+    header's multipliers applied to the type's track6rap file in the study's order give its
     gains exactly; the header names the training set on that airframe, its profile and the stop
     rule's verdict."""
 
     from feso_smc_controller_pkg.loops import gain_file, load_loops, read_gain_doc
     from test_tuning import study_gains, study_header
-    shipped = gain_file('trackap6r', ctype)
+    shipped = gain_file(gset, ctype)
     header = study_header(shipped)
     assert header['controller'] == ctype and header['profile'] == 'realistic_ap'
     assert 'train/track_realistic_ap.yaml' in header['training_set']
@@ -430,8 +432,8 @@ def test_shipped_trackap6r_is_its_study_best_trial_on_track6rap(ctype):
     if ctype == 'pid':          # a plugin type's groups are its own: each names its own fields
         import json
         from heli_sim_pkg.campaign.tuning import apply_multipliers
-        want = apply_multipliers(base, json.loads(header['multipliers']), ctype, 'trackap6r')
+        want = apply_multipliers(base, json.loads(header['multipliers']), ctype, gset)
     else:
-        want = study_gains(header, base, ctype, 'trackap6r')
+        want = study_gains(header, base, ctype, gset)
     assert read_gain_doc(shipped) == want
     load_loops(shipped, ctype)
