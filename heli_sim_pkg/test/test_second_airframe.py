@@ -392,6 +392,21 @@ def test_the_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs()
 
 
 
+def test_the_unseen_families_on_the_second_airframe_draw_the_align_specs_runs():
+    """fair_comparison_realistic_unseen_ap (tenth session): the ALIGN unseen spec's draws at its
+    seed, the aircraft set on every run, profile realistic_ap, the AP's tuned set."""
+    from heli_sim_pkg.campaign import load_spec
+    ap, al = load_spec('fair_comparison_realistic_unseen_ap'), load_spec('fair_comparison_realistic_unseen')
+    assert len(ap.runs) == len(al.runs) == 420 and {r.profile for r in ap.runs} == {'realistic_ap'}
+    assert {r.gains for r in ap.runs} == {'trackap7r'} and set(ap.controllers) == set(al.controllers)
+    align = {(r.label, r.replicate): r.params for r in al.runs}
+    for r in ap.runs:
+        params = dict(r.params)
+        assert params.pop('param_aircraft') == 'ardupilot_sitl_heli'
+        assert params == align[(r.label, r.replicate)]
+        assert r.scenario['plant']['aircraft'].endswith('ardupilot_sitl_heli.yaml')
+
+
 def test_the_ideal_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs():
     """fair_comparison_ap: fair_comparison's draws at the same seed on the AP, ideal profile,
     except the rotor-lag draw (the AP flies its own 0.068 s rotor: the spec's decision)."""
