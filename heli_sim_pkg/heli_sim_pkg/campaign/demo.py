@@ -255,7 +255,8 @@ def campaign_section(out_dir, campaigns, airframe_sets=AIRFRAME_SETS):
         lines += [f'### Which verdicts hold on both airframes ({", ".join(f"`{n}`" for n in names)})',
                   '', 'The same families and draws on the ALIGN E1 PLUS and the ArduPilot SITL '
                   'helicopter, each type with the gains tuned for it on that airframe by the same '
-                  'study rules (docs/plant.md, "Which verdicts hold on both airframes").', '']
+                  'study rules (docs/plant.md, "Which verdicts hold on both airframes, with '
+                  '`trackap7r`").', '']
         try:
             lines += airframe_verdicts([str(ran[n]) for n in names])
         except ValueError as exc:
