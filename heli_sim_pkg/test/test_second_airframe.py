@@ -365,18 +365,27 @@ def test_the_fly_everything_table_flies_every_registered_type_by_default(capsys)
     assert f'{len(types)} runs on ardupilot_sitl_heli, 0 failed' in out
 
 
-def test_the_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs():
-    """fair_comparison_realistic_ap: the ALIGN spec's draws (every parameter its own stream), the
-    aircraft set on every run, payload draws in the ALIGN's kg and flown scaled."""
+def _ap_spec_draws_the_align_specs_runs(ap_name, align_name, n):
+    """The AP spec ``ap_name`` draws ``align_name``'s runs (every parameter its own stream) with
+    the aircraft set on every run, on profile realistic_ap; returns the two specs."""
     from heli_sim_pkg.campaign import load_spec
-    ap, al = load_spec('fair_comparison_realistic_ap'), load_spec('fair_comparison_realistic')
-    assert len(ap.runs) == len(al.runs) == 714 and {r.profile for r in ap.runs} == {'realistic_ap'}
+    ap, al = load_spec(ap_name), load_spec(align_name)
+    assert len(ap.runs) == len(al.runs) == n and {r.profile for r in ap.runs} == {'realistic_ap'}
     align = {(r.label, r.replicate): r.params for r in al.runs}
     for r in ap.runs:
         params = dict(r.params)
         assert params.pop('param_aircraft') == 'ardupilot_sitl_heli'
         assert params == align[(r.label, r.replicate)]
         assert r.scenario['plant']['aircraft'].endswith('ardupilot_sitl_heli.yaml')
+    return ap, al
+
+
+def test_the_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs():
+    """fair_comparison_realistic_ap: the ALIGN spec's draws (every parameter its own stream), the
+    aircraft set on every run, payload draws in the ALIGN's kg and flown scaled."""
+    ap, _ = _ap_spec_draws_the_align_specs_runs('fair_comparison_realistic_ap',
+                                                'fair_comparison_realistic', 714)
+    assert {r.gains for r in ap.runs} == {'trackap7r'}
     fig = next(r for r in ap.runs if r.family == 'figure8_variants')
     drawn = fig.params['param_payload_mass_kg']
     assert 12.0 <= drawn <= 28.0 and fig.scenario['disturbances'][1]['mass_kg'] == drawn
@@ -395,16 +404,9 @@ def test_the_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs()
 def test_the_unseen_families_on_the_second_airframe_draw_the_align_specs_runs():
     """fair_comparison_realistic_unseen_ap (tenth session): the ALIGN unseen spec's draws at its
     seed, the aircraft set on every run, profile realistic_ap, the AP's tuned set."""
-    from heli_sim_pkg.campaign import load_spec
-    ap, al = load_spec('fair_comparison_realistic_unseen_ap'), load_spec('fair_comparison_realistic_unseen')
-    assert len(ap.runs) == len(al.runs) == 420 and {r.profile for r in ap.runs} == {'realistic_ap'}
+    ap, al = _ap_spec_draws_the_align_specs_runs('fair_comparison_realistic_unseen_ap',
+                                                 'fair_comparison_realistic_unseen', 420)
     assert {r.gains for r in ap.runs} == {'trackap7r'} and set(ap.controllers) == set(al.controllers)
-    align = {(r.label, r.replicate): r.params for r in al.runs}
-    for r in ap.runs:
-        params = dict(r.params)
-        assert params.pop('param_aircraft') == 'ardupilot_sitl_heli'
-        assert params == align[(r.label, r.replicate)]
-        assert r.scenario['plant']['aircraft'].endswith('ardupilot_sitl_heli.yaml')
 
 
 def test_the_ideal_fair_comparison_on_the_second_airframe_draws_the_align_specs_runs():
