@@ -29,7 +29,8 @@ def _tables(dirs):
 
 def _check_draws(d, rows):
     """Refuse a table whose runs of one (label, replicate) were drawn differently (pooled tables
-    of different specs or seeds)."""
+    of different specs or seeds); returns the drawn scenario per (label, replicate), without its
+    gains."""
     draws = {}
     for r in rows:
         sc = json.loads(r['scenario_json'])
@@ -38,6 +39,7 @@ def _check_draws(d, rows):
         if draws.setdefault(key, sc) != sc:
             raise ValueError(f'{d}: run {key} was drawn differently in two rows: pool only '
                              f'campaigns of one spec and seed')
+    return draws
 
 
 def _cells(rows, ref, ref_gains):
@@ -139,14 +141,14 @@ def direction(e):
     return 'level'
 
 
-def _airframe(d, rows):
-    """The one aircraft a campaign table flew (``plant.aircraft`` of its scenarios; the default
-    airframe when unset); a table of several is refused."""
+def _airframe(d, scenarios):
+    """The one aircraft a campaign table's drawn scenarios flew (their ``plant.aircraft``; the
+    default airframe when unset); a table of several is refused."""
     from ..plant.params import DEFAULT_PARAMS_PATH
     default = os.path.splitext(os.path.basename(DEFAULT_PARAMS_PATH))[0]
     names = set()
-    for r in rows:
-        a = (json.loads(r['scenario_json']).get('plant') or {}).get('aircraft') or default
+    for sc in scenarios:
+        a = (sc.get('plant') or {}).get('aircraft') or default
         names.add(os.path.splitext(os.path.basename(a))[0])  # a name, or a file's stem
     if len(names) != 1:
         raise ValueError(f'{d}: its runs flew {len(names)} aircraft ({", ".join(sorted(names))}); '
@@ -170,8 +172,7 @@ def airframe_verdicts(dirs, ref='smc'):
                          f'two (got {len(dirs)})')
     per = []
     for d, rows in _tables(dirs):
-        _check_draws(d, rows)
-        name = _airframe(d, rows)
+        name = _airframe(d, _check_draws(d, rows).values())
         if any(name == p[0] for p in per):
             raise ValueError(f'{d}: flew {name}, as {next(p[1] for p in per if p[0] == name)} '
                              f'did: give one table per airframe')
@@ -204,10 +205,10 @@ def airframe_verdicts(dirs, ref='smc'):
         text = (f'holds: {dirs_[0]} on both' if same and len(names) == 2 else
                 f'holds: {dirs_[0]} on all' if same else
                 'depends on the airframe: ' + ', '.join(f'{v} on {n}' for n, v in zip(names, dirs_)))
-        cells = ' | '.join(f'{x["e"]["median_ratio"]:.3g} [{x["e"]["ci_low"]:.3g}, '
-                           f'{x["e"]["ci_high"]:.3g}] ({100 * x["e"]["win_rate"]:.0f} %) {v}, '
-                           f'effort {x["effort_ratio"]:.2f}' for x, v in zip(here, dirs_))
-        md.append(f'| {fam} | {c} | {cells} | {text} |')
+        ratios = ' | '.join(f'{x["e"]["median_ratio"]:.3g} [{x["e"]["ci_low"]:.3g}, '
+                            f'{x["e"]["ci_high"]:.3g}] ({100 * x["e"]["win_rate"]:.0f} %) {v}, '
+                            f'effort {x["effort_ratio"]:.2f}' for x, v in zip(here, dirs_))
+        md.append(f'| {fam} | {c} | {ratios} | {text} |')
     sets = '; '.join(f'{n}: `{os.path.basename(os.path.normpath(d))}`, gains '
                      + ', '.join(sorted({x["gains"] for x in cells.values()}))
                      for n, d, cells in per)
